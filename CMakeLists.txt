@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.25)
+project(raycert VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Ray–primitive intersection with certified answers")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(RAYCERT_TOP_LEVEL ON)
+else()
+  set(RAYCERT_TOP_LEVEL OFF)
+endif()
+option(RAYCERT_BUILD_CLI "Build the raycert command" ${RAYCERT_TOP_LEVEL})
+option(RAYCERT_BUILD_TESTS "Build the tests" ${RAYCERT_TOP_LEVEL})
+option(RAYCERT_BUILD_BENCH "Build the benchmarks" ${RAYCERT_TOP_LEVEL})
+option(RAYCERT_NATIVE_FMA "Build with -march=x86-64-v3 so std::fma is one instruction" OFF)
+
+# Floating-point hygiene: the compiler never fuses on its own; FMA only through std::fma.
+add_compile_options(-ffp-contract=off -Wall -Wextra)
+if(RAYCERT_NATIVE_FMA)
+  add_compile_options(-march=x86-64-v3)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RC_GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
+pkg_check_modules(RC_MPFR REQUIRED IMPORTED_TARGET mpfr)
+find_package(CGAL 5.5 REQUIRED)
+find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
+find_library(MPFI_LIBRARY mpfi REQUIRED)
+
+include(GNUInstallDirs)
+include(cmake/raycert_helpers.cmake)
+
+# --- raycert::raycert: the floating-point library (no CGAL) ---------------------------
+add_library(raycert STATIC
+  src/raycert/shapes/planar.cpp
+  src/raycert/intersect/planar.cpp
+  src/raycert/scene/shape.cpp)
+add_library(raycert::raycert ALIAS raycert)
+target_include_directories(raycert PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# --- raycert::exact: CGAL counterparts, the certified tier, correct rounding -----------
+add_library(raycert_exact STATIC
+  exact/raycert/exact/rounding.cpp
+  exact/raycert/exact/planar_exact.cpp
+  exact/raycert/exact/certified.cpp
+  exact/raycert/exact/trace.cpp)
+add_library(raycert::exact ALIAS raycert_exact)
+set_target_properties(raycert_exact PROPERTIES EXPORT_NAME exact)
+target_include_directories(raycert_exact PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/exact>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(raycert_exact PUBLIC raycert PkgConfig::RC_GMP PkgConfig::RC_MPFR
+                      PRIVATE CGAL::CGAL ${MPFI_LIBRARY})
+target_include_directories(raycert_exact PRIVATE ${MPFI_INCLUDE_DIR})
+target_compile_definitions(raycert_exact PRIVATE CGAL_USE_MPFI)
+# CGAL's interval filters need the rounding mode respected; keep the flag in exact/.
+set_source_files_properties(exact/raycert/exact/planar_exact.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
+
+# --- the command, tests, benchmarks ------------------------------------------------------
+if(RAYCERT_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+if(RAYCERT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RAYCERT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# --- install and package config ------------------------------------------------------------
+install(TARGETS raycert raycert_exact EXPORT raycertTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/raycert exact/raycert DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
+install(EXPORT raycertTargets NAMESPACE raycert:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raycert)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/raycertConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/raycertConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raycert)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/raycertConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/raycertConfig.cmake ${PROJECT_BINARY_DIR}/raycertConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raycert)

@@ -1,0 +1,1 @@
+add_executable(raycert_cli main.cpp)

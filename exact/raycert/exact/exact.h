@@ -1,0 +1,40 @@
+// The exact tier: every input double is taken as the exact rational it denotes, every
+// quantity is computed in rationals (CGAL's Gmpq inside exact/'s .cpp files), and each
+// output is rounded correctly (nearest, ties to even) through MPFR. Normals are unit
+// vectors from the exact normal through 256-bit MPFR, then rounded.
+// Conventions (DESIGN.md): closed shapes, a ray through an edge or vertex hits
+// (boundary = true), a ray lying in the surface hits at the first t of the overlap
+// (degenerate = true).
+#pragma once
+
+#include <gmpxx.h>
+
+#include <optional>
+
+#include "raycert/core/query.h"
+#include "raycert/core/ray.h"
+#include "raycert/shapes/planar.h"
+
+namespace raycert::exact {
+
+struct ExactHit {
+  Hit hit;      // rounded outputs
+  mpq_class t;  // the exact parameter
+};
+
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Plane& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Triangle& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Parallelogram& s, const Ray& r, Query q);
+
+template <class S>
+[[nodiscard]] std::optional<Hit> intersect(const S& s, const Ray& r, Query q) {
+  auto e = intersect_exact(s, r, q);
+  if (!e) return std::nullopt;
+  return e->hit;
+}
+
+// CGAL's own predicate, independent of our formulas: does the ray P0 + t·p1, t ≥ 0,
+// meet the closed triangle? (CGAL::do_intersect(Ray_3, Triangle_3), exact rationals.)
+[[nodiscard]] bool cgal_ray_meets_triangle(const Triangle& s, const Ray& r);
+
+}  // namespace raycert::exact

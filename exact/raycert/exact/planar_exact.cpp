@@ -1,0 +1,201 @@
+// Exact plane, parallelogram and triangle in rationals (CGAL Simple_cartesian<Gmpq>).
+#include <CGAL/Gmpq.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/intersections.h>
+#include <mpfr.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "raycert/exact/exact.h"
+#include "raycert/exact/rounding.h"
+
+namespace raycert::exact {
+namespace {
+
+using Q = CGAL::Gmpq;
+using K = CGAL::Simple_cartesian<Q>;
+using P3 = K::Point_3;
+using V3 = K::Vector_3;
+
+V3 vec(const Vec3d& a) { return {Q(a.x), Q(a.y), Q(a.z)}; }
+P3 pt(const Vec3d& a) { return {Q(a.x), Q(a.y), Q(a.z)}; }
+mpq_class mpq(const Q& q) { return mpq_class(q.mpq()); }
+double nearest(const Q& q) { return nearest_double(mpq(q)); }
+
+// The unit vector n/|n| through 256-bit MPFR, each component rounded to nearest.
+Vec3d unit_normal(const V3& n) {
+  mpfr_t c[3], len, tmp;
+  for (auto& x : c) mpfr_init2(x, 256);
+  mpfr_inits2(256, len, tmp, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_zero(len, 1);
+  for (int i = 0; i < 3; ++i) {
+    mpfr_set_q(c[i], n[i].mpq(), MPFR_RNDN);
+    mpfr_sqr(tmp, c[i], MPFR_RNDN);
+    mpfr_add(len, len, tmp, MPFR_RNDN);
+  }
+  mpfr_sqrt(len, len, MPFR_RNDN);
+  Vec3d r;
+  for (int i = 0; i < 3; ++i) {
+    mpfr_div(c[i], c[i], len, MPFR_RNDN);
+    r[i] = mpfr_get_d(c[i], MPFR_RNDN);
+    mpfr_clear(c[i]);
+  }
+  mpfr_clears(len, tmp, static_cast<mpfr_ptr>(nullptr));
+  return r;
+}
+
+struct Interval {  // [lo, hi] ⊂ ℝ, hi possibly +∞
+  Q lo, hi;
+  bool hi_inf = false;
+  bool empty = false;
+  // intersect with {t : a + b·t ≥ 0}
+  void clip(const Q& a, const Q& b) {
+    if (empty) return;
+    if (CGAL::is_zero(b)) {
+      if (CGAL::is_negative(a)) empty = true;
+      return;
+    }
+    const Q root = -a / b;
+    if (CGAL::is_positive(b)) {
+      if (root > lo) lo = root;
+    } else if (hi_inf || root < hi) {
+      hi = root;
+      hi_inf = false;
+    }
+    if (!hi_inf && lo > hi) empty = true;
+  }
+};
+
+Interval ray_interval(const Ray& r) {
+  Interval iv;
+  iv.lo = Q(r.tmin);
+  iv.hi_inf = std::isinf(r.tmax);
+  if (!iv.hi_inf) iv.hi = Q(r.tmax);
+  return iv;
+}
+
+void fill(const Ray& r, Query q, const Q& t, ExactHit& e) {
+  Hit& h = e.hit;
+  e.t = mpq(t);
+  h.t = nearest(t);
+  h.has = out::t;
+  if (q.wants(out::point)) {
+    for (int i = 0; i < 3; ++i) h.point[i] = nearest(Q(r.origin[i]) + t * Q(r.dir[i]));
+    h.has |= out::point;
+  }
+}
+
+bool in_range(const Q& t, const Ray& r) {
+  return t >= Q(r.tmin) && (std::isinf(r.tmax) || t <= Q(r.tmax));
+}
+
+template <bool IsTriangle>
+std::optional<ExactHit> patch(const PlanarPatch& s, const Ray& r, Query q) {
+  const P3 v0 = pt(s.v0);
+  const V3 e1 = IsTriangle ? pt(s.v1) - v0 : vec(s.e1);
+  const V3 e2 = IsTriangle ? pt(s.v2) - v0 : vec(s.e2);
+  const V3 d = vec(r.dir);
+  const V3 sv = pt(r.origin) - v0;
+  const V3 p = CGAL::cross_product(d, e2);
+  const Q det = e1 * p;
+  ExactHit e;
+  Q u, v, t;
+  if (!CGAL::is_zero(det)) {
+    // Möller–Trumbore: u = s·(d×e2)/det, v = d·(s×e1)/det, t = e2·(s×e1)/det
+    const V3 qv = CGAL::cross_product(sv, e1);
+    u = (sv * p) / det;
+    v = (d * qv) / det;
+    t = (e2 * qv) / det;
+    const Q w = IsTriangle ? Q(1) - u - v : Q(0);
+    if (CGAL::is_negative(u) || CGAL::is_negative(v)) return std::nullopt;
+    if (IsTriangle ? CGAL::is_negative(w) : (u > Q(1) || v > Q(1))) return std::nullopt;
+    if (!in_range(t, r)) return std::nullopt;
+    e.hit.boundary = CGAL::is_zero(u) || CGAL::is_zero(v) ||
+                     (IsTriangle ? CGAL::is_zero(w) : (u == Q(1) || v == Q(1)));
+  } else {
+    // parallel: a hit only if the ray lies in the plane; then the first t of the overlap
+    const V3 n = CGAL::cross_product(e1, e2);
+    if (!CGAL::is_zero(n * sv)) return std::nullopt;
+    // u(t) = ((s + t·d) × e2)·n / n·n, v(t) = (e1 × (s + t·d))·n / n·n, both linear in t
+    const Q nn = n * n;
+    const Q u0 = (CGAL::cross_product(sv, e2) * n) / nn, du = (CGAL::cross_product(d, e2) * n) / nn;
+    const Q v0c = (CGAL::cross_product(e1, sv) * n) / nn, dv = (CGAL::cross_product(e1, d) * n) / nn;
+    Interval iv = ray_interval(r);
+    iv.clip(u0, du);
+    iv.clip(v0c, dv);
+    if (IsTriangle) {
+      iv.clip(Q(1) - u0 - v0c, -du - dv);
+    } else {
+      iv.clip(Q(1) - u0, -du);
+      iv.clip(Q(1) - v0c, -dv);
+    }
+    if (iv.empty) return std::nullopt;
+    t = iv.lo;
+    u = u0 + t * du;
+    v = v0c + t * dv;
+    e.hit.degenerate = true;
+    e.hit.boundary = true;
+  }
+  fill(r, q, t, e);
+  if (q.wants(out::normal)) {
+    e.hit.normal = unit_normal(CGAL::cross_product(e1, e2));
+    e.hit.has |= out::normal;
+  }
+  if (q.wants(out::uv)) {
+    e.hit.u = nearest(u);
+    e.hit.v = nearest(v);
+    e.hit.has |= out::uv;
+  }
+  return e;
+}
+
+}  // namespace
+
+std::optional<ExactHit> intersect_exact(const Plane& s, const Ray& r, Query q) {
+  const V3 n = vec(s.normal);
+  const V3 o = vec(r.origin);
+  const Q den = n * vec(r.dir);
+  const Q num = -(n * o + Q(s.d));
+  ExactHit e;
+  Q t;
+  if (CGAL::is_zero(den)) {
+    if (!CGAL::is_zero(num)) return std::nullopt;
+    t = Q(r.tmin);  // the ray lies in the plane
+    e.hit.degenerate = true;
+  } else {
+    t = num / den;
+    if (!in_range(t, r)) return std::nullopt;
+  }
+  fill(r, q, t, e);
+  if (q.wants(out::normal)) {
+    e.hit.normal = unit_normal(n);
+    e.hit.has |= out::normal;
+  }
+  if (q.wants(out::uv) && s.frame) {
+    // the projected 2×2 system (seed §2) solved exactly by Cramer's rule
+    const int px = s.proj_x, py = s.proj_y;
+    const Q dx = Q(r.origin[px]) + t * Q(r.dir[px]) - Q(s.frame->origin[px]);
+    const Q dy = Q(r.origin[py]) + t * Q(r.dir[py]) - Q(s.frame->origin[py]);
+    const Q ux(s.frame->u[px]), uy(s.frame->u[py]), vx(s.frame->v[px]), vy(s.frame->v[py]);
+    const Q det = ux * vy - vx * uy;
+    e.hit.u = nearest((dx * vy - dy * vx) / det);
+    e.hit.v = nearest((ux * dy - uy * dx) / det);
+    e.hit.has |= out::uv;
+  }
+  return e;
+}
+
+std::optional<ExactHit> intersect_exact(const Triangle& s, const Ray& r, Query q) { return patch<true>(s, r, q); }
+std::optional<ExactHit> intersect_exact(const Parallelogram& s, const Ray& r, Query q) {
+  return patch<false>(s, r, q);
+}
+
+bool cgal_ray_meets_triangle(const Triangle& s, const Ray& r) {
+  const K::Triangle_3 tri(pt(s.v0), pt(s.v1), pt(s.v2));
+  const K::Ray_3 ray(pt(r.origin), vec(r.dir));
+  return CGAL::do_intersect(ray, tri);
+}
+
+}  // namespace raycert::exact

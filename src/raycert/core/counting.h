@@ -1,0 +1,50 @@
+// A scalar that counts the arithmetic done on it, to hold the fast tier to the seed's
+// operation counts. Unary minus is a sign flip and is not counted. Comparisons made by
+// in_range (against the ray's tmin/tmax) are counted apart from the shape's own.
+#pragma once
+
+#include <cmath>
+
+namespace raycert {
+
+struct OpCounts {
+  long add = 0, mul = 0, div = 0, sqrt = 0, cmp = 0, range_cmp = 0;
+};
+
+inline thread_local OpCounts op_counts;
+
+template <class T>
+struct Counted {
+  T v{};
+  constexpr Counted() = default;
+  constexpr Counted(T x) : v(x) {}  // NOLINT: implicit, like a built-in scalar
+  explicit operator T() const { return v; }
+
+  friend Counted operator+(Counted a, Counted b) { ++op_counts.add; return a.v + b.v; }
+  friend Counted operator-(Counted a, Counted b) { ++op_counts.add; return a.v - b.v; }
+  friend Counted operator*(Counted a, Counted b) { ++op_counts.mul; return a.v * b.v; }
+  friend Counted operator/(Counted a, Counted b) { ++op_counts.div; return a.v / b.v; }
+  friend Counted operator-(Counted a) { return -a.v; }
+  Counted& operator+=(Counted b) { return *this = *this + b; }
+  Counted& operator-=(Counted b) { return *this = *this - b; }
+
+  friend bool operator<(Counted a, Counted b) { ++op_counts.cmp; return a.v < b.v; }
+  friend bool operator>(Counted a, Counted b) { ++op_counts.cmp; return a.v > b.v; }
+  friend bool operator<=(Counted a, Counted b) { ++op_counts.cmp; return a.v <= b.v; }
+  friend bool operator>=(Counted a, Counted b) { ++op_counts.cmp; return a.v >= b.v; }
+  friend bool operator==(Counted a, Counted b) { ++op_counts.cmp; return a.v == b.v; }
+  friend bool operator!=(Counted a, Counted b) { ++op_counts.cmp; return a.v != b.v; }
+
+  friend Counted sqrt(Counted a) { ++op_counts.sqrt; using std::sqrt; return sqrt(a.v); }
+  friend Counted abs(Counted a) { using std::abs; return abs(a.v); }  // a sign clear, not counted
+
+  // in_range for counted scalars: tally into range_cmp, same short-circuit as the generic one.
+  friend bool in_range(const Counted& t, const Counted& lo, const Counted& hi) {
+    ++op_counts.range_cmp;
+    if (t.v < lo.v) return false;
+    ++op_counts.range_cmp;
+    return !(hi.v < t.v);
+  }
+};
+
+}  // namespace raycert

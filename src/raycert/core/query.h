@@ -1,0 +1,45 @@
+// What a query asks for: the mode and the outputs. Intersectors compute nothing else.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "raycert/core/vec3.h"
+
+namespace raycert {
+
+enum class Mode : std::uint8_t { any, first, all };
+
+namespace out {
+inline constexpr unsigned t = 1u, point = 2u, normal = 4u, uv = 8u;
+}
+
+struct Query {
+  Mode mode = Mode::first;
+  unsigned outputs = out::t;
+  [[nodiscard]] constexpr bool wants(unsigned o) const { return (outputs & o) != 0; }
+};
+
+// One hit. Fields not asked for keep their default value; `has` says which were filled.
+template <class T>
+struct HitT {
+  T t{};
+  Vec3<T> point{};
+  Vec3<T> normal{};  // unit geometric normal of the shape (not flipped towards the ray)
+  T u{}, v{};
+  unsigned has = 0;         // out::* bits that were computed
+  bool degenerate = false;  // the ray lies in the surface: t is the first t of the overlap
+  bool boundary = false;    // exact/certified only: the hit lies exactly on an edge or vertex
+  double t_err = 0;         // robust: |t − t_exact| ≤ t_err; certified: 0 (t is the nearest double)
+  double point_err = 0;     // robust/certified: max-norm bound on the point's error
+};
+
+using Hit = HitT<double>;
+
+[[nodiscard]] Mode parse_mode(const std::string& s);
+[[nodiscard]] unsigned parse_outputs(const std::string& s);
+[[nodiscard]] std::string mode_name(Mode m);
+
+}  // namespace raycert

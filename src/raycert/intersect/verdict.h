@@ -1,0 +1,42 @@
+// The certified tier's filter answer: decided (hit or miss, with every asked-for output
+// final) or undecided (the caller asks the exact tier).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "raycert/core/dd.h"
+#include "raycert/core/query.h"
+
+namespace raycert::certified {
+
+enum class Verdict : std::uint8_t { miss, hit, undecided };
+
+struct Filtered {
+  Verdict verdict = Verdict::undecided;
+  Hit hit;
+};
+
+// The double nearest the exact value x, when the bound decides it: x ∈ [b − err, b + err]
+// must lie strictly inside the rounding interval of b.v.hi. Returns false if undecided.
+[[nodiscard]] inline bool decide_rounding(const Bounded& b, double& out) {
+  const double r = b.v.hi;
+  if (!std::isfinite(r) || !std::isfinite(b.err)) return false;
+  const double up = std::nextafter(r, INFINITY) - r;    // exact
+  const double down = r - std::nextafter(r, -INFINITY);  // exact
+  if (!std::isfinite(up) || !std::isfinite(down)) return false;
+  // x − r ∈ [lo − err, lo + err]; require |lo| + err < half the smaller gap, with margin.
+  const double reach = (std::abs(b.v.lo) + b.err) * (1 + 0x1p-50);
+  if (!(reach < 0.5 * std::min(up, down) * (1 - 0x1p-50))) return false;
+  out = r;
+  return true;
+}
+
+// Inputs whose magnitudes keep every double-double quantity of a degree ≤ 3 polynomial
+// inside [2^-900, 2^900]: |x| ∈ [2^-250, 2^250] or x = 0. Outside, the exact tier decides.
+[[nodiscard]] inline bool in_certified_range(double x) {
+  const double a = std::abs(x);
+  return a == 0 || (a >= 0x1p-250 && a <= 0x1p250);
+}
+
+}  // namespace raycert::certified

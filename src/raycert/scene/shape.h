@@ -1,0 +1,35 @@
+// A scene object: one primitive of any supported type, its id, and its fast-tier data.
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "raycert/intersect/plane.h"
+#include "raycert/shapes/planar.h"
+
+namespace raycert {
+
+using Shape = std::variant<Plane, Triangle, Parallelogram>;
+
+enum class Tier { fast, robust, certified, exact };
+
+[[nodiscard]] Tier parse_tier(const std::string& s);
+[[nodiscard]] const char* tier_name(Tier t);
+inline constexpr Tier all_tiers[] = {Tier::fast, Tier::robust, Tier::certified, Tier::exact};
+
+[[nodiscard]] const char* shape_type_name(const Shape& s);
+
+struct Object {
+  std::string id;
+  Shape shape;
+  std::variant<fast::PlaneT<double>, fast::PatchT<double>> fast;  // prepared once
+};
+
+[[nodiscard]] Object make_object(std::string id, Shape shape);
+
+struct Scene {
+  std::vector<Object> objects;
+};
+
+}  // namespace raycert

@@ -1,0 +1,134 @@
+#include "raycert/shapes/planar.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "raycert/core/dd.h"
+#include "raycert/core/error.h"
+#include "raycert/core/expansion.h"
+
+namespace raycert {
+namespace {
+
+void require_finite(const Vec3d& v, const std::string& field) {
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(v[i])) throw InputError(field, "coordinate " + std::to_string(i) + " is not finite");
+}
+
+Vec3d unit(const Vec3d& n) {
+  const double s = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
+  const Vec3d m{n.x / s, n.y / s, n.z / s};
+  const double l = std::sqrt(dot(m, m));
+  return {m.x / l, m.y / l, m.z / l};
+}
+
+// One component of a × b where a = p − q, b = r − s are taken exactly:
+// (a_j b_k − a_k b_j) as an expansion of products of two-term differences.
+struct CrossComponent {
+  double value;  // rounded to nearest (to within 1 ulp: from double-double)
+  double err;    // bound on |exact − value|
+  int sign;      // exact sign
+};
+
+CrossComponent cross_component(DD aj, DD bk, DD ak, DD bj) {
+  double terms[16];
+  int n = 0;
+  auto add_product = [&](DD x, DD y, double s) {
+    const double xs[2] = {x.hi, x.lo}, ys[2] = {y.hi, y.lo};
+    for (double a : xs)
+      for (double b : ys) {
+        const DD p = two_prod(a, b);
+        terms[n++] = s * p.hi;
+        terms[n++] = s * p.lo;
+      }
+  };
+  add_product(aj, bk, 1.0);
+  add_product(ak, bj, -1.0);
+  const int sign = exact_sign_of_sum(terms, terms + n);
+  const Bounded v = Bounded::exact(aj) * Bounded::exact(bk) - Bounded::exact(ak) * Bounded::exact(bj);
+  const double value = v.v.hi + v.v.lo;
+  // rounding to double adds at most half an ulp: u·|value|
+  const double err = (v.err + std::abs(value) * 0x1p-53) * (1 + 0x1p-50);
+  return {sign == 0 ? 0.0 : value, sign == 0 ? 0.0 : err, sign};
+}
+
+void prepare_projection(const Vec3d& n, const Vec3d& e2, int& px, int& py, bool& v_on_x) {
+  const int k = largest_axis(n);
+  px = (k + 1) % 3;
+  py = (k + 2) % 3;
+  v_on_x = std::abs(e2[px]) >= std::abs(e2[py]);
+}
+
+PlanarPatch make_patch(const Vec3d& v0, const Vec3d& p1, const Vec3d& p2, bool edges_given,
+                       const std::string& field, const char* degenerate_msg) {
+  PlanarPatch s;
+  s.v0 = v0;
+  DD e1[3], e2[3];
+  for (int i = 0; i < 3; ++i) {
+    e1[i] = edges_given ? DD{p1[i], 0} : two_sum(p1[i], -v0[i]);
+    e2[i] = edges_given ? DD{p2[i], 0} : two_sum(p2[i], -v0[i]);
+    if (!std::isfinite(e1[i].hi) || !std::isfinite(e2[i].hi)) throw InputError(field, "edge overflows");
+    s.e1[i] = e1[i].hi;
+    s.e2[i] = e2[i].hi;
+  }
+  s.v1 = edges_given ? Vec3d{} : p1;
+  s.v2 = edges_given ? Vec3d{} : p2;
+  bool zero = true;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const CrossComponent c = cross_component(e1[j], e2[k], e1[k], e2[j]);
+    s.n[i] = c.value;
+    s.n_err[i] = c.err;
+    zero = zero && c.sign == 0;
+  }
+  if (zero) throw InputError(field, degenerate_msg);
+  s.unit_normal = unit(s.n);
+  s.d = -dot(s.n, s.v0);
+  prepare_projection(s.n, s.e2, s.proj_x, s.proj_y, s.solve_v_on_x);
+  return s;
+}
+
+}  // namespace
+
+Plane make_plane(const Vec3d& normal, double d, std::optional<PlaneFrame> frame, const std::string& field) {
+  require_finite(normal, field + ".normal");
+  if (!std::isfinite(d)) throw InputError(field + ".d", "is not finite");
+  if (normal.x == 0 && normal.y == 0 && normal.z == 0) throw InputError(field + ".normal", "zero normal");
+  Plane p;
+  p.normal = normal;
+  p.d = d;
+  p.unit_normal = unit(normal);
+  if (frame) {
+    require_finite(frame->origin, field + ".origin");
+    require_finite(frame->u, field + ".u");
+    require_finite(frame->v, field + ".v");
+    const PlanarPatch f = make_patch(frame->origin, frame->u, frame->v, true, field + ".u",
+                                     "frame vectors u and v are parallel");
+    p.frame = frame;
+    p.proj_x = f.proj_x;
+    p.proj_y = f.proj_y;
+    p.solve_v_on_x = f.solve_v_on_x;
+  }
+  return p;
+}
+
+Triangle make_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const std::string& field) {
+  require_finite(v0, field + ".vertices[0]");
+  require_finite(v1, field + ".vertices[1]");
+  require_finite(v2, field + ".vertices[2]");
+  Triangle t;
+  static_cast<PlanarPatch&>(t) =
+      make_patch(v0, v1, v2, false, field + ".vertices", "the three vertices are collinear (zero area)");
+  return t;
+}
+
+Parallelogram make_parallelogram(const Vec3d& origin, const Vec3d& u, const Vec3d& v, const std::string& field) {
+  require_finite(origin, field + ".origin");
+  require_finite(u, field + ".u");
+  require_finite(v, field + ".v");
+  Parallelogram p;
+  static_cast<PlanarPatch&>(p) = make_patch(origin, u, v, true, field + ".u", "u and v are parallel (zero area)");
+  return p;
+}
+
+}  // namespace raycert

@@ -1,1 +1,6 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_subdirectory(core)
+add_subdirectory(intersect)
+add_subdirectory(scene)

@@ -210,11 +210,49 @@ bool round_outputs(const B& t, const Ray& r, Query q, Hit& h) {
   return true;
 }
 
+// Stage 1, plain double: a miss decided by a static bound costs ~3× the fast tier.
+// Each Möller–Trumbore numerator is a sum of monomials ±s_i·d_j·e_k (or e1·d·e2) whose
+// factors are rounded differences (1 rounding each); the computation adds at most 5
+// roundings per monomial, so |exact − computed| ≤ γ_7·Σ|monomials| evaluated on the
+// exact factors; on the computed factors (each within u) γ_10 covers it.
+template <bool IsTriangle>
+bool stage1_miss(const PlanarPatch& s, const Ray& r) {
+  const Vec3d e1 = IsTriangle ? s.v1 - s.v0 : s.e1;
+  const Vec3d e2 = IsTriangle ? s.v2 - s.v0 : s.e2;
+  const Vec3d& d = r.dir;
+  const Vec3d sv = r.origin - s.v0;
+  const Vec3d p = cross(d, e2);
+  const Vec3d ap{std::abs(d.y * e2.z) + std::abs(d.z * e2.y), std::abs(d.z * e2.x) + std::abs(d.x * e2.z),
+                 std::abs(d.x * e2.y) + std::abs(d.y * e2.x)};
+  const double det = dot(e1, p);
+  const double mdet = std::abs(e1.x) * ap.x + std::abs(e1.y) * ap.y + std::abs(e1.z) * ap.z;
+  const double g = gamma(10) * (1 + 8 * u);
+  if (!(std::abs(det) > g * mdet)) return false;  // orientation undecided here
+  const double o = det > 0 ? 1 : -1;
+  const double nu = dot(sv, p) * o;
+  const double mnu = std::abs(sv.x) * ap.x + std::abs(sv.y) * ap.y + std::abs(sv.z) * ap.z;
+  if (nu < -g * mnu) return true;
+  if (!IsTriangle && det * o - nu < -g * (mdet + mnu) * (1 + 2 * u)) return true;
+  const Vec3d qv = cross(sv, e1);
+  const Vec3d aq{std::abs(sv.y * e1.z) + std::abs(sv.z * e1.y), std::abs(sv.z * e1.x) + std::abs(sv.x * e1.z),
+                 std::abs(sv.x * e1.y) + std::abs(sv.y * e1.x)};
+  const double nv = dot(d, qv) * o;
+  const double mnv = std::abs(d.x) * aq.x + std::abs(d.y) * aq.y + std::abs(d.z) * aq.z;
+  if (nv < -g * mnv) return true;
+  if (IsTriangle) {
+    if (det * o - nu - nv < -g * (mdet + mnu + mnv) * (1 + 4 * u)) return true;
+  } else if (det * o - nv < -g * (mdet + mnv) * (1 + 2 * u)) {
+    return true;
+  }
+  return false;
+}
+
 template <bool IsTriangle>
 certified::Filtered certified_patch(const PlanarPatch& s, const Ray& r, Query q) {
   using certified::Verdict;
   certified::Filtered f;
   if (!ray_in_range(r) || !vec_in_range(s.v0) || !vec_in_range(s.e1) || !vec_in_range(s.e2)) return f;
+  if (stage1_miss<IsTriangle>(s, r)) return {Verdict::miss, {}};
   // Möller–Trumbore numerators: det = e1·(p1 × e2), Nu = s·(p1 × e2), Nv = p1·(s × e1),
   // Nt = e2·(s × e1) with s = P0 − V0; u = Nu/det, v = Nv/det, t = Nt/det.
   const BV e1 = IsTriangle ? bv_diff(s.v1, s.v0) : bv(s.e1);

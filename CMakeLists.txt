@@ -29,6 +29,7 @@ pkg_check_modules(RC_MPFR REQUIRED IMPORTED_TARGET mpfr)
 find_package(CGAL 5.5 REQUIRED)
 find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
 
 include(GNUInstallDirs)
 include(cmake/raycert_helpers.cmake)
@@ -37,11 +38,14 @@ include(cmake/raycert_helpers.cmake)
 add_library(raycert STATIC
   src/raycert/shapes/planar.cpp
   src/raycert/intersect/planar.cpp
-  src/raycert/scene/shape.cpp)
+  src/raycert/scene/shape.cpp
+  src/raycert/scene/scene_io.cpp)
 add_library(raycert::raycert ALIAS raycert)
 target_include_directories(raycert PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# JSON is an implementation detail of the scene reader: no nlohmann type in a public header.
+target_link_libraries(raycert PRIVATE nlohmann_json::nlohmann_json)
 
 # --- raycert::exact: CGAL counterparts, the certified tier, correct rounding -----------
 add_library(raycert_exact STATIC
@@ -60,6 +64,11 @@ target_include_directories(raycert_exact PRIVATE ${MPFI_INCLUDE_DIR})
 target_compile_definitions(raycert_exact PRIVATE CGAL_USE_MPFI)
 # CGAL's interval filters need the rounding mode respected; keep the flag in exact/.
 set_source_files_properties(exact/raycert/exact/planar_exact.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
+
+# --- raycert_sets: the seeded ray sets shared by tests, benchmarks and the command ------------
+add_library(raycert_sets STATIC fuzz/raycert/fuzz/planar_sets.cpp)
+target_include_directories(raycert_sets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/fuzz>)
+target_link_libraries(raycert_sets PUBLIC raycert)
 
 # --- the command, tests, benchmarks ------------------------------------------------------
 if(RAYCERT_BUILD_CLI)

@@ -95,6 +95,37 @@ struct DD {
   return fast_two_sum(th, tl);
 }
 
+// Compensated dot product, Dot2 of Ogita, Rump, Oishi, "Accurate sum and dot product",
+// SIAM J. Sci. Comput. 26(6), 2005: the result is as accurate as if computed in twice
+// the working precision and then rounded,
+//   |value() − Σ a_k·b_k| ≤ u·|Σ a_k·b_k| + γ_n²·Σ|a_k·b_k|   (n terms).
+struct CompensatedDot {
+  double p = 0, s = 0, mag = 0;
+  int n = 0;
+  void add(double a, double b) {
+    const DD h = two_prod(a, b);
+    const DD q = two_sum(p, h.hi);
+    p = q.hi;
+    s += q.lo + h.lo;
+    mag += std::abs(h.hi);
+    ++n;
+  }
+  void add(double a) {  // an exact term
+    const DD q = two_sum(p, a);
+    p = q.hi;
+    s += q.lo;
+    mag += std::abs(a);
+    ++n;
+  }
+  [[nodiscard]] double value() const { return p + s; }
+  // the bound above for the returned value r; mag·(1 + u) covers the rounding of |a_k·b_k|
+  [[nodiscard]] double bound(double r) const {
+    constexpr double u = 0x1p-53;
+    const double g = n * u / (1 - n * u);
+    return (u * std::abs(r) * (1 + 4 * u) + g * g * mag * (1 + 4 * u)) * (1 + 8 * u);
+  }
+};
+
 // A double-double value with a rigorous bound: |exact − (v.hi + v.lo)| ≤ err.
 // Valid while every magnitude stays within [2^-900, 2^900] or is zero; each operation
 // adds an absolute 2^-1000 that covers any underflow in the low parts. Callers keep

@@ -17,12 +17,15 @@ constexpr double gamma(int n) { return n * u / (1 - n * u); }
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 // ---------------------------------------------------------------------------------
-// robust: t = num / den with a running error bound (Higham, Accuracy and Stability of
-// Numerical Algorithms, 2nd ed., §3.1 and §3.3). With E_N, E_D bounds on |N − num|,
-// |D − den| for the exact N, D:
-//   |t̂ − N/D| ≤ u|t̂| + (|num|·E_D + |den|·E_N) / (|den|·(|den| − E_D))   if E_D < |den|.
-// The bound is itself evaluated in double: a sum of at most ~20 non-negative rounded
-// terms, so multiplying by (1 + 32u) keeps it an upper bound.
+// robust: t = num / den, numerator and denominator from compensated dot products
+// (CompensatedDot) of exactly computed differences and a double-double normal.
+// With E_N, E_D bounds on |N − num|, |D − den| for the exact N, D:
+//   |t̂ − N/D| ≤ u|t̂| + (|num|·E_D + |den|·E_N) / (|den|·(|den| − E_D))   if E_D < |den|
+// (first-order perturbation made exact; Higham, Accuracy and Stability of Numerical
+// Algorithms, 2nd ed., §3). num and den are each within about u of N and D relative,
+// so the bound is about 3u|t| on ordinary rays and grows only with the cancellation the
+// double-double normal cannot remove. The bound is itself evaluated in double: a few
+// non-negative rounded terms, so multiplying by (1 + 32u) keeps it an upper bound.
 struct TBound {
   double t;
   double err;
@@ -36,32 +39,39 @@ TBound finish(double num, double den, double en, double ed) {
   return {t, err * (1 + 32 * u)};
 }
 
-// Patch: N = n_exact·(V0 − P0), D = n_exact·p1, with n rounded within n_err of n_exact.
-//   s_i = fl(V0_i − P0_i), |S_i − s_i| ≤ u|s_i|; the dot products carry γ3.
-//   E_N = Σ |s_i|((γ3 + u)|n_i| + (1 + u)·n_err_i),  E_D = Σ |d_i|(γ3|n_i| + n_err_i).
+// Patch: N = n_exact·(V0 − P0), D = n_exact·p1, n_exact within n_err of n + n_lo.
+//   s = V0 − P0 exactly as sh + sl (two_sum); num = Σ n·sh + n·sl + n_lo·sh, dropping
+//   n_lo·sl (bounded); den = Σ n·p1 + n_lo·p1.
 TBound patch_t(const PlanarPatch& s, const Ray& r) {
-  const Vec3d sv = s.v0 - r.origin;
-  const double num = dot(s.n, sv);
-  const double den = dot(s.n, r.dir);
-  double en = 0, ed = 0;
+  CompensatedDot num, den;
+  double dropped = 0, from_n = 0, from_n_den = 0;
   for (int i = 0; i < 3; ++i) {
-    const double an = std::abs(s.n[i]);
-    en += std::abs(sv[i]) * ((gamma(3) + u) * an + (1 + u) * s.n_err[i]);
-    ed += std::abs(r.dir[i]) * (gamma(3) * an + s.n_err[i]);
+    const DD sd = two_sum(s.v0[i], -r.origin[i]);
+    num.add(s.n[i], sd.hi);
+    num.add(s.n[i], sd.lo);
+    num.add(s.n_lo[i], sd.hi);
+    dropped += std::abs(s.n_lo[i] * sd.lo);
+    from_n += s.n_err[i] * (std::abs(sd.hi) + std::abs(sd.lo));
+    den.add(s.n[i], r.dir[i]);
+    den.add(s.n_lo[i], r.dir[i]);
+    from_n_den += s.n_err[i] * std::abs(r.dir[i]);
   }
-  return finish(num, den, en, ed);
+  const double nv = num.value(), dv = den.value();
+  const double en = (num.bound(nv) + dropped * (1 + 4 * u) + from_n) * (1 + 4 * u);
+  const double ed = (den.bound(dv) + from_n_den) * (1 + 4 * u);
+  return finish(nv, dv, en, ed);
 }
 
-// Plane: N = −(n·P0 + d) with n, d exact: E_N = γ4(Σ|n_i P0_i| + |d|), E_D = γ3 Σ|n_i d_i|.
+// Plane: N = −(n·P0 + d), D = n·p1 with n, d exact.
 TBound plane_t(const Plane& s, const Ray& r) {
-  const double num = -(dot(s.normal, r.origin) + s.d);
-  const double den = dot(s.normal, r.dir);
-  double en = std::abs(s.d), ed = 0;
+  CompensatedDot num, den;
   for (int i = 0; i < 3; ++i) {
-    en += std::abs(s.normal[i] * r.origin[i]);
-    ed += std::abs(s.normal[i] * r.dir[i]);
+    num.add(s.normal[i], r.origin[i]);
+    den.add(s.normal[i], r.dir[i]);
   }
-  return finish(num, den, gamma(4) * en, gamma(3) * ed);
+  num.add(s.d);
+  const double nv = num.value(), dv = den.value();
+  return finish(-nv, dv, num.bound(nv), den.bound(dv));
 }
 
 // The point P0 + t·p1 and a max-norm bound: |d_i|·E_t from t, u|t d_i| from the
@@ -198,13 +208,9 @@ bool round_outputs(const B& t, const Ray& r, Query q, Hit& h) {
   if (!certified::decide_rounding(t, h.t)) return false;
   h.has = out::t;
   if (q.wants(out::point)) {
-    double e = 0;
-    for (int i = 0; i < 3; ++i) {
-      const B p = B::exact(r.origin[i]) + t * r.dir[i];
-      h.point[i] = p.v.hi;  // within err + half an ulp of the exact coordinate
-      e = std::max(e, (p.err + std::abs(p.v.lo)) + u * std::abs(p.v.hi));
-    }
-    h.point_err = e * (1 + 8 * u);
+    // each coordinate P0_i + t·p1_i rounded to nearest, when the bound decides it
+    for (int i = 0; i < 3; ++i)
+      if (!certified::decide_rounding(B::exact(r.origin[i]) + t * r.dir[i], h.point[i])) return false;
     h.has |= out::point;
   }
   return true;

@@ -25,9 +25,11 @@ struct Filtered {
   const double up = std::nextafter(r, INFINITY) - r;    // exact
   const double down = r - std::nextafter(r, -INFINITY);  // exact
   if (!std::isfinite(up) || !std::isfinite(down)) return false;
-  // x − r ∈ [lo − err, lo + err]; require |lo| + err < half the smaller gap, with margin.
-  const double reach = (std::abs(b.v.lo) + b.err) * (1 + 0x1p-50);
-  if (!(reach < 0.5 * std::min(up, down) * (1 - 0x1p-50))) return false;
+  // x − r ∈ [lo − err, lo + err] must lie strictly inside (−down/2, up/2); the sums are
+  // rounded, so a relative margin of 2^-50 keeps the test conservative.
+  const double above = (b.v.lo + b.err) * (b.v.lo + b.err > 0 ? 1 + 0x1p-50 : 1 - 0x1p-50);
+  const double below = (b.v.lo - b.err) * (b.v.lo - b.err < 0 ? 1 + 0x1p-50 : 1 - 0x1p-50);
+  if (!(above < 0.5 * up && below > -0.5 * down)) return false;
   out = r;
   return true;
 }

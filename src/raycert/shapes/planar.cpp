@@ -25,9 +25,9 @@ Vec3d unit(const Vec3d& n) {
 // One component of a × b where a = p − q, b = r − s are taken exactly:
 // (a_j b_k − a_k b_j) as an expansion of products of two-term differences.
 struct CrossComponent {
-  double value;  // rounded to nearest (to within 1 ulp: from double-double)
-  double err;    // bound on |exact − value|
-  int sign;      // exact sign
+  double value, lo;  // a double-double, value = fl(value + lo)
+  double err;        // bound on |exact − (value + lo)|
+  int sign;          // exact sign
 };
 
 CrossComponent cross_component(DD aj, DD bk, DD ak, DD bj) {
@@ -45,11 +45,9 @@ CrossComponent cross_component(DD aj, DD bk, DD ak, DD bj) {
   add_product(aj, bk, 1.0);
   add_product(ak, bj, -1.0);
   const int sign = exact_sign_of_sum(terms, terms + n);
+  if (sign == 0) return {0, 0, 0, 0};
   const Bounded v = Bounded::exact(aj) * Bounded::exact(bk) - Bounded::exact(ak) * Bounded::exact(bj);
-  const double value = v.v.hi + v.v.lo;
-  // rounding to double adds at most half an ulp: u·|value|
-  const double err = (v.err + std::abs(value) * 0x1p-53) * (1 + 0x1p-50);
-  return {sign == 0 ? 0.0 : value, sign == 0 ? 0.0 : err, sign};
+  return {v.v.hi, v.v.lo, v.err, sign};
 }
 
 void prepare_projection(const Vec3d& n, const Vec3d& e2, int& px, int& py, bool& v_on_x) {
@@ -78,6 +76,7 @@ PlanarPatch make_patch(const Vec3d& v0, const Vec3d& p1, const Vec3d& p2, bool e
     const int j = (i + 1) % 3, k = (i + 2) % 3;
     const CrossComponent c = cross_component(e1[j], e2[k], e1[k], e2[j]);
     s.n[i] = c.value;
+    s.n_lo[i] = c.lo;
     s.n_err[i] = c.err;
     zero = zero && c.sign == 0;
   }

@@ -4,7 +4,7 @@
 //   triangle       R(u,v) = V0 + u·(V1 − V0) + v·(V2 − V0), 0 ≤ u, v, u + v ≤ 1
 // All are surfaces (closed sets without inside). Each shape also keeps the data its
 // robust tier precomputes: the normal rounded from a double-double cross product of the
-// exact edge vectors, and a bound on that rounding.
+// exact edge vectors (as a double-double) with a bound on its error.
 #pragma once
 
 #include <optional>
@@ -32,8 +32,9 @@ struct Plane {
 struct PlanarPatch {
   Vec3d v0, e1, e2;            // e1, e2 rounded (exact in the exact and certified tiers)
   Vec3d v1, v2;                // as given (triangle) or v0 + e (parallelogram, unused)
-  Vec3d n;                     // e1 × e2 from the exact edges, rounded to nearest
-  Vec3d n_err;                 // |n_exact − n| componentwise bound
+  Vec3d n;                     // e1 × e2 from the exact edges, in double-double: n + n_lo
+  Vec3d n_lo;
+  Vec3d n_err;                 // |n_exact − (n + n_lo)| componentwise bound
   Vec3d unit_normal;
   double d = 0;                // −n·v0 (fast tier)
   int proj_x = 0, proj_y = 1;  // dominant projection of n

@@ -1,0 +1,806 @@
+#include "raycert/scene/scene_io.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <istream>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <string_view>
+#include <unordered_set>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "raycert/core/error.h"
+#include "raycert/shapes/planar.h"
+
+namespace raycert {
+namespace {
+
+// ======================================================================================
+// Shared helpers
+// ======================================================================================
+
+enum class NumberStatus { ok, invalid, out_of_range };
+
+// std::strtod on the whole of s (decimal, C99 hexfloat, inf, nan). No leading blanks:
+// strtod would skip them, we do not. Overflow to ±inf is out_of_range; underflow to a
+// subnormal or zero is the correctly rounded value and is accepted.
+NumberStatus parse_double(const std::string& s, double& out) {
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return NumberStatus::invalid;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size()) return NumberStatus::invalid;  // also catches embedded NULs
+  if (errno == ERANGE && std::isinf(v)) return NumberStatus::out_of_range;
+  out = v;
+  return NumberStatus::ok;
+}
+
+// Text from a file, made safe to print inside quotes in a message: control and
+// non-ASCII bytes escaped, long text cut.
+std::string shown(std::string_view s) {
+  constexpr std::size_t max_len = 60;
+  std::string r;
+  for (std::size_t i = 0; i < s.size() && i < max_len; ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f && c != '\\') {
+      r += static_cast<char>(c);
+    } else {
+      static const char hex[] = "0123456789abcdef";
+      r += "\\x";
+      r += hex[c >> 4];
+      r += hex[c & 15];
+    }
+  }
+  if (s.size() > max_len) r += "...";
+  return r;
+}
+
+// The message of an InputError without its "field: " prefix.
+std::string bare_message(const InputError& e) {
+  const std::string w = e.what();
+  return w.size() >= e.field().size() + 2 ? w.substr(e.field().size() + 2) : w;
+}
+
+// ======================================================================================
+// Scene: positions
+// ======================================================================================
+
+struct Pos {
+  long line = 1;
+  long col = 1;  // counts bytes
+};
+
+// Sits between the stream and nlohmann's lexer (through TrackingIterator). Every byte the
+// lexer consumes passes through consume(), which advances line and column and notes where
+// the latest tokens began. A SAX callback reads those notes: when nlohmann calls it, the
+// lexer has just finished the token (and, after a number, read one byte of lookahead,
+// which is never a byte of the number), so
+//   start_object/start_array  began at the latest '{' or '['  (open_pos),
+//   key/string                began at the latest opening '"' (string_pos),
+//   number/true/false/null    began at the latest run of other bytes outside a string
+//                             (bare_pos).
+class Tracker {
+ public:
+  using traits = std::char_traits<char>;
+
+  explicit Tracker(std::streambuf* sb) : sb_(sb) {}
+
+  [[nodiscard]] int peek() const { return sb_->sgetc(); }
+  [[nodiscard]] bool at_end() const { return peek() == traits::eof(); }
+
+  void consume() {
+    const int ci = sb_->sbumpc();
+    if (ci == traits::eof()) return;
+    const char c = traits::to_char_type(ci);
+    const Pos here{line_, col_};
+    prev_ = last_;
+    last_ = here;
+    ++count_;
+    if (c == '\n') {
+      ++line_;
+      col_ = 1;
+    } else {
+      ++col_;
+    }
+    if (in_string_) {
+      if (escape_) escape_ = false;
+      else if (c == '\\') escape_ = true;
+      else if (c == '"') in_string_ = false;
+      return;
+    }
+    const bool blank = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    const bool structural = c == '{' || c == '}' || c == '[' || c == ']' || c == ',' || c == ':';
+    if (blank || structural || c == '"') {
+      in_bare_ = false;
+      if (c == '{' || c == '[') open_pos = here;
+      if (c == '"') {
+        in_string_ = true;
+        string_pos = here;
+      }
+    } else if (!in_bare_) {
+      in_bare_ = true;
+      bare_pos = here;
+      bare_first = c;
+    }
+  }
+
+  // nlohmann reports an error at "the byte index of the last read character" (1-based;
+  // the end of the input counts as one byte). The lexer is at most one byte behind us
+  // (one byte of lookahead it gave back), so that byte is our last or second-last.
+  [[nodiscard]] Pos position_of_byte(std::size_t index) const {
+    if (index > count_) return Pos{line_, col_};  // the end of the input
+    if (index + 1 == count_) return prev_;
+    return last_;
+  }
+
+  Pos open_pos, string_pos, bare_pos;
+  char bare_first = 0;
+
+ private:
+  std::streambuf* sb_;
+  long line_ = 1, col_ = 1;  // of the next byte
+  Pos last_, prev_;          // of the last two bytes consumed
+  std::size_t count_ = 0;    // bytes consumed
+  bool in_string_ = false, escape_ = false, in_bare_ = false;
+};
+
+// The input iterator nlohmann reads through: *it is the next byte, ++it consumes it.
+class TrackingIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = char;
+
+  TrackingIterator() = default;  // the end
+  explicit TrackingIterator(Tracker* t) : t_(t) {}
+
+  char operator*() const { return Tracker::traits::to_char_type(t_->peek()); }
+  TrackingIterator& operator++() {
+    t_->consume();
+    return *this;
+  }
+  TrackingIterator operator++(int) {
+    TrackingIterator old = *this;
+    ++*this;
+    return old;
+  }
+  friend bool operator==(const TrackingIterator& a, const TrackingIterator& b) { return a.done() == b.done(); }
+  friend bool operator!=(const TrackingIterator& a, const TrackingIterator& b) { return !(a == b); }
+
+ private:
+  [[nodiscard]] bool done() const { return t_ == nullptr || t_->at_end(); }
+  Tracker* t_ = nullptr;
+};
+
+// ======================================================================================
+// Scene: the positioned tree the SAX events build
+// ======================================================================================
+
+struct Member;
+
+struct Node {
+  enum class Kind : unsigned char { null, boolean, number, string, array, object };
+  Kind kind = Kind::null;
+  Pos pos;  // where the value begins
+  bool boolean = false;
+  double number = 0;
+  std::string text;  // a string's value
+  std::vector<Node> items;
+  std::vector<Member> members;  // in file order
+};
+
+struct Member {
+  std::string key;
+  Pos key_pos;  // the key's opening quote
+  Node value;
+};
+
+bool plain_key(std::string_view k) {
+  if (k.empty()) return false;
+  for (const char c : k)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+// Paths as in messages: objects[2].vertices[1]; odd keys as ["..."].
+std::string key_path(const std::string& parent, std::string_view key) {
+  if (!plain_key(key)) return parent + "[\"" + shown(key) + "\"]";
+  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+std::string index_path(const std::string& parent, std::size_t i) {
+  return parent + "[" + std::to_string(i) + "]";
+}
+
+std::string location(const std::string& file, Pos p) {
+  return file + ":" + std::to_string(p.line) + ":" + std::to_string(p.col);
+}
+
+// field of the InputError: "file:line:col: path", or "file:line:col" at the root.
+std::string located_field(const std::string& file, Pos p, const std::string& path) {
+  return path.empty() ? location(file, p) : location(file, p) + ": " + path;
+}
+
+// Nested deeper than this is an error: it keeps the tree's recursive destructor shallow.
+constexpr std::size_t max_depth = 256;
+
+class TreeBuilder final : public nlohmann::json::json_sax_t {
+ public:
+  TreeBuilder(Tracker& t, const std::string& file) : tr_(t), file_(file) {}
+
+  bool null() override { return leaf(Node::Kind::null, tr_.bare_pos) != nullptr; }
+  bool boolean(bool b) override {
+    Node* n = leaf(Node::Kind::boolean, tr_.bare_pos);
+    n->boolean = b;
+    return true;
+  }
+  // int64/uint64 → double rounds to nearest like strtod; only the sign of "-0" is lost
+  // on the way, and the tracker still has the token's first byte.
+  bool number_integer(number_integer_t v) override {
+    return number(v == 0 && tr_.bare_first == '-' ? -0.0 : static_cast<double>(v));
+  }
+  bool number_unsigned(number_unsigned_t v) override { return number(static_cast<double>(v)); }
+  bool number_float(number_float_t v, const string_t&) override { return number(v); }
+  bool string(string_t& s) override {
+    Node* n = leaf(Node::Kind::string, tr_.string_pos);
+    n->text = std::move(s);
+    return true;
+  }
+  bool binary(binary_t&) override { return true; }  // never produced by the JSON parser
+
+  bool start_object(std::size_t) override { return open(Node::Kind::object); }
+  bool end_object() override {
+    stack_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override { return open(Node::Kind::array); }
+  bool end_array() override {
+    stack_.pop_back();
+    return true;
+  }
+
+  bool key(string_t& k) override {
+    Frame& f = stack_.back();
+    const Pos p = tr_.string_pos;
+    if (!f.keys.insert(k).second) {
+      Pos first;
+      for (const Member& m : f.node->members)
+        if (m.key == k) first = m.key_pos;
+      return fail(p, key_path(path(false), k),
+                  "duplicate key '" + shown(k) + "' (first at line " + std::to_string(first.line) + ", column " +
+                      std::to_string(first.col) + ")");
+    }
+    f.node->members.push_back(Member{k, p, {}});
+    f.pending = true;
+    return true;
+  }
+
+  bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& ex) override {
+    // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error ..."
+    std::string msg = ex.what();
+    if (!msg.empty() && msg[0] == '[') {
+      const auto close = msg.find("] ");
+      if (close != std::string::npos) msg.erase(0, close + 2);
+    }
+    if (msg.rfind("parse error", 0) == 0) {
+      const auto colon = msg.find(": ");
+      if (colon != std::string::npos) msg.erase(0, colon + 2);
+    }
+    return fail(tr_.position_of_byte(byte), path(true), msg);
+  }
+
+  [[nodiscard]] bool failed() const { return failed_; }
+  [[noreturn]] void rethrow() const { throw InputError(error_field_, error_msg_); }
+  Node& root() { return root_; }
+
+ private:
+  struct Frame {
+    Node* node;
+    std::unordered_set<std::string> keys;  // objects only
+    bool pending = false;                  // objects: a key was read, its value not yet
+  };
+
+  // The new node goes into the innermost open container. Pointers into a container's
+  // vectors stay valid while it is on the stack: only the innermost one grows.
+  Node* add(Node::Kind k, Pos p) {
+    Node* n = nullptr;
+    if (stack_.empty()) {
+      n = &root_;
+    } else if (Frame& f = stack_.back(); f.node->kind == Node::Kind::array) {
+      n = &f.node->items.emplace_back();
+    } else {
+      n = &f.node->members.back().value;
+      f.pending = false;
+    }
+    n->kind = k;
+    n->pos = p;
+    return n;
+  }
+  Node* leaf(Node::Kind k, Pos p) { return add(k, p); }
+  bool number(double d) {
+    Node* n = add(Node::Kind::number, tr_.bare_pos);
+    n->number = d;
+    return true;
+  }
+  bool open(Node::Kind k) {
+    if (stack_.size() >= max_depth)
+      return fail(tr_.open_pos, path(true), "nested deeper than " + std::to_string(max_depth) + " levels");
+    stack_.push_back(Frame{add(k, tr_.open_pos), {}, false});
+    return true;
+  }
+
+  // The path of the innermost container; with `next`, of the value being read in it.
+  [[nodiscard]] std::string path(bool next) const {
+    std::string p;
+    for (std::size_t i = 0; i < stack_.size(); ++i) {
+      const Frame& f = stack_[i];
+      const bool innermost = i + 1 == stack_.size();
+      if (innermost && !next) break;
+      if (f.node->kind == Node::Kind::array) {
+        const std::size_t n = f.node->items.size();
+        p = index_path(p, innermost ? n : n - 1);
+      } else if (!f.node->members.empty() && (!innermost || f.pending)) {
+        p = key_path(p, f.node->members.back().key);
+      }
+    }
+    return p;
+  }
+
+  bool fail(Pos p, const std::string& path, const std::string& msg) {
+    failed_ = true;
+    error_field_ = located_field(file_, p, path);
+    error_msg_ = msg;
+    return false;
+  }
+
+  Tracker& tr_;
+  const std::string& file_;
+  Node root_;
+  std::vector<Frame> stack_;
+  bool failed_ = false;
+  std::string error_field_, error_msg_;
+};
+
+// ======================================================================================
+// Scene: from the tree to objects
+// ======================================================================================
+
+// Types of DESIGN.md that this reader does not build yet.
+constexpr std::string_view unsupported_types[] = {
+    "mesh",   "polygon",  "parallel_planes", "convex_polyhedron",     "box",      "quadric",
+    "revolution_quadric", "sphere",          "cylinder",              "cone",     "torus",
+    "algebraic",          "surface_of_revolution", "implicit",        "csg"};
+
+std::string describe(const Node& n) {
+  switch (n.kind) {
+    case Node::Kind::null: return "null";
+    case Node::Kind::boolean: return n.boolean ? "true" : "false";
+    case Node::Kind::number: return "a number";
+    case Node::Kind::string: return "the string \"" + shown(n.text) + "\"";
+    case Node::Kind::array: return "an array of " + std::to_string(n.items.size());
+    case Node::Kind::object: return "an object";
+  }
+  return "?";
+}
+
+// A string standing for a number: C99 hexfloat, or inf/infinity/nan, with optional sign.
+bool numeric_string(std::string_view s) {
+  std::size_t i = 0;
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  const std::string_view rest = s.substr(i);
+  auto starts_nocase = [&](std::string_view word) {
+    if (rest.size() < word.size()) return false;
+    for (std::size_t k = 0; k < word.size(); ++k)
+      if (std::tolower(static_cast<unsigned char>(rest[k])) != word[k]) return false;
+    return true;
+  };
+  return starts_nocase("0x") || starts_nocase("inf") || starts_nocase("nan");
+}
+
+class SceneReader {
+ public:
+  explicit SceneReader(const std::string& file) : file_(file) {}
+
+  Scene read(const Node& root) {
+    if (root.kind != Node::Kind::object)
+      fail(root.pos, "", "expected a scene object {\"raycert_scene\": 1, \"objects\": [...]}, got " + describe(root));
+    only_fields(root, "", {"raycert_scene", "objects"}, "a scene");
+    const Member* version = find(root, "raycert_scene");
+    if (!version) fail(root.pos, "", "missing field 'raycert_scene' (not a raycert scene file?)");
+    if (version->value.kind != Node::Kind::number)
+      fail(version->value.pos, "raycert_scene", "expected the format version 1, got " + describe(version->value));
+    if (version->value.number != 1)
+      fail(version->value.pos, "raycert_scene",
+           "unsupported format version " + format_double(version->value.number) + " (this raycert reads version 1)");
+    const Member* objects = find(root, "objects");
+    if (!objects) fail(root.pos, "", "missing field 'objects'");
+    if (objects->value.kind != Node::Kind::array)
+      fail(objects->value.pos, "objects", "expected an array of objects, got " + describe(objects->value));
+
+    Scene scene;
+    std::unordered_set<std::string> seen;
+    const auto& items = objects->value.items;
+    scene.objects.reserve(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const std::string path = index_path("objects", i);
+      const Node& n = items[i];
+      if (n.kind != Node::Kind::object) fail(n.pos, path, "expected an object, got " + describe(n));
+      const Node& id = string_field(n, path, "id");
+      if (id.text.empty()) fail(id.pos, key_path(path, "id"), "empty id");
+      if (!seen.insert(id.text).second) {
+        std::size_t first = 0;
+        while (scene.objects[first].id != id.text) ++first;
+        fail(id.pos, key_path(path, "id"),
+             "duplicate id '" + shown(id.text) + "' (also " + index_path("objects", first) + ")");
+      }
+      scene.objects.push_back(object(n, path, id.text));
+    }
+    return scene;
+  }
+
+ private:
+  [[noreturn]] void fail(Pos p, const std::string& path, const std::string& msg) const {
+    throw InputError(located_field(file_, p, path), msg);
+  }
+
+  static const Member* find(const Node& obj, std::string_view key) {
+    for (const Member& m : obj.members)
+      if (m.key == key) return &m;
+    return nullptr;
+  }
+
+  void only_fields(const Node& obj, const std::string& path, std::initializer_list<std::string_view> allowed,
+                   const std::string& what) const {
+    for (const Member& m : obj.members) {
+      bool ok = false;
+      for (const auto a : allowed) ok = ok || m.key == a;
+      if (ok) continue;
+      std::string list;
+      for (const auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      fail(m.key_pos, key_path(path, m.key), "unknown field '" + shown(m.key) + "' in " + what + " (fields: " + list + ")");
+    }
+  }
+
+  const Node& field(const Node& obj, const std::string& path, std::string_view key) const {
+    const Member* m = find(obj, key);
+    if (!m) fail(obj.pos, path, "missing field '" + std::string(key) + "'");
+    return m->value;
+  }
+
+  const Node& string_field(const Node& obj, const std::string& path, std::string_view key) const {
+    const Node& n = field(obj, path, key);
+    if (n.kind != Node::Kind::string) fail(n.pos, key_path(path, key), "expected a string, got " + describe(n));
+    return n;
+  }
+
+  double number(const Node& n, const std::string& path) const {
+    if (n.kind == Node::Kind::number) return n.number;
+    if (n.kind == Node::Kind::string && numeric_string(n.text)) {
+      double v = 0;
+      switch (parse_double(n.text, v)) {
+        case NumberStatus::ok: return v;
+        case NumberStatus::out_of_range: fail(n.pos, path, "out of range \"" + shown(n.text) + "\"");
+        case NumberStatus::invalid: break;
+      }
+      fail(n.pos, path, "not a number \"" + shown(n.text) + "\" (a C99 hexfloat is written like \"0x1.8p+1\")");
+    }
+    fail(n.pos, path,
+         "expected a number (or a hexfloat string like \"0x1.8p+1\", or \"inf\", \"-inf\", \"nan\"), got " +
+             describe(n));
+  }
+
+  Vec3d vec3(const Node& n, const std::string& path) const {
+    if (n.kind != Node::Kind::array || n.items.size() != 3)
+      fail(n.pos, path, "expected 3 numbers [x, y, z], got " + describe(n));
+    Vec3d v;
+    for (int i = 0; i < 3; ++i) v[i] = number(n.items[i], index_path(path, i));
+    return v;
+  }
+
+  Vec3d vec3_field(const Node& obj, const std::string& path, std::string_view key) const {
+    return vec3(field(obj, path, key), key_path(path, key));
+  }
+
+  Object object(const Node& n, const std::string& path, const std::string& id) const {
+    const Node& type = string_field(n, path, "type");
+    const std::string tpath = key_path(path, "type");
+    const std::string& t = type.text;
+    for (const auto u : unsupported_types)
+      if (t == u) fail(type.pos, tpath, "type '" + t + "' is not supported yet");
+    if (t != "plane" && t != "triangle" && t != "parallelogram")
+      fail(type.pos, tpath, "unknown type '" + shown(t) + "' (supported: plane, triangle, parallelogram)");
+    if (const Member* m = find(n, "transform"))
+      fail(m->key_pos, key_path(path, "transform"), "transforms are not supported yet");
+    const std::string what = "a " + t;
+
+    if (t == "plane") {
+      only_fields(n, path, {"id", "type", "normal", "d", "origin", "u", "v"}, what);
+      const Vec3d normal = vec3_field(n, path, "normal");
+      const double d = number(field(n, path, "d"), key_path(path, "d"));
+      const int frame_fields = (find(n, "origin") != nullptr) + (find(n, "u") != nullptr) + (find(n, "v") != nullptr);
+      std::optional<PlaneFrame> frame;
+      if (frame_fields == 3) {
+        frame = PlaneFrame{vec3_field(n, path, "origin"), vec3_field(n, path, "u"), vec3_field(n, path, "v")};
+      } else if (frame_fields != 0) {
+        std::string missing;
+        for (const char* k : {"origin", "u", "v"})
+          if (!find(n, k)) missing += (missing.empty() ? "" : ", ") + std::string(k);
+        fail(n.pos, path, "a plane's [u,v] frame needs all of origin, u, v (missing " + missing + ")");
+      }
+      return make_object(id, shape(n, path, [&] { return make_plane(normal, d, frame, path); }));
+    }
+    if (t == "triangle") {
+      only_fields(n, path, {"id", "type", "vertices"}, what);
+      const Node& vs = field(n, path, "vertices");
+      const std::string vpath = key_path(path, "vertices");
+      if (vs.kind != Node::Kind::array || vs.items.size() != 3)
+        fail(vs.pos, vpath, "expected 3 points [[x, y, z], [x, y, z], [x, y, z]], got " + describe(vs));
+      Vec3d v[3];
+      for (int i = 0; i < 3; ++i) v[i] = vec3(vs.items[i], index_path(vpath, i));
+      return make_object(id, shape(n, path, [&] { return make_triangle(v[0], v[1], v[2], path); }));
+    }
+    only_fields(n, path, {"id", "type", "origin", "u", "v"}, what);
+    const Vec3d o = vec3_field(n, path, "origin"), u = vec3_field(n, path, "u"), v = vec3_field(n, path, "v");
+    return make_object(id, shape(n, path, [&] { return make_parallelogram(o, u, v, path); }));
+  }
+
+  // Runs a shape constructor; its InputError names a field below `path` (".vertices[1]"),
+  // which we locate in the tree and prefix with that node's position.
+  template <class Make>
+  Shape shape(const Node& n, const std::string& path, Make&& make) const {
+    try {
+      return Shape(make());
+    } catch (const InputError& e) {
+      const std::string& f = e.field();
+      fail(f.rfind(path, 0) == 0 ? resolve(n, std::string_view(f).substr(path.size())) : n.pos, f, bare_message(e));
+    }
+  }
+
+  // The position of the deepest node that a relative path (".vertices[1]") reaches.
+  static Pos resolve(const Node& from, std::string_view rel) {
+    const Node* n = &from;
+    while (!rel.empty()) {
+      if (rel[0] == '.' && n->kind == Node::Kind::object) {
+        const std::size_t end = std::min(rel.find_first_of(".[", 1), rel.size());
+        const Member* m = find(*n, rel.substr(1, end - 1));
+        if (!m) break;
+        n = &m->value;
+        rel.remove_prefix(end);
+      } else if (rel[0] == '[' && n->kind == Node::Kind::array) {
+        std::size_t i = 0;
+        const auto r = std::from_chars(rel.data() + 1, rel.data() + rel.size(), i);
+        if (r.ec != std::errc{} || r.ptr == rel.data() + rel.size() || *r.ptr != ']' || i >= n->items.size()) break;
+        n = &n->items[i];
+        rel.remove_prefix(static_cast<std::size_t>(r.ptr - rel.data()) + 1);
+      } else {
+        break;
+      }
+    }
+    return n->pos;
+  }
+
+  const std::string& file_;
+};
+
+}  // namespace
+
+// ======================================================================================
+// Public: scene
+// ======================================================================================
+
+Scene read_scene(std::istream& in, const std::string& filename) {
+  if (!in || in.rdbuf() == nullptr) throw InputError(filename, "cannot read the scene");
+  Tracker tracker(in.rdbuf());
+  TreeBuilder builder(tracker, filename);
+  const bool ok = nlohmann::json::sax_parse(TrackingIterator(&tracker), TrackingIterator(), &builder);
+  if (builder.failed()) builder.rethrow();
+  if (!ok) throw InputError(filename, "cannot parse the scene");
+  return SceneReader(filename).read(builder.root());
+}
+
+// ======================================================================================
+// Public: rays
+// ======================================================================================
+
+namespace {
+constexpr std::string_view ray_columns[] = {"ray", "ox", "oy", "oz", "dx", "dy", "dz", "tmin", "tmax"};
+constexpr std::size_t n_ray_columns = std::size(ray_columns);
+}  // namespace
+
+RayReader::RayReader(std::istream& in, std::string filename) : in_(in), file_(std::move(filename)) {
+  if (!read_line()) {
+    line_ = 1;
+    fail("", "empty file; expected the header '" + std::string(header) + "'");
+  }
+  if (buf_.rfind("\xEF\xBB\xBF", 0) == 0) buf_.erase(0, 3);  // a UTF-8 byte order mark
+  if (buf_ != header) fail("header", "expected '" + std::string(header) + "', got '" + shown(buf_) + "'");
+}
+
+bool RayReader::read_line() {
+  if (!std::getline(in_, buf_)) {
+    if (in_.bad()) fail("", "read error");
+    return false;
+  }
+  ++line_;
+  if (!buf_.empty() && buf_.back() == '\r') buf_.pop_back();
+  return true;
+}
+
+void RayReader::fail(std::string_view column, const std::string& message) const {
+  const std::string where = file_ + ":" + std::to_string(line_);
+  throw InputError(column.empty() ? where : where + ": " + std::string(column), message);
+}
+
+bool RayReader::next(RayRow& row) {
+  if (!read_line()) return false;
+  if (buf_.empty()) fail("", "empty line; expected " + std::to_string(n_ray_columns) + " fields");
+
+  // Split into fields; a field may be quoted ("a,b", "" for a quote) within the line.
+  std::size_t count = 0, i = 0;
+  const std::size_t n = buf_.size();
+  for (;;) {
+    if (fields_.size() <= count) fields_.emplace_back();
+    std::string& f = fields_[count++];
+    f.clear();
+    if (i < n && buf_[i] == '"') {
+      for (++i;; ++i) {
+        if (i >= n) fail("", "unterminated quoted field " + std::to_string(count));
+        if (buf_[i] == '"') {
+          if (i + 1 < n && buf_[i + 1] == '"') {
+            f += '"';
+            ++i;
+            continue;
+          }
+          ++i;
+          break;
+        }
+        f += buf_[i];
+      }
+      if (i < n && buf_[i] != ',') fail("", "text after the closing quote of field " + std::to_string(count));
+    } else {
+      const std::size_t j = std::min(buf_.find(',', i), n);
+      f.assign(buf_, i, j - i);
+      i = j;
+    }
+    if (i >= n) break;
+    ++i;  // the comma
+  }
+  if (count != n_ray_columns)
+    fail("", "expected " + std::to_string(n_ray_columns) + " fields (" + std::string(header) + "), got " +
+                 std::to_string(count));
+
+  if (fields_[0].empty()) fail("ray", "empty ray id");
+  double v[n_ray_columns] = {};
+  for (std::size_t c = 1; c < n_ray_columns; ++c) {
+    const std::string& s = fields_[c];
+    const bool bound = c >= 7;
+    if (s.empty()) {
+      if (!bound) fail(ray_columns[c], "empty");
+      v[c] = c == 7 ? 0.0 : std::numeric_limits<double>::infinity();
+      continue;
+    }
+    switch (parse_double(s, v[c])) {
+      case NumberStatus::ok: break;
+      case NumberStatus::invalid: fail(ray_columns[c], "not a number '" + shown(s) + "'");
+      case NumberStatus::out_of_range: fail(ray_columns[c], "out of range '" + shown(s) + "'");
+    }
+    if (!bound && !std::isfinite(v[c])) fail(ray_columns[c], "not finite '" + shown(s) + "'");
+  }
+  row.id = fields_[0];
+  row.ray = Ray{{v[1], v[2], v[3]}, {v[4], v[5], v[6]}, v[7], v[8]};
+  row.line = line_;
+  try {
+    validate(row.ray, "ray");
+  } catch (const InputError& e) {
+    const std::string& f = e.field();
+    const std::string column = f == "ray.origin" ? "ox,oy,oz"
+                               : f == "ray.dir"  ? "dx,dy,dz"
+                               : f.rfind("ray.", 0) == 0 ? f.substr(4)
+                                                         : f;
+    fail(column, bare_message(e));
+  }
+  return true;
+}
+
+// ======================================================================================
+// Public: writing
+// ======================================================================================
+
+void append_double(std::string& out, double d) {
+  if (std::isnan(d)) {  // to_chars would write "-nan" for a NaN with its sign bit set
+    out += "nan";
+    return;
+  }
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, d);  // shortest round trip
+  out.append(buf, r.ptr);
+}
+
+std::string format_double(double d) {
+  std::string s;
+  append_double(s, d);
+  return s;
+}
+
+void append_csv_field(std::string& out, std::string_view s) {
+  if (s.find_first_of(",\"\r\n") == std::string_view::npos) {
+    out += s;
+    return;
+  }
+  out += '"';
+  for (const char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+}
+
+namespace {
+void append_prim(std::string& out, long prim) {
+  if (prim >= 0) out += std::to_string(prim);
+}
+}  // namespace
+
+HitsWriter::HitsWriter(std::ostream& out, unsigned outputs) : out_(out), outputs_(outputs) {
+  out_ << header << '\n';
+}
+
+void HitsWriter::write_miss(std::string_view ray) {
+  row_.clear();
+  append_csv_field(row_, ray);
+  row_ += ",0,,,,,,,,,,,\n";
+  out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));
+}
+
+void HitsWriter::write_hit(std::string_view ray, const Hit& h, std::string_view object, long prim) {
+  const auto given = [&](unsigned o) { return (outputs_ & o) != 0 && (h.has & o) != 0; };
+  row_.clear();
+  append_csv_field(row_, ray);
+  row_ += ",1,";
+  if (given(out::t)) append_double(row_, h.t);
+  row_ += ',';
+  append_csv_field(row_, object);
+  row_ += ',';
+  append_prim(row_, prim);
+  for (const auto& [bit, vec] : {std::pair{out::point, &h.point}, std::pair{out::normal, &h.normal}})
+    for (int i = 0; i < 3; ++i) {
+      row_ += ',';
+      if (given(bit)) append_double(row_, (*vec)[i]);
+    }
+  row_ += ',';
+  if (given(out::uv)) append_double(row_, h.u);
+  row_ += ',';
+  if (given(out::uv)) append_double(row_, h.v);
+  row_ += '\n';
+  out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));
+}
+
+EventsWriter::EventsWriter(std::ostream& out) : out_(out) { out_ << header << '\n'; }
+
+void EventsWriter::write(std::string_view ray, long k, double t, std::string_view object, std::string_view kind,
+                         long prim) {
+  row_.clear();
+  append_csv_field(row_, ray);
+  row_ += ',';
+  row_ += std::to_string(k);
+  row_ += ',';
+  append_double(row_, t);
+  row_ += ',';
+  append_csv_field(row_, object);
+  row_ += ',';
+  append_prim(row_, prim);
+  row_ += ',';
+  row_ += kind;
+  row_ += '\n';
+  out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));
+}
+
+}  // namespace raycert

@@ -1,0 +1,96 @@
+// The files the command line reads and writes (docs/formats.md):
+//   scene   JSON {"raycert_scene": 1, "objects": [...]}, read whole into a Scene;
+//   rays    CSV  ray,ox,oy,oz,dx,dy,dz,tmin,tmax, streamed one row at a time;
+//   hits    CSV  ray,hit,t,object,prim,px,py,pz,nx,ny,nz,u,v, one row per ray;
+//   events  CSV  ray,k,t,object,prim,kind, one row per crossing (mode all).
+// Every reader error is an InputError whose message starts with the position:
+//   scene.json:12:7: objects[2].vertices[1]: expected 3 numbers
+//   rays.csv:7: dz: not a number 'abc'
+// Lines and columns are 1-based; a column counts bytes. Every double is written as the
+// shortest decimal that reads back to the same double (-0 stays -0; inf, -inf, nan), and
+// readers accept C99 hexfloat as well.
+#pragma once
+
+#include <cstddef>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "raycert/core/query.h"
+#include "raycert/core/ray.h"
+#include "raycert/scene/shape.h"
+
+namespace raycert {
+
+// --- scene ---------------------------------------------------------------------------
+// Reads a whole scene. `filename` is only used in messages. Throws InputError.
+[[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename);
+
+// --- rays ------------------------------------------------------------------------------
+struct RayRow {
+  std::string id;
+  Ray ray;
+  long line = 0;  // 1-based line of the row in the file (the header is line 1)
+};
+
+// Streams a rays CSV. The constructor reads and checks the header; next() reads one row,
+// returns false at the end of the file and throws InputError on any bad row (a row is
+// never skipped). Each ray is checked with raycert::validate.
+class RayReader {
+ public:
+  RayReader(std::istream& in, std::string filename);
+  [[nodiscard]] bool next(RayRow& row);
+  [[nodiscard]] long line() const { return line_; }
+
+  static constexpr std::string_view header = "ray,ox,oy,oz,dx,dy,dz,tmin,tmax";
+
+ private:
+  bool read_line();
+  [[noreturn]] void fail(std::string_view column, const std::string& message) const;
+
+  std::istream& in_;
+  std::string file_;
+  long line_ = 0;
+  std::string buf_;
+  std::vector<std::string> fields_;
+};
+
+// --- writing ------------------------------------------------------------------------------
+// The shortest decimal that reads back (std::strtod) to exactly d; "-0", "inf", "-inf", "nan".
+[[nodiscard]] std::string format_double(double d);
+void append_double(std::string& out, double d);
+// A CSV field, quoted (RFC 4180) when it holds a comma, a quote or a line break.
+void append_csv_field(std::string& out, std::string_view s);
+
+// One row per ray. Fields are written when the query asked for them (`outputs`, out::*)
+// and the hit has them (Hit::has); otherwise they are empty. `prim` < 0 leaves prim empty.
+class HitsWriter {
+ public:
+  HitsWriter(std::ostream& out, unsigned outputs);
+  void write_miss(std::string_view ray);
+  void write_hit(std::string_view ray, const Hit& hit, std::string_view object, long prim = -1);
+
+  static constexpr std::string_view header = "ray,hit,t,object,prim,px,py,pz,nx,ny,nz,u,v";
+
+ private:
+  std::ostream& out_;
+  unsigned outputs_;
+  std::string row_;
+};
+
+// Mode all: one row per event; k counts 0, 1, ... within a ray.
+class EventsWriter {
+ public:
+  explicit EventsWriter(std::ostream& out);
+  void write(std::string_view ray, long k, double t, std::string_view object, std::string_view kind,
+             long prim = -1);
+
+  static constexpr std::string_view header = "ray,k,t,object,prim,kind";
+
+ private:
+  std::ostream& out_;
+  std::string row_;
+};
+
+}  // namespace raycert

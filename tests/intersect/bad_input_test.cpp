@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "raycert/core/error.h"
+#include "raycert/core/ray.h"
+#include "raycert/shapes/planar.h"
+
+namespace raycert {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// The error is an InputError whose message contains `needle`.
+template <class F>
+void expect_error(F f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no error; expected one mentioning '" << needle << "'";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(BadInput, Rays) {
+  expect_error([] { validate(Ray{{nan, 0, 0}, {1, 0, 0}}); }, "ray.origin");
+  expect_error([] { validate(Ray{{0, 0, 0}, {1, inf, 0}}); }, "ray.dir");
+  expect_error([] { validate(Ray{{0, 0, 0}, {0, 0, 0}}); }, "zero direction");
+  expect_error([] { validate(Ray{{0, 0, 0}, {1, 0, 0}, 2, 1}); }, "ray.tmin");
+  expect_error([] { validate(Ray{{0, 0, 0}, {1, 0, 0}, nan, 1}); }, "ray.tmin");
+  expect_error([] { validate(Ray{{0, 0, 0}, {1, 0, 0}, 0, nan}); }, "ray.tmax");
+  EXPECT_NO_THROW(validate(Ray{{0, 0, 0}, {0x1p-1074, 0, 0}, -5, inf}));
+}
+
+TEST(BadInput, Shapes) {
+  expect_error([] { (void)make_triangle({0, 0, 0}, {1, nan, 0}, {0, 1, 0}); }, "triangle.vertices[1]");
+  expect_error([] { (void)make_triangle({0, 0, 0}, {1, 1, 1}, {2, 2, 2}); }, "collinear");
+  expect_error([] { (void)make_triangle({1, 1, 1}, {1, 1, 1}, {0, 1, 0}); }, "collinear");
+  // collinear only in exact arithmetic: (1 + 2^-52)·3 rounds, the vertices do not
+  expect_error([] { (void)make_triangle({0, 0, 0}, {0x1p-30, 1 + 0x1p-52, 3}, {0x1p-29, 2 + 0x1p-51, 6}); },
+               "collinear");
+  EXPECT_NO_THROW((void)make_triangle({0, 0, 0}, {0x1p-30, 1 + 0x1p-52, 3}, {0x1p-29, 2 + 0x1p-51, 6 + 0x1p-50}));
+  expect_error([] { (void)make_parallelogram({0, 0, 0}, {1, 2, 3}, {-2, -4, -6}); }, "parallel");
+  expect_error([] { (void)make_parallelogram({0, inf, 0}, {1, 2, 3}, {1, 0, 0}); }, "parallelogram.origin");
+  expect_error([] { (void)make_plane({0, 0, 0}, 1); }, "zero normal");
+  expect_error([] { (void)make_plane({0, 0, 1}, nan); }, "plane.d");
+  expect_error([] { (void)make_plane({0, 0, 1}, 0, PlaneFrame{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}); }, "parallel");
+}
+
+}  // namespace
+}  // namespace raycert

@@ -1,0 +1,87 @@
+// The fast tier stays within the seed's operation counts (SEED-NOTES §1–4).
+// Per-shape data that may be precomputed (fast::PatchT / fast::PlaneT): the normal
+// n = U × V (for the plane: given), D = −n·V0, the unit normal, the projection axes and
+// which projected coordinate yields v. Comparisons against tmin/tmax (in_range) are
+// counted apart; the parallel test `n·p1 = 0` is one comparison of its own.
+#include <gtest/gtest.h>
+
+#include "raycert/core/counting.h"
+#include "raycert/intersect/parallelogram.h"
+#include "raycert/intersect/plane.h"
+#include "raycert/intersect/triangle.h"
+
+namespace raycert {
+namespace {
+
+using C = Counted<double>;
+
+struct Expect {
+  long add, mul, div, cmp, range_cmp;
+};
+
+void expect_counts(const Expect& e, const char* what) {
+  SCOPED_TRACE(what);
+  EXPECT_EQ(op_counts.add, e.add);
+  EXPECT_EQ(op_counts.mul, e.mul);
+  EXPECT_EQ(op_counts.div, e.div);
+  EXPECT_EQ(op_counts.cmp, e.cmp);
+  EXPECT_EQ(op_counts.range_cmp, e.range_cmp);
+  EXPECT_EQ(op_counts.sqrt, 0);
+}
+
+TEST(OperationCounts, Plane) {
+  const auto pl = fast::prepare<C>(make_plane({0.3, 0.5, 0.7}, -1.1, PlaneFrame{{0, 0, 1.1 / 0.7}, {1, 0, -0.3 / 0.7}, {0, 1, -0.5 / 0.7}}));
+  const auto hit_ray = fast::convert<C>(Ray{{0.1, 0.2, 5}, {0.01, -0.02, -1}});
+  const auto par_ray = fast::convert<C>(Ray{{0.1, 0.2, 5}, {0.5, -0.3, 0}});
+
+  op_counts = {};
+  EXPECT_FALSE(fast::intersect(pl, par_ray, Query{}));
+  expect_counts({2, 3, 0, 1, 0}, "parallel ray rejected: 2± 3*");
+
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect(pl, hit_ray, Query{}));
+  expect_counts({5, 6, 1, 1, 2}, "hit, t only: 5± 6* 1/");
+
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect(pl, hit_ray, Query{Mode::first, out::t | out::point}));
+  expect_counts({5 + 3, 6 + 3, 1, 1, 2}, "hit and point: + 3± 3*");
+
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect(pl, hit_ray, Query{Mode::first, out::t | out::uv}));
+  expect_counts({5 + 3 + 5, 6 + 3 + 5, 1 + 2, 1, 2}, "hit, point and [u,v]: + 5± 5* 2/");
+
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect(pl, hit_ray, Query{Mode::first, out::t | out::normal}));
+  expect_counts({5, 6, 1, 1, 2}, "a normal costs nothing: precomputed");
+}
+
+TEST(OperationCounts, Parallelogram) {
+  const auto pg = fast::prepare<C>(make_parallelogram({-1, -1, 0.25}, {2, 0.5, 0}, {0.25, 2, 0.125}));
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect_parallelogram(pg, fast::convert<C>(Ray{{0.1, 0.2, 5}, {0.01, -0.02, -1}}), Query{}));
+  // 13± 14* 3/, the seed's 4 comparisons on u and v, plus the parallel test
+  expect_counts({13, 14, 3, 4 + 1, 2}, "parallelogram hit");
+  op_counts = {};
+  EXPECT_FALSE(fast::intersect_parallelogram(pg, fast::convert<C>(Ray{{-5, 0.2, 5}, {0.01, -0.02, -1}}), Query{}));
+  EXPECT_LT(op_counts.add + op_counts.mul + op_counts.div, 13 + 14 + 3) << "a miss costs less than a hit";
+}
+
+TEST(OperationCounts, Triangle) {
+  const auto tri = fast::prepare<C>(make_triangle({-1, -1, 0.25}, {2, -0.5, 0}, {-0.5, 2, 0.125}));
+  const auto ray = fast::convert<C>(Ray{{0.1, 0.2, 5}, {0.01, -0.02, -1}});
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect_triangle(tri, ray, Query{}));
+  // 14± 14* 3/, the seed's 3 comparisons (u ≥ 0, v ≥ 0, u + v ≤ 1), plus the parallel test
+  expect_counts({14, 14, 3, 3 + 1, 2}, "triangle hit");
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect_triangle(tri, ray, Query{Mode::first, out::t | out::point | out::uv | out::normal}));
+  expect_counts({14, 14, 3, 3 + 1, 2}, "point and [u,v] are by-products of the test");
+  op_counts = {};
+  const auto flat = fast::prepare<C>(make_triangle({0, 0, 1}, {1, 0, 1}, {0, 1, 1}));
+  op_counts = {};
+  EXPECT_FALSE(fast::intersect_triangle(flat, fast::convert<C>(Ray{{0.1, 0.2, 5}, {1, 1, 0}}), Query{}));
+  expect_counts({2, 3, 0, 1, 0}, "parallel ray rejected: 2± 3*");
+}
+
+}  // namespace
+}  // namespace raycert

@@ -59,7 +59,7 @@ target_include_directories(raycert_exact PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/exact>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(raycert_exact PUBLIC raycert PkgConfig::RC_GMP PkgConfig::RC_MPFR
-                      PRIVATE CGAL::CGAL ${MPFI_LIBRARY})
+                      PRIVATE $<BUILD_INTERFACE:CGAL::CGAL> ${MPFI_LIBRARY})
 target_include_directories(raycert_exact PRIVATE ${MPFI_INCLUDE_DIR})
 target_compile_definitions(raycert_exact PRIVATE CGAL_USE_MPFI)
 # CGAL's interval filters need the rounding mode respected; keep the flag in exact/.

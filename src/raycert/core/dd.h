@@ -139,6 +139,7 @@ struct Bounded {
 
   // |v.hi + v.lo| ≤ |v.hi|·(1 + 2^-52)
   [[nodiscard]] double mag() const { return std::abs(v.hi) * (1.0 + 0x1p-52); }
+  [[nodiscard]] bool is_exact_zero() const { return v.hi == 0 && v.lo == 0 && err == 0; }
   // Sign if decided by the bound, else 0 (also for NaN/Inf).
   [[nodiscard]] int sign() const {
     const double m = std::abs(v.hi) * (1.0 - 0x1p-52);

@@ -38,6 +38,24 @@ struct HitT {
 
 using Hit = HitT<double>;
 
+// Mode all: the ray's crossings of one shape, sorted by t (DESIGN.md, events file).
+// enter/leave: a solid's boundary; touch: a tangent or degenerate contact (the ray grazes
+// an edge, or lies in a face or plane); cross: a surface without inside.
+enum class EventKind : std::uint8_t { enter, leave, touch, cross };
+[[nodiscard]] const char* event_kind_name(EventKind k);
+
+struct Event {
+  Hit hit;
+  EventKind kind = EventKind::cross;
+  long prim = -1;  // the plane of a family, the triangle of a mesh
+};
+
+struct Crossings {
+  std::vector<Event> events;
+  bool solid = false;
+  bool inside_at_tmin = false;  // solids: P(tmin) lies in the closed solid
+};
+
 [[nodiscard]] Mode parse_mode(const std::string& s);
 [[nodiscard]] unsigned parse_outputs(const std::string& s);
 [[nodiscard]] std::string mode_name(Mode m);

@@ -225,8 +225,12 @@ std::string location(const std::string& file, Pos p) {
 }
 
 // field of the InputError: "file:line:col: path", or "file:line:col" at the root.
+// A path longer than max_path (deep nesting) keeps its two ends.
 std::string located_field(const std::string& file, Pos p, const std::string& path) {
-  return path.empty() ? location(file, p) : location(file, p) + ": " + path;
+  constexpr std::size_t max_path = 160, keep = 70;
+  if (path.empty()) return location(file, p);
+  if (path.size() <= max_path) return location(file, p) + ": " + path;
+  return location(file, p) + ": " + path.substr(0, keep) + "..." + path.substr(path.size() - keep);
 }
 
 // Nested deeper than this is an error: it keeps the tree's recursive destructor shallow.
@@ -236,9 +240,12 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
  public:
   TreeBuilder(Tracker& t, const std::string& file) : tr_(t), file_(file) {}
 
-  bool null() override { return leaf(Node::Kind::null, tr_.bare_pos) != nullptr; }
+  bool null() override {
+    add(Node::Kind::null, tr_.bare_pos);
+    return true;
+  }
   bool boolean(bool b) override {
-    Node* n = leaf(Node::Kind::boolean, tr_.bare_pos);
+    Node* n = add(Node::Kind::boolean, tr_.bare_pos);
     n->boolean = b;
     return true;
   }
@@ -250,7 +257,7 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
   bool number_unsigned(number_unsigned_t v) override { return number(static_cast<double>(v)); }
   bool number_float(number_float_t v, const string_t&) override { return number(v); }
   bool string(string_t& s) override {
-    Node* n = leaf(Node::Kind::string, tr_.string_pos);
+    Node* n = add(Node::Kind::string, tr_.string_pos);
     n->text = std::move(s);
     return true;
   }
@@ -294,7 +301,16 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
       const auto colon = msg.find(": ");
       if (colon != std::string::npos) msg.erase(0, colon + 2);
     }
-    return fail(tr_.position_of_byte(byte), path(true), msg);
+    // A whole token in the wrong place is reported where it begins; a token the lexer
+    // rejects, at the byte where it went wrong.
+    Pos p = tr_.position_of_byte(byte);
+    if (msg.find("- unexpected string literal") != std::string::npos) p = tr_.string_pos;
+    else if (msg.find("- unexpected number literal") != std::string::npos || msg.rfind("number overflow", 0) == 0 ||
+             msg.find("- unexpected true literal") != std::string::npos ||
+             msg.find("- unexpected false literal") != std::string::npos ||
+             msg.find("- unexpected null literal") != std::string::npos)
+      p = tr_.bare_pos;
+    return fail(p, path(true), msg);
   }
 
   [[nodiscard]] bool failed() const { return failed_; }
@@ -324,7 +340,6 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
     n->pos = p;
     return n;
   }
-  Node* leaf(Node::Kind k, Pos p) { return add(k, p); }
   bool number(double d) {
     Node* n = add(Node::Kind::number, tr_.bare_pos);
     n->number = d;

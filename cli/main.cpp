@@ -1,1 +1,156 @@
-int main(){}
+// The raycert command (docs/formats.md).
+//   raycert trace --scene S --rays R --tier fast|robust|certified|exact
+//                 [--mode first|any|all] [--outputs t,point,normal,uv] [--out FILE]
+//   raycert demo [--seed N] [--rays N]
+// Exit codes: 0 success; 2 bad usage or bad input, with the message on stderr.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <new>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "demo.h"
+#include "raycert/core/error.h"
+#include "raycert/exact/trace.h"
+#include "raycert/scene/scene_io.h"
+
+namespace {
+
+constexpr int exit_ok = 0;
+constexpr int exit_bad_input = 2;
+
+struct TraceOptions {
+  std::string scene, rays, tier, mode = "first", outputs = "t", out;
+};
+
+std::ifstream open_input(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw raycert::InputError(path, "is a directory");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw raycert::InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  return f;
+}
+
+int run_trace(const TraceOptions& opt) {
+  // Usage first, so that a typo fails before any file is read.
+  const raycert::Tier tier = raycert::parse_tier(opt.tier);
+  raycert::Query q{raycert::parse_mode(opt.mode), raycert::parse_outputs(opt.outputs)};
+  if (q.mode == raycert::Mode::all && (q.outputs & ~raycert::out::t) != 0)
+    throw raycert::InputError("--outputs", "mode all writes events (ray,k,t,object,prim,kind): only 't' applies");
+
+  std::ifstream scene_file = open_input(opt.scene);
+  const raycert::Scene scene = raycert::read_scene(scene_file, opt.scene);
+
+  std::ifstream rays_file = open_input(opt.rays);
+
+  std::ofstream out_file;
+  std::ostream* out = &std::cout;
+  if (!opt.out.empty()) {
+    out_file.open(opt.out, std::ios::binary | std::ios::trunc);
+    if (!out_file) throw raycert::InputError(opt.out, std::string("cannot write: ") + std::strerror(errno));
+    out = &out_file;
+  }
+  // A partial output file would look like a result: remove it when the run fails.
+  struct RemoveOnFailure {
+    const std::string& path;
+    std::ofstream& file;
+    bool done = false;
+    ~RemoveOnFailure() {
+      if (!done && !path.empty()) {
+        file.close();
+        std::remove(path.c_str());
+      }
+    }
+  } guard{opt.out, out_file};
+
+  raycert::RayReader reader(rays_file, opt.rays);
+  raycert::RayRow row;
+  raycert::certified::Stats stats;
+  long long rays = 0, fell_back = 0;
+  auto count_fallback = [&](long long before) {
+    ++rays;
+    if (stats.fallbacks > before) ++fell_back;
+  };
+
+  if (q.mode == raycert::Mode::all) {
+    raycert::EventsWriter w(*out);
+    while (reader.next(row)) {
+      const long long before = stats.fallbacks;
+      const auto events = raycert::trace_all(scene, row.ray, q, tier, &stats);
+      long k = 0;
+      for (const auto& e : events) w.write(row.id, k++, e.hit.t, scene.objects[e.object].id, e.kind);
+      count_fallback(before);
+    }
+  } else {
+    raycert::HitsWriter w(*out, q.outputs);
+    while (reader.next(row)) {
+      const long long before = stats.fallbacks;
+      if (const auto h = raycert::trace_first(scene, row.ray, q, tier, &stats))
+        w.write_hit(row.id, h->hit, scene.objects[h->object].id);
+      else
+        w.write_miss(row.id);
+      count_fallback(before);
+    }
+  }
+  out->flush();
+  if (!*out) throw raycert::InputError(opt.out.empty() ? "stdout" : opt.out, "write failed");
+  guard.done = true;
+  if (tier == raycert::Tier::certified)
+    std::cerr << "certified: " << fell_back << " of " << rays << " rays fell back to exact\n";
+  return exit_ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::ios::sync_with_stdio(false);
+  CLI::App app{"raycert: ray-primitive intersection with certified answers", "raycert"};
+  app.require_subcommand(1);
+
+  TraceOptions trace;
+  CLI::App* trace_cmd = app.add_subcommand("trace", "Intersect every ray of a rays CSV with a scene");
+  trace_cmd->add_option("--scene", trace.scene, "Scene file (JSON)")->required();
+  trace_cmd->add_option("--rays", trace.rays, "Rays file (CSV: ray,ox,oy,oz,dx,dy,dz,tmin,tmax)")->required();
+  trace_cmd->add_option("--tier", trace.tier, "fast, robust, certified or exact")->required();
+  trace_cmd->add_option("--mode", trace.mode, "first (nearest hit), any (occlusion) or all (events)")
+      ->capture_default_str();
+  trace_cmd->add_option("--outputs", trace.outputs, "Comma-separated: t, point, normal, uv")->capture_default_str();
+  trace_cmd->add_option("--out", trace.out, "Output file (default: standard output)");
+
+  raycert::cli::DemoOptions demo;
+  CLI::App* demo_cmd = app.add_subcommand("demo", "Trace a built-in scene with hard rays in every tier");
+  demo_cmd->add_option("--seed", demo.seed, "Random seed")->capture_default_str();
+  demo_cmd->add_option("--rays", demo.rays_per_set, "Rays per set")
+      ->capture_default_str()
+      ->check(CLI::Range(1L, std::numeric_limits<long>::max()));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is a "ParseError" with exit code 0; everything else is bad usage.
+    return app.exit(e) == 0 ? exit_ok : exit_bad_input;
+  }
+
+  try {
+    if (*trace_cmd) return run_trace(trace);
+    if (*demo_cmd) return raycert::cli::run_demo(demo);
+  } catch (const raycert::InputError& e) {
+    std::cerr << "raycert: " << e.what() << '\n';
+    return exit_bad_input;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "raycert: out of memory\n";
+    return exit_bad_input;
+  } catch (const std::exception& e) {
+    std::cerr << "raycert: error: " << e.what() << '\n';
+    return exit_bad_input;
+  }
+  return exit_bad_input;
+}

@@ -1,1 +1,53 @@
 raycert_test(test_scene_io SOURCES scene_io_test.cpp LIBS raycert::exact)
+
+# The raycert command on the files under data/: every tier gives the hand-checked answers
+# (the scene is axis-aligned, so every hit is exact in every tier); bad input exits with 2.
+if(TARGET raycert_cli)
+  set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set(work ${CMAKE_CURRENT_BINARY_DIR})
+  set(check ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:raycert_cli>)
+  set(script -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  set(trace_small "trace|--scene|${data}/small.json|--rays|${data}/small.csv")
+
+  foreach(tier fast robust certified exact)
+    set(stderr_check "")
+    if(tier STREQUAL "certified")
+      set(stderr_check "-DEXPECT_STDERR=certified: [0-9]+ of 5 rays fell back to exact")
+    endif()
+    add_test(NAME scene.cli_trace_first_${tier}
+      COMMAND ${check} "-DARGS=${trace_small}|--tier|${tier}|--outputs|t,point,normal,uv|--out|${work}/hits_${tier}.csv"
+              -DEXPECT_EXIT=0 -DOUT=${work}/hits_${tier}.csv -DEXPECT_OUT=${data}/expected_hits.csv
+              ${stderr_check} ${script})
+    add_test(NAME scene.cli_trace_all_${tier}
+      COMMAND ${check} "-DARGS=${trace_small}|--tier|${tier}|--mode|all"
+              -DEXPECT_EXIT=0 -DEXPECT_STDOUT=${data}/expected_events.csv ${stderr_check} ${script})
+  endforeach()
+
+  add_test(NAME scene.cli_bad_scene
+    COMMAND ${check} "-DARGS=trace|--scene|${data}/bad_scene.json|--rays|${data}/small.csv|--tier|exact"
+            -DEXPECT_EXIT=2 "-DEXPECT_STDERR=bad_scene.json:6:30: objects\\[1\\]\\.vertices\\[1\\]: expected 3 numbers"
+            ${script})
+  add_test(NAME scene.cli_bad_rays_removes_partial_output
+    COMMAND ${check} "-DARGS=trace|--scene|${data}/small.json|--rays|${data}/bad_rays.csv|--tier|robust|--out|${work}/partial.csv"
+            -DEXPECT_EXIT=2 "-DEXPECT_STDERR=bad_rays.csv:4: dz: not a number 'abc'"
+            -DEXPECT_NO_FILE=${work}/partial.csv ${script})
+  add_test(NAME scene.cli_missing_file
+    COMMAND ${check} "-DARGS=trace|--scene|${data}/no_such.json|--rays|${data}/small.csv|--tier|fast"
+            -DEXPECT_EXIT=2 "-DEXPECT_STDERR=no_such.json: cannot open" ${script})
+  add_test(NAME scene.cli_bad_tier
+    COMMAND ${check} "-DARGS=${trace_small}|--tier|fastest" -DEXPECT_EXIT=2 "-DEXPECT_STDERR=--tier: unknown tier"
+            ${script})
+  add_test(NAME scene.cli_bad_mode
+    COMMAND ${check} "-DARGS=${trace_small}|--tier|fast|--mode|nearest" -DEXPECT_EXIT=2
+            "-DEXPECT_STDERR=--mode: unknown mode" ${script})
+  add_test(NAME scene.cli_bad_outputs
+    COMMAND ${check} "-DARGS=${trace_small}|--tier|fast|--outputs|t,colour" -DEXPECT_EXIT=2
+            "-DEXPECT_STDERR=--outputs: unknown output 'colour'" ${script})
+  add_test(NAME scene.cli_missing_option
+    COMMAND ${check} "-DARGS=trace|--rays|${data}/small.csv|--tier|fast" -DEXPECT_EXIT=2
+            "-DEXPECT_STDERR=--scene is required" ${script})
+  add_test(NAME scene.cli_no_subcommand COMMAND ${check} "-DARGS=" -DEXPECT_EXIT=2 ${script})
+  add_test(NAME scene.cli_unknown_argument
+    COMMAND ${check} "-DARGS=${trace_small}|--tier|fast|--frobnicate" -DEXPECT_EXIT=2 ${script})
+  add_test(NAME scene.cli_help COMMAND ${check} "-DARGS=trace|--help" -DEXPECT_EXIT=0 ${script})
+endif()

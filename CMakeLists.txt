@@ -38,6 +38,8 @@ include(cmake/raycert_helpers.cmake)
 add_library(raycert STATIC
   src/raycert/shapes/planar.cpp
   src/raycert/intersect/planar.cpp
+  src/raycert/intersect/polyhedral.cpp
+  src/raycert/shapes/polyhedral.cpp
   src/raycert/scene/shape.cpp
   src/raycert/scene/scene_io.cpp)
 add_library(raycert::raycert ALIAS raycert)
@@ -51,6 +53,7 @@ target_link_libraries(raycert PRIVATE nlohmann_json::nlohmann_json)
 add_library(raycert_exact STATIC
   exact/raycert/exact/rounding.cpp
   exact/raycert/exact/planar_exact.cpp
+  exact/raycert/exact/polyhedral_exact.cpp
   exact/raycert/exact/certified.cpp
   exact/raycert/exact/trace.cpp)
 add_library(raycert::exact ALIAS raycert_exact)
@@ -63,7 +66,8 @@ target_link_libraries(raycert_exact PUBLIC raycert PkgConfig::RC_GMP PkgConfig::
 target_include_directories(raycert_exact PRIVATE ${MPFI_INCLUDE_DIR})
 target_compile_definitions(raycert_exact PRIVATE CGAL_USE_MPFI)
 # CGAL's interval filters need the rounding mode respected; keep the flag in exact/.
-set_source_files_properties(exact/raycert/exact/planar_exact.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
+set_source_files_properties(exact/raycert/exact/planar_exact.cpp exact/raycert/exact/polyhedral_exact.cpp
+                            PROPERTIES COMPILE_OPTIONS -frounding-math)
 
 # --- raycert_sets: the seeded ray sets shared by tests, benchmarks and the command ------------
 add_library(raycert_sets STATIC fuzz/raycert/fuzz/planar_sets.cpp)

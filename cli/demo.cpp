@@ -12,6 +12,7 @@
 #include "raycert/core/ulp.h"
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
+#include "raycert/exact/trace.h"
 #include "raycert/fuzz/planar_sets.h"
 
 namespace raycert::cli {
@@ -25,16 +26,7 @@ struct Row {
 };
 
 std::optional<Hit> run_tier(Tier tier, const Object& o, const Ray& r, Query q, certified::Stats* st) {
-  switch (tier) {
-    case Tier::fast:
-      if (std::holds_alternative<Plane>(o.shape)) return fast::intersect(std::get<fast::PlaneT<double>>(o.fast), r, q);
-      if (std::holds_alternative<Triangle>(o.shape)) return fast::intersect_triangle(std::get<fast::PatchT<double>>(o.fast), r, q);
-      return fast::intersect_parallelogram(std::get<fast::PatchT<double>>(o.fast), r, q);
-    case Tier::robust: return std::visit([&](const auto& s) { return robust::intersect(s, r, q); }, o.shape);
-    case Tier::certified: return std::visit([&](const auto& s) { return certified::intersect(s, r, q, st); }, o.shape);
-    case Tier::exact: return std::visit([&](const auto& s) { return exact::intersect(s, r, q); }, o.shape);
-  }
-  return std::nullopt;
+  return intersect(o, r, q, tier, st);
 }
 
 std::uint64_t percentile(std::vector<std::uint64_t> v, double p) {

@@ -84,9 +84,10 @@ int run_trace(const TraceOptions& opt) {
     raycert::EventsWriter w(*out);
     while (reader.next(row)) {
       const long long before = stats.fallbacks;
-      const auto events = raycert::trace_all(scene, row.ray, q, tier, &stats);
+      const auto ev = raycert::trace_all(scene, row.ray, q, tier, &stats);
+      for (const auto& [object, inside] : ev.inside_at_tmin) w.write_inside(row.id, scene.objects[object].id, inside);
       long k = 0;
-      for (const auto& e : events) w.write(row.id, k++, e.hit.t, scene.objects[e.object].id, e.kind);
+      for (const auto& e : ev.events) w.write(row.id, k++, e.hit.t, scene.objects[e.object].id, e.kind, e.prim);
       count_fallback(before);
     }
   } else {
@@ -94,7 +95,7 @@ int run_trace(const TraceOptions& opt) {
     while (reader.next(row)) {
       const long long before = stats.fallbacks;
       if (const auto h = raycert::trace_first(scene, row.ray, q, tier, &stats))
-        w.write_hit(row.id, h->hit, scene.objects[h->object].id);
+        w.write_hit(row.id, h->hit, scene.objects[h->object].id, h->prim);
       else
         w.write_miss(row.id);
       count_fallback(before);

@@ -15,10 +15,43 @@ std::optional<Hit> run(const S& s, const Ray& r, Query q, Stats* st) {
   return exact::intersect(s, r, q);
 }
 
+template <class S>
+std::optional<Hit> run_prim(const S& s, const Ray& r, Query q, Stats* st, long* prim) {
+  if (st) ++st->rays;
+  Filtered f = filter(s, r, q, prim);
+  if (f.verdict == Verdict::hit) return f.hit;
+  if (f.verdict == Verdict::miss) return std::nullopt;
+  if (st) ++st->fallbacks;
+  auto e = exact::intersect_exact(s, r, q, prim);
+  if (!e) return std::nullopt;
+  return e->hit;
+}
+
+template <class S>
+Crossings run_crossings(const S& s, const Ray& r, Query q, Stats* st) {
+  if (st) ++st->rays;
+  FilteredCrossings f = filter_crossings(s, r, q);
+  if (f.decided) return f.crossings;
+  if (st) ++st->fallbacks;
+  return exact::crossings(s, r, q);
+}
+
 }  // namespace
 
 std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
+std::optional<Hit> intersect(const ParallelPlanes& s, const Ray& r, Query q, Stats* st, long* prim) {
+  return run_prim(s, r, q, st, prim);
+}
+std::optional<Hit> intersect(const ConvexPolyhedron& s, const Ray& r, Query q, Stats* st, long* prim) {
+  return run_prim(s, r, q, st, prim);
+}
+std::optional<Hit> intersect(const Box& s, const Ray& r, Query q, Stats* st, long* prim) {
+  return run_prim(s.planes, r, q, st, prim);
+}
+Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q, Stats* st) { return run_crossings(s, r, q, st); }
+Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q, Stats* st) { return run_crossings(s, r, q, st); }
+Crossings crossings(const Box& s, const Ray& r, Query q, Stats* st) { return run_crossings(s.planes, r, q, st); }
 
 }  // namespace raycert::certified

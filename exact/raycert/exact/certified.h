@@ -1,13 +1,15 @@
 // The certified tier: the double-double filter of raycert::certified::filter decides
 // almost every ray; what it cannot decide (hit or miss, an edge, t against tmin/tmax,
-// the rounding of t or of [u,v]) goes to the exact tier. The answer is the exact
-// classification and the correctly rounded t. Stats counts the fallbacks.
+// which face or plane comes first, the rounding of t, of the point or of [u,v]) goes to
+// the exact tier. The answer is the exact classification and the correctly rounded t.
+// Stats counts the fallbacks.
 #pragma once
 
 #include <optional>
 
 #include "raycert/intersect/parallelogram.h"
 #include "raycert/intersect/plane.h"
+#include "raycert/intersect/polyhedral.h"
 #include "raycert/intersect/triangle.h"
 
 namespace raycert::certified {
@@ -20,5 +22,17 @@ struct Stats {
 [[nodiscard]] std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q, Stats* st = nullptr);
+// `prim` receives the plane of the family, or the face of the solid, that is hit.
+[[nodiscard]] std::optional<Hit> intersect(const ParallelPlanes& s, const Ray& r, Query q, Stats* st = nullptr,
+                                           long* prim = nullptr);
+[[nodiscard]] std::optional<Hit> intersect(const ConvexPolyhedron& s, const Ray& r, Query q, Stats* st = nullptr,
+                                           long* prim = nullptr);
+[[nodiscard]] std::optional<Hit> intersect(const Box& s, const Ray& r, Query q, Stats* st = nullptr,
+                                           long* prim = nullptr);
+
+// Mode all.
+[[nodiscard]] Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q, Stats* st = nullptr);
+[[nodiscard]] Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q, Stats* st = nullptr);
+[[nodiscard]] Crossings crossings(const Box& s, const Ray& r, Query q, Stats* st = nullptr);
 
 }  // namespace raycert::certified

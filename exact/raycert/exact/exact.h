@@ -14,6 +14,7 @@
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
 #include "raycert/shapes/planar.h"
+#include "raycert/shapes/polyhedral.h"
 
 namespace raycert::exact {
 
@@ -25,6 +26,22 @@ struct ExactHit {
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Plane& s, const Ray& r, Query q);
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Triangle& s, const Ray& r, Query q);
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Parallelogram& s, const Ray& r, Query q);
+
+// `prim` receives the plane of a family or the face of a polyhedron that is hit.
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const Ray& r, Query q,
+                                                      long* prim = nullptr);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const ConvexPolyhedron& s, const Ray& r, Query q,
+                                                      long* prim = nullptr);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Box& s, const Ray& r, Query q, long* prim = nullptr);
+
+// Mode all.
+[[nodiscard]] Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q);
+[[nodiscard]] Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q);
+[[nodiscard]] Crossings crossings(const Box& s, const Ray& r, Query q);
+
+// Throws InputError naming `field` when the half-spaces have no common point (an exact
+// linear program, CGAL's QP solver on rationals).
+void check_nonempty(const ConvexPolyhedron& s, const std::string& field = "convex_polyhedron");
 
 template <class S>
 [[nodiscard]] std::optional<Hit> intersect(const S& s, const Ray& r, Query q) {

@@ -1,7 +1,8 @@
 // One entry point for every tier and shape, and the scene-level queries.
 // first: the nearest hit at or after tmin; ties at the same exact t go to the lower
-// object index (certified and exact compare the exact t's when the rounded ones tie).
-// any: the first object found that is hit. all: every object's crossing, sorted by t.
+// object index, then the lower prim (certified and exact compare the exact t's when the
+// rounded ones tie). any: the first object found that is hit. all: every crossing of
+// every object, sorted by t, and for each solid whether P(tmin) lies inside it.
 #pragma once
 
 #include <optional>
@@ -12,11 +13,14 @@
 
 namespace raycert {
 
+// `prim`: the triangle of a mesh, the plane of a family, the face of a solid (else −1).
 [[nodiscard]] std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier,
-                                           certified::Stats* st = nullptr);
+                                           certified::Stats* st = nullptr, long* prim = nullptr);
+[[nodiscard]] Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st = nullptr);
 
 struct SceneHit {
   std::size_t object = 0;
+  long prim = -1;
   Hit hit;
 };
 
@@ -25,11 +29,17 @@ struct SceneHit {
 
 struct SceneEvent {
   std::size_t object = 0;
+  long prim = -1;
   Hit hit;
-  const char* kind = "cross";  // surfaces: cross; a ray lying in the surface: touch
+  const char* kind = "cross";  // enter, leave, touch, cross
 };
 
-[[nodiscard]] std::vector<SceneEvent> trace_all(const Scene& s, const Ray& r, Query q, Tier tier,
-                                                certified::Stats* st = nullptr);
+struct SceneEvents {
+  std::vector<SceneEvent> events;
+  std::vector<std::pair<std::size_t, bool>> inside_at_tmin;  // (object, inside) for each solid
+};
+
+[[nodiscard]] SceneEvents trace_all(const Scene& s, const Ray& r, Query q, Tier tier,
+                                    certified::Stats* st = nullptr);
 
 }  // namespace raycert

@@ -52,12 +52,16 @@ Vec3d aim_point(const Shape& s, Rng& rng) {
   return pp.v0 + scaled(pp.e1, a) + scaled(pp.e2, b);
 }
 
+Vec3d unit_normal_of(const Shape& s) {
+  if (const auto* p = std::get_if<Plane>(&s)) return p->unit_normal;
+  if (const auto* t = std::get_if<Triangle>(&s)) return t->unit_normal;
+  return std::get<Parallelogram>(s).unit_normal;
+}
+
 Vec3d anchor(const Shape& s) {
   if (const auto* p = std::get_if<Plane>(&s)) return scaled(p->unit_normal, -p->d / std::sqrt(dot(p->normal, p->normal)));
-  return std::visit([](const auto& x) -> Vec3d {
-    if constexpr (std::is_same_v<std::decay_t<decltype(x)>, Plane>) return {};
-    else return x.v0;
-  }, s);
+  if (const auto* t = std::get_if<Triangle>(&s)) return t->v0;
+  return std::get<Parallelogram>(s).v0;
 }
 
 }  // namespace
@@ -91,7 +95,7 @@ std::vector<Case> near_parallel(Kind k, std::uint64_t seed, long n) {
     Shape s = random_shape(k, rng, {0, 0, 0}, 1.0);
     const Vec3d target = aim_point(s, rng);
     // unit normal and an in-plane direction
-    const Vec3d nrm = std::visit([](const auto& x) { return x.unit_normal; }, s);
+    const Vec3d nrm = unit_normal_of(s);
     Vec3d w = cross(nrm, rng.direction());
     w = scaled(w, 1 / std::sqrt(dot(w, w)));
     const double angle = std::pow(10.0, rng.uniform(-12, -3));

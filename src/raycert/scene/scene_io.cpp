@@ -800,6 +800,15 @@ void HitsWriter::write_hit(std::string_view ray, const Hit& h, std::string_view 
 
 EventsWriter::EventsWriter(std::ostream& out) : out_(out) { out_ << header << '\n'; }
 
+void EventsWriter::write_inside(std::string_view ray, std::string_view object, bool inside) {
+  row_.clear();
+  append_csv_field(row_, ray);
+  row_ += ",-1,,";
+  append_csv_field(row_, object);
+  row_ += inside ? ",,inside\n" : ",,outside\n";
+  out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));
+}
+
 void EventsWriter::write(std::string_view ray, long k, double t, std::string_view object, std::string_view kind,
                          long prim) {
   row_.clear();

@@ -85,6 +85,8 @@ class EventsWriter {
   explicit EventsWriter(std::ostream& out);
   void write(std::string_view ray, long k, double t, std::string_view object, std::string_view kind,
              long prim = -1);
+  // The k = −1 row of a solid: kind `inside` or `outside` for P(tmin); t and prim empty.
+  void write_inside(std::string_view ray, std::string_view object, bool inside);
 
   static constexpr std::string_view header = "ray,k,t,object,prim,kind";
 

@@ -27,16 +27,27 @@ const char* shape_type_name(const Shape& s) {
     const char* operator()(const Plane&) const { return "plane"; }
     const char* operator()(const Triangle&) const { return "triangle"; }
     const char* operator()(const Parallelogram&) const { return "parallelogram"; }
+    const char* operator()(const ParallelPlanes&) const { return "parallel_planes"; }
+    const char* operator()(const ConvexPolyhedron&) const { return "convex_polyhedron"; }
+    const char* operator()(const Box&) const { return "box"; }
   };
   return std::visit(V{}, s);
 }
 
 Object make_object(std::string id, Shape shape) {
   Object o{std::move(id), std::move(shape), {}};
-  if (const auto* p = std::get_if<Plane>(&o.shape)) o.fast = fast::prepare<double>(*p);
-  else if (const auto* t = std::get_if<Triangle>(&o.shape)) o.fast = fast::prepare<double>(*t);
-  else o.fast = fast::prepare<double>(std::get<Parallelogram>(o.shape));
+  std::visit([&](const auto& sh) { o.fast = fast::prepare<double>(sh); }, o.shape);
   return o;
+}
+
+const char* event_kind_name(EventKind k) {
+  switch (k) {
+    case EventKind::enter: return "enter";
+    case EventKind::leave: return "leave";
+    case EventKind::touch: return "touch";
+    case EventKind::cross: return "cross";
+  }
+  return "?";
 }
 
 Mode parse_mode(const std::string& s) {

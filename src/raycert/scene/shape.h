@@ -6,11 +6,17 @@
 #include <vector>
 
 #include "raycert/intersect/plane.h"
+#include "raycert/intersect/polyhedral.h"
 #include "raycert/shapes/planar.h"
+#include "raycert/shapes/polyhedral.h"
 
 namespace raycert {
 
-using Shape = std::variant<Plane, Triangle, Parallelogram>;
+using Shape = std::variant<Plane, Triangle, Parallelogram, ParallelPlanes, ConvexPolyhedron, Box>;
+
+// The fast tier's data for each shape, prepared once per object.
+using FastData = std::variant<fast::PlaneT<double>, fast::PatchT<double>, fast::ParallelPlanesT<double>,
+                              fast::ConvexPolyhedronT<double>, fast::BoxT<double>>;
 
 enum class Tier { fast, robust, certified, exact };
 
@@ -23,7 +29,7 @@ inline constexpr Tier all_tiers[] = {Tier::fast, Tier::robust, Tier::certified, 
 struct Object {
   std::string id;
   Shape shape;
-  std::variant<fast::PlaneT<double>, fast::PatchT<double>> fast;  // prepared once
+  FastData fast;
 };
 
 [[nodiscard]] Object make_object(std::string id, Shape shape);

@@ -1,0 +1,213 @@
+// Exact parallel planes, convex polyhedron and box in rationals.
+#include <CGAL/Gmpq.h>
+#include <CGAL/QP_functions.h>
+#include <CGAL/QP_models.h>
+#include <mpfr.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "raycert/core/error.h"
+#include "raycert/exact/exact.h"
+#include "raycert/exact/rounding.h"
+
+namespace raycert::exact {
+namespace {
+
+using Q = CGAL::Gmpq;
+
+mpq_class mpq(const Q& q) { return mpq_class(q.mpq()); }
+double nearest(const Q& q) { return nearest_double(mpq(q)); }
+
+Q qdot(const Vec3d& a, const Vec3d& b) { return Q(a.x) * Q(b.x) + Q(a.y) * Q(b.y) + Q(a.z) * Q(b.z); }
+
+Vec3d unit_normal(const Vec3d& n) {
+  // n is a vector of doubles: its length in 256-bit MPFR, each quotient rounded
+  mpfr_t c, len, tmp;
+  mpfr_inits2(256, c, len, tmp, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_zero(len, 1);
+  for (int i = 0; i < 3; ++i) {
+    mpfr_set_d(tmp, n[i], MPFR_RNDN);
+    mpfr_sqr(tmp, tmp, MPFR_RNDN);
+    mpfr_add(len, len, tmp, MPFR_RNDN);
+  }
+  mpfr_sqrt(len, len, MPFR_RNDN);
+  Vec3d r;
+  for (int i = 0; i < 3; ++i) {
+    mpfr_set_d(c, n[i], MPFR_RNDN);
+    mpfr_div(c, c, len, MPFR_RNDN);
+    r[i] = mpfr_get_d(c, MPFR_RNDN);
+  }
+  mpfr_clears(c, len, tmp, static_cast<mpfr_ptr>(nullptr));
+  return r;
+}
+
+bool le_tmax(const Q& t, const Ray& r) { return std::isinf(r.tmax) || t <= Q(r.tmax); }
+
+ExactHit make_hit(const Q& t, const Ray& r, Query q, const Vec3d& normal) {
+  ExactHit e;
+  e.t = mpq(t);
+  e.hit.t = nearest(t);
+  e.hit.has = out::t;
+  if (q.wants(out::point)) {
+    for (int i = 0; i < 3; ++i) e.hit.point[i] = nearest(Q(r.origin[i]) + t * Q(r.dir[i]));
+    e.hit.has |= out::point;
+  }
+  if (q.wants(out::normal)) {
+    e.hit.normal = unit_normal(normal);
+    e.hit.has |= out::normal;
+  }
+  return e;
+}
+
+// The line's interval [E, X] in the polyhedron, with the faces that set it.
+struct Line {
+  bool empty = false;
+  std::optional<Q> E, X;
+  long kin = -1, kout = -1;
+  int nin = 0, nout = 0;  // how many faces reach E, X (more than one: an edge or vertex)
+  long on_face = -1;      // a face plane the line lies in
+};
+
+Line line_interval(const ConvexPolyhedron& s, const Ray& r) {
+  Line L;
+  for (std::size_t k = 0; k < s.planes.size(); ++k) {
+    const HalfSpace& h = s.planes[k];
+    const Q den = qdot(h.n, r.dir);
+    const Q num = qdot(h.n, r.origin) + Q(h.d);
+    if (CGAL::is_zero(den)) {
+      if (CGAL::is_positive(num)) { L.empty = true; return L; }
+      if (CGAL::is_zero(num) && L.on_face < 0) L.on_face = long(k);
+      continue;
+    }
+    const Q t = -num / den;
+    if (CGAL::is_negative(den)) {
+      if (!L.E || t > *L.E) { L.E = t; L.kin = long(k); L.nin = 1; }
+      else if (t == *L.E) ++L.nin;
+    } else {
+      if (!L.X || t < *L.X) { L.X = t; L.kout = long(k); L.nout = 1; }
+      else if (t == *L.X) ++L.nout;
+    }
+  }
+  if (L.E && L.X && *L.E > *L.X) L.empty = true;
+  return L;
+}
+
+}  // namespace
+
+std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const Ray& r, Query q, long* prim) {
+  const Q den = qdot(s.normal, r.dir);
+  const Q np0 = qdot(s.normal, r.origin);
+  if (CGAL::is_zero(den)) {
+    for (std::size_t i = 0; i < s.d.size(); ++i)
+      if (CGAL::is_zero(np0 + Q(s.d[i]))) {  // the ray lies in plane i
+        ExactHit e = make_hit(Q(r.tmin), r, q, s.normal);
+        e.hit.degenerate = true;
+        if (prim) *prim = long(i);
+        return e;
+      }
+    return std::nullopt;
+  }
+  std::optional<Q> best;
+  long bi = -1;
+  for (std::size_t i = 0; i < s.d.size(); ++i) {
+    const Q t = -(np0 + Q(s.d[i])) / den;
+    if (t < Q(r.tmin) || !le_tmax(t, r)) continue;
+    if (!best || t < *best) { best = t; bi = long(i); }
+  }
+  if (!best) return std::nullopt;
+  if (prim) *prim = bi;
+  return make_hit(*best, r, q, s.normal);
+}
+
+Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q) {
+  Crossings x;
+  const Q den = qdot(s.normal, r.dir);
+  const Q np0 = qdot(s.normal, r.origin);
+  if (CGAL::is_zero(den)) {
+    long p = -1;
+    if (auto h = intersect_exact(s, r, q, &p)) x.events.push_back({h->hit, EventKind::touch, p});
+    return x;
+  }
+  std::vector<std::pair<Q, long>> ts;
+  for (std::size_t i = 0; i < s.d.size(); ++i) {
+    const Q t = -(np0 + Q(s.d[i])) / den;
+    if (t >= Q(r.tmin) && le_tmax(t, r)) ts.emplace_back(t, long(i));
+  }
+  std::stable_sort(ts.begin(), ts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [t, i] : ts) x.events.push_back({make_hit(t, r, q, s.normal).hit, EventKind::cross, i});
+  return x;
+}
+
+std::optional<ExactHit> intersect_exact(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
+  const Line L = line_interval(s, r);
+  if (L.empty) return std::nullopt;
+  const Q tmin(r.tmin);
+  std::optional<Q> t;
+  long k = -1;
+  bool boundary = false, degenerate = false;
+  if (L.on_face >= 0) {
+    // the line lies in a face's plane: every point of [E, X] is on the boundary
+    t = L.E && *L.E > tmin ? *L.E : tmin;
+    if (L.X && *t > *L.X) return std::nullopt;
+    k = L.on_face;
+    degenerate = boundary = true;
+  } else if (L.E && *L.E >= tmin) {
+    t = *L.E;
+    k = L.kin;
+    boundary = L.nin > 1 || (L.X && *L.X == *L.E);
+  } else if (L.X && *L.X >= tmin) {
+    t = *L.X;  // from inside: the exit
+    k = L.kout;
+    boundary = L.nout > 1;
+  } else {
+    return std::nullopt;
+  }
+  if (!le_tmax(*t, r)) return std::nullopt;
+  if (prim) *prim = k;
+  ExactHit e = make_hit(*t, r, q, s.planes[std::size_t(k)].n);
+  e.hit.boundary = boundary;
+  e.hit.degenerate = degenerate;
+  return e;
+}
+
+Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q) {
+  Crossings x;
+  x.solid = true;
+  const Line L = line_interval(s, r);
+  if (L.empty) return x;
+  const Q tmin(r.tmin);
+  x.inside_at_tmin = (!L.E || *L.E <= tmin) && (!L.X || *L.X >= tmin);
+  if (L.on_face >= 0) {
+    long p = -1;
+    if (auto h = intersect_exact(s, r, q, &p)) x.events.push_back({h->hit, EventKind::touch, p});
+    return x;
+  }
+  auto in_range = [&](const Q& t) { return t >= tmin && le_tmax(t, r); };
+  if (L.E && L.X && *L.E == *L.X) {
+    if (in_range(*L.E)) x.events.push_back({make_hit(*L.E, r, q, s.planes[std::size_t(L.kin)].n).hit, EventKind::touch, L.kin});
+    return x;
+  }
+  if (L.E && in_range(*L.E)) x.events.push_back({make_hit(*L.E, r, q, s.planes[std::size_t(L.kin)].n).hit, EventKind::enter, L.kin});
+  if (L.X && in_range(*L.X)) x.events.push_back({make_hit(*L.X, r, q, s.planes[std::size_t(L.kout)].n).hit, EventKind::leave, L.kout});
+  return x;
+}
+
+std::optional<ExactHit> intersect_exact(const Box& s, const Ray& r, Query q, long* prim) {
+  return intersect_exact(s.planes, r, q, prim);
+}
+Crossings crossings(const Box& s, const Ray& r, Query q) { return crossings(s.planes, r, q); }
+
+void check_nonempty(const ConvexPolyhedron& s, const std::string& field) {
+  // feasibility of {x : n_k·x ≤ −d_k}, variables free
+  CGAL::Quadratic_program<Q> lp(CGAL::SMALLER, false, 0, false, 0);
+  for (std::size_t k = 0; k < s.planes.size(); ++k) {
+    for (int i = 0; i < 3; ++i) lp.set_a(i, int(k), Q(s.planes[k].n[i]));
+    lp.set_b(int(k), -Q(s.planes[k].d));
+  }
+  const auto sol = CGAL::solve_linear_program(lp, Q());
+  if (sol.is_infeasible()) throw InputError(field + ".planes", "the half-spaces have no common point: empty polyhedron");
+}
+
+}  // namespace raycert::exact

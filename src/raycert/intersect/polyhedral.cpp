@@ -1,0 +1,447 @@
+// robust and certified tiers of parallel planes, convex polyhedron and box.
+#include "raycert/intersect/polyhedral.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "raycert/intersect/certified_detail.h"
+#include "raycert/intersect/robust_detail.h"
+
+namespace raycert {
+using namespace detail;
+namespace {
+
+// N = −(n·P0 + d), D = n·p1 with n, d exact, both as compensated dot products.
+TBound half_space_t(const Vec3d& n, double d, const Ray& r, double& den_out) {
+  CompensatedDot num, den;
+  for (int i = 0; i < 3; ++i) {
+    num.add(n[i], r.origin[i]);
+    den.add(n[i], r.dir[i]);
+  }
+  num.add(d);
+  const double nv = num.value(), dv = den.value();
+  den_out = dv;
+  return finish(-nv, dv, num.bound(nv), den.bound(dv));
+}
+
+Hit robust_hit(const TBound& tb, const Vec3d& normal, const Ray& r, Query q) {
+  Hit h;
+  h.t = tb.t;
+  h.t_err = tb.err;
+  h.has = out::t;
+  if (q.wants(out::point)) robust_point(r, tb, h);
+  if (q.wants(out::normal)) { h.normal = normal; h.has |= out::normal; }
+  return h;
+}
+
+// robust clip: the seed's algorithm on t's with bounds (the bounds ride along).
+struct RClip {
+  TBound tin, tout;
+  long kin = -1, kout = -1;
+};
+
+std::optional<RClip> robust_clip(const ConvexPolyhedron& s, const Ray& r) {
+  RClip c{{r.tmin, 0}, {r.tmax, 0}};
+  for (std::size_t k = 0; k < s.planes.size(); ++k) {
+    double den;
+    const TBound tb = half_space_t(s.planes[k].n, s.planes[k].d, r, den);
+    if (den == 0) {
+      // exactly parallel: outside iff n·P0 + d > 0 (tb.t = ±inf or NaN carries the sign poorly)
+      CompensatedDot num;
+      for (int i = 0; i < 3; ++i) num.add(s.planes[k].n[i], r.origin[i]);
+      num.add(s.planes[k].d);
+      if (num.value() > 0) return std::nullopt;
+      continue;
+    }
+    if (den < 0) {
+      if (!(tb.t < c.tin.t)) { c.tin = tb; c.kin = long(k); }
+    } else if (!(c.tout.t < tb.t)) {
+      c.tout = tb;
+      c.kout = long(k);
+    }
+    if (c.tout.t < c.tin.t) return std::nullopt;
+  }
+  return c;
+}
+
+// ---------------------------------------------------------------------------------
+// certified: each half-space's t as a double-double interval.
+struct CFace {
+  B t;
+  int side;  // −1 entering, +1 leaving
+  long k;
+};
+
+// An enclosure [lo, hi] of a double-double value, rounded outwards.
+struct Span {
+  double lo, hi;
+};
+Span span(const B& t) {
+  const double w = (t.err + std::abs(t.v.lo)) * (1 + 0x1p-50);
+  return {std::nextafter(t.v.hi - w, -INFINITY), std::nextafter(t.v.hi + w, INFINITY)};
+}
+
+// The extreme (max of the entering faces, min of the leaving ones) as an enclosure, and
+// its rounding when every face that could be the extreme rounds to the same double.
+// `unique`: only one face can be the extreme (its t, point and normal are the answer).
+struct Extreme {
+  bool exists = false, decided = false, unique = false;
+  Span at{0, 0};
+  B t;  // the t of a face that can be the extreme (the extreme itself when unique)
+  double rounded = 0;
+  long k = -1;
+};
+
+Extreme extreme(const std::vector<CFace>& faces, int side) {
+  Extreme e;
+  const bool want_max = side < 0;
+  for (const CFace& f : faces) {
+    if (f.side != side) continue;
+    const Span sp = span(f.t);
+    if (!e.exists) {
+      e.at = sp;
+      e.t = f.t;
+      e.k = f.k;
+      e.exists = true;
+      continue;
+    }
+    if (want_max ? sp.lo > e.at.lo : sp.hi < e.at.hi) {
+      e.t = f.t;
+      e.k = f.k;
+    }
+    e.at = want_max ? Span{std::max(e.at.lo, sp.lo), std::max(e.at.hi, sp.hi)}
+                    : Span{std::min(e.at.lo, sp.lo), std::min(e.at.hi, sp.hi)};
+  }
+  if (!e.exists) return e;
+  int candidates = 0;
+  double r0 = 0;
+  for (const CFace& f : faces) {
+    if (f.side != side) continue;
+    const Span sp = span(f.t);
+    if (want_max ? sp.hi < e.at.lo : sp.lo > e.at.hi) continue;  // cannot be the extreme
+    double r;
+    if (!certified::decide_rounding(f.t, r)) return e;
+    if (candidates++ == 0) r0 = r;
+    else if (r != r0) return e;
+  }
+  e.decided = true;
+  e.unique = candidates == 1;
+  e.rounded = r0;
+  return e;
+}
+
+// Builds the faces; returns false when a parallel face is undecided or the ray lies in a
+// face plane (exact decides), sets `outside` when a parallel face excludes the ray.
+bool cfaces(const ConvexPolyhedron& s, const Ray& r, std::vector<CFace>& faces, bool& outside) {
+  outside = false;
+  if (!ray_in_range(r)) return false;
+  const BV o = bv(r.origin), d = bv(r.dir);
+  for (std::size_t k = 0; k < s.planes.size(); ++k) {
+    const HalfSpace& h = s.planes[k];
+    if (!vec_in_range(h.n) || !certified::in_certified_range(h.d)) return false;
+    const BV n = bv(h.n);
+    const B den = bdot(n, d);
+    const B num = bdot(n, o) + B::exact(h.d);
+    if (den.is_exact_zero()) {
+      const int sn = num.sign();
+      if (sn > 0) { outside = true; return true; }
+      if (sn < 0) continue;
+      return false;  // in the face plane, or undecided
+    }
+    const int sd = den.sign();
+    if (sd == 0) return false;
+    faces.push_back({-num / den, sd < 0 ? -1 : 1, long(k)});
+  }
+  return true;
+}
+
+Hit certified_hit(const Extreme& e, const ConvexPolyhedron& s, const Ray& r, Query q, bool& ok) {
+  Hit h;
+  ok = false;
+  h.t = e.rounded;
+  h.has = out::t;
+  if (q.wants(out::point)) {
+    if (!e.unique) return h;  // the point needs the one exact t
+    for (int i = 0; i < 3; ++i)
+      if (!certified::decide_rounding(B::exact(r.origin[i]) + e.t * r.dir[i], h.point[i])) return h;
+    h.has |= out::point;
+  }
+  if (q.wants(out::normal)) {
+    if (!e.unique) return h;  // an edge or a vertex: which face? exact decides
+    h.normal = s.unit_normals[std::size_t(e.k)];
+    h.has |= out::normal;
+  }
+  ok = true;
+  return h;
+}
+
+// The entry E and exit X as enclosures; nullopt when E ≤ X is undecided.
+struct CInterval {
+  Extreme in, out;
+  bool empty = false;
+};
+
+std::optional<CInterval> cinterval(const ConvexPolyhedron& s, const Ray& r) {
+  std::vector<CFace> faces;
+  bool outside = false;
+  if (!cfaces(s, r, faces, outside)) return std::nullopt;
+  CInterval c;
+  if (outside) {
+    c.empty = true;
+    return c;
+  }
+  c.in = extreme(faces, -1);
+  c.out = extreme(faces, +1);
+  if (c.in.exists && c.out.exists) {
+    if (c.in.at.lo > c.out.at.hi) c.empty = true;       // E > X: the line misses
+    else if (!(c.in.at.hi < c.out.at.lo)) return std::nullopt;  // E = X (an edge) or too close
+  }
+  return c;
+}
+
+// Where an extreme lies against a bound b: −1 below, +1 above, 0 undecided or equal.
+int side_of(const Extreme& e, double b) {
+  if (e.at.lo > b) return 1;
+  if (e.at.hi < b) return -1;
+  return 0;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------
+namespace robust {
+
+std::optional<Hit> intersect(const ParallelPlanes& s, const Ray& r, Query q, long* prim) {
+  CompensatedDot den, np0;
+  for (int i = 0; i < 3; ++i) {
+    den.add(s.normal[i], r.dir[i]);
+    np0.add(s.normal[i], r.origin[i]);
+  }
+  const double dv = den.value();
+  if (dv == 0) return std::nullopt;
+  const double ed = den.bound(dv);
+  std::optional<Hit> best;
+  for (std::size_t i = 0; i < s.d.size(); ++i) {
+    CompensatedDot num = np0;
+    num.add(s.d[i]);
+    const double nv = num.value();
+    const TBound tb = finish(-nv, dv, num.bound(nv), ed);
+    if (!robust_range(tb, r) || (best && !(tb.t < best->t))) continue;
+    best = robust_hit(tb, s.unit_normal, r, q);
+    if (prim) *prim = long(i);
+    if (q.mode == Mode::any) break;
+  }
+  return best;
+}
+
+Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q) {
+  Crossings x;
+  CompensatedDot den, np0;
+  for (int i = 0; i < 3; ++i) {
+    den.add(s.normal[i], r.dir[i]);
+    np0.add(s.normal[i], r.origin[i]);
+  }
+  const double dv = den.value();
+  if (dv == 0) return x;
+  for (std::size_t i = 0; i < s.d.size(); ++i) {
+    CompensatedDot num = np0;
+    num.add(s.d[i]);
+    const double nv = num.value();
+    const TBound tb = finish(-nv, dv, num.bound(nv), den.bound(dv));
+    if (robust_range(tb, r)) x.events.push_back({robust_hit(tb, s.unit_normal, r, q), EventKind::cross, long(i)});
+  }
+  std::stable_sort(x.events.begin(), x.events.end(), [](const Event& a, const Event& b) { return a.hit.t < b.hit.t; });
+  return x;
+}
+
+std::optional<Hit> intersect(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
+  const auto c = robust_clip(s, r);
+  if (!c) return std::nullopt;
+  const bool from_inside = c->kin < 0;
+  if (from_inside && c->kout < 0) return std::nullopt;
+  const TBound& tb = from_inside ? c->tout : c->tin;
+  const long k = from_inside ? c->kout : c->kin;
+  if (prim) *prim = k;
+  return robust_hit(tb, s.unit_normals[std::size_t(k)], r, q);
+}
+
+Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q) {
+  Crossings x;
+  x.solid = true;
+  const auto c = robust_clip(s, r);
+  if (!c) return x;
+  x.inside_at_tmin = c->kin < 0;
+  if (c->kin >= 0 && c->kout >= 0 && !(c->tin.t < c->tout.t)) {
+    x.events.push_back({robust_hit(c->tin, s.unit_normals[std::size_t(c->kin)], r, q), EventKind::touch, c->kin});
+    return x;
+  }
+  if (c->kin >= 0) x.events.push_back({robust_hit(c->tin, s.unit_normals[std::size_t(c->kin)], r, q), EventKind::enter, c->kin});
+  if (c->kout >= 0) x.events.push_back({robust_hit(c->tout, s.unit_normals[std::size_t(c->kout)], r, q), EventKind::leave, c->kout});
+  return x;
+}
+
+std::optional<Hit> intersect(const Box& s, const Ray& r, Query q, long* prim) { return intersect(s.planes, r, q, prim); }
+Crossings crossings(const Box& s, const Ray& r, Query q) { return crossings(s.planes, r, q); }
+
+}  // namespace robust
+
+// ---------------------------------------------------------------------------------
+namespace certified {
+
+namespace {
+struct CPlanes {
+  bool ok = false;
+  B den;
+  std::vector<B> t;
+};
+CPlanes cplanes(const ParallelPlanes& s, const Ray& r) {
+  CPlanes c;
+  if (!ray_in_range(r) || !vec_in_range(s.normal)) return c;
+  const BV n = bv(s.normal);
+  c.den = bdot(n, bv(r.dir));
+  if (c.den.sign() == 0) return c;  // parallel or nearly: exact decides (a ray in a plane)
+  const B np0 = bdot(n, bv(r.origin));
+  for (double d : s.d) {
+    if (!in_certified_range(d)) return c;
+    c.t.push_back(-(np0 + B::exact(d)) / c.den);
+  }
+  c.ok = true;
+  return c;
+}
+}  // namespace
+
+Filtered filter(const ParallelPlanes& s, const Ray& r, Query q, long* prim) {
+  Filtered f;
+  const CPlanes c = cplanes(s, r);
+  if (!c.ok) return f;
+  // the in-range t's; the least of them must be decided
+  std::vector<CFace> in;
+  for (std::size_t i = 0; i < c.t.size(); ++i) {
+    Conditions cond;
+    check_range(c.t[i], r, cond);
+    if (cond.failed) continue;
+    if (cond.undecided) return f;
+    in.push_back({c.t[i], +1, long(i)});
+  }
+  if (in.empty()) return {Verdict::miss, {}};
+  if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+  const Extreme e = extreme(in, +1);
+  if (!e.decided || (!e.unique && prim)) return f;
+  Hit& h = f.hit;
+  h.t = e.rounded;
+  h.has = out::t;
+  if (q.wants(out::point)) {
+    if (!e.unique) return f;
+    for (int i = 0; i < 3; ++i)
+      if (!decide_rounding(B::exact(r.origin[i]) + e.t * r.dir[i], h.point[i])) return f;
+    h.has |= out::point;
+  }
+  if (q.wants(out::normal)) { h.normal = s.unit_normal; h.has |= out::normal; }
+  if (prim) *prim = e.k;
+  f.verdict = Verdict::hit;
+  return f;
+}
+
+FilteredCrossings filter_crossings(const ParallelPlanes& s, const Ray& r, Query q) {
+  FilteredCrossings f;
+  const CPlanes c = cplanes(s, r);
+  if (!c.ok) return f;
+  std::vector<std::pair<B, long>> in;
+  for (std::size_t i = 0; i < c.t.size(); ++i) {
+    Conditions cond;
+    check_range(c.t[i], r, cond);
+    if (cond.failed) continue;
+    if (cond.undecided) return f;
+    in.emplace_back(c.t[i], long(i));
+  }
+  for (const auto& [t, i] : in) {
+    Event e;
+    e.prim = i;
+    if (!decide_rounding(t, e.hit.t)) return f;
+    e.hit.has = out::t;
+    if (q.wants(out::point)) {
+      for (int k = 0; k < 3; ++k)
+        if (!decide_rounding(B::exact(r.origin[k]) + t * r.dir[k], e.hit.point[k])) return f;
+      e.hit.has |= out::point;
+    }
+    if (q.wants(out::normal)) { e.hit.normal = s.unit_normal; e.hit.has |= out::normal; }
+    f.crossings.events.push_back(e);
+  }
+  // the order must be the exact one: equal doubles from different planes go to exact
+  std::stable_sort(f.crossings.events.begin(), f.crossings.events.end(),
+                   [](const Event& a, const Event& b) { return a.hit.t < b.hit.t; });
+  for (std::size_t i = 1; i < f.crossings.events.size(); ++i)
+    if (f.crossings.events[i].hit.t == f.crossings.events[i - 1].hit.t) return f;
+  f.decided = true;
+  return f;
+}
+
+Filtered filter(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
+  Filtered f;
+  const auto c = cinterval(s, r);
+  if (!c) return f;
+  if (c->empty) return {Verdict::miss, {}};
+  // the entry if at or after tmin, else the exit
+  const Extreme* pick = nullptr;
+  if (c->in.exists) {
+    const int s_in = side_of(c->in, r.tmin);
+    if (s_in == 0) return f;
+    if (s_in > 0) pick = &c->in;
+  }
+  if (!pick) {
+    if (!c->out.exists) return {Verdict::miss, {}};  // inside to the end of the ray
+    const int s_out = side_of(c->out, r.tmin);
+    if (s_out == 0) return f;
+    if (s_out < 0) return {Verdict::miss, {}};
+    pick = &c->out;
+  }
+  if (!std::isinf(r.tmax)) {
+    const int s_max = side_of(*pick, r.tmax);
+    if (s_max == 0) return f;
+    if (s_max > 0) return {Verdict::miss, {}};
+  }
+  if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+  if (!pick->decided || (prim && !pick->unique)) return f;
+  bool ok;
+  f.hit = certified_hit(*pick, s, r, q, ok);
+  if (!ok) return f;
+  if (prim) *prim = pick->k;
+  f.verdict = Verdict::hit;
+  return f;
+}
+
+FilteredCrossings filter_crossings(const ConvexPolyhedron& s, const Ray& r, Query q) {
+  FilteredCrossings f;
+  f.crossings.solid = true;
+  const auto c = cinterval(s, r);
+  if (!c) return f;
+  if (c->empty) {
+    f.decided = true;
+    return f;
+  }
+  // inside at tmin: E ≤ tmin ≤ X
+  const int e_tmin = c->in.exists ? side_of(c->in, r.tmin) : -1;
+  const int x_tmin = c->out.exists ? side_of(c->out, r.tmin) : 1;
+  if ((c->in.exists && e_tmin == 0) || (c->out.exists && x_tmin == 0)) return f;
+  f.crossings.inside_at_tmin = e_tmin < 0 && x_tmin > 0;
+  auto add = [&](const Extreme& e, EventKind kind) {
+    if (!std::isinf(r.tmax)) {
+      const int sm = side_of(e, r.tmax);
+      if (sm == 0) return false;
+      if (sm > 0) return true;
+    }
+    if (!e.decided || !e.unique) return false;
+    bool ok;
+    Event ev{certified_hit(e, s, r, q, ok), kind, e.k};
+    if (!ok) return false;
+    f.crossings.events.push_back(ev);
+    return true;
+  };
+  if (c->in.exists && e_tmin > 0 && !add(c->in, EventKind::enter)) return f;
+  if (c->out.exists && x_tmin > 0 && !add(c->out, EventKind::leave)) return f;
+  f.decided = true;
+  return f;
+}
+
+}  // namespace certified
+}  // namespace raycert

@@ -8,6 +8,7 @@
 #include "raycert/core/counting.h"
 #include "raycert/intersect/parallelogram.h"
 #include "raycert/intersect/plane.h"
+#include "raycert/intersect/polyhedral.h"
 #include "raycert/intersect/triangle.h"
 
 namespace raycert {
@@ -81,6 +82,51 @@ TEST(OperationCounts, Triangle) {
   op_counts = {};
   EXPECT_FALSE(fast::intersect_triangle(flat, fast::convert<C>(Ray{{0.1, 0.2, 5}, {1, 1, 0}}), Query{}));
   expect_counts({2, 3, 0, 1, 0}, "parallel ray rejected: 2± 3*");
+}
+
+// Parallel planes (SEED-NOTES §6): the first plane 5± 6* 1/, each further plane 1± 1/.
+// Precomputed: nothing beyond the given n and d_i. Comparisons: the parallel test, and
+// one per further plane to keep the least t.
+TEST(OperationCounts, ParallelPlanes) {
+  const auto pp = fast::prepare<C>(make_parallel_planes({0.3, 0.5, 0.7}, {-1.1, -2.5, -3.25}));
+  const auto ray = fast::convert<C>(Ray{{0.1, 0.2, -5}, {0.01, -0.02, 1}});
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect(pp, ray, Query{}));
+  expect_counts({5 + 1 + 1, 6, 1 + 1 + 1, 1 + 2, 3 * 2}, "three planes: 5± 6* 1/ + 2 × (1± 1/)");
+  op_counts = {};
+  EXPECT_FALSE(fast::intersect(pp, fast::convert<C>(Ray{{0.1, 0.2, -5}, {0.7, 0, -0.3}}), Query{}));
+  expect_counts({2, 3, 0, 1, 0}, "parallel ray rejected: 2± 3*");
+}
+
+// Convex polyhedron (§7): one ray–plane intersection per half-space, 5± 6* 1/ each, and
+// four comparisons (parallel?, entering?, against tin or tout, tin > tout?).
+TEST(OperationCounts, ConvexPolyhedronAndEarlyExit) {
+  std::vector<HalfSpace> planes;
+  for (int i = 0; i < 3; ++i)
+    for (int s : {1, -1}) {
+      Vec3d n{0, 0, 0};
+      n[i] = s;
+      planes.push_back({n, -1});
+    }
+  for (int k = 0; k < 8; ++k) planes.push_back({{k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0}, -2.5});
+  const auto poly = fast::prepare<C>(make_convex_polyhedron(planes));
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect(poly, fast::convert<C>(Ray{{0.1, 0.2, -5}, {0.01, -0.02, 1}}), Query{}));
+  expect_counts({5 * 14, 6 * 14, 14, 4 * 14, 0}, "a hit visits all 14 half-spaces");
+  op_counts = {};
+  // misses: x ≤ 1 clips the interval to [tmin, 0.5) and −x ≤ 1 entering... the second
+  // half-space already leaves tin > tout
+  EXPECT_FALSE(fast::intersect(poly, fast::convert<C>(Ray{{5, 0, 0}, {1, 0.01, 0}}), Query{}));
+  EXPECT_LT(op_counts.div, 14) << "early exit as soon as tin > tout";
+  EXPECT_EQ(op_counts.add, 5 * op_counts.div);
+}
+
+// Box: three slab pairs sharing 1/p1_i: 2± 2* 1/ per axis.
+TEST(OperationCounts, Box) {
+  const auto box = fast::prepare<C>(make_box({-1, -1, -1}, {1, 2, 3}));
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect(box, fast::convert<C>(Ray{{0.1, 0.2, -5}, {0.01, -0.02, 1}}), Query{}));
+  expect_counts({6, 6, 3, 15, 0}, "6± 6* 3/ and 5 comparisons per axis");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include <gmpxx.h>
 
+#include <array>
 #include <optional>
 
 #include "raycert/core/query.h"
@@ -21,7 +22,20 @@ namespace raycert::exact {
 struct ExactHit {
   Hit hit;      // rounded outputs
   mpq_class t;  // the exact parameter
+  // the shape's exact (not unit) normal in the space of the ray it was given, filled
+  // when the normal is asked for; a transform maps it back to world space by (M⁻¹)ᵀ
+  std::array<mpq_class, 3> normal_exact;
 };
+
+// A ray with rational data: a world ray mapped into an object's space by the exact
+// inverse of its transform. tmax empty means +∞. Every exact intersector takes one; the
+// overloads on Ray convert (every double is the rational it denotes).
+struct ExactRay {
+  std::array<mpq_class, 3> origin, dir;
+  mpq_class tmin;
+  std::optional<mpq_class> tmax;
+};
+[[nodiscard]] ExactRay exact_ray(const Ray& r);
 
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Plane& s, const Ray& r, Query q);
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Triangle& s, const Ray& r, Query q);

@@ -1,4 +1,5 @@
 #include "raycert/exact/rounding.h"
+#include "raycert/exact/exact.h"
 
 #include <mpfr.h>
 
@@ -100,4 +101,17 @@ float nearest_float(const mpq_class& q) { return round_rational<float>(q, binary
 double nearest_double(const Enclose& e, const CompareTo& c) { return round_enclosed<double>(e, c, binary64); }
 float nearest_float(const Enclose& e, const CompareTo& c) { return round_enclosed<float>(e, c, binary32); }
 
+}  // namespace raycert::exact
+
+namespace raycert::exact {
+ExactRay exact_ray(const Ray& r) {
+  ExactRay e;
+  for (int i = 0; i < 3; ++i) {
+    e.origin[std::size_t(i)] = mpq_class(r.origin[i]);
+    e.dir[std::size_t(i)] = mpq_class(r.dir[i]);
+  }
+  e.tmin = mpq_class(r.tmin);
+  if (!std::isinf(r.tmax)) e.tmax = mpq_class(r.tmax);
+  return e;
+}
 }  // namespace raycert::exact

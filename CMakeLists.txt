@@ -90,7 +90,7 @@ endif()
 install(TARGETS raycert raycert_exact EXPORT raycertTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY src/raycert exact/raycert DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.h")
+        FILES_MATCHING PATTERN "*.h" PATTERN "*_impl.h" EXCLUDE)
 install(EXPORT raycertTargets NAMESPACE raycert:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raycert)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/raycertConfig.cmake.in

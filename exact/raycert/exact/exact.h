@@ -53,6 +53,21 @@ struct ExactRay {
 [[nodiscard]] Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q);
 [[nodiscard]] Crossings crossings(const Box& s, const Ray& r, Query q);
 
+// The same on a rational ray (a world ray mapped into a transformed object's space).
+// Points are on the given ray; crossings' points too.
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Plane& s, const ExactRay& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Triangle& s, const ExactRay& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Parallelogram& s, const ExactRay& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const ExactRay& r, Query q,
+                                                      long* prim = nullptr);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const ConvexPolyhedron& s, const ExactRay& r, Query q,
+                                                      long* prim = nullptr);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Box& s, const ExactRay& r, Query q,
+                                                      long* prim = nullptr);
+[[nodiscard]] Crossings crossings(const ParallelPlanes& s, const ExactRay& r, Query q);
+[[nodiscard]] Crossings crossings(const ConvexPolyhedron& s, const ExactRay& r, Query q);
+[[nodiscard]] Crossings crossings(const Box& s, const ExactRay& r, Query q);
+
 // Throws InputError naming `field` when the half-spaces have no common point (an exact
 // linear program, CGAL's QP solver on rationals).
 void check_nonempty(const ConvexPolyhedron& s, const std::string& field = "convex_polyhedron");

@@ -9,19 +9,21 @@
 #include <optional>
 
 #include "raycert/exact/exact.h"
+#include "raycert/exact/qray_impl.h"
 #include "raycert/exact/rounding.h"
 
 namespace raycert::exact {
 namespace {
 
-using Q = CGAL::Gmpq;
+using detail::Q;
+using detail::QRay;
+using detail::mpq;
 using K = CGAL::Simple_cartesian<Q>;
 using P3 = K::Point_3;
 using V3 = K::Vector_3;
 
 V3 vec(const Vec3d& a) { return {Q(a.x), Q(a.y), Q(a.z)}; }
 P3 pt(const Vec3d& a) { return {Q(a.x), Q(a.y), Q(a.z)}; }
-mpq_class mpq(const Q& q) { return mpq_class(q.mpq()); }
 double nearest(const Q& q) { return nearest_double(mpq(q)); }
 
 // The unit vector n/|n| through 256-bit MPFR, each component rounded to nearest.
@@ -68,36 +70,41 @@ struct Interval {  // [lo, hi] ⊂ ℝ, hi possibly +∞
   }
 };
 
-Interval ray_interval(const Ray& r) {
+V3 vec(const std::array<Q, 3>& a) { return {a[0], a[1], a[2]}; }
+P3 pt(const std::array<Q, 3>& a) { return {a[0], a[1], a[2]}; }
+void set_normal(ExactHit& e, const V3& n) {
+  e.hit.normal = unit_normal(n);
+  for (int i = 0; i < 3; ++i) e.normal_exact[std::size_t(i)] = mpq(n[i]);
+  e.hit.has |= out::normal;
+}
+
+Interval ray_interval(const QRay& r) {
   Interval iv;
-  iv.lo = Q(r.tmin);
-  iv.hi_inf = std::isinf(r.tmax);
-  if (!iv.hi_inf) iv.hi = Q(r.tmax);
+  iv.lo = r.tmin;
+  iv.hi_inf = !r.tmax;
+  if (r.tmax) iv.hi = *r.tmax;
   return iv;
 }
 
-void fill(const Ray& r, Query q, const Q& t, ExactHit& e) {
+void fill(const QRay& r, Query q, const Q& t, ExactHit& e) {
   Hit& h = e.hit;
   e.t = mpq(t);
   h.t = nearest(t);
   h.has = out::t;
   if (q.wants(out::point)) {
-    for (int i = 0; i < 3; ++i) h.point[i] = nearest(Q(r.origin[i]) + t * Q(r.dir[i]));
+    for (std::size_t i = 0; i < 3; ++i) h.point[int(i)] = nearest(r.o[i] + t * r.d[i]);
     h.has |= out::point;
   }
 }
 
-bool in_range(const Q& t, const Ray& r) {
-  return t >= Q(r.tmin) && (std::isinf(r.tmax) || t <= Q(r.tmax));
-}
 
 template <bool IsTriangle>
-std::optional<ExactHit> patch(const PlanarPatch& s, const Ray& r, Query q) {
+std::optional<ExactHit> patch(const PlanarPatch& s, const QRay& r, Query q) {
   const P3 v0 = pt(s.v0);
   const V3 e1 = IsTriangle ? pt(s.v1) - v0 : vec(s.e1);
   const V3 e2 = IsTriangle ? pt(s.v2) - v0 : vec(s.e2);
-  const V3 d = vec(r.dir);
-  const V3 sv = pt(r.origin) - v0;
+  const V3 d = vec(r.d);
+  const V3 sv = pt(r.o) - v0;
   const V3 p = CGAL::cross_product(d, e2);
   const Q det = e1 * p;
   ExactHit e;
@@ -111,7 +118,7 @@ std::optional<ExactHit> patch(const PlanarPatch& s, const Ray& r, Query q) {
     const Q w = IsTriangle ? Q(1) - u - v : Q(0);
     if (CGAL::is_negative(u) || CGAL::is_negative(v)) return std::nullopt;
     if (IsTriangle ? CGAL::is_negative(w) : (u > Q(1) || v > Q(1))) return std::nullopt;
-    if (!in_range(t, r)) return std::nullopt;
+    if (!r.in_range(t)) return std::nullopt;
     e.hit.boundary = CGAL::is_zero(u) || CGAL::is_zero(v) ||
                      (IsTriangle ? CGAL::is_zero(w) : (u == Q(1) || v == Q(1)));
   } else {
@@ -139,10 +146,7 @@ std::optional<ExactHit> patch(const PlanarPatch& s, const Ray& r, Query q) {
     e.hit.boundary = true;
   }
   fill(r, q, t, e);
-  if (q.wants(out::normal)) {
-    e.hit.normal = unit_normal(CGAL::cross_product(e1, e2));
-    e.hit.has |= out::normal;
-  }
+  if (q.wants(out::normal)) set_normal(e, CGAL::cross_product(e1, e2));
   if (q.wants(out::uv)) {
     e.hit.u = nearest(u);
     e.hit.v = nearest(v);
@@ -151,33 +155,28 @@ std::optional<ExactHit> patch(const PlanarPatch& s, const Ray& r, Query q) {
   return e;
 }
 
-}  // namespace
-
-std::optional<ExactHit> intersect_exact(const Plane& s, const Ray& r, Query q) {
+std::optional<ExactHit> plane(const Plane& s, const QRay& r, Query q) {
   const V3 n = vec(s.normal);
-  const V3 o = vec(r.origin);
-  const Q den = n * vec(r.dir);
+  const V3 o = vec(r.o);
+  const Q den = n * vec(r.d);
   const Q num = -(n * o + Q(s.d));
   ExactHit e;
   Q t;
   if (CGAL::is_zero(den)) {
     if (!CGAL::is_zero(num)) return std::nullopt;
-    t = Q(r.tmin);  // the ray lies in the plane
+    t = r.tmin;  // the ray lies in the plane
     e.hit.degenerate = true;
   } else {
     t = num / den;
-    if (!in_range(t, r)) return std::nullopt;
+    if (!r.in_range(t)) return std::nullopt;
   }
   fill(r, q, t, e);
-  if (q.wants(out::normal)) {
-    e.hit.normal = unit_normal(n);
-    e.hit.has |= out::normal;
-  }
+  if (q.wants(out::normal)) set_normal(e, n);
   if (q.wants(out::uv) && s.frame) {
     // the projected 2×2 system (seed §2) solved exactly by Cramer's rule
     const int px = s.proj_x, py = s.proj_y;
-    const Q dx = Q(r.origin[px]) + t * Q(r.dir[px]) - Q(s.frame->origin[px]);
-    const Q dy = Q(r.origin[py]) + t * Q(r.dir[py]) - Q(s.frame->origin[py]);
+    const Q dx = r.o[std::size_t(px)] + t * r.d[std::size_t(px)] - Q(s.frame->origin[px]);
+    const Q dy = r.o[std::size_t(py)] + t * r.d[std::size_t(py)] - Q(s.frame->origin[py]);
     const Q ux(s.frame->u[px]), uy(s.frame->u[py]), vx(s.frame->v[px]), vy(s.frame->v[py]);
     const Q det = ux * vy - vx * uy;
     e.hit.u = nearest((dx * vy - dy * vx) / det);
@@ -187,9 +186,23 @@ std::optional<ExactHit> intersect_exact(const Plane& s, const Ray& r, Query q) {
   return e;
 }
 
-std::optional<ExactHit> intersect_exact(const Triangle& s, const Ray& r, Query q) { return patch<true>(s, r, q); }
+}  // namespace
+
+std::optional<ExactHit> intersect_exact(const Plane& s, const Ray& r, Query q) { return plane(s, detail::qray(r), q); }
+std::optional<ExactHit> intersect_exact(const Triangle& s, const Ray& r, Query q) {
+  return patch<true>(s, detail::qray(r), q);
+}
 std::optional<ExactHit> intersect_exact(const Parallelogram& s, const Ray& r, Query q) {
-  return patch<false>(s, r, q);
+  return patch<false>(s, detail::qray(r), q);
+}
+std::optional<ExactHit> intersect_exact(const Plane& s, const ExactRay& r, Query q) {
+  return plane(s, detail::qray(r), q);
+}
+std::optional<ExactHit> intersect_exact(const Triangle& s, const ExactRay& r, Query q) {
+  return patch<true>(s, detail::qray(r), q);
+}
+std::optional<ExactHit> intersect_exact(const Parallelogram& s, const ExactRay& r, Query q) {
+  return patch<false>(s, detail::qray(r), q);
 }
 
 bool cgal_ray_meets_triangle(const Triangle& s, const Ray& r) {

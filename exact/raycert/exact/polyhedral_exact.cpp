@@ -10,17 +10,18 @@
 
 #include "raycert/core/error.h"
 #include "raycert/exact/exact.h"
+#include "raycert/exact/qray_impl.h"
 #include "raycert/exact/rounding.h"
 
 namespace raycert::exact {
 namespace {
 
-using Q = CGAL::Gmpq;
-
-mpq_class mpq(const Q& q) { return mpq_class(q.mpq()); }
+using detail::Q;
+using detail::QRay;
+using detail::mpq;
 double nearest(const Q& q) { return nearest_double(mpq(q)); }
 
-Q qdot(const Vec3d& a, const Vec3d& b) { return Q(a.x) * Q(b.x) + Q(a.y) * Q(b.y) + Q(a.z) * Q(b.z); }
+Q qdot(const Vec3d& a, const std::array<Q, 3>& b) { return Q(a.x) * b[0] + Q(a.y) * b[1] + Q(a.z) * b[2]; }
 
 Vec3d unit_normal(const Vec3d& n) {
   // n is a vector of doubles: its length in 256-bit MPFR, each quotient rounded
@@ -43,19 +44,20 @@ Vec3d unit_normal(const Vec3d& n) {
   return r;
 }
 
-bool le_tmax(const Q& t, const Ray& r) { return std::isinf(r.tmax) || t <= Q(r.tmax); }
+bool le_tmax(const Q& t, const QRay& r) { return r.le_tmax(t); }
 
-ExactHit make_hit(const Q& t, const Ray& r, Query q, const Vec3d& normal) {
+ExactHit make_hit(const Q& t, const QRay& r, Query q, const Vec3d& normal) {
   ExactHit e;
   e.t = mpq(t);
   e.hit.t = nearest(t);
   e.hit.has = out::t;
   if (q.wants(out::point)) {
-    for (int i = 0; i < 3; ++i) e.hit.point[i] = nearest(Q(r.origin[i]) + t * Q(r.dir[i]));
+    for (std::size_t i = 0; i < 3; ++i) e.hit.point[int(i)] = nearest(r.o[i] + t * r.d[i]);
     e.hit.has |= out::point;
   }
   if (q.wants(out::normal)) {
     e.hit.normal = unit_normal(normal);
+    for (int i = 0; i < 3; ++i) e.normal_exact[std::size_t(i)] = mpq_class(normal[i]);
     e.hit.has |= out::normal;
   }
   return e;
@@ -70,12 +72,12 @@ struct Line {
   long on_face = -1;      // a face plane the line lies in
 };
 
-Line line_interval(const ConvexPolyhedron& s, const Ray& r) {
+Line line_interval(const ConvexPolyhedron& s, const QRay& r) {
   Line L;
   for (std::size_t k = 0; k < s.planes.size(); ++k) {
     const HalfSpace& h = s.planes[k];
-    const Q den = qdot(h.n, r.dir);
-    const Q num = qdot(h.n, r.origin) + Q(h.d);
+    const Q den = qdot(h.n, r.d);
+    const Q num = qdot(h.n, r.o) + Q(h.d);
     if (CGAL::is_zero(den)) {
       if (CGAL::is_positive(num)) { L.empty = true; return L; }
       if (CGAL::is_zero(num) && L.on_face < 0) L.on_face = long(k);
@@ -94,15 +96,13 @@ Line line_interval(const ConvexPolyhedron& s, const Ray& r) {
   return L;
 }
 
-}  // namespace
-
-std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const Ray& r, Query q, long* prim) {
-  const Q den = qdot(s.normal, r.dir);
-  const Q np0 = qdot(s.normal, r.origin);
+std::optional<ExactHit> planes_hit(const ParallelPlanes& s, const QRay& r, Query q, long* prim) {
+  const Q den = qdot(s.normal, r.d);
+  const Q np0 = qdot(s.normal, r.o);
   if (CGAL::is_zero(den)) {
     for (std::size_t i = 0; i < s.d.size(); ++i)
       if (CGAL::is_zero(np0 + Q(s.d[i]))) {  // the ray lies in plane i
-        ExactHit e = make_hit(Q(r.tmin), r, q, s.normal);
+        ExactHit e = make_hit(r.tmin, r, q, s.normal);
         e.hit.degenerate = true;
         if (prim) *prim = long(i);
         return e;
@@ -113,7 +113,7 @@ std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const Ray& r, Q
   long bi = -1;
   for (std::size_t i = 0; i < s.d.size(); ++i) {
     const Q t = -(np0 + Q(s.d[i])) / den;
-    if (t < Q(r.tmin) || !le_tmax(t, r)) continue;
+    if (!r.in_range(t)) continue;
     if (!best || t < *best) { best = t; bi = long(i); }
   }
   if (!best) return std::nullopt;
@@ -121,29 +121,29 @@ std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const Ray& r, Q
   return make_hit(*best, r, q, s.normal);
 }
 
-Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q) {
+Crossings planes_crossings(const ParallelPlanes& s, const QRay& r, Query q) {
   Crossings x;
-  const Q den = qdot(s.normal, r.dir);
-  const Q np0 = qdot(s.normal, r.origin);
+  const Q den = qdot(s.normal, r.d);
+  const Q np0 = qdot(s.normal, r.o);
   if (CGAL::is_zero(den)) {
     long p = -1;
-    if (auto h = intersect_exact(s, r, q, &p)) x.events.push_back({h->hit, EventKind::touch, p});
+    if (auto h = planes_hit(s, r, q, &p)) x.events.push_back({h->hit, EventKind::touch, p});
     return x;
   }
   std::vector<std::pair<Q, long>> ts;
   for (std::size_t i = 0; i < s.d.size(); ++i) {
     const Q t = -(np0 + Q(s.d[i])) / den;
-    if (t >= Q(r.tmin) && le_tmax(t, r)) ts.emplace_back(t, long(i));
+    if (r.in_range(t)) ts.emplace_back(t, long(i));
   }
   std::stable_sort(ts.begin(), ts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [t, i] : ts) x.events.push_back({make_hit(t, r, q, s.normal).hit, EventKind::cross, i});
   return x;
 }
 
-std::optional<ExactHit> intersect_exact(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
+std::optional<ExactHit> poly_hit(const ConvexPolyhedron& s, const QRay& r, Query q, long* prim) {
   const Line L = line_interval(s, r);
   if (L.empty) return std::nullopt;
-  const Q tmin(r.tmin);
+  const Q& tmin = r.tmin;
   std::optional<Q> t;
   long k = -1;
   bool boundary = false, degenerate = false;
@@ -172,16 +172,16 @@ std::optional<ExactHit> intersect_exact(const ConvexPolyhedron& s, const Ray& r,
   return e;
 }
 
-Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q) {
+Crossings poly_crossings(const ConvexPolyhedron& s, const QRay& r, Query q) {
   Crossings x;
   x.solid = true;
   const Line L = line_interval(s, r);
   if (L.empty) return x;
-  const Q tmin(r.tmin);
+  const Q& tmin = r.tmin;
   x.inside_at_tmin = (!L.E || *L.E <= tmin) && (!L.X || *L.X >= tmin);
   if (L.on_face >= 0) {
     long p = -1;
-    if (auto h = intersect_exact(s, r, q, &p)) x.events.push_back({h->hit, EventKind::touch, p});
+    if (auto h = poly_hit(s, r, q, &p)) x.events.push_back({h->hit, EventKind::touch, p});
     return x;
   }
   auto in_range = [&](const Q& t) { return t >= tmin && le_tmax(t, r); };
@@ -194,10 +194,33 @@ Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q) {
   return x;
 }
 
-std::optional<ExactHit> intersect_exact(const Box& s, const Ray& r, Query q, long* prim) {
-  return intersect_exact(s.planes, r, q, prim);
+}  // namespace
+
+using detail::qray;
+std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const Ray& r, Query q, long* prim) {
+  return planes_hit(s, qray(r), q, prim);
 }
-Crossings crossings(const Box& s, const Ray& r, Query q) { return crossings(s.planes, r, q); }
+std::optional<ExactHit> intersect_exact(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
+  return poly_hit(s, qray(r), q, prim);
+}
+std::optional<ExactHit> intersect_exact(const Box& s, const Ray& r, Query q, long* prim) {
+  return poly_hit(s.planes, qray(r), q, prim);
+}
+std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const ExactRay& r, Query q, long* prim) {
+  return planes_hit(s, qray(r), q, prim);
+}
+std::optional<ExactHit> intersect_exact(const ConvexPolyhedron& s, const ExactRay& r, Query q, long* prim) {
+  return poly_hit(s, qray(r), q, prim);
+}
+std::optional<ExactHit> intersect_exact(const Box& s, const ExactRay& r, Query q, long* prim) {
+  return poly_hit(s.planes, qray(r), q, prim);
+}
+Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q) { return planes_crossings(s, qray(r), q); }
+Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q) { return poly_crossings(s, qray(r), q); }
+Crossings crossings(const Box& s, const Ray& r, Query q) { return poly_crossings(s.planes, qray(r), q); }
+Crossings crossings(const ParallelPlanes& s, const ExactRay& r, Query q) { return planes_crossings(s, qray(r), q); }
+Crossings crossings(const ConvexPolyhedron& s, const ExactRay& r, Query q) { return poly_crossings(s, qray(r), q); }
+Crossings crossings(const Box& s, const ExactRay& r, Query q) { return poly_crossings(s.planes, qray(r), q); }
 
 void check_nonempty(const ConvexPolyhedron& s, const std::string& field) {
   // feasibility of {x : n_k·x ≤ −d_k}, variables free

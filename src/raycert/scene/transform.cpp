@@ -1,0 +1,87 @@
+#include "raycert/scene/transform.h"
+
+#include <cmath>
+
+#include "raycert/core/dd.h"
+#include "raycert/core/error.h"
+#include "raycert/core/expansion.h"
+
+namespace raycert {
+namespace {
+
+// Exact sign of the 3×3 determinant of doubles: the six triple products, each an exact
+// expansion of four doubles (two_prod of a two_prod), summed exactly.
+int exact_sign_det3(const Transform& t) {
+  double terms[24];
+  int n = 0;
+  auto add = [&](double x, double y, double z, double s) {
+    const DD p = two_prod(x, y);
+    const DD a = two_prod(p.hi, z), b = two_prod(p.lo, z);
+    terms[n++] = s * a.hi;
+    terms[n++] = s * a.lo;
+    terms[n++] = s * b.hi;
+    terms[n++] = s * b.lo;
+  };
+  add(t.a(0, 0), t.a(1, 1), t.a(2, 2), 1);
+  add(t.a(0, 1), t.a(1, 2), t.a(2, 0), 1);
+  add(t.a(0, 2), t.a(1, 0), t.a(2, 1), 1);
+  add(t.a(0, 2), t.a(1, 1), t.a(2, 0), -1);
+  add(t.a(0, 0), t.a(1, 2), t.a(2, 1), -1);
+  add(t.a(0, 1), t.a(1, 0), t.a(2, 2), -1);
+  return exact_sign_of_sum(terms, terms + n);
+}
+
+}  // namespace
+
+Transform make_transform(const std::array<double, 16>& m, const std::string& field) {
+  Transform t;
+  t.m = m;
+  for (std::size_t k = 0; k < 16; ++k)
+    if (!std::isfinite(m[k])) throw InputError(field + "[" + std::to_string(k) + "]", "not finite");
+  for (std::size_t k = 12; k < 16; ++k)
+    if (m[k] != (k == 15 ? 1.0 : 0.0))
+      throw InputError(field + "[" + std::to_string(k) + "]",
+                       "the last row of an affine transform must be 0 0 0 1");
+  if (exact_sign_det3(t) == 0) throw InputError(field, "singular matrix (its 3×3 part has determinant 0)");
+  // M⁻¹ = adj(A)/det(A) for the 3×3 part A; translation −M⁻¹·b. Cofactors in long double.
+  using L = long double;
+  L c[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      c[i][j] = L(t.a(i1, j1)) * t.a(i2, j2) - L(t.a(i1, j2)) * t.a(i2, j1);
+    }
+  const L det = L(t.a(0, 0)) * c[0][0] + L(t.a(0, 1)) * c[0][1] + L(t.a(0, 2)) * c[0][2];
+  L inv[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) inv[i][j] = c[j][i] / det;  // adj = Cᵀ
+  for (int i = 0; i < 3; ++i) {
+    L tr = 0;
+    for (int j = 0; j < 3; ++j) {
+      t.inv[std::size_t(4 * i + j)] = double(inv[i][j]);
+      tr -= inv[i][j] * t.a(j, 3);
+    }
+    t.inv[std::size_t(4 * i + 3)] = double(tr);
+  }
+  if (!std::isfinite(t.inv[0] + t.inv[5] + t.inv[10]))
+    throw InputError(field, "the inverse is not representable in doubles");
+  return t;
+}
+
+Ray to_object(const Transform& t, const Ray& r) {
+  Ray o = r;
+  for (int i = 0; i < 3; ++i) {
+    o.origin[i] = t.ai(i, 0) * r.origin.x + t.ai(i, 1) * r.origin.y + t.ai(i, 2) * r.origin.z + t.ai(i, 3);
+    o.dir[i] = t.ai(i, 0) * r.dir.x + t.ai(i, 1) * r.dir.y + t.ai(i, 2) * r.dir.z;
+  }
+  return o;
+}
+
+Vec3d normal_to_world(const Transform& t, const Vec3d& n) {
+  Vec3d w;
+  for (int i = 0; i < 3; ++i) w[i] = t.ai(0, i) * n.x + t.ai(1, i) * n.y + t.ai(2, i) * n.z;  // (M⁻¹)ᵀ n
+  const double len = std::sqrt(dot(w, w));
+  return (1 / len) * w;
+}
+
+}  // namespace raycert

@@ -1,0 +1,33 @@
+// An object's affine transform (SEED-NOTES §18, §20): M maps object space to world space,
+// given as a 4×4 row-major matrix whose last row is 0 0 0 1. The ray is mapped into object
+// space by M⁻¹ without renormalising the direction, so t means the same in both spaces;
+// points are taken on the world ray from t; normals go back by (M⁻¹)ᵀ.
+// The fast and robust tiers use M⁻¹ rounded to doubles (from the adjugate over the
+// determinant); the exact tier inverts M exactly in rationals.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "raycert/core/ray.h"
+
+namespace raycert {
+
+struct Transform {
+  std::array<double, 16> m{};   // as given, row-major, object → world
+  std::array<double, 12> inv{};  // rows 0–2 of M⁻¹, rounded (world → object)
+  [[nodiscard]] double a(int i, int j) const { return m[std::size_t(4 * i + j)]; }
+  [[nodiscard]] double ai(int i, int j) const { return inv[std::size_t(4 * i + j)]; }
+};
+
+// Throws InputError naming `field` (and the entry, e.g. "transform[14]") on a non-finite
+// entry, a last row other than 0 0 0 1, or a singular 3×3 part (decided exactly).
+[[nodiscard]] Transform make_transform(const std::array<double, 16>& m, const std::string& field = "transform");
+
+// The world ray in object space, in doubles: origin M⁻¹·P0, direction M⁻¹₃·p1, same [tmin, tmax].
+[[nodiscard]] Ray to_object(const Transform& t, const Ray& r);
+
+// A normal back to world space: (M⁻¹)ᵀ·n, normalised.
+[[nodiscard]] Vec3d normal_to_world(const Transform& t, const Vec3d& n);
+
+}  // namespace raycert

@@ -41,6 +41,7 @@ add_library(raycert STATIC
   src/raycert/intersect/polyhedral.cpp
   src/raycert/shapes/polyhedral.cpp
   src/raycert/scene/shape.cpp
+  src/raycert/scene/transform.cpp
   src/raycert/scene/scene_io.cpp)
 add_library(raycert::raycert ALIAS raycert)
 target_include_directories(raycert PUBLIC
@@ -54,6 +55,7 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/rounding.cpp
   exact/raycert/exact/planar_exact.cpp
   exact/raycert/exact/polyhedral_exact.cpp
+  exact/raycert/exact/transform_exact.cpp
   exact/raycert/exact/certified.cpp
   exact/raycert/exact/trace.cpp)
 add_library(raycert::exact ALIAS raycert_exact)

@@ -19,6 +19,7 @@
 
 #include "demo.h"
 #include "raycert/core/error.h"
+#include "raycert/exact/exact.h"
 #include "raycert/exact/trace.h"
 #include "raycert/scene/scene_io.h"
 
@@ -47,7 +48,10 @@ int run_trace(const TraceOptions& opt) {
     throw raycert::InputError("--outputs", "mode all writes events (ray,k,t,object,prim,kind): only 't' applies");
 
   std::ifstream scene_file = open_input(opt.scene);
-  const raycert::Scene scene = raycert::read_scene(scene_file, opt.scene);
+  // a convex polyhedron must have a common point of its half-spaces (an exact LP)
+  const raycert::Scene scene = raycert::read_scene(scene_file, opt.scene, [](const raycert::Shape& s, const std::string& path) {
+    if (const auto* p = std::get_if<raycert::ConvexPolyhedron>(&s)) raycert::exact::check_nonempty(*p, path);
+  });
 
   std::ifstream rays_file = open_input(opt.rays);
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "raycert/core/error.h"
+#include "raycert/exact/exact.h"
 
 namespace raycert {
 namespace {
@@ -154,6 +155,49 @@ TEST(scene_io_json, OrderOfFieldsDoesNotMatter) {
   EXPECT_EQ(s.objects[0].id, "x");
 }
 
+TEST(scene_io_json, PolyhedralTypesAndTransforms) {
+  const Scene s = parse(R"({"raycert_scene": 1, "objects": [
+    {"id": "f", "type": "parallel_planes", "normal": [0, 0, 2], "d": [-1, "0x1.8p+1", 4]},
+    {"id": "c", "type": "convex_polyhedron", "planes": [[1, 0, 0, -1], [-1, 0, 0, -1], [0, 1, 1, -2]]},
+    {"id": "b", "type": "box", "min": [-1, -2, -3], "max": [1, 2, 3],
+     "transform": [[2, 0, 0, 1], [0, 1, 0.5, 0], [0, 0, 3, -1], [0, 0, 0, 1]]},
+    {"id": "t", "type": "triangle", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+     "transform": [1, 0, 0, 5, 0, 1, 0, 6, 0, 0, 1, 7, 0, 0, 0, 1]}]})");
+  ASSERT_EQ(s.objects.size(), 4u);
+  const auto& f = std::get<ParallelPlanes>(s.objects[0].shape);
+  EXPECT_EQ(f.d, (std::vector<double>{-1, 3, 4}));
+  EXPECT_EQ(f.normal.z, 2);
+  const auto& c = std::get<ConvexPolyhedron>(s.objects[1].shape);
+  ASSERT_EQ(c.planes.size(), 3u);
+  EXPECT_EQ(c.planes[2].n.y, 1);
+  EXPECT_EQ(c.planes[2].d, -2);
+  const auto& b = std::get<Box>(s.objects[2].shape);
+  EXPECT_EQ(b.max.z, 3);
+  ASSERT_TRUE(s.objects[2].transform);
+  EXPECT_EQ(s.objects[2].transform->a(1, 2), 0.5);
+  EXPECT_EQ(s.objects[2].transform->a(2, 3), -1);
+  EXPECT_FALSE(s.objects[1].transform);
+  ASSERT_TRUE(s.objects[3].transform);
+  EXPECT_EQ(s.objects[3].transform->ai(0, 3), -5) << "the inverse's translation";
+}
+
+TEST(scene_io_json, ShapeCheckErrorsAreLocated) {
+  const std::string text = R"({"raycert_scene": 1, "objects": [
+    {"id": "ok", "type": "box", "min": [0, 0, 0], "max": [1, 1, 1]},
+    {"id": "empty", "type": "convex_polyhedron", "planes": [[1, 0, 0, 0], [-1, 0, 0, 1]]}]})";
+  std::istringstream in(text);
+  try {
+    (void)read_scene(in, "scene.json", [](const Shape& sh, const std::string& path) {
+      if (const auto* p = std::get_if<ConvexPolyhedron>(&sh)) exact::check_nonempty(*p, path);
+    });
+    ADD_FAILURE() << "the empty polyhedron was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("scene.json:" + pos_of(text, "[[1, 0") + ": objects[1].planes: ", 0), 0u)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("empty polyhedron"), std::string::npos) << e.what();
+  }
+}
+
 // --------------------------------------------------------------------------------------
 // scene: bad input names the file, the position and the path
 // --------------------------------------------------------------------------------------
@@ -204,9 +248,31 @@ std::vector<BadScene> bad_scenes() {
        "objects[0].type", "type 'csg' is not supported yet"},
       {"unknown type", wrap(R"({"id": "s", "type": "blob"})"), "\"blob\"", 1, "objects[0].type",
        "unknown type 'blob'"},
-      {"transform", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 0,
-          "transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]})"), "\"transform\"", 1, "objects[0].transform",
-       "transforms are not supported yet"},
+      {"singular transform", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 0,
+          "transform": [1,2,3,0, 2,4,6,0, 0,0,1,0, 0,0,0,1]})"), "[1,2", 1, "objects[0].transform",
+       "singular"},
+      {"last row not 0 0 0 1", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 0,
+          "transform": [1,2,3,0, 2,4,6,0, 0,0,1,0, 0,0,0,2]})"), "2]", 1, "objects[0].transform[15]",
+       "last row"},
+      {"projective transform", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 0,
+          "transform": [[1,0,0,0], [0,1,0,0], [0,0,1,0], [0,0.5,0,1]]})"), "[[1", 1, "objects[0].transform[13]",
+       "last row"},
+      {"short transform", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 0,
+          "transform": [1,0,0,0, 0,1,0,0]})"), "[1,0", 1, "objects[0].transform", "4×4 matrix"},
+      {"bad transform row", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 0,
+          "transform": [[1,0,0,0], [0,1,0], [0,0,1,0], [0,0,0,1]]})"), "[0,1,0]", 1, "objects[0].transform[1]",
+       "row of 4"},
+      {"nan in transform", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 0,
+          "transform": [1,0,0,"nan", 0,1,0,0, 0,0,1,0, 0,0,0,1]})"), "\"nan\"", 1, "objects[0].transform[3]",
+       "not finite"},
+      {"box min above max", wrap(R"({"id": "b", "type": "box", "min": [0, 0, 0], "max": [1, -1, 1]})"), "[0, 0, 0]", 1,
+       "objects[0].min", "empty box"},
+      {"planes not arrays", wrap(R"({"id": "c", "type": "convex_polyhedron", "planes": [[1, 0, 0, -1], [0, 1, 0]]})"),
+       "[0, 1, 0]", 1, "objects[0].planes[1]", "expected a plane [a, b, c, d]"},
+      {"zero plane normal", wrap(R"({"id": "c", "type": "convex_polyhedron", "planes": [[0, 0, 0, -1]]})"), "[0, 0, 0, -1]", 1,
+       "objects[0].planes[0]", "zero normal"},
+      {"no offsets", wrap(R"({"id": "f", "type": "parallel_planes", "normal": [0, 0, 1], "d": []})"), "[]", 1,
+       "objects[0].d", "non-empty array"},
       {"unknown field", wrap(R"({"id": "p", "type": "plane", "nromal": [0, 0, 1], "d": 0})"), "\"nromal\"", 1,
        "objects[0].nromal", "unknown field 'nromal'"},
       {"missing field", wrap(R"({"id": "p", "type": "plane", "d": 0})"), "{\"id\"", 1, "objects[0]",

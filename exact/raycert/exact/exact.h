@@ -11,11 +11,13 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
 #include "raycert/shapes/planar.h"
 #include "raycert/shapes/polyhedral.h"
+#include "raycert/scene/transform.h"
 
 namespace raycert::exact {
 
@@ -64,9 +66,28 @@ struct ExactRay {
                                                       long* prim = nullptr);
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Box& s, const ExactRay& r, Query q,
                                                       long* prim = nullptr);
-[[nodiscard]] Crossings crossings(const ParallelPlanes& s, const ExactRay& r, Query q);
-[[nodiscard]] Crossings crossings(const ConvexPolyhedron& s, const ExactRay& r, Query q);
-[[nodiscard]] Crossings crossings(const Box& s, const ExactRay& r, Query q);
+// `ts`, when given, receives the exact t of each event.
+[[nodiscard]] Crossings crossings(const ParallelPlanes& s, const ExactRay& r, Query q,
+                                  std::vector<mpq_class>* ts = nullptr);
+[[nodiscard]] Crossings crossings(const ConvexPolyhedron& s, const ExactRay& r, Query q,
+                                  std::vector<mpq_class>* ts = nullptr);
+[[nodiscard]] Crossings crossings(const Box& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts = nullptr);
+
+// A transform inverted exactly in rationals: rows 0–2 of M⁻¹ and the normal matrix
+// (M⁻¹)ᵀ of the 3×3 part.
+struct ExactInverse {
+  std::array<mpq_class, 12> inv;
+  std::array<mpq_class, 9> normal;
+};
+[[nodiscard]] ExactInverse exact_inverse(const Transform& t);
+// The world ray in object space, exactly: the same t on both.
+[[nodiscard]] ExactRay to_object(const ExactInverse& t, const Ray& world);
+// (M⁻¹)ᵀ·n, exact.
+[[nodiscard]] std::array<mpq_class, 3> normal_to_world(const ExactInverse& t, const std::array<mpq_class, 3>& n);
+// n/|n| through 256-bit MPFR, each component rounded to nearest.
+[[nodiscard]] Vec3d unit_vector(const std::array<mpq_class, 3>& n);
+// P0 + t·p1 rounded per coordinate.
+[[nodiscard]] Vec3d point_on(const Ray& r, const mpq_class& t);
 
 // Throws InputError naming `field` when the half-spaces have no common point (an exact
 // linear program, CGAL's QP solver on rationals).

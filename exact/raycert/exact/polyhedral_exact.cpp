@@ -121,13 +121,16 @@ std::optional<ExactHit> planes_hit(const ParallelPlanes& s, const QRay& r, Query
   return make_hit(*best, r, q, s.normal);
 }
 
-Crossings planes_crossings(const ParallelPlanes& s, const QRay& r, Query q) {
+Crossings planes_crossings(const ParallelPlanes& s, const QRay& r, Query q, std::vector<mpq_class>* ts_out = nullptr) {
   Crossings x;
   const Q den = qdot(s.normal, r.d);
   const Q np0 = qdot(s.normal, r.o);
   if (CGAL::is_zero(den)) {
     long p = -1;
-    if (auto h = planes_hit(s, r, q, &p)) x.events.push_back({h->hit, EventKind::touch, p});
+    if (auto h = planes_hit(s, r, q, &p)) {
+      x.events.push_back({h->hit, EventKind::touch, p});
+      if (ts_out) ts_out->push_back(h->t);
+    }
     return x;
   }
   std::vector<std::pair<Q, long>> ts;
@@ -136,7 +139,10 @@ Crossings planes_crossings(const ParallelPlanes& s, const QRay& r, Query q) {
     if (r.in_range(t)) ts.emplace_back(t, long(i));
   }
   std::stable_sort(ts.begin(), ts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [t, i] : ts) x.events.push_back({make_hit(t, r, q, s.normal).hit, EventKind::cross, i});
+  for (const auto& [t, i] : ts) {
+    x.events.push_back({make_hit(t, r, q, s.normal).hit, EventKind::cross, i});
+    if (ts_out) ts_out->push_back(mpq(t));
+  }
   return x;
 }
 
@@ -172,7 +178,7 @@ std::optional<ExactHit> poly_hit(const ConvexPolyhedron& s, const QRay& r, Query
   return e;
 }
 
-Crossings poly_crossings(const ConvexPolyhedron& s, const QRay& r, Query q) {
+Crossings poly_crossings(const ConvexPolyhedron& s, const QRay& r, Query q, std::vector<mpq_class>* ts_out = nullptr) {
   Crossings x;
   x.solid = true;
   const Line L = line_interval(s, r);
@@ -181,16 +187,28 @@ Crossings poly_crossings(const ConvexPolyhedron& s, const QRay& r, Query q) {
   x.inside_at_tmin = (!L.E || *L.E <= tmin) && (!L.X || *L.X >= tmin);
   if (L.on_face >= 0) {
     long p = -1;
-    if (auto h = poly_hit(s, r, q, &p)) x.events.push_back({h->hit, EventKind::touch, p});
+    if (auto h = poly_hit(s, r, q, &p)) {
+      x.events.push_back({h->hit, EventKind::touch, p});
+      if (ts_out) ts_out->push_back(h->t);
+    }
     return x;
   }
   auto in_range = [&](const Q& t) { return t >= tmin && le_tmax(t, r); };
   if (L.E && L.X && *L.E == *L.X) {
-    if (in_range(*L.E)) x.events.push_back({make_hit(*L.E, r, q, s.planes[std::size_t(L.kin)].n).hit, EventKind::touch, L.kin});
+    if (in_range(*L.E)) {
+      x.events.push_back({make_hit(*L.E, r, q, s.planes[std::size_t(L.kin)].n).hit, EventKind::touch, L.kin});
+      if (ts_out) ts_out->push_back(mpq(*L.E));
+    }
     return x;
   }
-  if (L.E && in_range(*L.E)) x.events.push_back({make_hit(*L.E, r, q, s.planes[std::size_t(L.kin)].n).hit, EventKind::enter, L.kin});
-  if (L.X && in_range(*L.X)) x.events.push_back({make_hit(*L.X, r, q, s.planes[std::size_t(L.kout)].n).hit, EventKind::leave, L.kout});
+  if (L.E && in_range(*L.E)) {
+    x.events.push_back({make_hit(*L.E, r, q, s.planes[std::size_t(L.kin)].n).hit, EventKind::enter, L.kin});
+    if (ts_out) ts_out->push_back(mpq(*L.E));
+  }
+  if (L.X && in_range(*L.X)) {
+    x.events.push_back({make_hit(*L.X, r, q, s.planes[std::size_t(L.kout)].n).hit, EventKind::leave, L.kout});
+    if (ts_out) ts_out->push_back(mpq(*L.X));
+  }
   return x;
 }
 
@@ -218,9 +236,15 @@ std::optional<ExactHit> intersect_exact(const Box& s, const ExactRay& r, Query q
 Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q) { return planes_crossings(s, qray(r), q); }
 Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q) { return poly_crossings(s, qray(r), q); }
 Crossings crossings(const Box& s, const Ray& r, Query q) { return poly_crossings(s.planes, qray(r), q); }
-Crossings crossings(const ParallelPlanes& s, const ExactRay& r, Query q) { return planes_crossings(s, qray(r), q); }
-Crossings crossings(const ConvexPolyhedron& s, const ExactRay& r, Query q) { return poly_crossings(s, qray(r), q); }
-Crossings crossings(const Box& s, const ExactRay& r, Query q) { return poly_crossings(s.planes, qray(r), q); }
+Crossings crossings(const ParallelPlanes& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts) {
+  return planes_crossings(s, qray(r), q, ts);
+}
+Crossings crossings(const ConvexPolyhedron& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts) {
+  return poly_crossings(s, qray(r), q, ts);
+}
+Crossings crossings(const Box& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts) {
+  return poly_crossings(s.planes, qray(r), q, ts);
+}
 
 void check_nonempty(const ConvexPolyhedron& s, const std::string& field) {
   // feasibility of {x : n_k·x ≤ −d_k}, variables free

@@ -1,6 +1,8 @@
 #include "raycert/exact/trace.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "raycert/exact/exact.h"
 #include "raycert/intersect/parallelogram.h"
@@ -19,20 +21,22 @@ std::optional<Hit> fast_hit(const S& s, const FastData& fd, const Ray& r, Query 
 }
 
 template <class S>
+constexpr bool with_prim = !std::is_base_of_v<PlanarPatch, S> && !std::is_same_v<S, Plane>;
+
+template <class S>
 std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st,
                             long* prim) {
-  constexpr bool with_prim = !std::is_base_of_v<PlanarPatch, S> && !std::is_same_v<S, Plane>;
   switch (tier) {
     case Tier::fast: return fast_hit(s, fd, r, q, prim);
     case Tier::robust:
-      if constexpr (with_prim) return robust::intersect(s, r, q, prim);
+      if constexpr (with_prim<S>) return robust::intersect(s, r, q, prim);
       else return robust::intersect(s, r, q);
     case Tier::certified:
-      if constexpr (with_prim) return certified::intersect(s, r, q, st, prim);
+      if constexpr (with_prim<S>) return certified::intersect(s, r, q, st, prim);
       else return certified::intersect(s, r, q, st);
     case Tier::exact: {
       std::optional<exact::ExactHit> e;
-      if constexpr (with_prim) e = exact::intersect_exact(s, r, q, prim);
+      if constexpr (with_prim<S>) e = exact::intersect_exact(s, r, q, prim);
       else e = exact::intersect_exact(s, r, q);
       if (!e) return std::nullopt;
       return e->hit;
@@ -75,15 +79,88 @@ Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, 
   }
 }
 
+// --- transformed objects ---------------------------------------------------------------
+// fast and robust: the ray mapped by the rounded M⁻¹; the point is taken on the world ray
+// at t, the normal mapped by (M⁻¹)ᵀ. robust's t_err covers the object-space solve only.
+void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
+  if (q.wants(out::point) && (h.has & out::point)) {
+    double e = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double td = h.t * r.dir[i];
+      h.point[i] = r.origin[i] + td;
+      e = std::max(e, std::abs(r.dir[i]) * h.t_err + 0x1p-53 * (std::abs(td) + std::abs(h.point[i])));
+    }
+    h.point_err = e * (1 + 0x1p-50);
+  }
+  if (h.has & out::normal) h.normal = normal_to_world(T, h.normal);
+}
+
+// exact: the ray mapped by the exact M⁻¹ (rationals); the point rounded from the exact t
+// on the world ray; the normal (M⁻¹)ᵀ·n exactly, then normalised in MPFR.
+std::optional<exact::ExactHit> exact_transformed(const Object& o, const Ray& r, Query q, long* prim) {
+  const exact::ExactInverse inv = exact::exact_inverse(*o.transform);
+  const exact::ExactRay er = exact::to_object(inv, r);
+  auto e = std::visit(
+      [&](const auto& s) {
+        if constexpr (with_prim<std::decay_t<decltype(s)>>) return exact::intersect_exact(s, er, q, prim);
+        else return exact::intersect_exact(s, er, q);
+      },
+      o.shape);
+  if (!e) return e;
+  if (q.wants(out::point)) e->hit.point = exact::point_on(r, e->t);
+  if (q.wants(out::normal)) {
+    e->normal_exact = exact::normal_to_world(inv, e->normal_exact);
+    e->hit.normal = exact::unit_vector(e->normal_exact);
+  }
+  return e;
+}
+
+// The exact normal of face/plane `prim` of a polyhedral shape.
+std::array<mpq_class, 3> face_normal(const Shape& sh, long prim) {
+  Vec3d n{0, 0, 1};
+  if (const auto* p = std::get_if<ParallelPlanes>(&sh)) n = p->normal;
+  else if (const auto* c = std::get_if<ConvexPolyhedron>(&sh)) n = c->planes[std::size_t(prim)].n;
+  else if (const auto* b = std::get_if<Box>(&sh)) n = b->planes.planes[std::size_t(prim)].n;
+  return {mpq_class(n.x), mpq_class(n.y), mpq_class(n.z)};
+}
+
+Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q) {
+  const exact::ExactInverse inv = exact::exact_inverse(*o.transform);
+  const exact::ExactRay er = exact::to_object(inv, r);
+  std::vector<mpq_class> ts;
+  Crossings x = std::visit(
+      [&](const auto& s) -> Crossings {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, ParallelPlanes> || std::is_same_v<S, ConvexPolyhedron> ||
+                      std::is_same_v<S, Box>) {
+          return exact::crossings(s, er, q, &ts);
+        } else {
+          Crossings c;
+          if (auto h = exact_transformed(o, r, Query{Mode::first, q.outputs | out::t}, nullptr))
+            c.events.push_back({h->hit, h->hit.degenerate ? EventKind::touch : EventKind::cross, -1});
+          return c;
+        }
+      },
+      o.shape);
+  if (!ts.empty())
+    for (std::size_t k = 0; k < x.events.size(); ++k) {
+      Hit& h = x.events[k].hit;
+      if (q.wants(out::point)) h.point = exact::point_on(r, ts[k]);
+      if (q.wants(out::normal))
+        h.normal = exact::unit_vector(exact::normal_to_world(inv, face_normal(o.shape, x.events[k].prim)));
+    }
+  return x;
+}
+
 // The exact t of object o's hit (o is known to be hit).
 mpq_class exact_t(const Object& o, const Ray& r) {
+  if (o.transform) return exact_transformed(o, r, Query{Mode::first, out::t}, nullptr)->t;
   return std::visit(
       [&](const auto& s) {
-        if constexpr (std::is_base_of_v<PlanarPatch, std::decay_t<decltype(s)>> ||
-                      std::is_same_v<std::decay_t<decltype(s)>, Plane>)
-          return exact::intersect_exact(s, r, Query{Mode::first, out::t})->t;
-        else
+        if constexpr (with_prim<std::decay_t<decltype(s)>>)
           return exact::intersect_exact(s, r, Query{Mode::first, out::t}, nullptr)->t;
+        else
+          return exact::intersect_exact(s, r, Query{Mode::first, out::t})->t;
       },
       o.shape);
 }
@@ -92,11 +169,39 @@ mpq_class exact_t(const Object& o, const Ray& r) {
 
 std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st, long* prim) {
   if (prim) *prim = -1;
-  return std::visit([&](const auto& s) { return tier_hit(s, o.fast, r, q, tier, st, prim); }, o.shape);
+  if (!o.transform)
+    return std::visit([&](const auto& s) { return tier_hit(s, o.fast, r, q, tier, st, prim); }, o.shape);
+  if (tier == Tier::exact || tier == Tier::certified) {
+    // certified on a transformed object: the exact answer, counted as a fallback (a
+    // double-double filter on the mapped ray is not built yet)
+    if (tier == Tier::certified && st) {
+      ++st->rays;
+      ++st->fallbacks;
+    }
+    auto e = exact_transformed(o, r, q, prim);
+    if (!e) return std::nullopt;
+    return e->hit;
+  }
+  const Ray ro = to_object(*o.transform, r);
+  auto h = std::visit([&](const auto& s) { return tier_hit(s, o.fast, ro, q, tier, st, prim); }, o.shape);
+  if (h) to_world(*o.transform, r, q, *h);
+  return h;
 }
 
 Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  return std::visit([&](const auto& s) { return tier_crossings(s, o.fast, r, q, tier, st); }, o.shape);
+  if (!o.transform)
+    return std::visit([&](const auto& s) { return tier_crossings(s, o.fast, r, q, tier, st); }, o.shape);
+  if (tier == Tier::exact || tier == Tier::certified) {
+    if (tier == Tier::certified && st) {
+      ++st->rays;
+      ++st->fallbacks;
+    }
+    return exact_crossings_transformed(o, r, q);
+  }
+  const Ray ro = to_object(*o.transform, r);
+  Crossings x = std::visit([&](const auto& s) { return tier_crossings(s, o.fast, ro, q, tier, st); }, o.shape);
+  for (Event& e : x.events) to_world(*o.transform, r, q, e.hit);
+  return x;
 }
 
 std::optional<SceneHit> trace_first(const Scene& s, const Ray& r, Query q, Tier tier, certified::Stats* st) {

@@ -390,9 +390,10 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
 
 // Types of DESIGN.md that this reader does not build yet.
 constexpr std::string_view unsupported_types[] = {
-    "mesh",   "polygon",  "parallel_planes", "convex_polyhedron",     "box",      "quadric",
+    "mesh",   "polygon",  "quadric",
     "revolution_quadric", "sphere",          "cylinder",              "cone",     "torus",
     "algebraic",          "surface_of_revolution", "implicit",        "csg"};
+constexpr std::string_view supported_types = "plane, triangle, parallelogram, parallel_planes, convex_polyhedron, box";
 
 std::string describe(const Node& n) {
   switch (n.kind) {
@@ -422,7 +423,7 @@ bool numeric_string(std::string_view s) {
 
 class SceneReader {
  public:
-  explicit SceneReader(const std::string& file) : file_(file) {}
+  SceneReader(const std::string& file, const ShapeCheck& check) : file_(file), check_(check) {}
 
   Scene read(const Node& root) {
     if (root.kind != Node::Kind::object)
@@ -530,14 +531,89 @@ class SceneReader {
     const std::string& t = type.text;
     for (const auto u : unsupported_types)
       if (t == u) fail(type.pos, tpath, "type '" + t + "' is not supported yet");
-    if (t != "plane" && t != "triangle" && t != "parallelogram")
-      fail(type.pos, tpath, "unknown type '" + shown(t) + "' (supported: plane, triangle, parallelogram)");
-    if (const Member* m = find(n, "transform"))
-      fail(m->key_pos, key_path(path, "transform"), "transforms are not supported yet");
+    if (t != "plane" && t != "triangle" && t != "parallelogram" && t != "parallel_planes" &&
+        t != "convex_polyhedron" && t != "box")
+      fail(type.pos, tpath, "unknown type '" + shown(t) + "' (supported: " + std::string(supported_types) + ")");
+    std::optional<Transform> xf;
+    if (const Member* m = find(n, "transform")) xf = transform(m->value, key_path(path, "transform"));
+    Object o = shape_object(n, path, id, t);
+    o.transform = xf;
+    return o;
+  }
+
+  // A 4×4 row-major matrix: 16 numbers, or 4 rows of 4.
+  Transform transform(const Node& n, const std::string& path) const {
+    std::array<double, 16> m{};
+    if (n.kind == Node::Kind::array && n.items.size() == 16) {
+      for (std::size_t k = 0; k < 16; ++k) m[k] = number(n.items[k], index_path(path, k));
+    } else if (n.kind == Node::Kind::array && n.items.size() == 4) {
+      for (std::size_t i = 0; i < 4; ++i) {
+        const Node& row = n.items[i];
+        const std::string rpath = index_path(path, i);
+        if (row.kind != Node::Kind::array || row.items.size() != 4)
+          fail(row.pos, rpath, "expected a row of 4 numbers, got " + describe(row));
+        for (std::size_t j = 0; j < 4; ++j) m[4 * i + j] = number(row.items[j], index_path(rpath, j));
+      }
+    } else {
+      fail(n.pos, path, "expected a 4×4 matrix (16 numbers row by row, or 4 rows of 4), got " + describe(n));
+    }
+    try {
+      return make_transform(m, path);
+    } catch (const InputError& e) {
+      Pos p = n.pos;
+      const std::string& f = e.field();
+      if (f.size() > path.size() && f.rfind(path, 0) == 0 && n.items.size() == 16) {
+        std::size_t k = 0;
+        std::from_chars(f.data() + path.size() + 1, f.data() + f.size(), k);
+        if (k < 16) p = n.items[k].pos;
+      }
+      fail(p, f, bare_message(e));
+    }
+  }
+
+  std::vector<double> numbers(const Node& n, const std::string& path, const char* what) const {
+    if (n.kind != Node::Kind::array || n.items.empty())
+      fail(n.pos, path, std::string("expected a non-empty array of ") + what + ", got " + describe(n));
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n.items.size(); ++i) v.push_back(number(n.items[i], index_path(path, i)));
+    return v;
+  }
+
+  Object shape_object(const Node& n, const std::string& path, const std::string& id, const std::string& t) const {
     const std::string what = "a " + t;
+    if (t == "parallel_planes") {
+      only_fields(n, path, {"id", "type", "normal", "d", "transform"}, what);
+      const Vec3d normal = vec3_field(n, path, "normal");
+      std::vector<double> d = numbers(field(n, path, "d"), key_path(path, "d"), "offsets");
+      return make_object(id, shape(n, path, [&] { return make_parallel_planes(normal, d, path); }));
+    }
+    if (t == "convex_polyhedron") {
+      only_fields(n, path, {"id", "type", "planes", "transform"}, what);
+      const Node& ps = field(n, path, "planes");
+      const std::string ppath = key_path(path, "planes");
+      if (ps.kind != Node::Kind::array || ps.items.empty())
+        fail(ps.pos, ppath, "expected a non-empty array of planes [a, b, c, d], got " + describe(ps));
+      std::vector<HalfSpace> hs;
+      for (std::size_t i = 0; i < ps.items.size(); ++i) {
+        const Node& p = ps.items[i];
+        const std::string ip = index_path(ppath, i);
+        if (p.kind != Node::Kind::array || p.items.size() != 4)
+          fail(p.pos, ip, "expected a plane [a, b, c, d] (a·x + b·y + c·z + d ≤ 0), got " + describe(p));
+        HalfSpace h;
+        for (std::size_t k = 0; k < 3; ++k) h.n[int(k)] = number(p.items[k], index_path(ip, k));
+        h.d = number(p.items[3], index_path(ip, 3));
+        hs.push_back(h);
+      }
+      return make_object(id, shape(n, path, [&] { return make_convex_polyhedron(hs, path); }));
+    }
+    if (t == "box") {
+      only_fields(n, path, {"id", "type", "min", "max", "transform"}, what);
+      const Vec3d lo = vec3_field(n, path, "min"), hi = vec3_field(n, path, "max");
+      return make_object(id, shape(n, path, [&] { return make_box(lo, hi, path); }));
+    }
 
     if (t == "plane") {
-      only_fields(n, path, {"id", "type", "normal", "d", "origin", "u", "v"}, what);
+      only_fields(n, path, {"id", "type", "normal", "d", "origin", "u", "v", "transform"}, what);
       const Vec3d normal = vec3_field(n, path, "normal");
       const double d = number(field(n, path, "d"), key_path(path, "d"));
       const int frame_fields = (find(n, "origin") != nullptr) + (find(n, "u") != nullptr) + (find(n, "v") != nullptr);
@@ -553,7 +629,7 @@ class SceneReader {
       return make_object(id, shape(n, path, [&] { return make_plane(normal, d, frame, path); }));
     }
     if (t == "triangle") {
-      only_fields(n, path, {"id", "type", "vertices"}, what);
+      only_fields(n, path, {"id", "type", "vertices", "transform"}, what);
       const Node& vs = field(n, path, "vertices");
       const std::string vpath = key_path(path, "vertices");
       if (vs.kind != Node::Kind::array || vs.items.size() != 3)
@@ -562,7 +638,7 @@ class SceneReader {
       for (int i = 0; i < 3; ++i) v[i] = vec3(vs.items[i], index_path(vpath, i));
       return make_object(id, shape(n, path, [&] { return make_triangle(v[0], v[1], v[2], path); }));
     }
-    only_fields(n, path, {"id", "type", "origin", "u", "v"}, what);
+    only_fields(n, path, {"id", "type", "origin", "u", "v", "transform"}, what);
     const Vec3d o = vec3_field(n, path, "origin"), u = vec3_field(n, path, "u"), v = vec3_field(n, path, "v");
     return make_object(id, shape(n, path, [&] { return make_parallelogram(o, u, v, path); }));
   }
@@ -572,7 +648,9 @@ class SceneReader {
   template <class Make>
   Shape shape(const Node& n, const std::string& path, Make&& make) const {
     try {
-      return Shape(make());
+      Shape sh(make());
+      if (check_) check_(sh, path);
+      return sh;
     } catch (const InputError& e) {
       const std::string& f = e.field();
       fail(f.rfind(path, 0) == 0 ? resolve(n, std::string_view(f).substr(path.size())) : n.pos, f, bare_message(e));
@@ -603,6 +681,7 @@ class SceneReader {
   }
 
   const std::string& file_;
+  const ShapeCheck& check_;
 };
 
 }  // namespace
@@ -611,14 +690,14 @@ class SceneReader {
 // Public: scene
 // ======================================================================================
 
-Scene read_scene(std::istream& in, const std::string& filename) {
+Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck& check) {
   if (!in || in.rdbuf() == nullptr) throw InputError(filename, "cannot read the scene");
   Tracker tracker(in.rdbuf());
   TreeBuilder builder(tracker, filename);
   const bool ok = nlohmann::json::sax_parse(TrackingIterator(&tracker), TrackingIterator(), &builder);
   if (builder.failed()) builder.rethrow();
   if (!ok) throw InputError(filename, "cannot parse the scene");
-  return SceneReader(filename).read(builder.root());
+  return SceneReader(filename, check).read(builder.root());
 }
 
 // ======================================================================================

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <string_view>
@@ -25,7 +26,11 @@ namespace raycert {
 
 // --- scene ---------------------------------------------------------------------------
 // Reads a whole scene. `filename` is only used in messages. Throws InputError.
-[[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename);
+// `check`, when given, is called on every shape with its field path ("objects[2]") and may
+// throw InputError naming a field below it; the error is then located in the file like the
+// reader's own (the command passes exact::check_nonempty for convex polyhedra).
+using ShapeCheck = std::function<void(const Shape&, const std::string& path)>;
+[[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck& check = {});
 
 // --- rays ------------------------------------------------------------------------------
 struct RayRow {

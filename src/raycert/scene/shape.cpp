@@ -34,8 +34,8 @@ const char* shape_type_name(const Shape& s) {
   return std::visit(V{}, s);
 }
 
-Object make_object(std::string id, Shape shape) {
-  Object o{std::move(id), std::move(shape), {}};
+Object make_object(std::string id, Shape shape, std::optional<Transform> transform) {
+  Object o{std::move(id), std::move(shape), {}, std::move(transform)};
   std::visit([&](const auto& sh) { o.fast = fast::prepare<double>(sh); }, o.shape);
   return o;
 }

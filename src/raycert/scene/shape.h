@@ -1,6 +1,7 @@
 // A scene object: one primitive of any supported type, its id, and its fast-tier data.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "raycert/intersect/polyhedral.h"
 #include "raycert/shapes/planar.h"
 #include "raycert/shapes/polyhedral.h"
+#include "raycert/scene/transform.h"
 
 namespace raycert {
 
@@ -30,9 +32,10 @@ struct Object {
   std::string id;
   Shape shape;
   FastData fast;
+  std::optional<Transform> transform;  // object → world; none: the identity
 };
 
-[[nodiscard]] Object make_object(std::string id, Shape shape);
+[[nodiscard]] Object make_object(std::string id, Shape shape, std::optional<Transform> transform = {});
 
 struct Scene {
   std::vector<Object> objects;

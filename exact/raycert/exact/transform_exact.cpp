@@ -1,0 +1,88 @@
+// Exact inverse of an affine transform in rationals (GMP), and the exact mapping of rays
+// and normals. No CGAL here: gmpxx is enough.
+#include <mpfr.h>
+
+#include "raycert/exact/exact.h"
+#include "raycert/exact/rounding.h"
+
+namespace raycert::exact {
+
+ExactInverse exact_inverse(const Transform& t) {
+  mpq_class a[3][3], b[3];
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) a[i][j] = t.a(i, j);
+    b[i] = t.a(i, 3);
+  }
+  // cofactors C[i][j]; adj(A) = Cᵀ; A⁻¹ = Cᵀ/det; (A⁻¹)ᵀ = C/det
+  mpq_class c[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      c[i][j] = a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1];
+    }
+  const mpq_class det = a[0][0] * c[0][0] + a[0][1] * c[0][1] + a[0][2] * c[0][2];
+  ExactInverse e;
+  for (int i = 0; i < 3; ++i) {
+    mpq_class tr = 0;
+    for (int j = 0; j < 3; ++j) {
+      const mpq_class v = c[j][i] / det;
+      e.inv[std::size_t(4 * i + j)] = v;
+      e.normal[std::size_t(3 * i + j)] = c[i][j] / det;
+      tr -= v * b[j];
+    }
+    e.inv[std::size_t(4 * i + 3)] = tr;
+  }
+  return e;
+}
+
+ExactRay to_object(const ExactInverse& t, const Ray& world) {
+  ExactRay r;
+  const mpq_class o[3] = {world.origin.x, world.origin.y, world.origin.z};
+  const mpq_class d[3] = {world.dir.x, world.dir.y, world.dir.z};
+  for (std::size_t i = 0; i < 3; ++i) {
+    r.origin[i] = t.inv[4 * i + 3];
+    r.dir[i] = 0;
+    for (std::size_t j = 0; j < 3; ++j) {
+      r.origin[i] += t.inv[4 * i + j] * o[j];
+      r.dir[i] += t.inv[4 * i + j] * d[j];
+    }
+  }
+  r.tmin = world.tmin;
+  if (!std::isinf(world.tmax)) r.tmax = mpq_class(world.tmax);
+  return r;
+}
+
+std::array<mpq_class, 3> normal_to_world(const ExactInverse& t, const std::array<mpq_class, 3>& n) {
+  std::array<mpq_class, 3> w;
+  for (std::size_t i = 0; i < 3; ++i) w[i] = t.normal[3 * i] * n[0] + t.normal[3 * i + 1] * n[1] + t.normal[3 * i + 2] * n[2];
+  return w;
+}
+
+Vec3d unit_vector(const std::array<mpq_class, 3>& n) {
+  mpfr_t c[3], len, tmp;
+  for (auto& x : c) mpfr_init2(x, 256);
+  mpfr_inits2(256, len, tmp, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_zero(len, 1);
+  for (int i = 0; i < 3; ++i) {
+    mpfr_set_q(c[i], n[std::size_t(i)].get_mpq_t(), MPFR_RNDN);
+    mpfr_sqr(tmp, c[i], MPFR_RNDN);
+    mpfr_add(len, len, tmp, MPFR_RNDN);
+  }
+  mpfr_sqrt(len, len, MPFR_RNDN);
+  Vec3d r;
+  for (int i = 0; i < 3; ++i) {
+    mpfr_div(c[i], c[i], len, MPFR_RNDN);
+    r[i] = mpfr_get_d(c[i], MPFR_RNDN);
+    mpfr_clear(c[i]);
+  }
+  mpfr_clears(len, tmp, static_cast<mpfr_ptr>(nullptr));
+  return r;
+}
+
+Vec3d point_on(const Ray& r, const mpq_class& t) {
+  Vec3d p;
+  for (int i = 0; i < 3; ++i) p[i] = nearest_double(mpq_class(r.origin[i]) + t * mpq_class(r.dir[i]));
+  return p;
+}
+
+}  // namespace raycert::exact

@@ -150,6 +150,48 @@ TEST(Transform, FastAndRobustStayCloseToExactAndKeepTheMeaningOfT) {
   EXPECT_GT(n, 0);
 }
 
+// Non-integer shear and scale: the inverse is not exact in doubles, so certified must
+// carry the mapped ray's bound; it agrees with exact and rarely falls back.
+TEST(Transform, CertifiedOnGeneralMatricesEqualsExactAndRarelyFallsBack) {
+  test::Rng rng(53);
+  certified::Stats st;
+  long n = 0, hits = 0;
+  for (int k = 0; k < 30; ++k) {
+    std::array<double, 16> m{};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) m[std::size_t(4 * i + j)] = (i == j ? rng.log_uniform(-1, 1) : rng.uniform(-0.7, 0.7));
+      m[std::size_t(4 * i + 3)] = rng.uniform(-3, 3);
+    }
+    m[15] = 1;
+    const Transform T = make_transform(m);
+    const Object objs[] = {
+        make_object("t", make_triangle({-1, -1, 0.25}, {2, -0.5, 0}, {-0.5, 2, 0.125}), T),
+        make_object("q", make_parallelogram({-1, -1, 0.25}, {2, 0.5, 0}, {0.25, 2, 0.125}), T),
+        make_object("p", make_plane({0.3, -0.5, 0.8}, 0.1), T),
+        make_object("b", make_box({-1, -0.5, -2}, {1, 1.5, 0.5}), T),
+        make_object("f", make_parallel_planes({0.3, -0.5, 0.8}, {-1, 0, 2}), T)};
+    for (const Object& o : objs)
+      for (int i = 0; i < 400; ++i, ++n) {
+        const Vec3d a{m[3], m[7], m[11]};  // the object's origin in world space
+        const Vec3d org = a + rng.in_box(-6, 6);
+        const Ray r{org, a + rng.in_box(-1.5, 1.5) - org};
+        long pc = -2, pe = -3;
+        const auto c = intersect(o, r, all_out, Tier::certified, &st, &pc);
+        const auto e = intersect(o, r, all_out, Tier::exact, nullptr, &pe);
+        ASSERT_TRUE(test::same_hit(c, e, all_out.outputs)) << o.id << " " << test::describe(r);
+        if (e) {
+          ++hits;
+          EXPECT_EQ(pc, pe);
+          EXPECT_GT(dot(c->normal, e->normal), 1 - 1e-14) << "the normal within a few ulp";
+        }
+        EXPECT_EQ(intersect(o, r, Query{Mode::any, 0}, Tier::certified).has_value(), e.has_value());
+      }
+  }
+  RecordProperty("fallbacks", std::to_string(st.fallbacks));
+  EXPECT_GT(hits, n / 5);
+  EXPECT_LT(st.fallbacks, n / 200) << "fallbacks on ordinary rays through general transforms";
+}
+
 TEST(Transform, BadMatricesAreClearErrors) {
   auto msg = [](const std::array<double, 16>& m) {
     try {

@@ -115,6 +115,43 @@ std::optional<exact::ExactHit> exact_transformed(const Object& o, const Ray& r, 
   return e;
 }
 
+// certified: the double-double filter on the ray mapped by the bounded M⁻¹ (the exact
+// mapped ray lies within the bounds, so every decision the filter takes is the exact
+// one); the point is rounded on the world ray from the filter's bounded t. Whatever the
+// filter cannot decide goes to exact_transformed.
+std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q, certified::Stats* st, long* prim) {
+  if (st) ++st->rays;
+  const certified::BRay br = to_object_bounded(*o.transform, r);
+  Query qo = q;
+  if (q.wants(out::point)) qo.outputs = (qo.outputs & ~out::point) | out::t;
+  const certified::Filtered f = std::visit(
+      [&](const auto& s) -> certified::Filtered {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, Box>) return certified::filter(s.planes, br, qo, prim);
+        else if constexpr (with_prim<S>) return certified::filter(s, br, qo, prim);
+        else return certified::filter(s, br, qo);
+      },
+      o.shape);
+  if (f.verdict == certified::Verdict::miss) return std::nullopt;
+  if (f.verdict == certified::Verdict::hit) {
+    Hit h = f.hit;
+    bool ok = true;
+    if (q.wants(out::point)) {
+      for (int i = 0; i < 3 && ok; ++i)
+        ok = certified::decide_rounding(Bounded::exact(r.origin[i]) + f.t * r.dir[i], h.point[i]);
+      h.has |= out::point;
+    }
+    if (ok) {
+      if (h.has & out::normal) h.normal = normal_to_world(*o.transform, h.normal);
+      return h;
+    }
+  }
+  if (st) ++st->fallbacks;
+  auto e = exact_transformed(o, r, q, prim);
+  if (!e) return std::nullopt;
+  return e->hit;
+}
+
 // The exact normal of face/plane `prim` of a polyhedral shape.
 std::array<mpq_class, 3> face_normal(const Shape& sh, long prim) {
   Vec3d n{0, 0, 1};
@@ -171,13 +208,8 @@ std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, 
   if (prim) *prim = -1;
   if (!o.transform)
     return std::visit([&](const auto& s) { return tier_hit(s, o.fast, r, q, tier, st, prim); }, o.shape);
-  if (tier == Tier::exact || tier == Tier::certified) {
-    // certified on a transformed object: the exact answer, counted as a fallback (a
-    // double-double filter on the mapped ray is not built yet)
-    if (tier == Tier::certified && st) {
-      ++st->rays;
-      ++st->fallbacks;
-    }
+  if (tier == Tier::certified) return certified_transformed(o, r, q, st, prim);
+  if (tier == Tier::exact) {
     auto e = exact_transformed(o, r, q, prim);
     if (!e) return std::nullopt;
     return e->hit;
@@ -192,6 +224,8 @@ Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier, certified
   if (!o.transform)
     return std::visit([&](const auto& s) { return tier_crossings(s, o.fast, r, q, tier, st); }, o.shape);
   if (tier == Tier::exact || tier == Tier::certified) {
+    // mode all on a transformed object: certified asks exact (a filter for the mapped
+    // ray's event lists is not built yet), counted as a fallback
     if (tier == Tier::certified && st) {
       ++st->rays;
       ++st->fallbacks;

@@ -17,10 +17,8 @@ namespace raycert::detail {
 // bound decides it.
 using B = Bounded;
 
-struct BV {
-  B x, y, z;
-  B& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
-};
+using BV = certified::BVec;
+using certified::BRay;
 
 inline BV bv(const Vec3d& a) { return {B::exact(a.x), B::exact(a.y), B::exact(a.z)}; }
 inline BV bv_diff(const Vec3d& a, const Vec3d& b) {  // a − b, exact
@@ -31,9 +29,30 @@ inline BV bcross(const BV& a, const BV& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
+// The ray's pieces as bounded values: origin − v, the direction, origin_i + t·dir_i.
+inline BV origin_minus(const Ray& r, const Vec3d& v) { return bv_diff(r.origin, v); }
+inline BV origin_minus(const BRay& r, const Vec3d& v) {
+  return {r.o.x - B::exact(v.x), r.o.y - B::exact(v.y), r.o.z - B::exact(v.z)};
+}
+inline BV origin_of(const Ray& r) { return bv(r.origin); }
+inline const BV& origin_of(const BRay& r) { return r.o; }
+inline BV dir_of(const Ray& r) { return bv(r.dir); }
+inline const BV& dir_of(const BRay& r) { return r.d; }
+inline B point_coord(const Ray& r, const B& t, int i) { return B::exact(r.origin[i]) + t * r.dir[i]; }
+inline B point_coord(const BRay& r, const B& t, int i) { return r.o[i] + t * r.d[i]; }
+
 inline bool ray_in_range(const Ray& r) {
   for (int i = 0; i < 3; ++i)
     if (!certified::in_certified_range(r.origin[i]) || !certified::in_certified_range(r.dir[i])) return false;
+  return certified::in_certified_range(r.tmin) && (std::isinf(r.tmax) || certified::in_certified_range(r.tmax));
+}
+
+inline bool b_in_range(const B& x) {
+  return certified::in_certified_range(x.v.hi) && x.err <= 0x1p250;
+}
+inline bool ray_in_range(const BRay& r) {
+  if (!b_in_range(r.o.x) || !b_in_range(r.o.y) || !b_in_range(r.o.z)) return false;
+  if (!b_in_range(r.d.x) || !b_in_range(r.d.y) || !b_in_range(r.d.z)) return false;
   return certified::in_certified_range(r.tmin) && (std::isinf(r.tmax) || certified::in_certified_range(r.tmax));
 }
 
@@ -56,18 +75,20 @@ struct Conditions {
 };
 
 // Range test of t: tmin ≤ t ≤ tmax from the signs of t − tmin and tmax − t.
-inline void check_range(const B& t, const Ray& r, Conditions& c) {
+template <class R>
+inline void check_range(const B& t, const R& r, Conditions& c) {
   c.nonneg(t - B::exact(r.tmin), 1);
   if (!std::isinf(r.tmax)) c.nonneg(B::exact(r.tmax) - t, 1);
 }
 
-inline bool round_outputs(const B& t, const Ray& r, Query q, Hit& h) {
+template <class R>
+inline bool round_outputs(const B& t, const R& r, Query q, Hit& h) {
   if (!certified::decide_rounding(t, h.t)) return false;
   h.has = out::t;
   if (q.wants(out::point)) {
     // each coordinate P0_i + t·p1_i rounded to nearest, when the bound decides it
     for (int i = 0; i < 3; ++i)
-      if (!certified::decide_rounding(B::exact(r.origin[i]) + t * r.dir[i], h.point[i])) return false;
+      if (!certified::decide_rounding(point_coord(r, t, i), h.point[i])) return false;
     h.has |= out::point;
   }
   return true;

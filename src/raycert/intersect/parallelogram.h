@@ -27,6 +27,7 @@ namespace robust {
 
 namespace certified {
 [[nodiscard]] Filtered filter(const Parallelogram& s, const Ray& r, Query q);
+[[nodiscard]] Filtered filter(const Parallelogram& s, const BRay& r, Query q);  // a transformed object
 }
 
 }  // namespace raycert

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "raycert/core/expansion.h"
 #include "raycert/intersect/certified_detail.h"
@@ -52,18 +53,19 @@ bool stage1_miss(const PlanarPatch& s, const Ray& r) {
   return false;
 }
 
-template <bool IsTriangle>
-certified::Filtered certified_patch(const PlanarPatch& s, const Ray& r, Query q) {
+template <bool IsTriangle, class R>
+certified::Filtered certified_patch(const PlanarPatch& s, const R& r, Query q) {
   using certified::Verdict;
   certified::Filtered f;
   if (!ray_in_range(r) || !vec_in_range(s.v0) || !vec_in_range(s.e1) || !vec_in_range(s.e2)) return f;
-  if (stage1_miss<IsTriangle>(s, r)) return {Verdict::miss, {}};
+  if constexpr (std::is_same_v<R, Ray>)
+    if (stage1_miss<IsTriangle>(s, r)) return {Verdict::miss, {}};
   // Möller–Trumbore numerators: det = e1·(p1 × e2), Nu = s·(p1 × e2), Nv = p1·(s × e1),
   // Nt = e2·(s × e1) with s = P0 − V0; u = Nu/det, v = Nv/det, t = Nt/det.
   const BV e1 = IsTriangle ? bv_diff(s.v1, s.v0) : bv(s.e1);
   const BV e2 = IsTriangle ? bv_diff(s.v2, s.v0) : bv(s.e2);
-  const BV d = bv(r.dir);
-  const BV sv = bv_diff(r.origin, s.v0);
+  const BV& d = dir_of(r);
+  const BV sv = origin_minus(r, s.v0);
   const BV p = bcross(d, e2);
   const B det = bdot(e1, p);
   const int o = det.sign();
@@ -92,6 +94,7 @@ certified::Filtered certified_patch(const PlanarPatch& s, const Ray& r, Query q)
     h.has |= out::uv;
   }
   f.verdict = Verdict::hit;
+  f.t = t;
   return f;
 }
 
@@ -185,13 +188,15 @@ std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q) {
 // ---------------------------------------------------------------------------------
 namespace certified {
 
-Filtered filter(const Plane& s, const Ray& r, Query q) {
+namespace {
+template <class R>
+Filtered plane_filter(const Plane& s, const R& r, Query q) {
   Filtered f;
   if (!ray_in_range(r) || !vec_in_range(s.normal) || !in_certified_range(s.d)) return f;
   const BV n = bv(s.normal);
-  const B den = bdot(n, bv(r.dir));
+  const B den = bdot(n, dir_of(r));
   if (den.sign() == 0) return f;  // parallel or nearly: exact decides
-  const B t = -(bdot(n, bv(r.origin)) + B::exact(s.d)) / den;
+  const B t = -(bdot(n, origin_of(r)) + B::exact(s.d)) / den;
   Conditions c;
   check_range(t, r, c);
   if (c.failed) return {Verdict::miss, {}};
@@ -203,8 +208,8 @@ Filtered filter(const Plane& s, const Ray& r, Query q) {
   if (q.wants(out::uv) && s.frame) {
     // solve the projected 2×2 system in double-double from the double-double point
     const int px = s.proj_x, py = s.proj_y;
-    const B dx = B::exact(r.origin[px]) + t * r.dir[px] - B::exact(s.frame->origin[px]);
-    const B dy = B::exact(r.origin[py]) + t * r.dir[py] - B::exact(s.frame->origin[py]);
+    const B dx = point_coord(r, t, px) - B::exact(s.frame->origin[px]);
+    const B dy = point_coord(r, t, py) - B::exact(s.frame->origin[py]);
     const B ux = B::exact(s.frame->u[px]), uy = B::exact(s.frame->u[py]);
     const B vx = B::exact(s.frame->v[px]), vy = B::exact(s.frame->v[py]);
     const B det = ux * vy - vx * uy;
@@ -213,11 +218,17 @@ Filtered filter(const Plane& s, const Ray& r, Query q) {
     h.has |= out::uv;
   }
   f.verdict = Verdict::hit;
+  f.t = t;
   return f;
 }
+}  // namespace
 
+Filtered filter(const Plane& s, const Ray& r, Query q) { return plane_filter(s, r, q); }
 Filtered filter(const Triangle& s, const Ray& r, Query q) { return certified_patch<true>(s, r, q); }
 Filtered filter(const Parallelogram& s, const Ray& r, Query q) { return certified_patch<false>(s, r, q); }
+Filtered filter(const Plane& s, const BRay& r, Query q) { return plane_filter(s, r, q); }
+Filtered filter(const Triangle& s, const BRay& r, Query q) { return certified_patch<true>(s, r, q); }
+Filtered filter(const Parallelogram& s, const BRay& r, Query q) { return certified_patch<false>(s, r, q); }
 
 }  // namespace certified
 }  // namespace raycert

@@ -84,6 +84,7 @@ namespace robust {
 
 namespace certified {
 [[nodiscard]] Filtered filter(const Plane& s, const Ray& r, Query q);
+[[nodiscard]] Filtered filter(const Plane& s, const BRay& r, Query q);  // a transformed object
 }
 
 }  // namespace raycert

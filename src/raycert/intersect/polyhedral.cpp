@@ -132,10 +132,12 @@ Extreme extreme(const std::vector<CFace>& faces, int side) {
 
 // Builds the faces; returns false when a parallel face is undecided or the ray lies in a
 // face plane (exact decides), sets `outside` when a parallel face excludes the ray.
-bool cfaces(const ConvexPolyhedron& s, const Ray& r, std::vector<CFace>& faces, bool& outside) {
+template <class R>
+bool cfaces(const ConvexPolyhedron& s, const R& r, std::vector<CFace>& faces, bool& outside) {
   outside = false;
   if (!ray_in_range(r)) return false;
-  const BV o = bv(r.origin), d = bv(r.dir);
+  const BV& o = origin_of(r);
+  const BV& d = dir_of(r);
   for (std::size_t k = 0; k < s.planes.size(); ++k) {
     const HalfSpace& h = s.planes[k];
     if (!vec_in_range(h.n) || !certified::in_certified_range(h.d)) return false;
@@ -155,7 +157,8 @@ bool cfaces(const ConvexPolyhedron& s, const Ray& r, std::vector<CFace>& faces, 
   return true;
 }
 
-Hit certified_hit(const Extreme& e, const ConvexPolyhedron& s, const Ray& r, Query q, bool& ok) {
+template <class R>
+Hit certified_hit(const Extreme& e, const ConvexPolyhedron& s, const R& r, Query q, bool& ok) {
   Hit h;
   ok = false;
   h.t = e.rounded;
@@ -163,7 +166,7 @@ Hit certified_hit(const Extreme& e, const ConvexPolyhedron& s, const Ray& r, Que
   if (q.wants(out::point)) {
     if (!e.unique) return h;  // the point needs the one exact t
     for (int i = 0; i < 3; ++i)
-      if (!certified::decide_rounding(B::exact(r.origin[i]) + e.t * r.dir[i], h.point[i])) return h;
+      if (!certified::decide_rounding(point_coord(r, e.t, i), h.point[i])) return h;
     h.has |= out::point;
   }
   if (q.wants(out::normal)) {
@@ -181,7 +184,8 @@ struct CInterval {
   bool empty = false;
 };
 
-std::optional<CInterval> cinterval(const ConvexPolyhedron& s, const Ray& r) {
+template <class R>
+std::optional<CInterval> cinterval(const ConvexPolyhedron& s, const R& r) {
   std::vector<CFace> faces;
   bool outside = false;
   if (!cfaces(s, r, faces, outside)) return std::nullopt;
@@ -294,13 +298,14 @@ struct CPlanes {
   B den;
   std::vector<B> t;
 };
-CPlanes cplanes(const ParallelPlanes& s, const Ray& r) {
+template <class R>
+CPlanes cplanes(const ParallelPlanes& s, const R& r) {
   CPlanes c;
   if (!ray_in_range(r) || !vec_in_range(s.normal)) return c;
   const BV n = bv(s.normal);
-  c.den = bdot(n, bv(r.dir));
+  c.den = bdot(n, dir_of(r));
   if (c.den.sign() == 0) return c;  // parallel or nearly: exact decides (a ray in a plane)
-  const B np0 = bdot(n, bv(r.origin));
+  const B np0 = bdot(n, origin_of(r));
   for (double d : s.d) {
     if (!in_certified_range(d)) return c;
     c.t.push_back(-(np0 + B::exact(d)) / c.den);
@@ -310,7 +315,8 @@ CPlanes cplanes(const ParallelPlanes& s, const Ray& r) {
 }
 }  // namespace
 
-Filtered filter(const ParallelPlanes& s, const Ray& r, Query q, long* prim) {
+template <class R>
+Filtered planes_filter(const ParallelPlanes& s, const R& r, Query q, long* prim) {
   Filtered f;
   const CPlanes c = cplanes(s, r);
   if (!c.ok) return f;
@@ -333,12 +339,13 @@ Filtered filter(const ParallelPlanes& s, const Ray& r, Query q, long* prim) {
   if (q.wants(out::point)) {
     if (!e.unique) return f;
     for (int i = 0; i < 3; ++i)
-      if (!decide_rounding(B::exact(r.origin[i]) + e.t * r.dir[i], h.point[i])) return f;
+      if (!decide_rounding(point_coord(r, e.t, i), h.point[i])) return f;
     h.has |= out::point;
   }
   if (q.wants(out::normal)) { h.normal = s.unit_normal; h.has |= out::normal; }
   if (prim) *prim = e.k;
   f.verdict = Verdict::hit;
+  if (e.unique) f.t = e.t;
   return f;
 }
 
@@ -361,7 +368,7 @@ FilteredCrossings filter_crossings(const ParallelPlanes& s, const Ray& r, Query 
     e.hit.has = out::t;
     if (q.wants(out::point)) {
       for (int k = 0; k < 3; ++k)
-        if (!decide_rounding(B::exact(r.origin[k]) + t * r.dir[k], e.hit.point[k])) return f;
+        if (!decide_rounding(point_coord(r, t, k), e.hit.point[k])) return f;
       e.hit.has |= out::point;
     }
     if (q.wants(out::normal)) { e.hit.normal = s.unit_normal; e.hit.has |= out::normal; }
@@ -376,7 +383,8 @@ FilteredCrossings filter_crossings(const ParallelPlanes& s, const Ray& r, Query 
   return f;
 }
 
-Filtered filter(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
+template <class R>
+Filtered poly_filter(const ConvexPolyhedron& s, const R& r, Query q, long* prim) {
   Filtered f;
   const auto c = cinterval(s, r);
   if (!c) return f;
@@ -407,8 +415,14 @@ Filtered filter(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
   if (!ok) return f;
   if (prim) *prim = pick->k;
   f.verdict = Verdict::hit;
+  if (pick->unique) f.t = pick->t;
   return f;
 }
+
+Filtered filter(const ParallelPlanes& s, const Ray& r, Query q, long* prim) { return planes_filter(s, r, q, prim); }
+Filtered filter(const ParallelPlanes& s, const BRay& r, Query q, long* prim) { return planes_filter(s, r, q, prim); }
+Filtered filter(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) { return poly_filter(s, r, q, prim); }
+Filtered filter(const ConvexPolyhedron& s, const BRay& r, Query q, long* prim) { return poly_filter(s, r, q, prim); }
 
 FilteredCrossings filter_crossings(const ConvexPolyhedron& s, const Ray& r, Query q) {
   FilteredCrossings f;

@@ -225,6 +225,9 @@ struct FilteredCrossings {
 };
 [[nodiscard]] Filtered filter(const ParallelPlanes& s, const Ray& r, Query q, long* prim = nullptr);
 [[nodiscard]] Filtered filter(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim = nullptr);
+// On a transformed object's mapped ray.
+[[nodiscard]] Filtered filter(const ParallelPlanes& s, const BRay& r, Query q, long* prim = nullptr);
+[[nodiscard]] Filtered filter(const ConvexPolyhedron& s, const BRay& r, Query q, long* prim = nullptr);
 [[nodiscard]] FilteredCrossings filter_crossings(const ParallelPlanes& s, const Ray& r, Query q);
 [[nodiscard]] FilteredCrossings filter_crossings(const ConvexPolyhedron& s, const Ray& r, Query q);
 }  // namespace certified

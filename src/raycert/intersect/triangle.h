@@ -29,6 +29,7 @@ namespace robust {
 
 namespace certified {
 [[nodiscard]] Filtered filter(const Triangle& s, const Ray& r, Query q);
+[[nodiscard]] Filtered filter(const Triangle& s, const BRay& r, Query q);  // a transformed object
 }
 
 }  // namespace raycert

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "raycert/core/dd.h"
 #include "raycert/core/query.h"
@@ -12,9 +13,25 @@ namespace raycert::certified {
 
 enum class Verdict : std::uint8_t { miss, hit, undecided };
 
+// A vector and a ray known to within bounds: a world ray mapped into an object's space
+// by the double-double inverse of its transform. Every certified filter takes a Ray
+// (exact doubles) or a BRay.
+struct BVec {
+  Bounded x, y, z;
+  Bounded& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
+  const Bounded& operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
+};
+struct BRay {
+  BVec o, d;
+  double tmin = 0, tmax = std::numeric_limits<double>::infinity();
+};
+
 struct Filtered {
   Verdict verdict = Verdict::undecided;
   Hit hit;
+  // a decided hit: its t in double-double with a bound (for a point on another ray, e.g.
+  // the world ray of a transformed object); err = ∞ when the filter did not keep it
+  Bounded t{{0, 0}, std::numeric_limits<double>::infinity()};
 };
 
 // The double nearest the exact value x, when the bound decides it: x ∈ [b − err, b + err]

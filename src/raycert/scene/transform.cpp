@@ -65,7 +65,38 @@ Transform make_transform(const std::array<double, 16>& m, const std::string& fie
   }
   if (!std::isfinite(t.inv[0] + t.inv[5] + t.inv[10]))
     throw InputError(field, "the inverse is not representable in doubles");
+  // the same in double-double with bounds: cofactors, determinant, adj/det, −M⁻¹·b
+  using B = Bounded;
+  B cb[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      cb[i][j] = B::exact(t.a(i1, j1)) * B::exact(t.a(i2, j2)) - B::exact(t.a(i1, j2)) * B::exact(t.a(i2, j1));
+    }
+  const B detb = B::exact(t.a(0, 0)) * cb[0][0] + B::exact(t.a(0, 1)) * cb[0][1] + B::exact(t.a(0, 2)) * cb[0][2];
+  for (int i = 0; i < 3; ++i) {
+    B tr = B::exact(0.0);
+    for (int j = 0; j < 3; ++j) {
+      const B v = cb[j][i] / detb;
+      t.inv_b[std::size_t(4 * i + j)] = v;
+      tr = tr - v * t.a(j, 3);
+    }
+    t.inv_b[std::size_t(4 * i + 3)] = tr;
+  }
   return t;
+}
+
+certified::BRay to_object_bounded(const Transform& t, const Ray& r) {
+  certified::BRay o;
+  o.tmin = r.tmin;
+  o.tmax = r.tmax;
+  for (int i = 0; i < 3; ++i) {
+    const auto& m = t.inv_b;
+    const std::size_t k = std::size_t(4 * i);
+    o.o[i] = m[k] * r.origin.x + m[k + 1] * r.origin.y + m[k + 2] * r.origin.z + m[k + 3];
+    o.d[i] = m[k] * r.dir.x + m[k + 1] * r.dir.y + m[k + 2] * r.dir.z;
+  }
+  return o;
 }
 
 Ray to_object(const Transform& t, const Ray& r) {

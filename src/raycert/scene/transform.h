@@ -3,19 +3,23 @@
 // space by M⁻¹ without renormalising the direction, so t means the same in both spaces;
 // points are taken on the world ray from t; normals go back by (M⁻¹)ᵀ.
 // The fast and robust tiers use M⁻¹ rounded to doubles (from the adjugate over the
-// determinant); the exact tier inverts M exactly in rationals.
+// determinant); the certified tier M⁻¹ in double-double with a bound; the exact tier
+// inverts M exactly in rationals.
 #pragma once
 
 #include <array>
 #include <string>
 
+#include "raycert/core/dd.h"
 #include "raycert/core/ray.h"
+#include "raycert/intersect/verdict.h"
 
 namespace raycert {
 
 struct Transform {
   std::array<double, 16> m{};   // as given, row-major, object → world
   std::array<double, 12> inv{};  // rows 0–2 of M⁻¹, rounded (world → object)
+  std::array<Bounded, 12> inv_b{};  // the same in double-double with rigorous bounds (certified)
   [[nodiscard]] double a(int i, int j) const { return m[std::size_t(4 * i + j)]; }
   [[nodiscard]] double ai(int i, int j) const { return inv[std::size_t(4 * i + j)]; }
 };
@@ -26,6 +30,10 @@ struct Transform {
 
 // The world ray in object space, in doubles: origin M⁻¹·P0, direction M⁻¹₃·p1, same [tmin, tmax].
 [[nodiscard]] Ray to_object(const Transform& t, const Ray& r);
+
+// The world ray in object space as bounded double-double values (the certified tier):
+// the exact mapped ray lies within the bounds.
+[[nodiscard]] certified::BRay to_object_bounded(const Transform& t, const Ray& r);
 
 // A normal back to world space: (M⁻¹)ᵀ·n, normalised.
 [[nodiscard]] Vec3d normal_to_world(const Transform& t, const Vec3d& n);

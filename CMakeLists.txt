@@ -40,6 +40,9 @@ add_library(raycert STATIC
   src/raycert/intersect/planar.cpp
   src/raycert/intersect/polyhedral.cpp
   src/raycert/shapes/polyhedral.cpp
+  src/raycert/shapes/mesh.cpp
+  src/raycert/intersect/bvh.cpp
+  src/raycert/intersect/mesh.cpp
   src/raycert/scene/shape.cpp
   src/raycert/scene/scene_io.cpp)
 add_library(raycert::raycert ALIAS raycert)
@@ -55,6 +58,7 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/planar_exact.cpp
   exact/raycert/exact/polyhedral_exact.cpp
   exact/raycert/exact/certified.cpp
+  exact/raycert/exact/mesh_certified.cpp
   exact/raycert/exact/trace.cpp)
 add_library(raycert::exact ALIAS raycert_exact)
 set_target_properties(raycert_exact PROPERTIES EXPORT_NAME exact)
@@ -70,7 +74,7 @@ set_source_files_properties(exact/raycert/exact/planar_exact.cpp exact/raycert/e
                             PROPERTIES COMPILE_OPTIONS -frounding-math)
 
 # --- raycert_sets: the seeded ray sets shared by tests, benchmarks and the command ------------
-add_library(raycert_sets STATIC fuzz/raycert/fuzz/planar_sets.cpp)
+add_library(raycert_sets STATIC fuzz/raycert/fuzz/planar_sets.cpp fuzz/raycert/fuzz/mesh_sets.cpp)
 target_include_directories(raycert_sets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/fuzz>)
 target_link_libraries(raycert_sets PUBLIC raycert)
 

@@ -7,6 +7,7 @@
 
 #include <optional>
 
+#include "raycert/intersect/mesh.h"
 #include "raycert/intersect/parallelogram.h"
 #include "raycert/intersect/plane.h"
 #include "raycert/intersect/polyhedral.h"
@@ -34,5 +35,15 @@ struct Stats {
 [[nodiscard]] Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] Crossings crossings(const Box& s, const Ray& r, Query q, Stats* st = nullptr);
+
+// Triangle mesh (exact/raycert/exact/mesh_certified.cpp): certified::intersect per
+// triangle through the BVH with the conservative slab test. first: the least exact t,
+// ties at the same exact t to the lower prim (rounded t's that tie are compared
+// exactly). all: one event per triangle hit (`cross`, or `touch` for a ray lying in it),
+// sorted by exact t then prim. Stats count triangle tests and their exact fallbacks
+// (an exact comparison of tied t's counts as a fallback too).
+[[nodiscard]] std::optional<Hit> intersect(const Mesh& s, const Ray& r, Query q, Stats* st = nullptr,
+                                           long* prim = nullptr);
+[[nodiscard]] Crossings crossings(const Mesh& s, const Ray& r, Query q, Stats* st = nullptr);
 
 }  // namespace raycert::certified

@@ -13,6 +13,7 @@
 
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
+#include "raycert/shapes/mesh.h"
 #include "raycert/shapes/planar.h"
 #include "raycert/shapes/polyhedral.h"
 
@@ -38,6 +39,13 @@ struct ExactHit {
 [[nodiscard]] Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q);
 [[nodiscard]] Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q);
 [[nodiscard]] Crossings crossings(const Box& s, const Ray& r, Query q);
+
+// Triangle mesh: intersect_exact(Triangle) per triangle through the BVH with the
+// conservative slab test; the least exact t, ties to the lower prim; `prim` receives the
+// triangle. Mode all: one event per triangle hit (`cross`, or `touch` for a ray lying in
+// it), sorted by exact t then prim. (exact/raycert/exact/mesh_certified.cpp, no CGAL.)
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] Crossings crossings(const Mesh& s, const Ray& r, Query q);
 
 // Throws InputError naming `field` when the half-spaces have no common point (an exact
 // linear program, CGAL's QP solver on rationals).

@@ -1,25 +1,11 @@
 #include "raycert/fuzz/planar_sets.h"
 
 #include <cmath>
-#include <random>
+
+#include "raycert/fuzz/rng.h"
 
 namespace raycert::sets {
 namespace {
-
-struct Rng {
-  std::mt19937_64 g;
-  explicit Rng(std::uint64_t seed) : g(seed * 0x9e3779b97f4a7c15ULL + 1) {}
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); }
-  int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(g); }
-  Vec3d in_box(double lo, double hi) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
-  Vec3d direction() {
-    for (;;) {
-      const Vec3d v = in_box(-1, 1);
-      const double l = dot(v, v);
-      if (l > 1e-4 && l <= 1) return v;
-    }
-  }
-};
 
 Vec3d scaled(const Vec3d& v, double s) { return s * v; }
 

@@ -1,0 +1,191 @@
+// Bounding-volume hierarchy over axis-aligned boxes, and the slab tests that cull it.
+//
+// Box [lo, hi] (closed). The ray meets it within [tmin, tmax] iff
+//   max(tmin, tnear_x, tnear_y, tnear_z) ≤ min(tmax, tfar_x, tfar_y, tfar_z),
+// tnear_i, tfar_i the sorted (lo_i − P0_i)/p1_i, (hi_i − P0_i)/p1_i; when p1_i = 0 the slab
+// is the whole line if lo_i ≤ P0_i ≤ hi_i, else empty.
+// Build: binned surface-area heuristic (12 bins on the centroids), leaves of at most
+// bvh_leaf_size primitives, flattened depth first (the first child of an interior node is
+// the next node). Boxes are min/max of the exact double vertex coordinates, so they are
+// exact: a primitive lies in its box in every tier.
+// fast: the plain slab test with 1/p1 (no promise). robust, certified, exact: the
+// conservative slab test below, which never rejects a box that exact arithmetic says the
+// ray meets within [tmin, tmax] (derivation in docs/guarantees.md and at slab_lower).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "raycert/core/ray.h"
+#include "raycert/core/vec3.h"
+
+namespace raycert {
+
+struct Aabb {
+  Vec3d lo, hi;
+};
+
+inline constexpr std::uint32_t bvh_leaf_size = 4;
+
+struct BvhNode {
+  Aabb box;
+  std::uint32_t index = 0;  // leaf: first entry in Bvh::prims; interior: the second child
+  std::uint32_t count = 0;  // leaf: number of primitives (1 … bvh_leaf_size); interior: 0
+};
+
+struct Bvh {
+  std::vector<BvhNode> nodes;         // nodes[0] is the root
+  std::vector<std::uint32_t> prims;   // primitive indices; each leaf is a range of them
+  bool boxes_in_slab_range = true;    // every box coordinate |x| ≤ slab_range (see below)
+};
+
+// Builds over the primitives' boxes (primitive k has boxes[k]); needs at least one box.
+[[nodiscard]] Bvh build_bvh(const std::vector<Aabb>& boxes);
+
+// ---------------------------------------------------------------------------------
+// The conservative slab test. Per axis with p1_i ≠ 0, computed t̂ = fl(fl(b − P0_i)·fl(1/p1_i))
+// carries three roundings: t̂ = t·(1+δ1)(1+δ2)(1+δ3) with |δk| ≤ u = 2^-53, so
+// t̂ = t(1+θ), |θ| ≤ γ3 = 3u/(1−3u) (Higham Lemma 3.1) — as long as nothing overflows or
+// underflows. Then t lies between t̂/(1+γ3) and t̂/(1−γ3); both are within the factors
+// c_dn = 1 − 6u and c_up = 1 + 6u (= 1 ± 2γ3 rounded, both exact doubles) with room for
+// the rounding of the product itself: fl(x·c_dn) ≤ x(1−6u)(1+u) ≤ x/(1+γ3) for x ≥ 0 and
+// fl(x·c_up) ≥ x(1+6u)(1−u) ≥ x/(1−γ3). For x < 0 the roles of c_dn and c_up swap.
+// Ranges, so that the model holds:
+//  - the subtraction: exact when the result is subnormal (Hauser 1996); it cannot
+//    overflow when |b|, |P0_i| ≤ slab_range = 2^1021;
+//  - the reciprocal: relative error u only when 1/p1_i is a finite normal double;
+//    otherwise (|p1_i| < 2^-1022·… or > 2^1022) the axis is skipped, i.e. its slab is taken
+//    as the whole line — a superset, so still conservative; the same for |P0_i| > slab_range;
+//  - the product: underflow adds an absolute error ≤ 2^-1075 instead of δ3; with the two
+//    relative errors on a result below 2^-1022 this is |t − t̂| < 2^-1072, covered by
+//    subtracting (adding) slab_tiny = 2^-1072, exact there; elsewhere fl(a − slab_tiny) ≤ a;
+//  - overflow gives ±inf: t̂ = +inf means |t| ≥ DBL_MAX/(1+γ3), so clamping to DBL_MAX
+//    before widening keeps a lower bound; likewise −inf for an upper bound.
+// Then lower(t̂) ≤ t ≤ upper(t̂) for every slab end, and the box passes when
+// max(tmin, lower(tnear_i)) ≤ min(tmax, upper(tfar_i)): if exact arithmetic accepts, the
+// left side is ≤ max(tmin, tnear_i) ≤ min(tmax, tfar_i) ≤ the right side.
+inline constexpr double slab_range = 0x1p1021;
+inline constexpr double slab_tiny = 0x1p-1072;
+inline constexpr double slab_c_dn = 1 - 6 * 0x1p-53;
+inline constexpr double slab_c_up = 1 + 6 * 0x1p-53;
+
+[[nodiscard]] inline double slab_lower(double x) {
+  x = std::min(x, std::numeric_limits<double>::max());
+  return x * (x >= 0 ? slab_c_dn : slab_c_up) - slab_tiny;
+}
+[[nodiscard]] inline double slab_upper(double x) {
+  x = std::max(x, -std::numeric_limits<double>::max());
+  return x * (x >= 0 ? slab_c_up : slab_c_dn) + slab_tiny;
+}
+
+// Per-ray data of the conservative test.
+struct SlabRay {
+  enum Axis : std::uint8_t { zero, recip, skip };
+  Vec3d origin, inv;
+  Axis axis[3] = {skip, skip, skip};
+};
+
+[[nodiscard]] inline SlabRay slab_ray(const Ray& r, bool boxes_in_slab_range) {
+  SlabRay s;
+  s.origin = r.origin;
+  for (int i = 0; i < 3; ++i) {
+    if (r.dir[i] == 0) {  // ±0: the exact comparison lo ≤ P0 ≤ hi decides
+      s.axis[i] = SlabRay::zero;
+      continue;
+    }
+    s.inv[i] = 1 / r.dir[i];
+    const bool inv_ok = std::isfinite(s.inv[i]) && std::abs(s.inv[i]) >= std::numeric_limits<double>::min();
+    s.axis[i] = inv_ok && boxes_in_slab_range && std::abs(r.origin[i]) <= slab_range ? SlabRay::recip : SlabRay::skip;
+  }
+  return s;
+}
+
+// Whether the box may meet the ray within [tmin, tmax]; never false when it does exactly.
+// `tnear` receives a lower bound of the exact entry (for near-first ordering).
+[[nodiscard]] inline bool slab_conservative(const Aabb& b, const SlabRay& s, double tmin, double tmax,
+                                            double& tnear) {
+  double lo = tmin, hi = tmax;
+  for (int i = 0; i < 3; ++i) {
+    switch (s.axis[i]) {
+      case SlabRay::zero:
+        if (s.origin[i] < b.lo[i] || b.hi[i] < s.origin[i]) return false;
+        break;
+      case SlabRay::recip: {
+        double t0 = (b.lo[i] - s.origin[i]) * s.inv[i], t1 = (b.hi[i] - s.origin[i]) * s.inv[i];
+        if (s.inv[i] < 0) std::swap(t0, t1);
+        lo = std::max(lo, slab_lower(t0));
+        hi = std::min(hi, slab_upper(t1));
+        break;
+      }
+      case SlabRay::skip: break;
+    }
+  }
+  tnear = lo;
+  return lo <= hi;
+}
+
+// The plain slab test of the fast tier, generic in T (1/p1 = ±inf on a zero component;
+// a NaN from 0·inf leaves the bound unchanged). No promise near the box's boundary.
+template <class T>
+[[nodiscard]] bool slab_plain(const Vec3<T>& lo_box, const Vec3<T>& hi_box, const Vec3<T>& origin,
+                              const Vec3<T>& inv, T tmin, T tmax, T& tnear) {
+  T lo = tmin, hi = tmax;
+  for (int i = 0; i < 3; ++i) {
+    T t0 = (lo_box[i] - origin[i]) * inv[i], t1 = (hi_box[i] - origin[i]) * inv[i];
+    if (t1 < t0) std::swap(t0, t1);
+    if (lo < t0) lo = t0;
+    if (t1 < hi) hi = t1;
+  }
+  tnear = lo;
+  return !(hi < lo);
+}
+
+// Near-first traversal. `test(node, tnear)` says whether a node's box may be met (and
+// its entry); `live(tnear)` whether a deferred node is still worth visiting (the caller
+// shrinks its tmax as hits come in); `leaf(node)` visits a leaf and returns true to stop.
+template <class Node, class Scalar, class Test, class Live, class Leaf>
+void traverse_near_first(const std::vector<Node>& nodes, Test&& test, Live&& live, Leaf&& leaf) {
+  struct Entry {
+    std::uint32_t node;
+    Scalar tnear;
+  };
+  Entry stack[128];
+  int top = 0;
+  Scalar tn{};
+  if (nodes.empty() || !test(nodes[0], tn)) return;
+  std::uint32_t cur = 0;
+  for (;;) {
+    const Node& n = nodes[cur];
+    if (n.count > 0) {
+      if (leaf(n)) return;
+    } else {
+      const std::uint32_t a = cur + 1, b = n.index;
+      Scalar ta{}, tb{};
+      const bool ha = test(nodes[a], ta), hb = test(nodes[b], tb);
+      if (ha && hb) {
+        const bool a_first = !(tb < ta);
+        stack[top++] = a_first ? Entry{b, tb} : Entry{a, ta};
+        cur = a_first ? a : b;
+        continue;
+      }
+      if (ha || hb) {
+        cur = ha ? a : b;
+        continue;
+      }
+    }
+    // pop the next deferred node that is still live
+    for (;;) {
+      if (top == 0) return;
+      const Entry e = stack[--top];
+      if (live(e.tnear)) {
+        cur = e.node;
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace raycert

@@ -1,0 +1,154 @@
+#include "raycert/shapes/mesh.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "raycert/core/error.h"
+
+namespace raycert {
+namespace {
+
+// The message of an InputError without its "field: " prefix.
+std::string message_of(const InputError& e) {
+  const std::string w = e.what();
+  return w.size() > e.field().size() + 2 ? w.substr(e.field().size() + 2) : w;
+}
+
+// Triangles and BVH from validated vertices; `fail(k, message)` throws for triangle k.
+template <class Fail>
+Mesh build(std::vector<Vec3d> vertices, std::vector<std::array<std::uint32_t, 3>> indices, Fail&& fail) {
+  Mesh m;
+  m.triangles.reserve(indices.size());
+  std::vector<Aabb> boxes;
+  boxes.reserve(indices.size());
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    for (std::uint32_t i : indices[k])
+      if (i >= vertices.size())
+        fail(k, "vertex index " + std::to_string(i) + " out of range (" + std::to_string(vertices.size()) +
+                    " vertices)");
+    const auto& ix = indices[k];
+    try {
+      m.triangles.push_back(make_triangle(vertices[ix[0]], vertices[ix[1]], vertices[ix[2]], "t"));
+    } catch (const InputError& e) {
+      fail(k, message_of(e));
+    }
+    boxes.push_back(bounds(m.triangles.back()));
+  }
+  m.bvh = build_bvh(boxes);
+  m.vertices = std::move(vertices);
+  m.indices = std::move(indices);
+  return m;
+}
+
+bool parse_double(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(s.c_str(), &end);  // accepts hexfloat, inf, nan; overflow gives ±inf
+  return end == s.c_str() + s.size();
+}
+
+bool parse_long(const std::string& s, long& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtol(s.c_str(), &end, 10);
+  return end == s.c_str() + s.size() && errno == 0;
+}
+
+}  // namespace
+
+Aabb bounds(const Triangle& t) {
+  Aabb b{t.v0, t.v0};
+  for (const Vec3d& p : {t.v1, t.v2})
+    for (int i = 0; i < 3; ++i) {
+      b.lo[i] = std::min(b.lo[i], p[i]);
+      b.hi[i] = std::max(b.hi[i], p[i]);
+    }
+  return b;
+}
+
+Mesh make_mesh(std::vector<Vec3d> vertices, std::vector<std::array<std::uint32_t, 3>> indices,
+               const std::string& field) {
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(vertices[i][c]))
+        throw InputError(field + ".vertices[" + std::to_string(i) + "]",
+                         "coordinate " + std::to_string(c) + " is not finite");
+  if (indices.empty()) throw InputError(field + ".triangles", "no triangles");
+  if (indices.size() > UINT32_MAX) throw InputError(field + ".triangles", "more than 2^32 - 1 triangles");
+  return build(std::move(vertices), std::move(indices), [&](std::size_t k, const std::string& msg) {
+    throw InputError(field + ".triangles[" + std::to_string(k) + "]", msg);
+  });
+}
+
+Mesh parse_obj(std::istream& in, const std::string& name) {
+  std::vector<Vec3d> vertices;
+  std::vector<std::array<std::uint32_t, 3>> indices;
+  std::vector<long> line_of;  // the line of each triangle's face
+  std::string line, tok;
+  long lineno = 0;
+  auto fail = [&](long at, const std::string& msg) { throw InputError(name + ":" + std::to_string(at), msg); };
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream ls(line);
+    if (!(ls >> tok)) continue;  // blank
+    if (tok == "v") {
+      std::vector<double> xs;
+      while (ls >> tok) {
+        double x = 0;
+        if (!parse_double(tok, x)) fail(lineno, "malformed number '" + tok + "'");
+        xs.push_back(x);
+      }
+      if (xs.size() < 3) fail(lineno, "a vertex needs 3 coordinates, got " + std::to_string(xs.size()));
+      for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(xs[std::size_t(c)])) fail(lineno, "vertex coordinate " + std::to_string(c) + " is not finite");
+      vertices.push_back({xs[0], xs[1], xs[2]});
+    } else if (tok == "f") {
+      std::vector<std::uint32_t> face;
+      while (ls >> tok) {
+        // i, i/j, i//k or i/j/k: only i is used; j and k must be integers where present
+        std::vector<std::string> parts{""};
+        for (char ch : tok) {
+          if (ch == '/') parts.emplace_back();
+          else parts.back() += ch;
+        }
+        long idx = 0, other = 0;
+        const bool ok = parts.size() <= 3 && parse_long(parts[0], idx) &&
+                        (parts.size() < 2 || (parts[1].empty() ? parts.size() == 3 : parse_long(parts[1], other))) &&
+                        (parts.size() < 3 || parse_long(parts[2], other));
+        if (!ok) fail(lineno, "malformed face vertex '" + tok + "'");
+        if (idx == 0) fail(lineno, "vertex index 0 (OBJ indices start at 1; negative ones count back)");
+        const long n = long(vertices.size());
+        const long v = idx > 0 ? idx - 1 : n + idx;
+        if (v < 0 || v >= n)
+          fail(lineno, "vertex index " + std::to_string(idx) + " out of range (" + std::to_string(n) +
+                           " vertices so far)");
+        face.push_back(std::uint32_t(v));
+      }
+      if (face.size() < 3) fail(lineno, "a face needs at least 3 vertices, got " + std::to_string(face.size()));
+      for (std::size_t m = 1; m + 1 < face.size(); ++m) {  // fan
+        indices.push_back({face[0], face[m], face[m + 1]});
+        line_of.push_back(lineno);
+      }
+    }
+    // vn, vt, o, g, s, usemtl, mtllib, l and anything else: ignored
+  }
+  if (in.bad()) throw InputError(name, "read error");
+  if (indices.empty()) throw InputError(name, "no triangles");
+  return build(std::move(vertices), std::move(indices), [&](std::size_t k, const std::string& msg) {
+    fail(line_of[k], msg);
+  });
+}
+
+Mesh read_obj(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open file");
+  return parse_obj(in, path);
+}
+
+}  // namespace raycert

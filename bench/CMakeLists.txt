@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_planar bench_planar.cpp)
 target_link_libraries(bench_planar PRIVATE raycert::exact raycert_sets benchmark::benchmark)
+add_executable(bench_mesh bench_mesh.cpp)
+target_link_libraries(bench_mesh PRIVATE raycert::exact raycert_sets benchmark::benchmark)

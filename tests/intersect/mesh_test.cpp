@@ -184,9 +184,9 @@ const std::vector<ClosedCase>& closed_cases() {
     // convex, 20172 triangles; vertices −4 + i·8/41 rounded (shared exactly), rays to
     // vertices, edge points and face points
     v.push_back({"cube_surface(41)", sets::cube_mesh(41), sets::rays_from_inside(41, 901, 100000)});
-    // non-convex, 12288 triangles with dyadic vertices; the solid contains [-12, 12]^3
+    // non-convex, 12288 triangles with dyadic vertices; the solid contains [-15, 15]^3
     Mesh bumpy = sets::bumpy_mesh(16);
-    auto rays = sets::rays_to_mesh(bumpy, 11, 902, 100000);
+    auto rays = sets::rays_to_mesh(bumpy, 14, 902, 100000);
     v.push_back({"bumpy_mesh(16)", std::move(bumpy), std::move(rays)});
     return v;
   }();
@@ -199,11 +199,16 @@ TEST(MeshClosed, RobustAndCertifiedNeverEscape) {
     ASSERT_GE(c.mesh.triangles.size(), 10000u);
     ASSERT_GE(c.rays.size(), 100000u);
     const auto f = fast::prepare<double>(c.mesh);
-    long robust_escapes = 0, certified_escapes = 0, fast_escapes = 0;
+    long robust_escapes = 0, robust_in_plane = 0, certified_escapes = 0, fast_escapes = 0;
     certified::Stats st;
     for (const Ray& r : c.rays) {
       if (!robust::intersect(c.mesh, r, t_only)) {
-        if (++robust_escapes < 5) ADD_FAILURE() << "robust escapes: " << test::describe(r);
+        // robust takes a ray lying in a triangle's plane as a miss (triangle.h): allowed
+        // only where the exact crossings have such a contact
+        const Crossings x = exact::crossings(c.mesh, r, Query{Mode::all, out::t});
+        const bool in_plane = std::any_of(x.events.begin(), x.events.end(), [](const Event& e) { return e.hit.degenerate; });
+        if (in_plane) ++robust_in_plane;
+        else if (++robust_escapes < 5) ADD_FAILURE() << "robust escapes: " << test::describe(r);
       }
       if (!certified::intersect(c.mesh, r, Query{Mode::any, 0}, &st)) {
         if (++certified_escapes < 5) ADD_FAILURE() << "certified escapes: " << test::describe(r);
@@ -212,6 +217,8 @@ TEST(MeshClosed, RobustAndCertifiedNeverEscape) {
     }
     EXPECT_EQ(robust_escapes, 0);
     EXPECT_EQ(certified_escapes, 0);
+    EXPECT_LT(robust_in_plane, 10);
+    RecordProperty(std::string(c.name) + ".robust_misses_in_a_triangle_plane", std::to_string(robust_in_plane));
     RecordProperty(std::string(c.name) + ".fast_escapes", std::to_string(fast_escapes));
     RecordProperty(std::string(c.name) + ".certified_fallbacks", std::to_string(st.fallbacks));
   }

@@ -37,10 +37,12 @@ Mesh cube_mesh(int cells) { return weld(cube_surface(cells)); }
 
 Mesh bumpy_mesh(int m) {
   Welder w;
-  auto moved = [](Vec3d p) {
+  long k = 1;
+  while (k < 2 * m) k *= 2;
+  auto moved = [k](Vec3d p) {
     const long s = 3 * long(p.x) + 5 * long(p.y) + 7 * long(p.z);
     const long h = ((s % 5) + 5) % 5 - 2;
-    return (double(8 + h) / 8) * p;  // exact: small integers times a multiple of 1/8
+    return (double(k + h) / double(k)) * p;  // exact: a small integer times a dyadic
   };
   const int n = 2 * m;
   for (int axis = 0; axis < 3; ++axis)

@@ -19,8 +19,10 @@ namespace raycert::sets {
 
 // A closed, non-convex, star-shaped surface: the cube [-m, m]^3, each face a grid of
 // (2m)² unit squares cut along alternating diagonals (48·m² triangles), each integer
-// vertex p moved radially to p·(8 + h(p))/8 with h(p) = (3x + 5y + 7z) mod 5 − 2 ∈ [−2, 2]:
-// dyadic vertices, a bump or dent at every vertex. The solid contains [-3m/4, 3m/4]^3.
+// vertex p moved radially to p·(K + h(p))/K with h(p) = (3x + 5y + 7z) mod 5 − 2 ∈ [−2, 2]
+// and K the least power of two ≥ 2m: dyadic vertices, a bump or a dent of up to about
+// one cell at every vertex. The solid contains [-(m − 1), m − 1]^3. Star-shaped about
+// the origin (each triangle stays in the cone of its cube triangle), so it is embedded.
 [[nodiscard]] Mesh bumpy_mesh(int m);
 
 // Rays from dyadic points (multiples of 1/8) in [-inner, inner]^3 to a vertex, a point

@@ -9,7 +9,10 @@
 // robust: the conservative slab test (bvh.h) and robust::intersect(Triangle): the
 //   watertight test decides every shared edge and vertex with the same exact signs from
 //   both sides, and no box that holds a hit is culled, so a ray through a closed mesh never
-//   escapes. Culling after a hit uses best.t + best.t_err: no triangle whose exact t is at
+//   escapes — except a ray lying in the plane of a triangle it meets: robust takes that
+//   triangle as a miss (triangle.h), and the neighbour across the edge the ray crosses may
+//   see the ray on the in-plane triangle's side (1 ray in 10^5 in the tests' bumpy mesh;
+//   the certified tier gets it right). Culling after a hit uses best.t + best.t_err: no triangle whose exact t is at
 //   most the best one's is skipped. The ordering between two hits is that of their rounded
 //   t; where two t's lie within their error bounds the certified tier decides.
 // certified and exact: exact/raycert/exact/certified.h and exact.h.

@@ -15,6 +15,7 @@
 
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
+#include "raycert/shapes/mesh.h"
 #include "raycert/shapes/planar.h"
 #include "raycert/shapes/polyhedral.h"
 #include "raycert/scene/transform.h"
@@ -88,6 +89,13 @@ struct ExactInverse {
 [[nodiscard]] Vec3d unit_vector(const std::array<mpq_class, 3>& n);
 // P0 + t·p1 rounded per coordinate.
 [[nodiscard]] Vec3d point_on(const Ray& r, const mpq_class& t);
+
+// Triangle mesh: intersect_exact(Triangle) per triangle through the BVH with the
+// conservative slab test; the least exact t, ties to the lower prim; `prim` receives the
+// triangle. Mode all: one event per triangle hit (`cross`, or `touch` for a ray lying in
+// it), sorted by exact t then prim. (exact/raycert/exact/mesh_certified.cpp, no CGAL.)
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] Crossings crossings(const Mesh& s, const Ray& r, Query q);
 
 // Throws InputError naming `field` when the half-spaces have no common point (an exact
 // linear program, CGAL's QP solver on rationals).

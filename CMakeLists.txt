@@ -40,6 +40,8 @@ add_library(raycert STATIC
   src/raycert/intersect/planar.cpp
   src/raycert/intersect/polyhedral.cpp
   src/raycert/shapes/polyhedral.cpp
+  src/raycert/shapes/polygon.cpp
+  src/raycert/intersect/polygon.cpp
   src/raycert/scene/shape.cpp
   src/raycert/scene/scene_io.cpp)
 add_library(raycert::raycert ALIAS raycert)
@@ -54,6 +56,7 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/rounding.cpp
   exact/raycert/exact/planar_exact.cpp
   exact/raycert/exact/polyhedral_exact.cpp
+  exact/raycert/exact/polygon_exact.cpp
   exact/raycert/exact/certified.cpp
   exact/raycert/exact/trace.cpp)
 add_library(raycert::exact ALIAS raycert_exact)

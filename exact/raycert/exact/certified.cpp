@@ -41,6 +41,7 @@ Crossings run_crossings(const S& s, const Ray& r, Query q, Stats* st) {
 std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
+std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const ParallelPlanes& s, const Ray& r, Query q, Stats* st, long* prim) {
   return run_prim(s, r, q, st, prim);
 }

@@ -9,6 +9,7 @@
 
 #include "raycert/intersect/parallelogram.h"
 #include "raycert/intersect/plane.h"
+#include "raycert/intersect/polygon.h"
 #include "raycert/intersect/polyhedral.h"
 #include "raycert/intersect/triangle.h"
 
@@ -22,6 +23,7 @@ struct Stats {
 [[nodiscard]] std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q, Stats* st = nullptr);
+[[nodiscard]] std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q, Stats* st = nullptr);
 // `prim` receives the plane of the family, or the face of the solid, that is hit.
 [[nodiscard]] std::optional<Hit> intersect(const ParallelPlanes& s, const Ray& r, Query q, Stats* st = nullptr,
                                            long* prim = nullptr);

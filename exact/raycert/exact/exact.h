@@ -15,6 +15,7 @@
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
 #include "raycert/shapes/planar.h"
+#include "raycert/shapes/polygon.h"
 #include "raycert/shapes/polyhedral.h"
 
 namespace raycert::exact {
@@ -40,6 +41,12 @@ struct ExactRay {
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Plane& s, const Ray& r, Query q);
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Triangle& s, const Ray& r, Query q);
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Parallelogram& s, const Ray& r, Query q);
+
+// General planar polygon (raycert/shapes/polygon.h): the plane through V0 with the exact
+// Newell normal, the closed point-in-polygon test on the stored projection; boundary when
+// the hit lies on an edge or vertex. normal_exact is the Newell normal.
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Polygon& s, const ExactRay& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Polygon& s, const Ray& r, Query q);
 
 // `prim` receives the plane of a family or the face of a polyhedron that is hit.
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const Ray& r, Query q,

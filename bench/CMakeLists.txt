@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_planar bench_planar.cpp)
 target_link_libraries(bench_planar PRIVATE raycert::exact raycert_sets benchmark::benchmark)
+add_executable(bench_polygon bench_polygon.cpp)
+target_link_libraries(bench_polygon PRIVATE raycert::exact benchmark::benchmark)

@@ -99,70 +99,153 @@ std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q) {
 
 // ---------------------------------------------------------------------------------
 namespace certified {
+namespace {
+
+// Stage 1: a double with a running bound, |exact − v| ≤ e, propagated by first-order
+// error analysis made exact: a·b − â·b̂ = â·β + b̂·α + α·β, each rounding ≤ u·|result|,
+// plus 2^-1000 for underflow; the bound, a sum of at most five non-negative rounded
+// terms, is inflated by (1 + 16u) to stay an upper bound.
+struct EB {
+  double v = 0, e = 0;
+  static EB exact(double x) { return {x, 0}; }
+  [[nodiscard]] int sign() const {
+    if (!(std::abs(v) > e) || !std::isfinite(e)) return 0;
+    return v > 0 ? 1 : -1;
+  }
+};
+constexpr double grow = 1 + 16 * u, eta_ = 0x1p-1000;
+EB operator+(EB a, EB b) {
+  const double s = a.v + b.v;
+  return {s, (a.e + b.e + u * std::abs(s) + eta_) * grow};
+}
+EB operator-(EB a) { return {-a.v, a.e}; }
+EB operator-(EB a, EB b) { return a + (-b); }
+EB operator*(EB a, EB b) {
+  const double p = a.v * b.v;
+  return {p, (std::abs(a.v) * b.e + std::abs(b.v) * a.e + a.e * b.e + u * std::abs(p) + eta_) * grow};
+}
+EB operator*(EB a, double b) { return a * EB::exact(b); }
+
+// a − b for input doubles: exact as a double-double (stage 2), one rounding (stage 1)
+B input_diff(const B*, double a, double b) { return B::exact(two_sum(a, -b)); }
+EB input_diff(const EB*, double a, double b) {
+  const double d = a - b;
+  return {d, u * std::abs(d)};
+}
+
+// Tri-state answers: −1 decided false, 0 undecided, +1 decided true.
+template <class N>
+struct Decision {
+  int range = 0, inside = 0;
+  N num, den;  // t = num/den
+};
 
 // With s = P0 − V0, D = n·p1, N = −n·s, t = N/D, the hit point X satisfies
 //   W := D·(X − V0) = D·s − (n·s)·p1 = n × (s × p1),
-// and for each vertex, D·(X − Vi) = W − D·(Vi − V0). In the projection (a, b):
-//   sign(X_b − Vi_b)         = sign(W_b − D·c_ib)·σ,                 σ = sign(D), degree 4;
+// and for each vertex D·(X − Vi) = W − D·(Vi − V0). In the projection (a, b), σ = sign(D):
+//   tmin ≤ t ≤ tmax          ⟺ (N − tmin·D)·σ ≥ 0 and (tmax·D − N)·σ ≥ 0,            degree 3;
+//   sign(X_b − Vi_b)         = sign(W_b − D·(Vi − V0)_b)·σ,                            degree 4;
 //   sign(orient(Vi, Vj, X))  = sign(e_a·(D(X − Vi))_b − e_b·(D(X − Vi))_a)·σ, e = Vj − Vi, degree 5.
 // The crossing-number test needs the sign of every vertex height and the edge function
-// of every straddling edge; all are decided or the ray goes to exact.
-Filtered filter(const Polygon& s, const Ray& r, Query q) {
-  Filtered f;
-  if (!s.filter_range || !ray_in_filter_range(r)) return f;
-  BV n{B{{s.normal.x, s.normal_lo.x}, s.normal_err.x}, B{{s.normal.y, s.normal_lo.y}, s.normal_err.y},
-             B{{s.normal.z, s.normal_lo.z}, s.normal_err.z}};
-  const BV d = bv(r.dir);
-  const B den = bdot(n, d);
-  const int sigma = den.sign();
-  if (sigma == 0) return f;  // parallel or nearly: exact decides (also a ray in the plane)
+// of every straddling edge (an edge counts when exactly one end lies above X and the
+// crossing lies right of X: orient > 0 for an upward edge, < 0 for a downward one).
+// D = n·p1 and N = −n·(P0 − V0), with s = P0 − V0.
+template <class N>
+void plane_terms(const Polygon& s, const Ray& r, const N (&n)[3], const N (&d)[3], N (&sv)[3], N& num, N& den) {
+  const N* tag = nullptr;
+  den = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+  for (int c = 0; c < 3; ++c) sv[c] = input_diff(tag, r.origin[c], s.vertices[0][c]);
+  num = -(n[0] * sv[0] + n[1] * sv[1] + n[2] * sv[2]);
+}
+
+template <class N>
+Decision<N> decide(const Polygon& s, const Ray& r, const N (&n)[3]) {
+  Decision<N> out;
+  const N* tag = nullptr;
+  const N d[3] = {N::exact(r.dir.x), N::exact(r.dir.y), N::exact(r.dir.z)};
+  N sv[3];
+  plane_terms(s, r, n, d, sv, out.num, out.den);
+  const int sigma = out.den.sign();
+  if (sigma == 0) return out;  // parallel or nearly: exact decides (also a ray in the plane)
   const Vec3d& v0 = s.vertices[0];
-  BV sv = bv_diff(r.origin, v0);
-  const B t = -bdot(n, sv) / den;
-  Conditions c;
-  check_range(t, r, c);
-  if (c.failed) return {Verdict::miss, {}};
+  const int lo = (out.num - out.den * r.tmin).sign() * sigma;
+  const int hi = std::isinf(r.tmax) ? 1 : (out.den * r.tmax - out.num).sign() * sigma;
+  out.range = (lo < 0 || hi < 0) ? -1 : (lo == 0 || hi == 0 ? 0 : 1);
+  if (out.range < 0) return out;
 
   const int k = s.axis, a = s.proj_x, b = s.proj_y;
-  BV sp = bcross(sv, d);
-  const B wa = n[b] * sp[k] - n[k] * sp[b];
-  const B wb = n[k] * sp[a] - n[a] * sp[k];
+  N sp[3];  // s × p1
+  for (int c = 0; c < 3; ++c) {
+    const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+    sp[c] = sv[c1] * d[c2] - sv[c2] * d[c1];
+  }
+  const N wa = n[b] * sp[k] - n[k] * sp[b];
+  const N wb = n[k] * sp[a] - n[a] * sp[k];
 
   const std::size_t m = s.vertices.size();
-  // D·(X − Vi) in the projection, for the current vertex i
-  B ra = wa, rb = wb;
-  int hi = rb.sign() * sigma;  // sign(X_b − Vi_b)
-  if (hi == 0) return f;
-  const int h0 = hi;
+  N ra = wa, rb = wb;  // D·(X − Vi) in the projection, for the current vertex i (V0: W)
+  int hgt_i = rb.sign() * sigma;  // sign(X_b − Vi_b)
+  if (hgt_i == 0) return out;
+  const int hgt_0 = hgt_i;
   bool inside = false;
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t j = i + 1 < m ? i + 1 : 0;
-    B rja = wa, rjb = wb;
+    N rja = wa, rjb = wb;
     if (j != 0) {
-      const B ca = B::exact(two_sum(s.vertices[j][a], -v0[a]));
-      const B cb = B::exact(two_sum(s.vertices[j][b], -v0[b]));
-      rja = wa - den * ca;
-      rjb = wb - den * cb;
+      rja = wa - out.den * input_diff(tag, s.vertices[j][a], v0[a]);
+      rjb = wb - out.den * input_diff(tag, s.vertices[j][b], v0[b]);
     }
-    const int hj = j == 0 ? h0 : rjb.sign() * sigma;
-    if (hj == 0) return f;
-    if (hi != hj) {  // the edge straddles the point's height
-      const B ea = B::exact(two_sum(s.vertices[j][a], -s.vertices[i][a]));
-      const B eb = B::exact(two_sum(s.vertices[j][b], -s.vertices[i][b]));
+    const int hgt_j = j == 0 ? hgt_0 : rjb.sign() * sigma;
+    if (hgt_j == 0) return out;
+    if (hgt_i != hgt_j) {  // the edge straddles the point's height
+      const N ea = input_diff(tag, s.vertices[j][a], s.vertices[i][a]);
+      const N eb = input_diff(tag, s.vertices[j][b], s.vertices[i][b]);
       const int o = (ea * rb - eb * ra).sign() * sigma;
-      if (o == 0) return f;              // on or near the edge
-      const bool up = hj < 0;            // Vj above X
+      if (o == 0) return out;  // on or near the edge
+      const bool up = hgt_j < 0;  // Vj above X
       if (up ? o > 0 : o < 0) inside = !inside;
     }
     ra = rja;
     rb = rjb;
-    hi = hj;
+    hgt_i = hgt_j;
   }
-  if (!inside) return {Verdict::miss, {}};
-  if (c.undecided) return f;
-  if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+  out.inside = inside ? 1 : -1;
+  return out;
+}
+
+}  // namespace
+
+Filtered filter(const Polygon& s, const Ray& r, Query q) {
+  Filtered f;
+  if (!s.filter_range || !ray_in_filter_range(r)) return f;
+  // Stage 1, double with a running bound: decides most misses, and most hits' classification.
+  bool classified = false;
+  {
+    EB n[3];
+    for (int c = 0; c < 3; ++c) n[c] = {s.normal[c], (std::abs(s.normal_lo[c]) + s.normal_err[c]) * (1 + 4 * u)};
+    const Decision<EB> d = decide(s, r, n);
+    if (d.range < 0 || d.inside < 0) return {Verdict::miss, {}};
+    classified = d.range > 0 && d.inside > 0;
+  }
+  if (classified && q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+  // Stage 2, double-double: the classification where stage 1 left it open, and t.
+  B n[3];
+  for (int c = 0; c < 3; ++c) n[c] = B{{s.normal[c], s.normal_lo[c]}, s.normal_err[c]};
+  B num, den;
+  if (classified) {
+    const B d[3] = {B::exact(r.dir.x), B::exact(r.dir.y), B::exact(r.dir.z)};
+    B sv[3];
+    plane_terms(s, r, n, d, sv, num, den);
+  } else {
+    const Decision<B> d = decide(s, r, n);
+    if (d.range < 0 || d.inside < 0) return {Verdict::miss, {}};
+    if (d.range == 0 || d.inside == 0) return f;
+    if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+    num = d.num;
+    den = d.den;
+  }
   Hit& h = f.hit;
-  if (!round_outputs(t, r, q, h)) return f;
+  if (!round_outputs(num / den, r, q, h)) return f;
   if (q.wants(out::normal)) { h.normal = s.unit_normal; h.has |= out::normal; }
   f.verdict = Verdict::hit;
   return f;

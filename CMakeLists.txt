@@ -43,6 +43,8 @@ add_library(raycert STATIC
   src/raycert/shapes/mesh.cpp
   src/raycert/intersect/bvh.cpp
   src/raycert/intersect/mesh.cpp
+  src/raycert/shapes/polygon.cpp
+  src/raycert/intersect/polygon.cpp
   src/raycert/scene/shape.cpp
   src/raycert/scene/transform.cpp
   src/raycert/scene/scene_io.cpp)
@@ -59,6 +61,7 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/planar_exact.cpp
   exact/raycert/exact/polyhedral_exact.cpp
   exact/raycert/exact/transform_exact.cpp
+  exact/raycert/exact/polygon_exact.cpp
   exact/raycert/exact/certified.cpp
   exact/raycert/exact/mesh_certified.cpp
   exact/raycert/exact/trace.cpp)

@@ -3,3 +3,4 @@ raycert_test(test_intersect_tiers SOURCES exact_test.cpp robust_test.cpp certifi
                      polyhedral_test.cpp transform_test.cpp
              LIBS raycert::exact raycert_sets)
 raycert_test(test_intersect_mesh SOURCES mesh_test.cpp bvh_test.cpp LIBS raycert::exact raycert_sets)
+raycert_test(test_intersect_polygon SOURCES polygon_test.cpp LIBS raycert::exact)

@@ -118,7 +118,9 @@ TEST(CertifiedSurface, RaysThroughEdgesAndVerticesOfClosedSurface) {
   RecordProperty("exactly_on_edge_or_vertex", std::to_string(on_boundary));
   EXPECT_GE(on_boundary, long(rays.size()) / 10) << "at least 10% pass exactly through an edge or vertex";
   EXPECT_GT(miss_checked, 100000);
-  EXPECT_GT(st.fallbacks, 0);  // the exact edge hits cannot be decided by the filter
+  // integer vertices and dyadic rays keep every double-double quantity exact, so the
+  // filter decides even the rays exactly through edges (exact zeros stay exact)
+  RecordProperty("fallbacks", std::to_string(st.fallbacks));
 }
 
 }  // namespace

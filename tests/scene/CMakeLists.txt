@@ -23,6 +23,31 @@ if(TARGET raycert_cli)
               -DEXPECT_EXIT=0 -DEXPECT_STDOUT=${data}/expected_events.csv ${stderr_check} ${script})
   endforeach()
 
+  # Every planar type, transforms and an OBJ mesh: every tier runs; certified writes
+  # exactly what exact writes (points and t's; normals are "within a bound" in certified,
+  # so they are compared in the gtest, not here).
+  set(trace_every "trace|--scene|${data}/every_planar.json|--rays|${data}/every_planar.csv")
+  foreach(mode first all)
+    if(mode STREQUAL "all")
+      set(outs t)  # events carry t only
+    else()
+      set(outs t,point)
+    endif()
+    add_test(NAME scene.cli_every_planar_${mode}_exact
+      COMMAND ${check} "-DARGS=${trace_every}|--tier|exact|--mode|${mode}|--outputs|${outs}|--out|${work}/every_${mode}_exact.csv"
+              -DEXPECT_EXIT=0 ${script})
+    set_tests_properties(scene.cli_every_planar_${mode}_exact PROPERTIES FIXTURES_SETUP every_${mode})
+    add_test(NAME scene.cli_every_planar_${mode}_certified
+      COMMAND ${check} "-DARGS=${trace_every}|--tier|certified|--mode|${mode}|--outputs|${outs}|--out|${work}/every_${mode}_certified.csv"
+              -DEXPECT_EXIT=0 -DOUT=${work}/every_${mode}_certified.csv -DEXPECT_OUT=${work}/every_${mode}_exact.csv
+              ${script})
+    set_tests_properties(scene.cli_every_planar_${mode}_certified PROPERTIES FIXTURES_REQUIRED every_${mode})
+    foreach(tier fast robust)
+      add_test(NAME scene.cli_every_planar_${mode}_${tier}
+        COMMAND ${check} "-DARGS=${trace_every}|--tier|${tier}|--mode|${mode}|--outputs|${outs}" -DEXPECT_EXIT=0 ${script})
+    endforeach()
+  endforeach()
+
   add_test(NAME scene.cli_bad_scene
     COMMAND ${check} "-DARGS=trace|--scene|${data}/bad_scene.json|--rays|${data}/small.csv|--tier|exact"
             -DEXPECT_EXIT=2 "-DEXPECT_STDERR=bad_scene.json:6:30: objects\\[1\\]\\.vertices\\[1\\]: expected 3 numbers"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "raycert/exact/exact.h"
 #include "raycert/intersect/parallelogram.h"
@@ -17,11 +18,12 @@ std::optional<Hit> fast_hit(const S& s, const FastData& fd, const Ray& r, Query 
   else if constexpr (std::is_same_v<S, Parallelogram>)
     return fast::intersect_parallelogram(std::get<fast::PatchT<double>>(fd), r, q);
   else if constexpr (std::is_same_v<S, Plane>) return fast::intersect(std::get<fast::PlaneT<double>>(fd), r, q);
+  else if constexpr (std::is_same_v<S, Polygon>) return fast::intersect(std::get<fast::PolygonT<double>>(fd), r, q);
   else return fast::intersect(std::get<decltype(fast::prepare<double>(s))>(fd), r, q, prim);
 }
 
 template <class S>
-constexpr bool with_prim = !std::is_base_of_v<PlanarPatch, S> && !std::is_same_v<S, Plane>;
+constexpr bool with_prim = !std::is_base_of_v<PlanarPatch, S> && !std::is_same_v<S, Plane> && !std::is_same_v<S, Polygon>;
 
 template <class S>
 std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st,
@@ -47,7 +49,15 @@ std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query 
 
 template <class S>
 Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  if constexpr (std::is_same_v<S, ParallelPlanes> || std::is_same_v<S, ConvexPolyhedron> || std::is_same_v<S, Box>) {
+  if constexpr (std::is_same_v<S, Mesh>) {
+    switch (tier) {
+      case Tier::fast: return fast::crossings(std::get<fast::MeshT<double>>(fd), r, q);
+      case Tier::robust: return robust::crossings(s, r, q);
+      case Tier::certified: return certified::crossings(s, r, q, st);
+      case Tier::exact: return exact::crossings(s, r, q);
+    }
+    return {};
+  } else if constexpr (std::is_same_v<S, ParallelPlanes> || std::is_same_v<S, ConvexPolyhedron> || std::is_same_v<S, Box>) {
     switch (tier) {
       case Tier::fast:
         if constexpr (std::is_same_v<S, ParallelPlanes>) {
@@ -101,8 +111,10 @@ std::optional<exact::ExactHit> exact_transformed(const Object& o, const Ray& r, 
   const exact::ExactInverse inv = exact::exact_inverse(*o.transform);
   const exact::ExactRay er = exact::to_object(inv, r);
   auto e = std::visit(
-      [&](const auto& s) {
-        if constexpr (with_prim<std::decay_t<decltype(s)>>) return exact::intersect_exact(s, er, q, prim);
+      [&](const auto& s) -> std::optional<exact::ExactHit> {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, Mesh>) throw std::logic_error("a transformed mesh is rejected by make_object");
+        else if constexpr (with_prim<S>) return exact::intersect_exact(s, er, q, prim);
         else return exact::intersect_exact(s, er, q);
       },
       o.shape);
@@ -128,6 +140,7 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
       [&](const auto& s) -> certified::Filtered {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, Box>) return certified::filter(s.planes, br, qo, prim);
+        else if constexpr (std::is_same_v<S, Polygon> || std::is_same_v<S, Mesh>) return {};  // exact decides
         else if constexpr (with_prim<S>) return certified::filter(s, br, qo, prim);
         else return certified::filter(s, br, qo);
       },

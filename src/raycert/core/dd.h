@@ -154,29 +154,47 @@ inline constexpr double eta = 0x1p-1000;
 inline constexpr double up = 1.0 + 0x1p-50;  // covers the rounding of a few bound operations
 }  // namespace detail
 
+// Exact zeros stay exact, so that a ray exactly parallel to a face (n·p1 = 0 with
+// axis-aligned data) is decided without the exact tier:
+//  * x + 0 = x, 0·x = 0 and 0/x = 0 (x ≠ 0) exactly;
+//  * dd_add's error is at most 3u²·|a + b| relative to the true sum (Joldes, Muller,
+//    Popescu, above, Algorithm 6), so an exact zero result of exact
+//    operands is the true sum;
+//  * the sum of two exact doubles is exact in double-double (TwoSum), and so is the
+//    product of two exact doubles (TwoProduct) unless it comes near underflow.
 [[nodiscard]] inline Bounded operator+(const Bounded& a, const Bounded& b) {
+  if (a.is_exact_zero()) return b;
+  if (b.is_exact_zero()) return a;
   Bounded r;
   r.v = dd_add(a.v, b.v);
+  if (a.err == 0 && b.err == 0 && ((r.v.hi == 0 && r.v.lo == 0) || (a.v.lo == 0 && b.v.lo == 0))) return r;
   r.err = (a.err + b.err + 4 * detail::u2 * r.mag() + detail::eta) * detail::up;
   return r;
 }
 [[nodiscard]] inline Bounded operator-(const Bounded& a) { return {dd_neg(a.v), a.err}; }
 [[nodiscard]] inline Bounded operator-(const Bounded& a, const Bounded& b) { return a + (-b); }
 [[nodiscard]] inline Bounded operator*(const Bounded& a, const Bounded& b) {
+  if (a.is_exact_zero() || b.is_exact_zero()) return Bounded::exact(0.0);
   Bounded r;
   r.v = dd_mul(a.v, b.v);
+  if (a.err == 0 && b.err == 0 && a.v.lo == 0 && b.v.lo == 0 && std::abs(r.v.hi) >= 0x1p-960 &&
+      std::abs(r.v.hi) < 0x1p1020)
+    return r;
   r.err = (a.mag() * b.err + b.mag() * a.err + a.err * b.err + 5 * detail::u2 * r.mag() + detail::eta) *
           detail::up;
   return r;
 }
 [[nodiscard]] inline Bounded operator*(const Bounded& a, double b) {
+  if (a.is_exact_zero() || b == 0) return Bounded::exact(0.0);
   Bounded r;
   r.v = dd_mul(a.v, b);
+  if (a.err == 0 && a.v.lo == 0 && std::abs(r.v.hi) >= 0x1p-960 && std::abs(r.v.hi) < 0x1p1020) return r;
   r.err = (std::abs(b) * a.err + 3 * detail::u2 * r.mag() + detail::eta) * detail::up;
   return r;
 }
 // |a/b − A/B| ≤ (|a|·eB + |b|·eA) / (|b|·(|b| − eB)) for |b| > eB, plus the rounding.
 [[nodiscard]] inline Bounded operator/(const Bounded& a, const Bounded& b) {
+  if (a.is_exact_zero() && b.sign() != 0) return Bounded::exact(0.0);  // 0/b, b ≠ 0
   Bounded r;
   r.v = dd_div(a.v, b.v);
   const double bl = std::abs(b.v.hi) * (1.0 - 0x1p-52) - b.err;  // lower bound of |B|

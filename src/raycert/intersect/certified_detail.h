@@ -69,6 +69,7 @@ struct Conditions {
     else if (sign_times_orientation < 0) failed = true;
   }
   void nonneg(const B& x, int orientation) {
+    if (x.is_exact_zero()) return;  // exactly on the bound: the closed condition holds
     const int s = x.sign();
     require_nonneg(s * orientation, s != 0);
   }

@@ -69,7 +69,11 @@ certified::Filtered certified_patch(const PlanarPatch& s, const R& r, Query q) {
   const BV p = bcross(d, e2);
   const B det = bdot(e1, p);
   const int o = det.sign();
-  if (o == 0) return f;  // parallel or nearly so: exact decides (also a ray in the plane)
+  if (o == 0) {
+    // exactly parallel and off the plane: n·(P0 − V0) ≠ 0 with n = e1 × e2
+    if (det.is_exact_zero() && bdot(sv, bcross(e1, e2)).sign() != 0) return {Verdict::miss, {}};
+    return f;  // nearly parallel, or in the plane: exact decides
+  }
   Conditions c;
   const B nu = bdot(sv, p);
   c.nonneg(nu, o);
@@ -195,8 +199,10 @@ Filtered plane_filter(const Plane& s, const R& r, Query q) {
   if (!ray_in_range(r) || !vec_in_range(s.normal) || !in_certified_range(s.d)) return f;
   const BV n = bv(s.normal);
   const B den = bdot(n, dir_of(r));
-  if (den.sign() == 0) return f;  // parallel or nearly: exact decides
-  const B t = -(bdot(n, origin_of(r)) + B::exact(s.d)) / den;
+  const B num = bdot(n, origin_of(r)) + B::exact(s.d);
+  if (den.is_exact_zero() && num.sign() != 0) return {Verdict::miss, {}};  // parallel, off the plane
+  if (den.sign() == 0) return f;  // nearly parallel, or in the plane: exact decides
+  const B t = -num / den;
   Conditions c;
   check_range(t, r, c);
   if (c.failed) return {Verdict::miss, {}};

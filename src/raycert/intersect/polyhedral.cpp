@@ -304,8 +304,15 @@ CPlanes cplanes(const ParallelPlanes& s, const R& r) {
   if (!ray_in_range(r) || !vec_in_range(s.normal)) return c;
   const BV n = bv(s.normal);
   c.den = bdot(n, dir_of(r));
-  if (c.den.sign() == 0) return c;  // parallel or nearly: exact decides (a ray in a plane)
   const B np0 = bdot(n, origin_of(r));
+  if (c.den.is_exact_zero()) {
+    // exactly parallel: no crossing unless the ray lies in a plane (exact decides that)
+    for (double d : s.d)
+      if ((np0 + B::exact(d)).sign() == 0) return c;
+    c.ok = true;
+    return c;
+  }
+  if (c.den.sign() == 0) return c;  // nearly parallel: exact decides
   for (double d : s.d) {
     if (!in_certified_range(d)) return c;
     c.t.push_back(-(np0 + B::exact(d)) / c.den);

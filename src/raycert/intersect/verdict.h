@@ -46,7 +46,8 @@ struct Filtered {
   // rounded, so a relative margin of 2^-50 keeps the test conservative.
   const double above = (b.v.lo + b.err) * (b.v.lo + b.err > 0 ? 1 + 0x1p-50 : 1 - 0x1p-50);
   const double below = (b.v.lo - b.err) * (b.v.lo - b.err < 0 ? 1 + 0x1p-50 : 1 - 0x1p-50);
-  if (!(above < 0.5 * up && below > -0.5 * down)) return false;
+  // (compared as 2·x against the gap: half the smallest subnormal gap would round to 0)
+  if (!(2 * above < up && 2 * below > -down)) return false;
   out = r;
   return true;
 }

@@ -2,6 +2,8 @@
 
 #include <cerrno>
 #include <charconv>
+#include <array>
+#include <filesystem>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -390,10 +392,11 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
 
 // Types of DESIGN.md that this reader does not build yet.
 constexpr std::string_view unsupported_types[] = {
-    "mesh",   "polygon",  "quadric",
+    "quadric",
     "revolution_quadric", "sphere",          "cylinder",              "cone",     "torus",
     "algebraic",          "surface_of_revolution", "implicit",        "csg"};
-constexpr std::string_view supported_types = "plane, triangle, parallelogram, parallel_planes, convex_polyhedron, box";
+constexpr std::string_view supported_types =
+    "plane, triangle, parallelogram, polygon, parallel_planes, convex_polyhedron, box, mesh";
 
 std::string describe(const Node& n) {
   switch (n.kind) {
@@ -532,10 +535,14 @@ class SceneReader {
     for (const auto u : unsupported_types)
       if (t == u) fail(type.pos, tpath, "type '" + t + "' is not supported yet");
     if (t != "plane" && t != "triangle" && t != "parallelogram" && t != "parallel_planes" &&
-        t != "convex_polyhedron" && t != "box")
+        t != "convex_polyhedron" && t != "box" && t != "polygon" && t != "mesh")
       fail(type.pos, tpath, "unknown type '" + shown(t) + "' (supported: " + std::string(supported_types) + ")");
     std::optional<Transform> xf;
-    if (const Member* m = find(n, "transform")) xf = transform(m->value, key_path(path, "transform"));
+    if (const Member* m = find(n, "transform")) {
+      xf = transform(m->value, key_path(path, "transform"));
+      if (t == "mesh")
+        fail(m->key_pos, key_path(path, "transform"), "a transform on a mesh is not supported yet (transform its vertices)");
+    }
     Object o = shape_object(n, path, id, t);
     o.transform = xf;
     return o;
@@ -579,6 +586,16 @@ class SceneReader {
     return v;
   }
 
+  // An array of at least `min` points [x, y, z].
+  std::vector<Vec3d> points(const Node& n, const std::string& path, std::size_t min) const {
+    if (n.kind != Node::Kind::array || n.items.size() < min)
+      fail(n.pos, path, "expected an array of at least " + std::to_string(min) + " points [x, y, z], got " + describe(n));
+    std::vector<Vec3d> v;
+    v.reserve(n.items.size());
+    for (std::size_t i = 0; i < n.items.size(); ++i) v.push_back(vec3(n.items[i], index_path(path, i)));
+    return v;
+  }
+
   Object shape_object(const Node& n, const std::string& path, const std::string& id, const std::string& t) const {
     const std::string what = "a " + t;
     if (t == "parallel_planes") {
@@ -605,6 +622,55 @@ class SceneReader {
         hs.push_back(h);
       }
       return make_object(id, shape(n, path, [&] { return make_convex_polyhedron(hs, path); }));
+    }
+    if (t == "polygon") {
+      only_fields(n, path, {"id", "type", "vertices", "planarity_tolerance", "transform"}, what);
+      const std::vector<Vec3d> vs = points(field(n, path, "vertices"), key_path(path, "vertices"), 3);
+      double tol = default_planarity_tolerance;
+      if (find(n, "planarity_tolerance"))
+        tol = number(field(n, path, "planarity_tolerance"), key_path(path, "planarity_tolerance"));
+      return make_object(id, shape(n, path, [&] { return make_polygon(vs, path, tol); }));
+    }
+    if (t == "mesh") {
+      if (const Member* obj = find(n, "obj")) {
+        only_fields(n, path, {"id", "type", "obj"}, "a mesh from an OBJ file");
+        if (obj->value.kind != Node::Kind::string)
+          fail(obj->value.pos, key_path(path, "obj"), "expected a file name, got " + describe(obj->value));
+        // relative to the scene file's folder
+        std::filesystem::path f(obj->value.text);
+        if (f.is_relative()) f = std::filesystem::path(file_).parent_path() / f;
+        try {
+          Mesh m = read_obj(f.string());
+          if (check_) check_(Shape(m), path);
+          return make_object(id, std::move(m));
+        } catch (const InputError& e) {
+          fail(obj->value.pos, key_path(path, "obj"), e.what());
+        }
+      }
+      only_fields(n, path, {"id", "type", "vertices", "triangles", "obj"}, what);
+      const std::vector<Vec3d> vs = points(field(n, path, "vertices"), key_path(path, "vertices"), 1);
+      const Node& ts = field(n, path, "triangles");
+      const std::string tpath2 = key_path(path, "triangles");
+      if (ts.kind != Node::Kind::array || ts.items.empty())
+        fail(ts.pos, tpath2, "expected a non-empty array of index triples [i, j, k], got " + describe(ts));
+      std::vector<std::array<std::uint32_t, 3>> tri;
+      tri.reserve(ts.items.size());
+      for (std::size_t i = 0; i < ts.items.size(); ++i) {
+        const Node& e = ts.items[i];
+        const std::string ip = index_path(tpath2, i);
+        if (e.kind != Node::Kind::array || e.items.size() != 3)
+          fail(e.pos, ip, "expected 3 vertex indices [i, j, k], got " + describe(e));
+        std::array<std::uint32_t, 3> idx{};
+        for (std::size_t k = 0; k < 3; ++k) {
+          const Node& x = e.items[k];
+          if (x.kind != Node::Kind::number || !(x.number >= 0) || x.number != std::floor(x.number) ||
+              x.number > 4294967295.0)
+            fail(x.pos, index_path(ip, k), "expected a vertex index (an integer ≥ 0), got " + describe(x));
+          idx[k] = std::uint32_t(x.number);
+        }
+        tri.push_back(idx);
+      }
+      return make_object(id, shape(n, path, [&] { return make_mesh(vs, tri, path); }));
     }
     if (t == "box") {
       only_fields(n, path, {"id", "type", "min", "max", "transform"}, what);

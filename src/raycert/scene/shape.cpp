@@ -30,11 +30,15 @@ const char* shape_type_name(const Shape& s) {
     const char* operator()(const ParallelPlanes&) const { return "parallel_planes"; }
     const char* operator()(const ConvexPolyhedron&) const { return "convex_polyhedron"; }
     const char* operator()(const Box&) const { return "box"; }
+    const char* operator()(const Polygon&) const { return "polygon"; }
+    const char* operator()(const Mesh&) const { return "mesh"; }
   };
   return std::visit(V{}, s);
 }
 
 Object make_object(std::string id, Shape shape, std::optional<Transform> transform) {
+  if (transform && std::holds_alternative<Mesh>(shape))
+    throw InputError(id + ".transform", "a transform on a mesh is not supported yet (transform its vertices)");
   Object o{std::move(id), std::move(shape), {}, std::move(transform)};
   std::visit([&](const auto& sh) { o.fast = fast::prepare<double>(sh); }, o.shape);
   return o;

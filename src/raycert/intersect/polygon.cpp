@@ -133,10 +133,15 @@ EB input_diff(const EB*, double a, double b) {
   return {d, u * std::abs(d)};
 }
 
+// Known to be exactly zero (stage 2 keeps exact zeros exact; stage 1 never claims it).
+bool exact_zero(const B& x) { return x.is_exact_zero(); }
+bool exact_zero(const EB& x) { return x.v == 0 && x.e == 0; }
+
 // Tri-state answers: −1 decided false, 0 undecided, +1 decided true.
 template <class N>
 struct Decision {
   int range = 0, inside = 0;
+  bool boundary = false;  // the point lies exactly on an edge or a vertex
   N num, den;  // t = num/den
 };
 
@@ -166,7 +171,11 @@ Decision<N> decide(const Polygon& s, const Ray& r, const N (&n)[3]) {
   N sv[3];
   plane_terms(s, r, n, d, sv, out.num, out.den);
   const int sigma = out.den.sign();
-  if (sigma == 0) return out;  // parallel or nearly: exact decides (also a ray in the plane)
+  if (sigma == 0) {
+    // exactly parallel and off the plane: a miss; nearly parallel or in the plane: exact decides
+    if (exact_zero(out.den) && out.num.sign() != 0) out.range = -1;
+    return out;
+  }
   const Vec3d& v0 = s.vertices[0];
   const int lo = (out.num - out.den * r.tmin).sign() * sigma;
   const int hi = std::isinf(r.tmax) ? 1 : (out.den * r.tmax - out.num).sign() * sigma;
@@ -183,32 +192,66 @@ Decision<N> decide(const Polygon& s, const Ray& r, const N (&n)[3]) {
   const N wb = n[k] * sp[a] - n[a] * sp[k];
 
   const std::size_t m = s.vertices.size();
+  // A vertex exactly at the point's height (stage 2 knows exact zeros) counts as below it
+  // (the half-open rule), which gives the right parity for points off the boundary; the
+  // point is on the boundary when it is a vertex, lies on a straddling edge (orient = 0),
+  // or on a horizontal edge at its height, and then it is inside (closed polygon).
+  bool on_boundary = false;
+  // height sign of D·(X − V)_b, with an exact zero as +1 (V not above X); 0: undecided
+  auto height = [&](const N& rb_, bool& zero) {
+    zero = exact_zero(rb_);
+    return zero ? 1 : rb_.sign() * sigma;
+  };
   N ra = wa, rb = wb;  // D·(X − Vi) in the projection, for the current vertex i (V0: W)
-  int hgt_i = rb.sign() * sigma;  // sign(X_b − Vi_b)
+  bool zero_i = false;
+  int hgt_i = height(rb, zero_i);
   if (hgt_i == 0) return out;
+  auto side_a = [&](const N& ra_) { return exact_zero(ra_) ? 0 : ra_.sign() * sigma; };  // sign of X_a − V_a
+  int ga_i = 2;  // not needed unless zero_i
+  if (zero_i) {
+    if (exact_zero(ra)) on_boundary = true;  // X is vertex 0
+    else if ((ga_i = side_a(ra)) == 0) return out;
+  }
   const int hgt_0 = hgt_i;
+  const bool zero_0 = zero_i;
+  const int ga_0 = ga_i;
   bool inside = false;
-  for (std::size_t i = 0; i < m; ++i) {
+  for (std::size_t i = 0; i < m && !on_boundary; ++i) {
     const std::size_t j = i + 1 < m ? i + 1 : 0;
     N rja = wa, rjb = wb;
     if (j != 0) {
       rja = wa - out.den * input_diff(tag, s.vertices[j][a], v0[a]);
       rjb = wb - out.den * input_diff(tag, s.vertices[j][b], v0[b]);
     }
-    const int hgt_j = j == 0 ? hgt_0 : rjb.sign() * sigma;
-    if (hgt_j == 0) return out;
+    bool zero_j = zero_0;
+    int hgt_j = hgt_0, ga_j = ga_0;
+    if (j != 0) {
+      hgt_j = height(rjb, zero_j);
+      if (hgt_j == 0) return out;
+      if (zero_j) {
+        if (exact_zero(rja)) { on_boundary = true; break; }  // X is vertex j
+        if ((ga_j = side_a(rja)) == 0) return out;
+      }
+    }
+    if (zero_i && zero_j && ga_i != ga_j) { on_boundary = true; break; }  // on a horizontal edge
     if (hgt_i != hgt_j) {  // the edge straddles the point's height
       const N ea = input_diff(tag, s.vertices[j][a], s.vertices[i][a]);
       const N eb = input_diff(tag, s.vertices[j][b], s.vertices[i][b]);
-      const int o = (ea * rb - eb * ra).sign() * sigma;
-      if (o == 0) return out;  // on or near the edge
+      const N orient = ea * rb - eb * ra;
+      if (exact_zero(orient)) { on_boundary = true; break; }  // on the edge
+      const int o = orient.sign() * sigma;
+      if (o == 0) return out;  // near the edge
       const bool up = hgt_j < 0;  // Vj above X
       if (up ? o > 0 : o < 0) inside = !inside;
     }
     ra = rja;
     rb = rjb;
     hgt_i = hgt_j;
+    zero_i = zero_j;
+    ga_i = ga_j;
   }
+  out.boundary = on_boundary;
+  if (on_boundary) inside = true;
   out.inside = inside ? 1 : -1;
   return out;
 }
@@ -232,6 +275,7 @@ Filtered filter(const Polygon& s, const Ray& r, Query q) {
   B n[3];
   for (int c = 0; c < 3; ++c) n[c] = B{{s.normal[c], s.normal_lo[c]}, s.normal_err[c]};
   B num, den;
+  bool boundary = false;
   if (classified) {
     const B d[3] = {B::exact(r.dir.x), B::exact(r.dir.y), B::exact(r.dir.z)};
     B sv[3];
@@ -243,8 +287,10 @@ Filtered filter(const Polygon& s, const Ray& r, Query q) {
     if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
     num = d.num;
     den = d.den;
+    boundary = d.boundary;
   }
   Hit& h = f.hit;
+  h.boundary = boundary;
   if (!round_outputs(num / den, r, q, h)) return f;
   if (q.wants(out::normal)) { h.normal = s.unit_normal; h.has |= out::normal; }
   f.verdict = Verdict::hit;

@@ -9,12 +9,16 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
+
+#include <unistd.h>
 
 #include "raycert/core/error.h"
 #include "raycert/exact/exact.h"
@@ -179,6 +183,68 @@ TEST(scene_io_json, PolyhedralTypesAndTransforms) {
   EXPECT_FALSE(s.objects[1].transform);
   ASSERT_TRUE(s.objects[3].transform);
   EXPECT_EQ(s.objects[3].transform->ai(0, 3), -5) << "the inverse's translation";
+}
+
+TEST(scene_io_json, PolygonsAndMeshesInlineAndFromObj) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("raycert_scene_io_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "models");
+  {
+    std::ofstream obj(dir / "models" / "quad.obj");
+    obj << "# two triangles\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+    std::ofstream bad(dir / "models" / "bad.obj");
+    bad << "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 7\n";
+  }
+  const std::string text = R"({"raycert_scene": 1, "objects": [
+    {"id": "L", "type": "polygon", "vertices": [[0, 0, 1], [2, 0, 1], [2, 1, 1], [1, 1, 1], [1, 2, 1], [0, 2, 1]]},
+    {"id": "m", "type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
+     "triangles": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]},
+    {"id": "q", "type": "mesh", "obj": "models/quad.obj"}]})";
+  {
+    std::ofstream f(dir / "scene.json");
+    f << text;
+  }
+  std::ifstream in(dir / "scene.json");
+  const Scene s = read_scene(in, (dir / "scene.json").string());
+  ASSERT_EQ(s.objects.size(), 3u);
+  EXPECT_EQ(std::get<Polygon>(s.objects[0].shape).vertices.size(), 6u);
+  EXPECT_EQ(std::get<Mesh>(s.objects[1].shape).triangles.size(), 4u);
+  EXPECT_EQ(std::get<Mesh>(s.objects[2].shape).triangles.size(), 2u) << "a quad face is fanned";
+  EXPECT_EQ(std::string(shape_type_name(s.objects[2].shape)), "mesh");
+
+  // an OBJ error gives the scene position and the OBJ line
+  const std::string bad_text = R"({"raycert_scene": 1, "objects": [{"id": "b", "type": "mesh", "obj": "models/bad.obj"}]})";
+  {
+    std::ofstream f(dir / "bad.json");
+    f << bad_text;
+  }
+  std::ifstream bin(dir / "bad.json");
+  try {
+    (void)read_scene(bin, (dir / "bad.json").string());
+    ADD_FAILURE() << "a bad OBJ index was accepted";
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("bad.json:" + pos_of(bad_text, "\"models/bad.obj\"") + ": objects[0].obj: "), std::string::npos) << w;
+    EXPECT_NE(w.find("bad.obj:4"), std::string::npos) << w;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(scene_io_json, PolygonAndMeshErrorsAreLocated) {
+  const std::string self = wrap(R"({"id": "bow", "type": "polygon", "vertices": [[0, 0, 0], [4, 0, 0], [4, 3, 0], [1, -1, 0], [0, 3, 0]]})");
+  EXPECT_NE(scene_error(self).find("objects[0].vertices"), std::string::npos);
+  EXPECT_NE(scene_error(self).find("intersect"), std::string::npos) << scene_error(self);
+  const std::string index = wrap(R"({"id": "m", "type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+      "triangles": [[0, 1, 2], [0, 1, 3]]})");
+  EXPECT_EQ(scene_error(index).rfind("scene.json:" + pos_of(index, "[0, 1, 3]") + ": objects[0].triangles[1]: ", 0), 0u)
+      << scene_error(index);
+  const std::string negative = wrap(R"({"id": "m", "type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+      "triangles": [[0, -1, 2]]})");
+  EXPECT_NE(scene_error(negative).find("objects[0].triangles[0][1]: expected a vertex index"), std::string::npos)
+      << scene_error(negative);
+  const std::string moved = wrap(R"({"id": "m", "type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+      "triangles": [[0, 1, 2]], "transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]})");
+  EXPECT_NE(scene_error(moved).find("objects[0].transform"), std::string::npos) << scene_error(moved);
 }
 
 TEST(scene_io_json, ShapeCheckErrorsAreLocated) {

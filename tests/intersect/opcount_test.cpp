@@ -10,6 +10,7 @@
 #include "raycert/intersect/plane.h"
 #include "raycert/intersect/polyhedral.h"
 #include "raycert/intersect/triangle.h"
+#include "raycert/scene/transform.h"
 
 namespace raycert {
 namespace {
@@ -127,6 +128,23 @@ TEST(OperationCounts, Box) {
   op_counts = {};
   EXPECT_TRUE(fast::intersect(box, fast::convert<C>(Ray{{0.1, 0.2, -5}, {0.01, -0.02, 1}}), Query{}));
   expect_counts({6, 6, 3, 15, 0}, "6± 6* 3/ and 5 comparisons per axis");
+}
+
+// An affine transform of a ray (§18): 15± 18* (the origin 9± 9*, the direction 6± 9*).
+TEST(OperationCounts, TransformOfARay) {
+  const Transform t = make_transform({2, 0.5, 0, 1, 0, 1, 0.25, -2, 0.125, 0, 3, 4, 0, 0, 0, 1});
+  std::array<C, 12> inv;
+  for (std::size_t k = 0; k < 12; ++k) inv[k] = t.inv[k];
+  const auto ray = fast::convert<C>(Ray{{0.1, 0.2, 5}, {0.01, -0.02, 1}});
+  op_counts = {};
+  const auto mapped = map_ray(inv, ray);
+  expect_counts({15, 18, 0, 0, 0}, "one ray mapped by M⁻¹");
+  // and it is the same ray as the double path
+  const Ray d = to_object(t, Ray{{0.1, 0.2, 5}, {0.01, -0.02, 1}});
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(double(mapped.origin[i]), d.origin[i]);
+    EXPECT_EQ(double(mapped.dir[i]), d.dir[i]);
+  }
 }
 
 }  // namespace

@@ -99,14 +99,7 @@ certified::BRay to_object_bounded(const Transform& t, const Ray& r) {
   return o;
 }
 
-Ray to_object(const Transform& t, const Ray& r) {
-  Ray o = r;
-  for (int i = 0; i < 3; ++i) {
-    o.origin[i] = t.ai(i, 0) * r.origin.x + t.ai(i, 1) * r.origin.y + t.ai(i, 2) * r.origin.z + t.ai(i, 3);
-    o.dir[i] = t.ai(i, 0) * r.dir.x + t.ai(i, 1) * r.dir.y + t.ai(i, 2) * r.dir.z;
-  }
-  return o;
-}
+Ray to_object(const Transform& t, const Ray& r) { return map_ray(t.inv, r); }
 
 Vec3d normal_to_world(const Transform& t, const Vec3d& n) {
   Vec3d w;

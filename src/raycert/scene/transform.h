@@ -31,6 +31,18 @@ struct Transform {
 // The world ray in object space, in doubles: origin M⁻¹·P0, direction M⁻¹₃·p1, same [tmin, tmax].
 [[nodiscard]] Ray to_object(const Transform& t, const Ray& r);
 
+// The same for any scalar, from rows 0–2 of M⁻¹ (SEED-NOTES §18: 15± 18*).
+template <class T>
+[[nodiscard]] RayT<T> map_ray(const std::array<T, 12>& inv, const RayT<T>& r) {
+  RayT<T> o = r;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t k = std::size_t(4 * i);
+    o.origin[i] = inv[k] * r.origin.x + inv[k + 1] * r.origin.y + inv[k + 2] * r.origin.z + inv[k + 3];
+    o.dir[i] = inv[k] * r.dir.x + inv[k + 1] * r.dir.y + inv[k + 2] * r.dir.z;
+  }
+  return o;
+}
+
 // The world ray in object space as bounded double-double values (the certified tier):
 // the exact mapped ray lies within the bounds.
 [[nodiscard]] certified::BRay to_object_bounded(const Transform& t, const Ray& r);

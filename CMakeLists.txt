@@ -47,6 +47,7 @@ add_library(raycert STATIC
   src/raycert/intersect/polygon.cpp
   src/raycert/scene/shape.cpp
   src/raycert/scene/transform.cpp
+  src/raycert/shapes/quadric.cpp
   src/raycert/scene/scene_io.cpp)
 add_library(raycert::raycert ALIAS raycert)
 target_include_directories(raycert PUBLIC
@@ -61,6 +62,8 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/planar_exact.cpp
   exact/raycert/exact/polyhedral_exact.cpp
   exact/raycert/exact/transform_exact.cpp
+  exact/raycert/exact/qfield.cpp
+  exact/raycert/exact/quadric_exact.cpp
   exact/raycert/exact/polygon_exact.cpp
   exact/raycert/exact/certified.cpp
   exact/raycert/exact/mesh_certified.cpp

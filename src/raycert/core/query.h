@@ -32,6 +32,7 @@ struct HitT {
   unsigned has = 0;         // out::* bits that were computed
   bool degenerate = false;  // the ray lies in the surface: t is the first t of the overlap
   bool boundary = false;    // exact/certified only: the hit lies exactly on an edge or vertex
+  bool tangent = false;     // exact/certified only: a double root, the ray touches the surface
   double t_err = 0;         // robust: |t − t_exact| ≤ t_err; certified: 0 (t is the nearest double)
   double point_err = 0;     // robust/certified: max-norm bound on the point's error
 };

@@ -1,0 +1,34 @@
+// Numbers of a quadratic field, p + q·√d with rationals p, q and d ≥ 0: the exact roots
+// t = (−b ± √Δ)/a of the quadrics and every coordinate P0_i + t·p1_i of their points.
+// Comparisons are exact, also between numbers with different d (roots of different
+// shapes), by the sign rules below; rounding to double is correct (nearest, ties to
+// even) through rounding.h's enclosure recipe.
+#pragma once
+
+#include <gmpxx.h>
+
+namespace raycert::exact {
+
+struct QuadNum {
+  mpq_class p = 0, q = 0, d = 0;  // p + q·√d, d ≥ 0
+
+  static QuadNum rational(const mpq_class& x) { return {x, 0, 0}; }
+  [[nodiscard]] bool is_rational() const { return sgn(q) == 0 || sgn(d) == 0; }
+};
+
+// sign(p + q·√d): exact.
+[[nodiscard]] int sign(const QuadNum& x);
+// sign(a − b): exact, for any radicands.
+[[nodiscard]] int compare(const QuadNum& a, const QuadNum& b);
+[[nodiscard]] int compare(const QuadNum& a, const mpq_class& b);
+
+// a + b·x and a·x for rationals a, b.
+[[nodiscard]] QuadNum affine(const mpq_class& a, const mpq_class& b, const QuadNum& x);
+
+// The double nearest x (ties to even).
+[[nodiscard]] double nearest_double(const QuadNum& x);
+// x at `bits` of precision (an MPFR value converted to double when bits ≤ 53 is not
+// correctly rounded: use nearest_double for outputs).
+[[nodiscard]] double approx(const QuadNum& x);
+
+}  // namespace raycert::exact

@@ -1,0 +1,37 @@
+// The exact tier of the quadrics: the roots of a2·t² + a1·t + a0 as quadratic-field
+// numbers (qfield.h), compared exactly; a double root (exact tangency) detected; t, the
+// point and [u,v] correctly rounded; the normal from 256-bit MPFR at the exact point.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "raycert/exact/exact.h"
+#include "raycert/exact/qfield.h"
+#include "raycert/shapes/quadric.h"
+
+namespace raycert::exact {
+
+// The real roots of A·t² + 2·B·t + C = 0 in increasing order. `whole_line`: A = B = C = 0.
+struct Roots {
+  std::vector<QuadNum> t;
+  bool double_root = false;  // one root of multiplicity 2 (tangency)
+  bool whole_line = false;
+};
+[[nodiscard]] Roots solve_quadratic(const mpq_class& A, const mpq_class& B, const mpq_class& C);
+
+struct QuadricHit {
+  ExactHit e;   // e.hit rounded; e.t unused (0) unless the root is rational
+  QuadNum t;    // the exact root
+};
+
+[[nodiscard]] std::optional<QuadricHit> intersect_quadric(const Quadric& s, const ExactRay& r, Query q);
+[[nodiscard]] std::optional<QuadricHit> intersect_quadric(const Sphere& s, const ExactRay& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Quadric& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Sphere& s, const Ray& r, Query q);
+// Mode all: every root in [tmin, tmax] (a double root is a touch); for the sphere, a solid,
+// enter and leave and whether P(tmin) is inside. `ts` receives the exact roots.
+[[nodiscard]] Crossings crossings(const Quadric& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts = nullptr);
+[[nodiscard]] Crossings crossings(const Sphere& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts = nullptr);
+
+}  // namespace raycert::exact

@@ -1,0 +1,45 @@
+#include "raycert/shapes/quadric.h"
+
+#include <cmath>
+
+#include "raycert/core/dd.h"
+#include "raycert/core/error.h"
+#include "raycert/core/expansion.h"
+
+namespace raycert {
+
+double Quadric::at(int i, int j) const {
+  // index of (i, j), i ≤ j, in a b c d / e f g / h i / j
+  if (i > j) std::swap(i, j);
+  static constexpr int row_start[4] = {0, 4, 7, 9};
+  return q[std::size_t(row_start[i] + (j - i))];
+}
+
+Quadric make_quadric(const std::array<double, 10>& q, const std::string& field) {
+  bool any = false;
+  for (std::size_t k = 0; k < 10; ++k) {
+    if (!std::isfinite(q[k])) throw InputError(field + ".q[" + std::to_string(k) + "]", "not finite");
+    any = any || q[k] != 0;
+  }
+  if (!any) throw InputError(field + ".q", "all coefficients are zero");
+  return Quadric{q};
+}
+
+Sphere make_sphere(const Vec3d& center, double radius, const Vec3d& pole, const Vec3d& equator,
+                   const std::string& field) {
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(center[i])) throw InputError(field + ".center", "coordinate " + std::to_string(i) + " is not finite");
+    if (!std::isfinite(pole[i])) throw InputError(field + ".pole", "coordinate " + std::to_string(i) + " is not finite");
+    if (!std::isfinite(equator[i]))
+      throw InputError(field + ".equator", "coordinate " + std::to_string(i) + " is not finite");
+  }
+  if (!(radius > 0) || !std::isfinite(radius)) throw InputError(field + ".radius", "must be positive and finite");
+  if (pole == Vec3d{0, 0, 0}) throw InputError(field + ".pole", "zero vector");
+  if (equator == Vec3d{0, 0, 0}) throw InputError(field + ".equator", "zero vector");
+  const DD a = two_prod(pole.x, equator.x), b = two_prod(pole.y, equator.y), c = two_prod(pole.z, equator.z);
+  if (exact_sign_of_sum({a.lo, b.lo, c.lo, a.hi, b.hi, c.hi}) != 0)
+    throw InputError(field + ".equator", "not orthogonal to the pole");
+  return Sphere{center, radius, pole, equator};
+}
+
+}  // namespace raycert

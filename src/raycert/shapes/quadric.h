@@ -1,0 +1,35 @@
+// Quadrics (SEED-NOTES §10–13).
+//   quadric  x·Q·xᵀ = 0 with x = [x y z 1] and the symmetric
+//            Q = [[a b c d] [b e f g] [c f h i] [d g i j]], given as q = {a, …, j};
+//            a surface (in CSG the side x·Q·xᵀ ≤ 0 is the inside)
+//   sphere   |X − center| = radius, a solid; pole and equator (orthogonal, any length)
+//            orient its [u,v] mapping
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "raycert/core/vec3.h"
+
+namespace raycert {
+
+struct Quadric {
+  std::array<double, 10> q{};  // a b c d e f g h i j
+  // the full matrix, Q[i][j] for i, j in 0..3
+  [[nodiscard]] double at(int i, int j) const;
+};
+
+struct Sphere {
+  Vec3d center;
+  double radius = 1;
+  Vec3d pole{0, 0, 1}, equator{1, 0, 0};
+};
+
+// Throw InputError naming `field`: non-finite entries, Q = 0; a radius that is not
+// positive and finite, a zero pole or equator, a pole not orthogonal to the equator
+// (decided exactly).
+[[nodiscard]] Quadric make_quadric(const std::array<double, 10>& q, const std::string& field = "quadric");
+[[nodiscard]] Sphere make_sphere(const Vec3d& center, double radius, const Vec3d& pole = {0, 0, 1},
+                                 const Vec3d& equator = {1, 0, 0}, const std::string& field = "sphere");
+
+}  // namespace raycert

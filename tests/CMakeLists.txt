@@ -4,6 +4,7 @@ include(GoogleTest)
 add_subdirectory(core)
 add_subdirectory(intersect)
 add_subdirectory(scene)
+add_subdirectory(fuzz)
 
 # The installed package config works for a downstream project.
 add_test(NAME package_consumer

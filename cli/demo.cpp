@@ -1,6 +1,8 @@
-// raycert demo: the built-in scene is every planar primitive under every ray set
-// (uniform and hard); each tier is judged against exact and the table says how often it
-// agrees, how far its t is, and what it costs.
+// raycert demo: the built-in scene is every planar primitive, the families of planes and
+// solids, the polygon, transformed objects and a 10^4-triangle mesh under every ray set
+// (uniform and hard); each tier is judged against exact (computed once per set) and the
+// table says how often it agrees, how far its t is, and what it costs. Every tier goes
+// through raycert::intersect(Object, …).
 #include "demo.h"
 
 #include <algorithm>
@@ -13,7 +15,9 @@
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/trace.h"
+#include "raycert/fuzz/mesh_sets.h"
 #include "raycert/fuzz/planar_sets.h"
+#include "raycert/fuzz/polyhedral_sets.h"
 
 namespace raycert::cli {
 namespace {
@@ -35,22 +39,39 @@ std::uint64_t percentile(std::vector<std::uint64_t> v, double p) {
   return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
 }
 
-Row judge(const std::vector<sets::Case>& cases, Tier tier) {
-  const Query q{Mode::first, out::t};
-  std::vector<Object> objects;
-  objects.reserve(cases.size());
-  for (const auto& c : cases) objects.push_back(make_object("o", c.shape));
-  std::vector<std::optional<Hit>> got(cases.size()), want(cases.size());
+// The planar cases as objects: one object per case.
+sets::ObjectSet as_objects(const std::vector<sets::Case>& cases) {
+  sets::ObjectSet s;
+  s.objects.reserve(cases.size());
+  for (const auto& c : cases) {
+    s.items.push_back({s.objects.size(), c.ray});
+    s.objects.push_back(make_object("o", c.shape));
+  }
+  return s;
+}
+
+constexpr Query demo_query{Mode::first, out::t};
+
+// What exact says for every ray of the set: the reference of every tier's row.
+std::vector<std::optional<Hit>> reference(const sets::ObjectSet& s) {
+  std::vector<std::optional<Hit>> want(s.items.size());
+  for (std::size_t i = 0; i < s.items.size(); ++i)
+    want[i] = run_tier(Tier::exact, s.objects[s.items[i].object], s.items[i].ray, demo_query, nullptr);
+  return want;
+}
+
+Row judge(const sets::ObjectSet& s, Tier tier, const std::vector<std::optional<Hit>>& want) {
+  std::vector<std::optional<Hit>> got(s.items.size());
   certified::Stats st;
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < cases.size(); ++i) got[i] = run_tier(tier, objects[i], cases[i].ray, q, &st);
+  for (std::size_t i = 0; i < s.items.size(); ++i)
+    got[i] = run_tier(tier, s.objects[s.items[i].object], s.items[i].ray, demo_query, &st);
   const auto t1 = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < cases.size(); ++i) want[i] = run_tier(Tier::exact, objects[i], cases[i].ray, q, nullptr);
   Row row;
-  row.rays = long(cases.size());
+  row.rays = long(s.items.size());
   row.fallbacks = st.fallbacks;
-  row.ns_per_ray = std::chrono::duration<double, std::nano>(t1 - t0).count() / double(cases.size());
-  for (std::size_t i = 0; i < cases.size(); ++i) {
+  row.ns_per_ray = std::chrono::duration<double, std::nano>(t1 - t0).count() / double(std::max<std::size_t>(1, s.items.size()));
+  for (std::size_t i = 0; i < s.items.size(); ++i) {
     if (got[i].has_value() != want[i].has_value()) {
       (got[i] ? row.false_hit : row.false_miss)++;
       continue;
@@ -65,6 +86,20 @@ Row judge(const std::vector<sets::Case>& cases, Tier tier) {
     row.ulps.push_back(d);
   }
   return row;
+}
+
+// One table row per tier of a shape and set; certified's disagreements are counted.
+void report(const char* shape, const std::string& set, const sets::ObjectSet& s, long* certified_disagreements) {
+  if (s.items.empty()) return;
+  const auto want = reference(s);
+  for (Tier tier : all_tiers) {
+    const Row r = judge(s, tier, want);
+    if (tier == Tier::certified) *certified_disagreements += r.rays - r.agree;
+    std::printf("| %s | %s | %s | %.4f%% | %ld | %ld | %llu | %llu | %s | %.0f |\n", shape, set.c_str(), tier_name(tier),
+                100.0 * double(r.agree) / double(r.rays), r.false_hit, r.false_miss,
+                static_cast<unsigned long long>(percentile(r.ulps, 0.99)), static_cast<unsigned long long>(r.max_ulp),
+                tier == Tier::certified ? std::to_string(r.fallbacks).c_str() : "", r.ns_per_ray);
+  }
 }
 
 // Rays from inside a closed cube surface through its edges and vertices: how many escape.
@@ -93,20 +128,25 @@ int run_demo(const DemoOptions& opt) {
   std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
   long certified_disagreements = 0;
   for (sets::Kind k : sets::all_kinds) {
-    std::vector<std::pair<std::string, std::vector<sets::Case>>> groups;
-    groups.emplace_back("uniform", sets::uniform(k, opt.seed, opt.rays_per_set));
-    for (const auto& s : sets::hard_sets()) groups.emplace_back(s.name, s.make(k, opt.seed, opt.rays_per_set));
-    for (const auto& [name, cases] : groups)
-      for (Tier tier : all_tiers) {
-        const Row r = judge(cases, tier);
-        if (tier == Tier::certified) certified_disagreements += r.rays - r.agree;
-        std::printf("| %s | %s | %s | %.4f%% | %ld | %ld | %llu | %llu | %s | %.0f |\n", sets::kind_name(k), name.c_str(),
-                    tier_name(tier), 100.0 * double(r.agree) / double(r.rays), r.false_hit, r.false_miss,
-                    static_cast<unsigned long long>(percentile(r.ulps, 0.99)),
-                    static_cast<unsigned long long>(r.max_ulp),
-                    tier == Tier::certified ? std::to_string(r.fallbacks).c_str() : "",
-                    r.ns_per_ray);
-      }
+    report(sets::kind_name(k), "uniform", as_objects(sets::uniform(k, opt.seed, opt.rays_per_set)),
+           &certified_disagreements);
+    for (const auto& h : sets::hard_sets())
+      report(sets::kind_name(k), h.name, as_objects(h.make(k, opt.seed, opt.rays_per_set)), &certified_disagreements);
+  }
+  for (sets::Solid k : sets::all_solids) {
+    report(sets::solid_name(k), "uniform", sets::uniform(k, opt.seed, opt.rays_per_set), &certified_disagreements);
+    for (const auto& h : sets::hard_object_sets())
+      report(sets::solid_name(k), h.name, h.make(k, opt.seed, opt.rays_per_set), &certified_disagreements);
+  }
+  {
+    // a closed 10092-triangle cube mesh, rays from inside exactly through its vertices,
+    // edges and faces (every ray leaves at t = 1)
+    constexpr int mesh_cells = 29;
+    sets::ObjectSet m;
+    m.objects.push_back(make_object("mesh", sets::cube_mesh(mesh_cells)));
+    for (const Ray& r : sets::rays_from_inside(mesh_cells, opt.seed, opt.rays_per_set)) m.items.push_back({0, r});
+    const std::string name = "mesh" + std::to_string(std::get<Mesh>(m.objects[0].shape).triangles.size());
+    report(name.c_str(), "from-inside", m, &certified_disagreements);
   }
   // watertightness on a closed surface
   const int cells = 2;

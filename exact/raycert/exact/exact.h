@@ -103,6 +103,15 @@ struct ExactInverse {
 // it), sorted by exact t then prim. (exact/raycert/exact/mesh_certified.cpp, no CGAL.)
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim = nullptr);
 [[nodiscard]] Crossings crossings(const Mesh& s, const Ray& r, Query q);
+// The same on a rational ray (a transformed mesh): the BVH culled by the interval slab
+// test (bvh.h) on the ray enclosed in doubles, intersect_exact(Triangle, ExactRay) per
+// triangle; normal_exact is the winner's (V1 − V0) × (V2 − V0). `ts`, when given,
+// receives the exact t of each event.
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Mesh& s, const ExactRay& r, Query q,
+                                                      long* prim = nullptr);
+[[nodiscard]] Crossings crossings(const Mesh& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts = nullptr);
+// A triangle's exact (not unit) normal (V1 − V0) × (V2 − V0), the one normal_exact holds.
+[[nodiscard]] std::array<mpq_class, 3> exact_normal(const Triangle& t);
 
 // Throws InputError naming `field` when the half-spaces have no common point (an exact
 // linear program, CGAL's QP solver on rationals).

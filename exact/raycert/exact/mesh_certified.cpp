@@ -7,8 +7,13 @@
 // tie, which must still be seen to give it to the lower prim) or a smaller one could
 // therefore lie beyond best.t; it cannot lie beyond nextafter(best.t, +inf), which is
 // more than half an ulp above. So the boxes are culled against that, never best.t.
+//
+// On a rational ray (a transformed mesh, exact tier) the walk encloses the ray's origin
+// and direction in doubles (each rational rounded outwards by comparing it with its
+// truncation) and uses the interval slab test of bvh.h, so culling stays conservative.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
@@ -17,6 +22,40 @@ namespace raycert {
 namespace {
 
 const Query t_only{Mode::first, out::t};
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// Doubles below and above a rational (mpq_get_d truncates; a step outwards when it is not
+// exact; beyond the double range, the largest double or an infinity).
+double below(const mpq_class& x) {
+  const double d = x.get_d();
+  if (!std::isfinite(d)) return d > 0 ? std::numeric_limits<double>::max() : -inf;
+  return mpq_class(d) > x ? std::nextafter(d, -inf) : d;
+}
+double above(const mpq_class& x) {
+  const double d = x.get_d();
+  if (!std::isfinite(d)) return d < 0 ? -std::numeric_limits<double>::max() : inf;
+  return mpq_class(d) < x ? std::nextafter(d, inf) : d;
+}
+
+// The walk of the BVH for each kind of ray; `tmax` an upper bound of the exact tmax.
+double tmax_above(const Ray& r) { return r.tmax; }
+double tmax_above(const exact::ExactRay& r) { return r.tmax ? above(*r.tmax) : inf; }
+template <class F>
+void walk(const Mesh& m, const Ray& r, const double& tmax, F&& f) {
+  detail::walk_conservative(m, r, tmax, f);
+}
+template <class F>
+void walk(const Mesh& m, const exact::ExactRay& r, const double& tmax, F&& f) {
+  Vec3d olo, ohi, dlo, dhi;
+  for (int i = 0; i < 3; ++i) {
+    olo[i] = below(r.origin[std::size_t(i)]);
+    ohi[i] = above(r.origin[std::size_t(i)]);
+    dlo[i] = below(r.dir[std::size_t(i)]);
+    dhi[i] = above(r.dir[std::size_t(i)]);
+  }
+  const IntervalSlabRay sr = interval_slab_ray(olo, ohi, dlo, dhi, m.bvh.boxes_in_slab_range);
+  detail::walk_interval(m, sr, below(r.tmin), tmax, f);
+}
 
 struct Candidate {
   Hit hit;
@@ -24,7 +63,8 @@ struct Candidate {
   std::optional<mpq_class> t;  // the exact t, once it is known
 };
 
-const mpq_class& exact_t(const Mesh& m, const Ray& r, Candidate& c, certified::Stats* st) {
+template <class R>
+const mpq_class& exact_t(const Mesh& m, const R& r, Candidate& c, certified::Stats* st) {
   if (!c.t) {
     if (st) ++st->fallbacks;
     c.t = exact::intersect_exact(m.triangles[c.prim], r, t_only)->t;  // known to be hit
@@ -34,7 +74,8 @@ const mpq_class& exact_t(const Mesh& m, const Ray& r, Candidate& c, certified::S
 
 // a before b: the lesser exact t, then the lower prim. Rounding to nearest is monotone,
 // so different rounded t's already order the exact ones; equal ones need the exact t's.
-bool before(const Mesh& m, const Ray& r, Candidate& a, Candidate& b, certified::Stats* st) {
+template <class R>
+bool before(const Mesh& m, const R& r, Candidate& a, Candidate& b, certified::Stats* st) {
   if (a.hit.t < b.hit.t) return true;
   if (b.hit.t < a.hit.t) return false;
   const int c = cmp(exact_t(m, r, a, st), exact_t(m, r, b, st));
@@ -55,7 +96,8 @@ std::optional<Candidate> certified_triangle(const Mesh& m, std::uint32_t k, cons
   return Candidate{e->hit, k, std::move(e->t)};
 }
 
-std::optional<Candidate> exact_triangle(const Mesh& m, std::uint32_t k, const Ray& r, Query q, certified::Stats*) {
+template <class R>
+std::optional<Candidate> exact_triangle(const Mesh& m, std::uint32_t k, const R& r, Query q, certified::Stats*) {
   auto e = exact::intersect_exact(m.triangles[k], r, q);
   if (!e) return std::nullopt;
   return Candidate{e->hit, k, std::move(e->t)};
@@ -63,22 +105,23 @@ std::optional<Candidate> exact_triangle(const Mesh& m, std::uint32_t k, const Ra
 
 // The first hit through the BVH with `test` per triangle (certified_triangle or
 // exact_triangle). Candidates are tested for t only; the winner again for the outputs.
-template <class Test>
-std::optional<Candidate> first_hit(const Mesh& m, const Ray& r, Query q, certified::Stats* st, Test&& test) {
+template <class R, class Test>
+std::optional<Candidate> first_hit(const Mesh& m, const R& r, Query q, certified::Stats* st, Test&& test) {
   std::optional<Candidate> best;
-  double tmax = r.tmax;
+  const double tmax_r = tmax_above(r);
+  double tmax = tmax_r;
   if (q.mode == Mode::any) {
-    detail::walk_conservative(m, r, tmax, [&](std::uint32_t k) {
+    walk(m, r, tmax, [&](std::uint32_t k) {
       best = test(m, k, r, q, st);
       return !best;
     });
     return best;
   }
-  detail::walk_conservative(m, r, tmax, [&](std::uint32_t k) {
+  walk(m, r, tmax, [&](std::uint32_t k) {
     auto c = test(m, k, r, t_only, st);
     if (c && (!best || before(m, r, *c, *best, st))) {
       best = std::move(c);
-      tmax = std::min(r.tmax, std::nextafter(best->hit.t, INFINITY));  // see the file comment
+      tmax = std::min(tmax_r, std::nextafter(best->hit.t, INFINITY));  // see the file comment
     }
     return true;
   });
@@ -89,12 +132,14 @@ std::optional<Candidate> first_hit(const Mesh& m, const Ray& r, Query q, certifi
   return best;
 }
 
-// Every triangle hit, sorted by exact t then prim.
-template <class Test>
-Crossings all_hits(const Mesh& m, const Ray& r, Query q, certified::Stats* st, Test&& test) {
+// Every triangle hit, sorted by exact t then prim; `ts`, when given, receives the exact t's.
+template <class R, class Test>
+Crossings all_hits(const Mesh& m, const R& r, Query q, certified::Stats* st, Test&& test,
+                   std::vector<mpq_class>* ts = nullptr) {
   std::vector<Candidate> cs;
   const Query qa{Mode::first, q.outputs | out::t};
-  detail::walk_conservative(m, r, r.tmax, [&](std::uint32_t k) {
+  const double tmax = tmax_above(r);
+  walk(m, r, tmax, [&](std::uint32_t k) {
     if (auto c = test(m, k, r, qa, st)) cs.push_back(std::move(*c));
     return true;
   });
@@ -115,10 +160,25 @@ Crossings all_hits(const Mesh& m, const Ray& r, Query q, certified::Stats* st, T
     i = j;
   }
   Crossings x;
-  for (const Candidate& c : cs)
+  for (Candidate& c : cs) {
     x.events.push_back({c.hit, c.hit.degenerate ? EventKind::touch : EventKind::cross, long(c.prim)});
+    if (ts) ts->push_back(exact_t(m, r, c, st));
+  }
   return x;
 }
+
+// The exact hit of the winner, with the triangle's exact normal when it is asked for.
+std::optional<exact::ExactHit> exact_hit(const Mesh& s, std::optional<Candidate> c, Query q, long* prim) {
+  if (!c) return std::nullopt;
+  if (prim) *prim = long(c->prim);
+  exact::ExactHit e{c->hit, std::move(*c->t), {}};  // exact_triangle always keeps the exact t
+  if (q.wants(out::normal)) e.normal_exact = exact::exact_normal(s.triangles[c->prim]);
+  return e;
+}
+
+const auto exact_any = [](const Mesh& m, std::uint32_t k, const auto& r, Query q, certified::Stats* st) {
+  return exact_triangle(m, k, r, q, st);
+};
 
 }  // namespace
 
@@ -139,14 +199,27 @@ Crossings crossings(const Mesh& s, const Ray& r, Query q, Stats* st) {
 
 namespace exact {
 
-std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim) {
-  auto c = first_hit(s, r, q, nullptr, exact_triangle);
-  if (!c) return std::nullopt;
-  if (prim) *prim = long(c->prim);
-  return ExactHit{c->hit, std::move(*c->t)};  // exact_triangle always keeps the exact t
+std::array<mpq_class, 3> exact_normal(const Triangle& t) {
+  std::array<mpq_class, 3> e1, e2, n;
+  for (std::size_t i = 0; i < 3; ++i) {
+    e1[i] = mpq_class(t.v1[int(i)]) - mpq_class(t.v0[int(i)]);
+    e2[i] = mpq_class(t.v2[int(i)]) - mpq_class(t.v0[int(i)]);
+  }
+  for (std::size_t i = 0; i < 3; ++i) n[i] = e1[(i + 1) % 3] * e2[(i + 2) % 3] - e1[(i + 2) % 3] * e2[(i + 1) % 3];
+  return n;
 }
 
-Crossings crossings(const Mesh& s, const Ray& r, Query q) { return all_hits(s, r, q, nullptr, exact_triangle); }
+std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim) {
+  return exact_hit(s, first_hit(s, r, q, nullptr, exact_any), q, prim);
+}
+std::optional<ExactHit> intersect_exact(const Mesh& s, const ExactRay& r, Query q, long* prim) {
+  return exact_hit(s, first_hit(s, r, q, nullptr, exact_any), q, prim);
+}
+
+Crossings crossings(const Mesh& s, const Ray& r, Query q) { return all_hits(s, r, q, nullptr, exact_any); }
+Crossings crossings(const Mesh& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts) {
+  return all_hits(s, r, q, nullptr, exact_any, ts);
+}
 
 }  // namespace exact
 }  // namespace raycert

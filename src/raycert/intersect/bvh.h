@@ -127,6 +127,100 @@ struct SlabRay {
   return lo <= hi;
 }
 
+// ---------------------------------------------------------------------------------
+// The conservative slab test for a ray known only within bounds (a world ray mapped into
+// a transformed object's space: certified's bounded ray, exact's rational ray): each
+// coordinate of the exact origin lies in [olo_i, ohi_i] and of the exact direction in
+// [dlo_i, dhi_i] (doubles). For t ≥ 0, some ray of that family meets the slab
+// lo_i ≤ x_i ≤ hi_i at t iff
+//   olo_i + t·dlo_i ≤ hi_i   and   ohi_i + t·dhi_i ≥ lo_i,
+// two linear conditions on t; the exact ray is one of the family, so the t's where it
+// meets the box within [tmin, tmax] satisfy both on every axis. Each condition t·d ≤ a
+// (t·d ≥ a) with a = fl(b − o) (whose sign is exact) is: for d = ±0 a sign test of a; else
+// a bound t ≤ a/d or t ≥ a/d, computed as a·fl(1/d) and widened by slab_lower/upper as in
+// the point test above, under the same range conditions (a condition outside them is
+// dropped: a superset). For t ≤ 0 the same on the mirrored family (−d, t' = −t), in
+// which [dlo, dhi] becomes [−dhi, −dlo]. An axis whose direction interval contains 0 culls
+// only when the origin interval lies outside the slab, as it must.
+struct IntervalSlabRay {
+  Vec3d olo, ohi, dlo, dhi, inv_lo, inv_hi;  // inv_lo = 1/dlo, inv_hi = 1/dhi where usable
+  SlabRay::Axis dir_lo[3] = {SlabRay::skip, SlabRay::skip, SlabRay::skip};
+  SlabRay::Axis dir_hi[3] = {SlabRay::skip, SlabRay::skip, SlabRay::skip};
+  bool org_lo[3] = {false, false, false}, org_hi[3] = {false, false, false};  // |o| ≤ slab_range
+};
+
+// From the enclosures (non-finite ends drop the conditions that use them).
+[[nodiscard]] inline IntervalSlabRay interval_slab_ray(const Vec3d& olo, const Vec3d& ohi, const Vec3d& dlo,
+                                                       const Vec3d& dhi, bool boxes_in_slab_range) {
+  IntervalSlabRay s;
+  s.olo = olo;
+  s.ohi = ohi;
+  s.dlo = dlo;
+  s.dhi = dhi;
+  auto kind = [&](double d, double& inv) {
+    if (!std::isfinite(d)) return SlabRay::skip;
+    if (d == 0) return SlabRay::zero;
+    inv = 1 / d;
+    const bool ok = std::isfinite(inv) && std::abs(inv) >= std::numeric_limits<double>::min();
+    return ok && boxes_in_slab_range ? SlabRay::recip : SlabRay::skip;
+  };
+  for (int i = 0; i < 3; ++i) {
+    s.dir_lo[i] = kind(dlo[i], s.inv_lo[i]);
+    s.dir_hi[i] = kind(dhi[i], s.inv_hi[i]);
+    s.org_lo[i] = std::abs(olo[i]) <= slab_range;  // false for ±inf and NaN
+    s.org_hi[i] = std::abs(ohi[i]) <= slab_range;
+  }
+  return s;
+}
+
+namespace detail {
+// The condition t·d ≤ a (le) or t·d ≥ a (!le) for t ≥ 0 narrows [lo, hi]; false: empty.
+inline bool slab_condition(bool le, double a, double d, double inv, SlabRay::Axis kind, bool org_ok, double& lo,
+                           double& hi) {
+  if (!org_ok || kind == SlabRay::skip) return true;  // dropped: a superset
+  if (kind == SlabRay::zero) return le ? !(a < 0) : !(a > 0);
+  const double x = a * inv;
+  if ((d > 0) == le) hi = std::min(hi, slab_upper(x));
+  else lo = std::max(lo, slab_lower(x));
+  return true;
+}
+
+// The family's meeting with the box for t in [t0, t1], t0 ≥ 0; `mirror`: the family
+// (o, −d). On success [lo, hi] encloses every such t.
+inline bool slab_interval_half(const Aabb& b, const IntervalSlabRay& s, bool mirror, double t0, double t1,
+                               double& lo, double& hi) {
+  lo = t0;
+  hi = t1;
+  for (int i = 0; i < 3; ++i) {
+    // mirrored: [dlo, dhi] → [−dhi, −dlo], 1/(−d) = −(1/d) exactly
+    const double dl = mirror ? -s.dhi[i] : s.dlo[i], dh = mirror ? -s.dlo[i] : s.dhi[i];
+    const double il = mirror ? -s.inv_hi[i] : s.inv_lo[i], ih = mirror ? -s.inv_lo[i] : s.inv_hi[i];
+    const SlabRay::Axis kl = mirror ? s.dir_hi[i] : s.dir_lo[i], kh = mirror ? s.dir_lo[i] : s.dir_hi[i];
+    // olo + t·dl ≤ hi_box  ⟺  t·dl ≤ hi_box − olo;  ohi + t·dh ≥ lo_box  ⟺  t·dh ≥ lo_box − ohi
+    if (!slab_condition(true, b.hi[i] - s.olo[i], dl, il, kl, s.org_lo[i], lo, hi)) return false;
+    if (!slab_condition(false, b.lo[i] - s.ohi[i], dh, ih, kh, s.org_hi[i], lo, hi)) return false;
+  }
+  return lo <= hi;
+}
+}  // namespace detail
+
+// Whether the box may meet the exact ray within [tmin, tmax] (tmin, tmax: bounds below
+// and above the exact ones); never false when it does. `tnear`: a lower bound of the entry.
+[[nodiscard]] inline bool slab_interval(const Aabb& b, const IntervalSlabRay& s, double tmin, double tmax,
+                                        double& tnear) {
+  bool pass = false;
+  double lo, hi;
+  if (tmin < 0 && detail::slab_interval_half(b, s, true, std::max(0.0, -tmax), -tmin, lo, hi)) {
+    pass = true;
+    tnear = -hi;  // hi bounds t' = −t from above
+  }
+  if (!(tmax < 0) && detail::slab_interval_half(b, s, false, std::max(0.0, tmin), tmax, lo, hi)) {
+    if (!pass) tnear = lo;
+    pass = true;
+  }
+  return pass;
+}
+
 // The plain slab test of the fast tier, generic in T (1/p1 = ±inf on a zero component;
 // a NaN from 0·inf leaves the bound unchanged). No promise near the box's boundary.
 template <class T>

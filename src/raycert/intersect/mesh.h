@@ -15,7 +15,8 @@
 //   the certified tier gets it right). Culling after a hit uses best.t + best.t_err: no triangle whose exact t is at
 //   most the best one's is skipped. The ordering between two hits is that of their rounded
 //   t; where two t's lie within their error bounds the certified tier decides.
-// certified and exact: exact/raycert/exact/certified.h and exact.h.
+// certified and exact: exact/raycert/exact/certified.h and exact.h; a transformed mesh's
+// certified filter on the bounded ray: certified::filter below (mesh.cpp).
 #pragma once
 
 #include <algorithm>
@@ -126,6 +127,19 @@ namespace robust {
 [[nodiscard]] Crossings crossings(const Mesh& m, const Ray& r, Query q);
 }  // namespace robust
 
+namespace certified {
+// A transformed mesh: the ray mapped into object space within bounds. The BVH with the
+// interval slab test (bvh.h) on the bounded ray, certified::filter(Triangle, BRay) per
+// triangle. Decided only when the answer is the exact one: first — the hit of least
+// exact t, which needs every triangle that could come first decided and the winner's
+// rounded t strictly below every other hit's (rounding is monotone; equal rounded t's
+// — a ray through a shared edge, or a tie that would go to the lower prim — cannot be
+// ordered from bounds, so they are undecided); any — some decided hit; a miss — every
+// triangle in a box the ray may meet decided as a miss. `prim` is set on a decided hit;
+// Filtered::t is the winner's bounded t. Undecided: the exact tier on the rational ray.
+[[nodiscard]] Filtered filter(const Mesh& m, const BRay& r, Query q, long* prim = nullptr);
+}  // namespace certified
+
 namespace detail {
 // Near-first walk of the mesh's BVH with the conservative slab test (the robust,
 // certified and exact tiers). `on_triangle(k)` is called for each triangle k of a passed
@@ -135,6 +149,22 @@ void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriang
   const SlabRay sr = slab_ray(r, m.bvh.boxes_in_slab_range);
   traverse_near_first<BvhNode, double>(
       m.bvh.nodes, [&](const BvhNode& n, double& tn) { return slab_conservative(n.box, sr, r.tmin, tmax, tn); },
+      [&](double tn) { return tn <= tmax; },
+      [&](const BvhNode& n) {
+        for (std::uint32_t k = n.index; k < n.index + n.count; ++k)
+          if (!on_triangle(m.bvh.prims[k])) return true;
+        return false;
+      });
+}
+
+// The same walk for a ray known within bounds (a transformed mesh): the interval slab
+// test (bvh.h); `tmin` a lower bound of the exact tmin, `tmax` an upper bound of the
+// exact one, which the caller may lower between calls.
+template <class OnTriangle>
+void walk_interval(const Mesh& m, const IntervalSlabRay& sr, double tmin, const double& tmax,
+                   OnTriangle&& on_triangle) {
+  traverse_near_first<BvhNode, double>(
+      m.bvh.nodes, [&](const BvhNode& n, double& tn) { return slab_interval(n.box, sr, tmin, tmax, tn); },
       [&](double tn) { return tn <= tmax; },
       [&](const BvhNode& n) {
         for (std::uint32_t k = n.index; k < n.index + n.count; ++k)

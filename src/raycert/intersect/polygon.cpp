@@ -77,6 +77,15 @@ bool ray_in_filter_range(const Ray& r) {
   return in_filter_range(r.tmin) && (std::isinf(r.tmax) || in_filter_range(r.tmax));
 }
 
+// A bounded ray (a transformed polygon): the same range for the leading parts, and
+// bounds no larger than it (the low parts are below the leading ones).
+bool b_in_filter_range(const B& x) { return in_filter_range(x.v.hi) && x.err <= 0x1p150; }
+bool ray_in_filter_range(const BRay& r) {
+  for (int i = 0; i < 3; ++i)
+    if (!b_in_filter_range(r.o[i]) || !b_in_filter_range(r.d[i])) return false;
+  return in_filter_range(r.tmin) && (std::isinf(r.tmax) || in_filter_range(r.tmax));
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------
@@ -133,6 +142,20 @@ EB input_diff(const EB*, double a, double b) {
   return {d, u * std::abs(d)};
 }
 
+// The ray's pieces in each stage: p1_c, and P0_c − v. For a Ray they are exact inputs (the
+// difference exact in double-double, one rounding in stage 1); for a bounded ray, stage 2
+// takes the bounded values and stage 1 their leading parts with the rest in the bound:
+// |exact − hi| ≤ |lo| + err, the sum rounded up by the factor.
+EB eb_of(const B& x) { return {x.v.hi, (std::abs(x.v.lo) + x.err) * (1 + 4 * u)}; }
+template <class N>
+N ray_dir(const N*, const Ray& r, int c) { return N::exact(r.dir[c]); }
+B ray_dir(const B*, const BRay& r, int c) { return r.d[c]; }
+EB ray_dir(const EB*, const BRay& r, int c) { return eb_of(r.d[c]); }
+template <class N>
+N origin_diff(const N* tag, const Ray& r, int c, double v) { return input_diff(tag, r.origin[c], v); }
+B origin_diff(const B*, const BRay& r, int c, double v) { return r.o[c] - B::exact(v); }
+EB origin_diff(const EB*, const BRay& r, int c, double v) { return eb_of(r.o[c]) - EB::exact(v); }
+
 // Known to be exactly zero (stage 2 keeps exact zeros exact; stage 1 never claims it).
 bool exact_zero(const B& x) { return x.is_exact_zero(); }
 bool exact_zero(const EB& x) { return x.v == 0 && x.e == 0; }
@@ -155,19 +178,19 @@ struct Decision {
 // of every straddling edge (an edge counts when exactly one end lies above X and the
 // crossing lies right of X: orient > 0 for an upward edge, < 0 for a downward one).
 // D = n·p1 and N = −n·(P0 − V0), with s = P0 − V0.
-template <class N>
-void plane_terms(const Polygon& s, const Ray& r, const N (&n)[3], const N (&d)[3], N (&sv)[3], N& num, N& den) {
+template <class N, class R>
+void plane_terms(const Polygon& s, const R& r, const N (&n)[3], const N (&d)[3], N (&sv)[3], N& num, N& den) {
   const N* tag = nullptr;
   den = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-  for (int c = 0; c < 3; ++c) sv[c] = input_diff(tag, r.origin[c], s.vertices[0][c]);
+  for (int c = 0; c < 3; ++c) sv[c] = origin_diff(tag, r, c, s.vertices[0][c]);
   num = -(n[0] * sv[0] + n[1] * sv[1] + n[2] * sv[2]);
 }
 
-template <class N>
-Decision<N> decide(const Polygon& s, const Ray& r, const N (&n)[3]) {
+template <class N, class R>
+Decision<N> decide(const Polygon& s, const R& r, const N (&n)[3]) {
   Decision<N> out;
   const N* tag = nullptr;
-  const N d[3] = {N::exact(r.dir.x), N::exact(r.dir.y), N::exact(r.dir.z)};
+  const N d[3] = {ray_dir(tag, r, 0), ray_dir(tag, r, 1), ray_dir(tag, r, 2)};
   N sv[3];
   plane_terms(s, r, n, d, sv, out.num, out.den);
   const int sigma = out.den.sign();
@@ -256,12 +279,12 @@ Decision<N> decide(const Polygon& s, const Ray& r, const N (&n)[3]) {
   return out;
 }
 
-}  // namespace
-
-Filtered filter(const Polygon& s, const Ray& r, Query q) {
+template <class R>
+Filtered polygon_filter(const Polygon& s, const R& r, Query q) {
   Filtered f;
   if (!s.filter_range || !ray_in_filter_range(r)) return f;
-  // Stage 1, double with a running bound: decides most misses, and most hits' classification.
+  // Stage 1, double with a running bound: decides most misses, and most hits' classification
+  // (a bounded ray enters it by its leading parts, the rest in the bound: eb_of).
   bool classified = false;
   {
     EB n[3];
@@ -277,7 +300,8 @@ Filtered filter(const Polygon& s, const Ray& r, Query q) {
   B num, den;
   bool boundary = false;
   if (classified) {
-    const B d[3] = {B::exact(r.dir.x), B::exact(r.dir.y), B::exact(r.dir.z)};
+    const B* tag = nullptr;
+    const B d[3] = {ray_dir(tag, r, 0), ray_dir(tag, r, 1), ray_dir(tag, r, 2)};
     B sv[3];
     plane_terms(s, r, n, d, sv, num, den);
   } else {
@@ -291,11 +315,18 @@ Filtered filter(const Polygon& s, const Ray& r, Query q) {
   }
   Hit& h = f.hit;
   h.boundary = boundary;
-  if (!round_outputs(num / den, r, q, h)) return f;
+  const B t = num / den;
+  if (!round_outputs(t, r, q, h)) return f;
   if (q.wants(out::normal)) { h.normal = s.unit_normal; h.has |= out::normal; }
   f.verdict = Verdict::hit;
+  f.t = t;
   return f;
 }
+
+}  // namespace
+
+Filtered filter(const Polygon& s, const Ray& r, Query q) { return polygon_filter(s, r, q); }
+Filtered filter(const Polygon& s, const BRay& r, Query q) { return polygon_filter(s, r, q); }
 
 }  // namespace certified
 }  // namespace raycert

@@ -16,7 +16,8 @@
 //   lying in the plane is a miss.
 // certified: double-double signs of D·(X − Vi) (heights of the vertices against the hit
 //   point, and the edge functions of the straddling edges), each a polynomial in the
-//   inputs multiplied through by D = n·p1; undecided → exact.
+//   inputs multiplied through by D = n·p1; undecided → exact. Also on a bounded ray (a
+//   transformed polygon).
 #pragma once
 
 #include <optional>
@@ -106,6 +107,9 @@ namespace robust {
 
 namespace certified {
 [[nodiscard]] Filtered filter(const Polygon& s, const Ray& r, Query q);
+// A transformed polygon: the same signs on the ray mapped within bounds (stage 1 on the
+// leading parts with the rest in its bound, stage 2 on the bounded values).
+[[nodiscard]] Filtered filter(const Polygon& s, const BRay& r, Query q);
 }
 
 }  // namespace raycert

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <stdexcept>
 
 #include "raycert/exact/exact.h"
 #include "raycert/intersect/parallelogram.h"
@@ -113,8 +112,7 @@ std::optional<exact::ExactHit> exact_transformed(const Object& o, const Ray& r, 
   auto e = std::visit(
       [&](const auto& s) -> std::optional<exact::ExactHit> {
         using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, Mesh>) throw std::logic_error("a transformed mesh is rejected by make_object");
-        else if constexpr (with_prim<S>) return exact::intersect_exact(s, er, q, prim);
+        if constexpr (with_prim<S>) return exact::intersect_exact(s, er, q, prim);
         else return exact::intersect_exact(s, er, q);
       },
       o.shape);
@@ -140,7 +138,6 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
       [&](const auto& s) -> certified::Filtered {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, Box>) return certified::filter(s.planes, br, qo, prim);
-        else if constexpr (std::is_same_v<S, Polygon> || std::is_same_v<S, Mesh>) return {};  // exact decides
         else if constexpr (with_prim<S>) return certified::filter(s, br, qo, prim);
         else return certified::filter(s, br, qo);
       },
@@ -165,8 +162,9 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
   return e->hit;
 }
 
-// The exact normal of face/plane `prim` of a polyhedral shape.
+// The exact normal of face/plane `prim` of a polyhedral shape, or of triangle `prim` of a mesh.
 std::array<mpq_class, 3> face_normal(const Shape& sh, long prim) {
+  if (const auto* m = std::get_if<Mesh>(&sh)) return exact::exact_normal(m->triangles[std::size_t(prim)]);
   Vec3d n{0, 0, 1};
   if (const auto* p = std::get_if<ParallelPlanes>(&sh)) n = p->normal;
   else if (const auto* c = std::get_if<ConvexPolyhedron>(&sh)) n = c->planes[std::size_t(prim)].n;
@@ -182,7 +180,7 @@ Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q) {
       [&](const auto& s) -> Crossings {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, ParallelPlanes> || std::is_same_v<S, ConvexPolyhedron> ||
-                      std::is_same_v<S, Box>) {
+                      std::is_same_v<S, Box> || std::is_same_v<S, Mesh>) {
           return exact::crossings(s, er, q, &ts);
         } else {
           Crossings c;

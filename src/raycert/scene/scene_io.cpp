@@ -540,8 +540,6 @@ class SceneReader {
     std::optional<Transform> xf;
     if (const Member* m = find(n, "transform")) {
       xf = transform(m->value, key_path(path, "transform"));
-      if (t == "mesh")
-        fail(m->key_pos, key_path(path, "transform"), "a transform on a mesh is not supported yet (transform its vertices)");
     }
     Object o = shape_object(n, path, id, t);
     o.transform = xf;
@@ -633,7 +631,7 @@ class SceneReader {
     }
     if (t == "mesh") {
       if (const Member* obj = find(n, "obj")) {
-        only_fields(n, path, {"id", "type", "obj"}, "a mesh from an OBJ file");
+        only_fields(n, path, {"id", "type", "obj", "transform"}, "a mesh from an OBJ file");
         if (obj->value.kind != Node::Kind::string)
           fail(obj->value.pos, key_path(path, "obj"), "expected a file name, got " + describe(obj->value));
         // relative to the scene file's folder
@@ -647,7 +645,7 @@ class SceneReader {
           fail(obj->value.pos, key_path(path, "obj"), e.what());
         }
       }
-      only_fields(n, path, {"id", "type", "vertices", "triangles", "obj"}, what);
+      only_fields(n, path, {"id", "type", "vertices", "triangles", "obj", "transform"}, what);
       const std::vector<Vec3d> vs = points(field(n, path, "vertices"), key_path(path, "vertices"), 1);
       const Node& ts = field(n, path, "triangles");
       const std::string tpath2 = key_path(path, "triangles");

@@ -37,8 +37,6 @@ const char* shape_type_name(const Shape& s) {
 }
 
 Object make_object(std::string id, Shape shape, std::optional<Transform> transform) {
-  if (transform && std::holds_alternative<Mesh>(shape))
-    throw InputError(id + ".transform", "a transform on a mesh is not supported yet (transform its vertices)");
   Object o{std::move(id), std::move(shape), {}, std::move(transform)};
   std::visit([&](const auto& sh) { o.fast = fast::prepare<double>(sh); }, o.shape);
   return o;

@@ -4,14 +4,19 @@
 // vertices and planes exactly), so two independent exact paths must agree bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 
 #include "../support/compare.h"
 #include "../support/random.h"
 #include "raycert/core/error.h"
 #include "raycert/core/ulp.h"
+#include "raycert/exact/exact.h"
 #include "raycert/exact/trace.h"
+#include "raycert/fuzz/mesh_sets.h"
+#include "raycert/scene/scene_io.h"
 
 namespace raycert {
 namespace {
@@ -190,6 +195,312 @@ TEST(Transform, CertifiedOnGeneralMatricesEqualsExactAndRarelyFallsBack) {
   RecordProperty("fallbacks", std::to_string(st.fallbacks));
   EXPECT_GT(hits, n / 5);
   EXPECT_LT(st.fallbacks, n / 200) << "fallbacks on ordinary rays through general transforms";
+}
+
+// ---------------------------------------------------------------------------------
+// Meshes and polygons.
+
+// A mesh's world twin: the vertices mapped by M (exact: small integers times dyadics);
+// under a reflection each triangle's winding is reversed, so that its normal
+// (V1 − V0) × (V2 − V0) points where (M⁻¹)ᵀ takes the object's normal.
+Mesh map_mesh(const Mesh& m, const Affine& a) {
+  std::vector<Vec3d> v;
+  for (const Vec3d& p : m.vertices) v.push_back(a.map(p));
+  auto idx = m.indices;
+  if (a.det() < 0)
+    for (auto& t : idx) std::swap(t[1], t[2]);
+  return make_mesh(std::move(v), std::move(idx));
+}
+
+// Every event the same: t, point, normal bit for bit, prim and kind.
+void expect_same_events(const Crossings& a, const Crossings& b, const Ray& r) {
+  ASSERT_EQ(a.events.size(), b.events.size()) << test::describe(r);
+  for (std::size_t e = 0; e < a.events.size(); ++e) {
+    const Event &x = a.events[e], &y = b.events[e];
+    EXPECT_TRUE(test::same_hit(x.hit, y.hit, all_out.outputs)) << "event " << e << " " << test::describe(r);
+    EXPECT_EQ(x.prim, y.prim) << "event " << e << " " << test::describe(r);
+    EXPECT_EQ(x.kind, y.kind) << "event " << e << " " << test::describe(r);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_TRUE(same_bits(x.hit.normal[c], y.hit.normal[c])) << "event " << e << " normal " << test::describe(r);
+  }
+}
+
+// The BVH walk on the rational ray against every triangle, without culling.
+void expect_culling_is_conservative(const Mesh& m, const exact::ExactRay& er) {
+  const Query t_only{Mode::first, out::t};
+  std::optional<mpq_class> best;
+  long best_prim = -1, hits = 0;
+  for (std::size_t k = 0; k < m.triangles.size(); ++k)
+    if (auto e = exact::intersect_exact(m.triangles[k], er, t_only)) {
+      ++hits;
+      if (!best || e->t < *best) {
+        best = e->t;
+        best_prim = long(k);
+      }
+    }
+  long prim = -2;
+  const auto e = exact::intersect_exact(m, er, t_only, &prim);
+  ASSERT_EQ(e.has_value(), best.has_value());
+  if (e) {
+    EXPECT_EQ(e->t, *best);
+    EXPECT_EQ(prim, best_prim);
+  }
+  std::vector<mpq_class> ts;
+  const Crossings x = exact::crossings(m, er, Query{Mode::all, out::t}, &ts);
+  EXPECT_EQ(long(x.events.size()), hits);
+  ASSERT_EQ(ts.size(), x.events.size());
+  EXPECT_TRUE(std::is_sorted(ts.begin(), ts.end()));
+}
+
+TEST(Transform, ExactMeshMatchesItsWorldSpaceTwin) {
+  test::Rng rng(54);
+  // convex with integer vertices (192 triangles), and non-convex with dyadic ones (192):
+  // several crossings per ray
+  const Mesh meshes[] = {sets::cube_mesh(4), sets::bumpy_mesh(2)};
+  long hits = 0, multi = 0, n = 0;
+  certified::Stats st;
+  for (int k = 0; k < 12; ++k) {
+    const Affine m = random_affine(rng);
+    const exact::ExactInverse inv = exact::exact_inverse(m.transform());
+    for (const Mesh& mesh : meshes) {
+      const Object mesh_t = make_object("m", mesh, m.transform());
+      const Mesh world = map_mesh(mesh, m);
+      const Object mesh_w = make_object("w", world);
+      // rays to vertices, edge points and face points of the world twin
+      for (const Ray& r : sets::rays_to_mesh(world, 3, std::uint64_t(100 + k), 50)) {
+        ++n;
+        long p1 = -2, p2 = -3;
+        const auto a = intersect(mesh_t, r, all_out, Tier::exact, nullptr, &p1);
+        const auto b = intersect(mesh_w, r, all_out, Tier::exact, nullptr, &p2);
+        ASSERT_TRUE(test::same_hit(a, b, all_out.outputs)) << test::describe(r);
+        EXPECT_EQ(intersect(mesh_t, r, Query{Mode::any, 0}, Tier::exact).has_value(), a.has_value());
+        if (a) {
+          ++hits;
+          EXPECT_EQ(p1, p2) << test::describe(r);
+          for (int i = 0; i < 3; ++i) EXPECT_TRUE(same_bits(a->normal[i], b->normal[i])) << test::describe(r);
+        }
+        const Crossings xa = crossings(mesh_t, r, all_out, Tier::exact), xb = crossings(mesh_w, r, all_out, Tier::exact);
+        expect_same_events(xa, xb, r);
+        multi += xa.events.size() > 2;
+        // certified on the transformed mesh equals exact (these rays run through edges and
+        // vertices, where a bounded ray cannot order tied triangles: many fall back)
+        long pc = -4;
+        const auto c = intersect(mesh_t, r, all_out, Tier::certified, &st, &pc);
+        ASSERT_TRUE(test::same_hit(c, a, all_out.outputs)) << test::describe(r);
+        if (a) { EXPECT_EQ(pc, p1); }
+        if (n % 5 == 0) expect_culling_is_conservative(mesh, exact::to_object(inv, r));
+      }
+    }
+  }
+  RecordProperty("certified_fallbacks_on_edge_and_vertex_rays", std::to_string(st.fallbacks));
+  EXPECT_GT(hits, n / 2);
+  EXPECT_GT(multi, 20) << "the non-convex mesh gives rays with several crossings";
+}
+
+// Object-space points mapped to world space in doubles (rays need not be exact).
+Vec3d to_world_point(const std::array<double, 16>& m, const Vec3d& p) {
+  Vec3d w;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t k = std::size_t(4 * i);
+    w[i] = m[k] * p.x + m[k + 1] * p.y + m[k + 2] * p.z + m[k + 3];
+  }
+  return w;
+}
+
+std::array<double, 16> general_matrix(test::Rng& rng) {
+  std::array<double, 16> m{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[std::size_t(4 * i + j)] = (i == j ? rng.log_uniform(-1, 1) : rng.uniform(-0.7, 0.7));
+    m[std::size_t(4 * i + 3)] = rng.uniform(-3, 3);
+  }
+  m[15] = 1;
+  return m;
+}
+
+// A non-convex planar polygon (a notch at (0, 0.5)) in the plane z = x/8 + y/4 + 1/2.
+Polygon notched_polygon() {
+  auto at = [](double x, double y) { return Vec3d{x, y, x / 8 + y / 4 + 0.5}; };
+  return make_polygon({at(-2, -2), at(2, -2), at(2, 2), at(0, 0.5), at(-2, 2)});
+}
+
+// The polygon the same way: its world twin has the mapped vertices (reversed under a
+// reflection, which flips the Newell normal); rays aimed exactly at vertices and edge
+// points, where the bounded ray cannot decide and certified must fall back correctly.
+TEST(Transform, ExactAndCertifiedPolygonMatchItsWorldSpaceTwin) {
+  test::Rng rng(57);
+  const Polygon poly = notched_polygon();
+  long hits = 0, boundary = 0;
+  certified::Stats st;
+  for (int k = 0; k < 30; ++k) {
+    const Affine m = random_affine(rng);
+    std::vector<Vec3d> mapped;
+    for (const Vec3d& p : poly.vertices) mapped.push_back(m.map(p));
+    if (m.det() < 0) std::reverse(mapped.begin(), mapped.end());
+    const Object pt = make_object("p", poly, m.transform()), pw = make_object("w", make_polygon(mapped));
+    const std::size_t nv = poly.vertices.size();
+    for (int i = 0; i < 60; ++i) {
+      // a vertex, a point k/4 along an edge, or a point of the plane near the middle
+      const std::size_t e = std::size_t(rng.integer(0, int(nv) - 1));
+      const Vec3d a = poly.vertices[e], b = poly.vertices[(e + 1) % nv];
+      const double x = rng.integer(-8, 8) / 4.0, y = rng.integer(-8, 8) / 4.0;
+      const Vec3d target = i % 3 == 0   ? a
+                           : i % 3 == 1 ? a + (rng.integer(1, 3) / 4.0) * (b - a)
+                                        : Vec3d{x, y, x / 8 + y / 4 + 0.5};
+      const Vec3d o{rng.integer(-40, 40) / 2.0, rng.integer(-40, 40) / 2.0, rng.integer(-40, 40) / 2.0};
+      const Ray r{o, m.map(target) - o};
+      if (r.dir == Vec3d{0, 0, 0}) continue;
+      const auto x1 = intersect(pt, r, all_out, Tier::exact), x2 = intersect(pw, r, all_out, Tier::exact);
+      ASSERT_TRUE(test::same_hit(x1, x2, all_out.outputs)) << test::describe(r);
+      const auto c = intersect(pt, r, all_out, Tier::certified, &st);
+      ASSERT_TRUE(test::same_hit(c, x1, all_out.outputs)) << test::describe(r);
+      EXPECT_EQ(intersect(pt, r, Query{Mode::any, 0}, Tier::certified).has_value(), x1.has_value());
+      if (!x1) continue;
+      ++hits;
+      boundary += x1->boundary;
+      for (int j = 0; j < 3; ++j) EXPECT_TRUE(same_bits(x1->normal[j], x2->normal[j])) << test::describe(r);
+      EXPECT_EQ(c->boundary, x1->boundary) << test::describe(r);
+    }
+  }
+  RecordProperty("certified_fallbacks_on_vertex_and_edge_rays", std::to_string(st.fallbacks));
+  EXPECT_GT(hits, 600);
+  EXPECT_GT(boundary, 300) << "rays through vertices and edges";
+}
+
+TEST(Transform, CertifiedMeshAndPolygonOnGeneralMatricesEqualExactAndRarelyFallBack) {
+  test::Rng rng(55);
+  const Mesh bumpy = sets::bumpy_mesh(2);
+  const Polygon poly = notched_polygon();
+  certified::Stats st_mesh, st_poly;
+  long n = 0, mesh_hits = 0, poly_hits = 0;
+  for (int k = 0; k < 20; ++k) {
+    const std::array<double, 16> m = general_matrix(rng);
+    const Transform T = make_transform(m);
+    const Object om = make_object("m", bumpy, T), op = make_object("p", poly, T);
+    for (int i = 0; i < 150; ++i, ++n) {
+      // ordinary rays: from a point around the object to a point in it (object space),
+      // mapped to world space
+      const Vec3d org = to_world_point(m, rng.in_box(-8, 8));
+      const Vec3d tm = to_world_point(m, rng.in_box(-2.5, 2.5));
+      const double x = rng.uniform(-2.5, 2.5), y = rng.uniform(-2.5, 2.5);
+      const Vec3d tp = to_world_point(m, {x, y, x / 8 + y / 4 + 0.5});
+      for (const auto& [o, target, st, hits] :
+           {std::tuple{&om, tm, &st_mesh, &mesh_hits}, std::tuple{&op, tp, &st_poly, &poly_hits}}) {
+        const Ray r{org, target - org};
+        long pc = -2, pe = -3;
+        const auto c = intersect(*o, r, all_out, Tier::certified, st, &pc);
+        const auto e = intersect(*o, r, all_out, Tier::exact, nullptr, &pe);
+        ASSERT_TRUE(test::same_hit(c, e, all_out.outputs)) << o->id << " " << test::describe(r);
+        if (e) {
+          ++*hits;
+          EXPECT_EQ(pc, pe) << o->id << " " << test::describe(r);
+          EXPECT_GT(dot(c->normal, e->normal), 1 - 1e-14) << "the normal within a few ulp";
+        }
+        EXPECT_EQ(intersect(*o, r, Query{Mode::any, 0}, Tier::certified).has_value(), e.has_value());
+        const auto t_only = intersect(*o, r, Query{Mode::first, out::t}, Tier::certified);
+        EXPECT_TRUE(test::same_hit(t_only, e, out::t)) << o->id << " " << test::describe(r);
+      }
+    }
+  }
+  RecordProperty("mesh_fallbacks", std::to_string(st_mesh.fallbacks));
+  RecordProperty("polygon_fallbacks", std::to_string(st_poly.fallbacks));
+  RecordProperty("rays", std::to_string(n));
+  EXPECT_GT(mesh_hits, n / 5);
+  EXPECT_GT(poly_hits, n / 5);
+  EXPECT_LT(st_mesh.fallbacks, n / 100) << "mesh fallbacks on ordinary rays through general transforms";
+  EXPECT_LT(st_poly.fallbacks, n / 100) << "polygon fallbacks on ordinary rays through general transforms";
+}
+
+// Two triangles whose exact t's differ by less than half an ulp round to the same t: a
+// bounded ray cannot order them, so certified must ask exact (the nearer one wins, and at
+// an exact tie the lower prim), whichever order the triangles are listed and walked in.
+TEST(Transform, TransformedMeshTiedRoundedTsGoToTheExactFirst) {
+  const Transform T = make_transform({3, 0, 0, 0.5, 0, 3, 0, 0, 0, 0, 3, 0, 0, 0, 0, 1});
+  // world ray: object origin (0.25, 0.25, −1024), direction +z; t = 1024 + z of the triangle
+  const Ray r{{1.25, 0.75, -3072}, {0, 0, 3}};
+  auto flat = [](double z) { return std::vector<Vec3d>{{-1, -1, z}, {2, -1, z}, {-1, 2, z}}; };
+  const double near_z = 1, far_z = 1 + 0x1p-50;  // 1025 and 1025 + 2^-50: both round to 1025
+  for (const auto& [z0, z1, expected] :
+       {std::tuple{far_z, near_z, 1L}, std::tuple{near_z, far_z, 0L}, std::tuple{near_z, near_z, 0L}}) {
+    std::vector<Vec3d> v = flat(z0);
+    for (const Vec3d& p : flat(z1)) v.push_back(p + Vec3d{0.125, 0, 0});  // distinct vertices
+    const Mesh mesh = make_mesh(v, {{0, 1, 2}, {3, 4, 5}});
+    // both triangles are decided hits with the same rounded t: the filter must not choose
+    const certified::BRay br = to_object_bounded(T, r);
+    for (const Triangle& tri : mesh.triangles)
+      ASSERT_EQ(certified::filter(tri, br, Query{Mode::first, out::t}).verdict, certified::Verdict::hit);
+    EXPECT_EQ(certified::filter(mesh, br, Query{Mode::first, out::t}).verdict, certified::Verdict::undecided);
+    EXPECT_EQ(certified::filter(mesh, br, Query{Mode::any, 0}).verdict, certified::Verdict::hit);
+    const Object o = make_object("m", mesh, T);
+    for (Tier t : {Tier::certified, Tier::exact}) {
+      SCOPED_TRACE(tier_name(t));
+      long prim = -2;
+      const auto h = intersect(o, r, all_out, t, nullptr, &prim);
+      ASSERT_TRUE(h);
+      EXPECT_EQ(h->t, 1025);
+      EXPECT_EQ(prim, expected) << "z0 " << z0 << " z1 " << z1;
+    }
+  }
+}
+
+TEST(Transform, RaysFromInsideATransformedClosedMeshNeverEscapeInCertified) {
+  test::Rng rng(56);
+  const Mesh cube = sets::cube_mesh(8);  // 768 triangles, integer vertices, [-4, 4]^3
+  certified::Stats st;
+  long n = 0, escapes = 0;
+  for (int k = 0; k < 8; ++k) {
+    const std::array<double, 16> m = general_matrix(rng);
+    const Object o = make_object("c", cube, make_transform(m));
+    // object-space rays from inside to vertices, edge points and face points, mapped to
+    // world space: rounding moves them by ~1e-16, the origins stay ≥ 0.5 inside
+    const auto rays = sets::rays_from_inside(8, std::uint64_t(200 + k), 500);
+    for (std::size_t i = 0; i < rays.size(); ++i, ++n) {
+      const Vec3d org = to_world_point(m, rays[i].origin);
+      const Ray r{org, to_world_point(m, rays[i].origin + rays[i].dir) - org};
+      const bool any = intersect(o, r, Query{Mode::any, 0}, Tier::certified, &st).has_value();
+      long pc = -2;
+      const auto first = intersect(o, r, all_out, Tier::certified, &st, &pc);
+      if ((!any || !first) && ++escapes < 5) ADD_FAILURE() << "certified escapes: " << test::describe(r);
+      if (i % 10 == 0) {
+        long pe = -3;
+        const auto e = intersect(o, r, all_out, Tier::exact, nullptr, &pe);
+        ASSERT_TRUE(e) << "closed: the truth is a hit " << test::describe(r);
+        EXPECT_TRUE(test::same_hit(first, e, all_out.outputs)) << test::describe(r);
+        EXPECT_EQ(pc, pe) << test::describe(r);
+      }
+    }
+  }
+  EXPECT_EQ(escapes, 0);
+  RecordProperty("certified_fallbacks", std::to_string(st.fallbacks));
+  RecordProperty("certified_queries", std::to_string(st.rays));
+}
+
+TEST(Transform, TransformedMeshesAndPolygonsKeepRejectingBadInput) {
+  const Transform T = make_transform({2, 0, 0, 1, 0, 1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1});
+  // a transform on a mesh is accepted now, in code and in a scene file
+  EXPECT_NO_THROW((void)make_object("m", sets::cube_mesh(1), T));
+  auto read = [](const std::string& objects) {
+    std::istringstream in(R"({"raycert_scene": 1, "objects": [)" + objects + "]}");
+    try {
+      const Scene s = read_scene(in, "scene.json");
+      return std::string(s.objects.at(0).transform ? "transformed" : "plain");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+  };
+  const std::string mesh = R"({"id": "m", "type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+                              "triangles": [[0, 1, 2]])";
+  EXPECT_EQ(read(mesh + R"(, "transform": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 5, 0, 0, 0, 1]})"), "transformed");
+  // bad matrices and bad meshes are still errors naming the field
+  EXPECT_NE(read(mesh + R"(, "transform": [1, 0, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 0, 0, 1]})").find("singular"),
+            std::string::npos);
+  EXPECT_NE(read(mesh + R"(, "transform": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 2, 1]})")
+                .find("objects[0].transform[14]"),
+            std::string::npos);
+  EXPECT_NE(read(R"({"id": "m", "type": "mesh", "vertices": [[0, 0, 0], [1, 1, 1], [2, 2, 2]],
+                     "triangles": [[0, 1, 2]], "transform": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]})")
+                .find("collinear"),
+            std::string::npos);
+  EXPECT_THROW((void)make_object("p", make_polygon({{0, 0, 0}, {1, 1, 0}, {2, 2, 0}}), T), InputError);
 }
 
 TEST(Transform, BadMatricesAreClearErrors) {

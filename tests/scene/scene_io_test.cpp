@@ -244,7 +244,9 @@ TEST(scene_io_json, PolygonAndMeshErrorsAreLocated) {
       << scene_error(negative);
   const std::string moved = wrap(R"({"id": "m", "type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
       "triangles": [[0, 1, 2]], "transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]})");
-  EXPECT_NE(scene_error(moved).find("objects[0].transform"), std::string::npos) << scene_error(moved);
+  const Scene ms = parse(moved);  // a transform on a mesh is accepted
+  ASSERT_TRUE(ms.objects[0].transform);
+  EXPECT_EQ(std::get<Mesh>(ms.objects[0].shape).triangles.size(), 1u);
 }
 
 TEST(scene_io_json, ShapeCheckErrorsAreLocated) {

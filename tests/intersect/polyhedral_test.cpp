@@ -273,6 +273,38 @@ TEST(Box, AllTiersOnRaysThroughCornersAndEdges) {
   EXPECT_GT(fast_agree, n / 2) << "the slab test is exact on most of these dyadic rays";
 }
 
+// A ray lying in a face's plane: the first point of the overlap, flagged degenerate, in
+// every tier (dyadic data and power-of-two directions keep fast and robust exact here).
+TEST(Box, RaysLyingInAFaceHitAtTheFirstPointOfTheOverlap) {
+  const Box b = make_box({-1, 0, -0.75}, {1, 0.5, 1});
+  const auto fb = fast::prepare<double>(b);
+  test::Rng rng(38);
+  for (int i = 0; i < 2000; ++i) {
+    // in the plane y = 0.5 (or y = 0), from inside the face or from outside it
+    const double y = i % 2 ? 0.5 : 0.0;
+    const Vec3d o{rng.integer(-12, 12) / 8.0, y, rng.integer(-12, 12) / 8.0};
+    // powers of two (or 0), so that fast's reciprocals are exact too
+    const double pw[] = {-1, -0.5, -0.25, 0, 0.25, 0.5, 1};
+    const Vec3d d{pw[rng.integer(0, 6)], 0.0, pw[rng.integer(0, 6)]};
+    if (d.x == 0 && d.z == 0) continue;
+    const Ray r{o, d};
+    long pe = -1;
+    const auto e = exact::intersect_exact(b, r, Query{}, &pe);
+    const auto f = fast::intersect(fb, r, Query{});
+    const auto rb = robust::intersect(b, r, Query{});
+    const auto c = certified::intersect(b, r, Query{});
+    ASSERT_EQ(f.has_value(), e.has_value()) << test::describe(r);
+    ASSERT_EQ(rb.has_value(), e.has_value()) << test::describe(r);
+    ASSERT_TRUE(same_hit(c, e ? std::optional<Hit>(e->hit) : std::nullopt, out::t)) << test::describe(r);
+    if (!e) continue;
+    EXPECT_TRUE(e->hit.degenerate);
+    EXPECT_EQ(f->t, e->hit.t) << test::describe(r);
+    EXPECT_TRUE(f->degenerate);
+    EXPECT_EQ(rb->t, e->hit.t) << test::describe(r);
+    EXPECT_TRUE(rb->degenerate);
+  }
+}
+
 TEST(ParallelPlanes, CertifiedEqualsExactIncludingTiesAndNearlyParallelRays) {
   test::Rng rng(37);
   certified::Stats st;

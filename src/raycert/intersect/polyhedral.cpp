@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "raycert/core/expansion.h"
 #include "raycert/intersect/certified_detail.h"
 #include "raycert/intersect/robust_detail.h"
 
@@ -38,6 +39,7 @@ Hit robust_hit(const TBound& tb, const Vec3d& normal, const Ray& r, Query q) {
 struct RClip {
   TBound tin, tout;
   long kin = -1, kout = -1;
+  long on_face = -1;  // the ray lies in this face's plane (exact sign of n·P0 + d is 0)
 };
 
 std::optional<RClip> robust_clip(const ConvexPolyhedron& s, const Ray& r) {
@@ -47,10 +49,11 @@ std::optional<RClip> robust_clip(const ConvexPolyhedron& s, const Ray& r) {
     const TBound tb = half_space_t(s.planes[k].n, s.planes[k].d, r, den);
     if (den == 0) {
       // exactly parallel: outside iff n·P0 + d > 0 (tb.t = ±inf or NaN carries the sign poorly)
-      CompensatedDot num;
-      for (int i = 0; i < 3; ++i) num.add(s.planes[k].n[i], r.origin[i]);
-      num.add(s.planes[k].d);
-      if (num.value() > 0) return std::nullopt;
+      const HalfSpace& h = s.planes[k];
+      const DD a = two_prod(h.n.x, r.origin.x), b = two_prod(h.n.y, r.origin.y), e = two_prod(h.n.z, r.origin.z);
+      const int side = exact_sign_of_sum({a.lo, b.lo, e.lo, a.hi, b.hi, e.hi, h.d});
+      if (side > 0) return std::nullopt;
+      if (side == 0 && c.on_face < 0) c.on_face = long(k);
       continue;
     }
     if (den < 0) {
@@ -261,6 +264,12 @@ Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q) {
 std::optional<Hit> intersect(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
   const auto c = robust_clip(s, r);
   if (!c) return std::nullopt;
+  if (c->on_face >= 0) {  // the ray lies in a face: the first point of the overlap
+    if (prim) *prim = c->on_face;
+    Hit h = robust_hit(c->tin, s.unit_normals[std::size_t(c->on_face)], r, q);
+    h.degenerate = true;
+    return h;
+  }
   const bool from_inside = c->kin < 0;
   if (from_inside && c->kout < 0) return std::nullopt;
   const TBound& tb = from_inside ? c->tout : c->tin;
@@ -275,6 +284,12 @@ Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q) {
   const auto c = robust_clip(s, r);
   if (!c) return x;
   x.inside_at_tmin = c->kin < 0;
+  if (c->on_face >= 0) {
+    Hit h = robust_hit(c->tin, s.unit_normals[std::size_t(c->on_face)], r, q);
+    h.degenerate = true;
+    x.events.push_back({h, EventKind::touch, c->on_face});
+    return x;
+  }
   if (c->kin >= 0 && c->kout >= 0 && !(c->tin.t < c->tout.t)) {
     x.events.push_back({robust_hit(c->tin, s.unit_normals[std::size_t(c->kin)], r, q), EventKind::touch, c->kin});
     return x;

@@ -82,6 +82,7 @@ template <class T>
 struct Clip {
   T tin, tout;
   long kin = -1, kout = -1;
+  long on_face = -1;  // the ray lies in this face's plane: every point of [tin, tout] is on the boundary
 };
 
 template <class T>
@@ -92,6 +93,7 @@ template <class T>
     const T num = dot(s.n[k], r.origin) + s.d[k];
     if (den == T(0)) {
       if (num > T(0)) return std::nullopt;  // parallel and outside this half-space
+      if (num == T(0) && c.on_face < 0) c.on_face = long(k);  // in the face's plane
       continue;
     }
     const T t = -num / den;
@@ -111,13 +113,18 @@ template <class T>
                                                const RayT<T>& r, Query q, long* prim) {
   long k = c.kin;
   T t = c.tin;
-  if (k < 0) {  // origin inside: the first boundary point is the exit
+  bool in_face = false;
+  if (c.on_face >= 0) {  // the ray lies in a face: the first point of the overlap
+    k = c.on_face;
+    in_face = true;
+  } else if (k < 0) {  // origin inside: the first boundary point is the exit
     if (c.kout < 0) return std::nullopt;
     k = c.kout;
     t = c.tout;
   }
   HitT<T> h;
   h.t = t;
+  h.degenerate = in_face;
   h.has = out::t;
   if (prim) *prim = k;
   if (q.wants(out::point)) { h.point = r.origin + t * r.dir; h.has |= out::point; }
@@ -157,6 +164,8 @@ template <class T>
   for (int i = 0; i < 3; ++i) {
     if (r.dir[i] == T(0)) {
       if (r.origin[i] < s.min[i] || s.max[i] < r.origin[i]) return std::nullopt;
+      if (c.on_face < 0 && r.origin[i] == s.max[i]) c.on_face = 2 * i;  // in a face's plane
+      else if (c.on_face < 0 && r.origin[i] == s.min[i]) c.on_face = 2 * i + 1;
       continue;
     }
     const T inv = T(1) / r.dir[i];  // shared by the pair
@@ -198,6 +207,10 @@ template <class T>
     e.prim = k;
     x.events.push_back(e);
   };
+  if (c->on_face >= 0) {  // along a face: one touch at the first point of the overlap
+    add(c->tin, c->on_face, EventKind::touch);
+    return x;
+  }
   if (c->kin >= 0 && c->kout >= 0 && !(c->tin < c->tout)) {
     add(c->tin, c->kin, EventKind::touch);
     return x;

@@ -184,15 +184,30 @@ const auto exact_any = [](const Mesh& m, std::uint32_t k, const auto& r, Query q
 
 namespace certified {
 
+// Stats counts rays, as for every other shape: a ray falls back when any of its triangle
+// tests or tie comparisons needed the exact tier.
+namespace {
+void count(Stats* st, const Stats& local) {
+  if (!st) return;
+  ++st->rays;
+  if (local.fallbacks > 0) ++st->fallbacks;
+}
+}  // namespace
+
 std::optional<Hit> intersect(const Mesh& s, const Ray& r, Query q, Stats* st, long* prim) {
-  auto c = first_hit(s, r, q, st, certified_triangle);
+  Stats local;
+  auto c = first_hit(s, r, q, &local, certified_triangle);
+  count(st, local);
   if (!c) return std::nullopt;
   if (prim) *prim = long(c->prim);
   return c->hit;
 }
 
 Crossings crossings(const Mesh& s, const Ray& r, Query q, Stats* st) {
-  return all_hits(s, r, q, st, certified_triangle);
+  Stats local;
+  Crossings x = all_hits(s, r, q, &local, certified_triangle);
+  count(st, local);
+  return x;
 }
 
 }  // namespace certified

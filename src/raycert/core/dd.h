@@ -156,7 +156,8 @@ inline constexpr double up = 1.0 + 0x1p-50;  // covers the rounding of a few bou
 
 // Exact zeros stay exact, so that a ray exactly parallel to a face (n·p1 = 0 with
 // axis-aligned data) is decided without the exact tier:
-//  * x + 0 = x, 0·x = 0 and 0/x = 0 (x ≠ 0) exactly;
+//  * x + 0 = x, 0·x = 0 and 0/x = 0 (x ≠ 0) exactly; a/b of exact doubles when
+//    fma(a/b, b, −a) = 0 (the quotient is a double);
 //  * dd_add's error is at most 3u²·|a + b| relative to the true sum (Joldes, Muller,
 //    Popescu, above, Algorithm 6), so an exact zero result of exact
 //    operands is the true sum;
@@ -195,6 +196,12 @@ inline constexpr double up = 1.0 + 0x1p-50;  // covers the rounding of a few bou
 // |a/b − A/B| ≤ (|a|·eB + |b|·eA) / (|b|·(|b| − eB)) for |b| > eB, plus the rounding.
 [[nodiscard]] inline Bounded operator/(const Bounded& a, const Bounded& b) {
   if (a.is_exact_zero() && b.sign() != 0) return Bounded::exact(0.0);  // 0/b, b ≠ 0
+  if (a.err == 0 && b.err == 0 && a.v.lo == 0 && b.v.lo == 0 && b.v.hi != 0) {
+    // a quotient of two exact doubles that is itself a double: q·b − a = 0 exactly
+    const double q = a.v.hi / b.v.hi;
+    if (std::isfinite(q) && std::abs(q) >= 0x1p-960 && std::abs(a.v.hi) >= 0x1p-960 && std::fma(q, b.v.hi, -a.v.hi) == 0)
+      return Bounded::exact(q);
+  }
   Bounded r;
   r.v = dd_div(a.v, b.v);
   const double bl = std::abs(b.v.hi) * (1.0 - 0x1p-52) - b.err;  // lower bound of |B|

@@ -89,6 +89,9 @@ Span span(const B& t) {
 // `unique`: only one face can be the extreme (its t, point and normal are the answer).
 struct Extreme {
   bool exists = false, decided = false, unique = false;
+  // every face that can be the extreme has the same exact t (no error at all): the
+  // extreme is exactly that t and k is the lowest such face (as in exact)
+  bool exact_tie = false;
   Span at{0, 0};
   B t;  // the t of a face that can be the extreme (the extreme itself when unique)
   double rounded = 0;
@@ -118,18 +121,30 @@ Extreme extreme(const std::vector<CFace>& faces, int side) {
   if (!e.exists) return e;
   int candidates = 0;
   double r0 = 0;
+  bool all_exact = true;
+  long lowest = -1;
   for (const CFace& f : faces) {
     if (f.side != side) continue;
     const Span sp = span(f.t);
     if (want_max ? sp.hi < e.at.lo : sp.lo > e.at.hi) continue;  // cannot be the extreme
     double r;
     if (!certified::decide_rounding(f.t, r)) return e;
-    if (candidates++ == 0) r0 = r;
-    else if (r != r0) return e;
+    all_exact = all_exact && f.t.err == 0 && f.t.v.lo == 0;
+    if (candidates++ == 0) {
+      r0 = r;
+      lowest = f.k;
+    } else if (r != r0) {
+      return e;
+    }
   }
   e.decided = true;
   e.unique = candidates == 1;
   e.rounded = r0;
+  if (all_exact) {  // the same exact double for every candidate
+    e.exact_tie = true;
+    e.k = lowest;
+    e.t = B::exact(r0);
+  }
   return e;
 }
 
@@ -167,13 +182,13 @@ Hit certified_hit(const Extreme& e, const ConvexPolyhedron& s, const R& r, Query
   h.t = e.rounded;
   h.has = out::t;
   if (q.wants(out::point)) {
-    if (!e.unique) return h;  // the point needs the one exact t
+    if (!e.unique && !e.exact_tie) return h;  // the point needs the one exact t
     for (int i = 0; i < 3; ++i)
       if (!certified::decide_rounding(point_coord(r, e.t, i), h.point[i])) return h;
     h.has |= out::point;
   }
   if (q.wants(out::normal)) {
-    if (!e.unique) return h;  // an edge or a vertex: which face? exact decides
+    if (!e.unique && !e.exact_tie) return h;  // an edge or a vertex: which face? exact decides
     h.normal = s.unit_normals[std::size_t(e.k)];
     h.has |= out::normal;
   }
@@ -185,6 +200,7 @@ Hit certified_hit(const Extreme& e, const ConvexPolyhedron& s, const R& r, Query
 struct CInterval {
   Extreme in, out;
   bool empty = false;
+  bool touch = false;  // E = X exactly: the line only touches an edge or a vertex
 };
 
 template <class R>
@@ -201,7 +217,10 @@ std::optional<CInterval> cinterval(const ConvexPolyhedron& s, const R& r) {
   c.out = extreme(faces, +1);
   if (c.in.exists && c.out.exists) {
     if (c.in.at.lo > c.out.at.hi) c.empty = true;       // E > X: the line misses
-    else if (!(c.in.at.hi < c.out.at.lo)) return std::nullopt;  // E = X (an edge) or too close
+    else if (!(c.in.at.hi < c.out.at.lo)) {
+      if (!(c.in.exact_tie && c.out.exact_tie && c.in.rounded == c.out.rounded)) return std::nullopt;  // too close
+      c.touch = true;  // E = X exactly
+    }
   }
   return c;
 }
@@ -411,6 +430,18 @@ Filtered poly_filter(const ConvexPolyhedron& s, const R& r, Query q, long* prim)
   const auto c = cinterval(s, r);
   if (!c) return f;
   if (c->empty) return {Verdict::miss, {}};
+  if (c->touch) {  // one boundary point, exactly E = X
+    const double t = c->in.rounded;
+    if (t < r.tmin || t > r.tmax) return {Verdict::miss, {}};
+    if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+    bool ok;
+    f.hit = certified_hit(c->in, s, r, q, ok);
+    if (!ok) return f;
+    if (prim) *prim = c->in.k;
+    f.verdict = Verdict::hit;
+    f.t = c->in.t;
+    return f;
+  }
   // the entry if at or after tmin, else the exit
   const Extreme* pick = nullptr;
   if (c->in.exists) {
@@ -452,6 +483,18 @@ FilteredCrossings filter_crossings(const ConvexPolyhedron& s, const Ray& r, Quer
   const auto c = cinterval(s, r);
   if (!c) return f;
   if (c->empty) {
+    f.decided = true;
+    return f;
+  }
+  if (c->touch) {  // E = X exactly: one touch, and P(tmin) inside only if it is that point
+    const double t = c->in.rounded;
+    f.crossings.inside_at_tmin = t == r.tmin;
+    if (t >= r.tmin && t <= r.tmax) {
+      bool ok;
+      Event ev{certified_hit(c->in, s, r, q, ok), EventKind::touch, c->in.k};
+      if (!ok) return f;
+      f.crossings.events.push_back(ev);
+    }
     f.decided = true;
     return f;
   }

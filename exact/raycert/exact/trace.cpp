@@ -104,33 +104,6 @@ void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
   if (h.has & out::normal) h.normal = normal_to_world(T, h.normal);
 }
 
-// robust: the origin shifted along the world ray to ts, the parameter of the mapped
-// line's closest approach to the object's origin, before mapping (DESIGN.md's origin
-// shift: a far origin's rounding then no longer swamps t); the mapped ray from the
-// double-double inverse, rounded once per component; t = ts + t'. t_err is the shifted
-// solve's bound plus the rounding of the sum: it does not cover the rounding of the
-// shifted origin or of the mapped ray (docs/guarantees.md, Transforms).
-std::optional<Hit> robust_transformed(const Object& o, const Ray& r, Query q, long* prim) {
-  const Transform& T = *o.transform;
-  const Ray ro = to_object_nearest(T, r);
-  const double dd = dot(ro.dir, ro.dir);
-  double ts = dd > 0 ? -dot(ro.origin, ro.dir) / dd : 0;
-  if (!std::isfinite(ts)) ts = 0;
-  Ray shifted = r;
-  for (int i = 0; i < 3; ++i) shifted.origin[i] = r.origin[i] + ts * r.dir[i];
-  shifted.tmin = std::nextafter(r.tmin - ts, -INFINITY);
-  shifted.tmax = std::isinf(r.tmax) ? r.tmax : std::nextafter(r.tmax - ts, INFINITY);
-  Ray rs = to_object_nearest(T, shifted);
-  auto h = std::visit([&](const auto& s) { return tier_hit(s, o.fast, rs, q, Tier::robust, nullptr, prim); }, o.shape);
-  if (!h) return h;
-  const double t = ts + h->t;
-  h->t_err = (h->t_err + 0x1p-53 * std::abs(t)) * (1 + 0x1p-50);
-  h->t = t;
-  if (!(t - h->t_err >= r.tmin) || t > r.tmax) return std::nullopt;  // conservative, as robust_range
-  to_world(T, r, q, *h);
-  return h;
-}
-
 // exact: the ray mapped by the exact M⁻¹ (rationals); the point rounded from the exact t
 // on the world ray; the normal (M⁻¹)ᵀ·n exactly, then normalised in MPFR.
 std::optional<exact::ExactHit> exact_transformed(const Object& o, const Ray& r, Query q, long* prim) {
@@ -252,7 +225,6 @@ std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, 
     if (!e) return std::nullopt;
     return e->hit;
   }
-  if (tier == Tier::robust) return robust_transformed(o, r, q, prim);
   const Ray ro = to_object(*o.transform, r);
   auto h = std::visit([&](const auto& s) { return tier_hit(s, o.fast, ro, q, tier, st, prim); }, o.shape);
   if (h) to_world(*o.transform, r, q, *h);
@@ -271,7 +243,7 @@ Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier, certified
     }
     return exact_crossings_transformed(o, r, q);
   }
-  const Ray ro = tier == Tier::robust ? to_object_nearest(*o.transform, r) : to_object(*o.transform, r);
+  const Ray ro = to_object(*o.transform, r);
   Crossings x = std::visit([&](const auto& s) { return tier_crossings(s, o.fast, ro, q, tier, st); }, o.shape);
   for (Event& e : x.events) to_world(*o.transform, r, q, e.hit);
   return x;

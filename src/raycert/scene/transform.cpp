@@ -101,16 +101,6 @@ certified::BRay to_object_bounded(const Transform& t, const Ray& r) {
 
 Ray to_object(const Transform& t, const Ray& r) { return map_ray(t.inv, r); }
 
-Ray to_object_nearest(const Transform& t, const Ray& r) {
-  const certified::BRay b = to_object_bounded(t, r);
-  Ray o = r;
-  for (int i = 0; i < 3; ++i) {
-    o.origin[i] = b.o[i].v.hi + b.o[i].v.lo;
-    o.dir[i] = b.d[i].v.hi + b.d[i].v.lo;
-  }
-  return o;
-}
-
 Vec3d normal_to_world(const Transform& t, const Vec3d& n) {
   Vec3d w;
   for (int i = 0; i < 3; ++i) w[i] = t.ai(0, i) * n.x + t.ai(1, i) * n.y + t.ai(2, i) * n.z;  // (M⁻¹)ᵀ n

@@ -47,11 +47,6 @@ template <class T>
 // the exact mapped ray lies within the bounds.
 [[nodiscard]] certified::BRay to_object_bounded(const Transform& t, const Ray& r);
 
-// The mapped ray from the double-double one, each component rounded once (robust): within
-// about half an ulp per component of the exact mapped ray, instead of the dozen roundings
-// of to_object.
-[[nodiscard]] Ray to_object_nearest(const Transform& t, const Ray& r);
-
 // A normal back to world space: (M⁻¹)ᵀ·n, normalised.
 [[nodiscard]] Vec3d normal_to_world(const Transform& t, const Vec3d& n);
 

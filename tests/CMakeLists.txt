@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_subdirectory(core)
 add_subdirectory(intersect)
+add_subdirectory(roots)
 add_subdirectory(scene)
 add_subdirectory(fuzz)
 

@@ -1,0 +1,86 @@
+#include "raycert/roots/quadratic.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace raycert::roots {
+namespace {
+constexpr double u = 0x1p-53;
+constexpr double margin = 1 + 0x1p-40;
+}  // namespace
+
+double kahan_discriminant(double A, double B, double C) {
+  const double p = B * B, q = A * C;
+  const double d = p - q;
+  if (3 * std::abs(d) >= p + q) return d;  // no damaging cancellation
+  const double dp = std::fma(B, B, -p), dq = std::fma(A, C, -q);
+  return d + (dp - dq);
+}
+
+QuadraticRoots solve(double A, double B, double C, double eA, double eB, double eC) {
+  QuadraticRoots r;
+  // Scale all three by one power of two so the largest is near 1: the roots do not change,
+  // B² and A·C neither overflow nor underflow; a coefficient pushed into the subnormal
+  // range is rounded there, which its bound absorbs (2^-1074).
+  const double m = std::max({std::abs(A), std::abs(B), std::abs(C)});
+  if (!(m > 0) || !std::isfinite(m)) {
+    if (m == 0) r.linear = true;
+    return r;
+  }
+  const int k = std::ilogb(m);
+  auto scale = [k](double& x, double& e) {
+    const double y = std::ldexp(x, -k);
+    e = std::ldexp(e, -k) + (std::abs(y) < 0x1p-1022 ? 0x1p-1074 : 0.0);
+    x = y;
+  };
+  scale(A, eA);
+  scale(B, eB);
+  scale(C, eC);
+  if (A == 0) {
+    r.linear = true;
+    if (B == 0) return r;
+    const double t = -C / (2 * B);
+    r.n = 1;
+    r.t[0] = t;
+    // t = −C/(2B): relative errors of C and B, one division
+    r.err[0] = std::abs(t) * ((C != 0 ? eC / std::abs(C) : 0) + eB / std::abs(B) + u) * margin +
+               (C == 0 ? eC / (2 * std::abs(B)) : 0);
+    if (eA > 0) r.err[0] = INFINITY;  // A might not be 0: no bound
+    return r;
+  }
+  const double D = kahan_discriminant(A, B, C);
+  const double eD = (4 * u * std::abs(D) + 2 * std::abs(B) * eB + eB * eB + std::abs(A) * eC + std::abs(C) * eA +
+                     eA * eC) * margin;
+  if (D + eD < 0) return r;  // decided: no real root
+  const double aA = std::abs(A);
+  if (!(aA > eA)) {  // the leading coefficient may vanish: no bound
+    r.n = 0;
+    return r;
+  }
+  if (D - eD <= 0) {  // within the bound of tangency: one double root
+    r.near_tangent = true;
+    r.n = 1;
+    r.t[0] = -B / A;
+    r.err[0] = ((std::sqrt(eD) + eB) / (aA - eA) + std::abs(r.t[0]) * (eA / (aA - eA) + 2 * u)) * margin;
+    return r;
+  }
+  const double s = std::sqrt(D);
+  const double eS = std::min(std::sqrt(eD), eD / s) + u * s;
+  const double q = -(B + std::copysign(s, B));
+  const double rq = (eB + eS) / std::abs(q) + 2 * u;
+  double t1 = q / A, t2 = C / q;
+  double e1 = std::abs(t1) * (eA / aA + rq + u) * margin;
+  double e2 = C != 0 ? std::abs(t2) * (eC / std::abs(C) + rq + u) * margin : eC / std::abs(q) * margin;
+  if (t1 > t2) {
+    std::swap(t1, t2);
+    std::swap(e1, e2);
+  }
+  r.n = 2;
+  r.t[0] = t1;
+  r.t[1] = t2;
+  r.err[0] = e1;
+  r.err[1] = e2;
+  return r;
+}
+
+}  // namespace raycert::roots

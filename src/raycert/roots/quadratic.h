@@ -1,0 +1,41 @@
+// The robust quadratic solver every quadric shares: the real roots of
+//   A·t² + 2B·t + C = 0
+// from coefficients known to within absolute bounds eA, eB, eC, each root with a bound
+// on its distance from the root of the exact-coefficient equation.
+//
+// The discriminant D = B² − A·C by Kahan's FMA scheme (W. Kahan, "On the cost of
+// floating-point computation without extra-precise arithmetic", 2004; within 2 ulp of
+// B² − A·C for the given doubles: S. Boldo, "Kahan's algorithm for a correct
+// discriminant computation at last formally proven", IEEE TC 58(2), 2009), so
+//   |D̂ − D*| ≤ eD = 4u·|D̂| + 2|B|·eB + eB² + |A|·eC + |C|·eA + eA·eC   (2 ulp ≤ 4u·|D̂|).
+// s = √max(D̂, 0), and the roots without cancellation (Ray Tracing Gems ch. 7):
+//   q = −(B + sign(B)·s),  t1 = q/A,  t2 = C/q.
+// With S* = √D* the exact one, |s − S*| ≤ eS = min(√eD, eD/s) (for s > 0) plus s's own
+// rounding; q's relative error is then ρq ≤ (eB + eS)/|q| + 2u (a sum of two terms of
+// one sign), and
+//   |t1 − t1*| ≤ |t1|·(eA/|A| + ρq + u)·(1 + 2^-40),  |t2 − t2*| ≤ |t2|·(eC/|C| + ρq + u)·(1 + 2^-40)
+// to first order in the relative errors (their products are below 2^-40 of the sum in
+// the range where the bound is finite, which the margin absorbs). When D̂ lies within eD
+// of 0 the ray is within the bound of tangency: the roots are reported as one double
+// root with the bound √eD/|A| + the above, and `near_tangent` set.
+// A = 0 (exactly) is the linear case t = −C/(2B).
+#pragma once
+
+#include <cmath>
+
+namespace raycert::roots {
+
+struct QuadraticRoots {
+  int n = 0;             // 0, 1 or 2 real roots
+  double t[2] = {0, 0};  // in increasing order
+  double err[2] = {0, 0};
+  bool near_tangent = false;  // |D| within its bound of 0 (a double root reported)
+  bool linear = false;        // A = 0
+};
+
+[[nodiscard]] QuadraticRoots solve(double A, double B, double C, double eA = 0, double eB = 0, double eC = 0);
+
+// Kahan's discriminant B² − A·C for doubles, within 2 ulp.
+[[nodiscard]] double kahan_discriminant(double A, double B, double C);
+
+}  // namespace raycert::roots

@@ -1,0 +1,1 @@
+raycert_test(test_roots SOURCES quadratic_test.cpp LIBS raycert::exact)

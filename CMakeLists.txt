@@ -49,6 +49,7 @@ add_library(raycert STATIC
   src/raycert/scene/transform.cpp
   src/raycert/shapes/quadric.cpp
   src/raycert/roots/quadratic.cpp
+  src/raycert/intersect/quadric.cpp
   src/raycert/scene/scene_io.cpp)
 add_library(raycert::raycert ALIAS raycert)
 target_include_directories(raycert PUBLIC

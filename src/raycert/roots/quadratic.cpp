@@ -51,6 +51,13 @@ QuadraticRoots solve(double A, double B, double C, double eA, double eB, double 
   const double D = kahan_discriminant(A, B, C);
   const double eD = (4 * u * std::abs(D) + 2 * std::abs(B) * eB + eB * eB + std::abs(A) * eC + std::abs(C) * eA +
                      eA * eC) * margin;
+  return solve_with_discriminant(A, B, C, D, eA, eB, eC, eD);
+}
+
+QuadraticRoots solve_with_discriminant(double A, double B, double C, double D, double eA, double eB, double eC,
+                                       double eD) {
+  QuadraticRoots r;
+  if (A == 0) return solve(A, B, C, eA, eB, eC);
   if (D + eD < 0) return r;  // decided: no real root
   const double aA = std::abs(A);
   if (!(aA > eA)) {  // the leading coefficient may vanish: no bound
@@ -61,7 +68,9 @@ QuadraticRoots solve(double A, double B, double C, double eA, double eB, double 
     r.near_tangent = true;
     r.n = 1;
     r.t[0] = -B / A;
-    r.err[0] = ((std::sqrt(eD) + eB) / (aA - eA) + std::abs(r.t[0]) * (eA / (aA - eA) + 2 * u)) * margin;
+    // the exact roots are (−B* ± √D*)/A* with 0 ≤ D* ≤ D̂ + eD
+    r.err[0] = ((std::sqrt(std::max(D, 0.0) + eD) * (1 + u) + eB) / (aA - eA) +
+                std::abs(r.t[0]) * (eA / (aA - eA) + 2 * u)) * margin;
     return r;
   }
   const double s = std::sqrt(D);

@@ -17,7 +17,7 @@
 // to first order in the relative errors (their products are below 2^-40 of the sum in
 // the range where the bound is finite, which the margin absorbs). When D̂ lies within eD
 // of 0 the ray is within the bound of tangency: the roots are reported as one double
-// root with the bound √eD/|A| + the above, and `near_tangent` set.
+// root −B/A with the bound (√(D̂ + eD) + eB)/(|A| − eA) + …, and `near_tangent` set.
 // A = 0 (exactly) is the linear case t = −C/(2B).
 #pragma once
 
@@ -34,6 +34,11 @@ struct QuadraticRoots {
 };
 
 [[nodiscard]] QuadraticRoots solve(double A, double B, double C, double eA = 0, double eB = 0, double eC = 0);
+
+// The same with the discriminant D ≈ B² − A·C and its bound eD supplied by the caller
+// (the sphere's perpendicular-distance form). No scaling: the caller keeps B², A·C in range.
+[[nodiscard]] QuadraticRoots solve_with_discriminant(double A, double B, double C, double D, double eA, double eB,
+                                                     double eC, double eD);
 
 // Kahan's discriminant B² − A·C for doubles, within 2 ulp.
 [[nodiscard]] double kahan_discriminant(double A, double B, double C);

@@ -1,0 +1,172 @@
+// Quadric and sphere in the fast and robust tiers (SEED-NOTES §10–12).
+//
+// fast, general quadric: a2 = p1ᵀQp1, a1 = 2·p1ᵀQP0, a0 = P0ᵀQP0 (p1 with w = 0, P0 with
+// w = 1), the textbook roots (−a1 ± √(a1² − 4a2a0))/(2a2); the first root in [tmin, tmax].
+// fast, sphere: the algebraic solution (the same with A = p1·p1, B = f·p1, C = f·f − R²,
+// f = P0 − centre, half-b form) and the seed's geometric solution for a unit direction
+// (chord midpoint t0 = v·p1, D² = v·v − t0², tD² = R² − D²).
+// robust: the coefficients as compensated dot products with error bounds, the shared
+// solver of roots/quadratic.h (Kahan discriminant, cancellation-free roots, scaling),
+// and for the sphere the perpendicular-distance discriminant of Haines, Günther and
+// Akenine-Möller (Ray Tracing Gems, 2019, ch. 7): D = A·R² − |f × p1|².
+// A sphere is a solid (the first hit from inside is the exit); a general quadric is a
+// surface. Normals: the unit gradient (not flipped towards the ray).
+#pragma once
+
+#include <cmath>
+#include <optional>
+
+#include "raycert/core/query.h"
+#include "raycert/core/ray.h"
+#include "raycert/shapes/quadric.h"
+
+namespace raycert {
+
+namespace fast {
+
+template <class T>
+struct QuadricT {
+  T q[4][4];
+};
+
+template <class T>
+[[nodiscard]] QuadricT<T> prepare(const Quadric& s) {
+  QuadricT<T> p;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) p.q[i][j] = T(s.at(i, j));
+  return p;
+}
+
+template <class T>
+struct SphereT {
+  Vec3<T> center;
+  T radius, r2;
+};
+
+template <class T>
+[[nodiscard]] SphereT<T> prepare(const Sphere& s) {
+  return {Vec3<T>(s.center), T(s.radius), T(s.radius) * T(s.radius)};
+}
+
+// The first of the two roots r0 ≤ r1 (or the double root) in [tmin, tmax].
+template <class T>
+[[nodiscard]] bool first_root(T r0, T r1, const RayT<T>& r, T& t) {
+  if (in_range(r0, r.tmin, r.tmax)) {
+    t = r0;
+    return true;
+  }
+  if (in_range(r1, r.tmin, r.tmax)) {
+    t = r1;
+    return true;
+  }
+  return false;
+}
+
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect(const QuadricT<T>& s, const RayT<T>& r, Query q) {
+  const T o[4] = {r.origin.x, r.origin.y, r.origin.z, T(1)};
+  const T d[3] = {r.dir.x, r.dir.y, r.dir.z};
+  T a2 = T(0), a1 = T(0), a0 = T(0);
+  for (int i = 0; i < 3; ++i) {
+    T qd = T(0), qo = T(0);
+    for (int j = 0; j < 3; ++j) qd = qd + s.q[i][j] * d[j];
+    for (int j = 0; j < 4; ++j) qo = qo + s.q[i][j] * o[j];
+    a2 = a2 + d[i] * qd;
+    a1 = a1 + d[i] * qo;
+  }
+  for (int i = 0; i < 4; ++i) {
+    T qo = T(0);
+    for (int j = 0; j < 4; ++j) qo = qo + s.q[i][j] * o[j];
+    a0 = a0 + o[i] * qo;
+  }
+  a1 = T(2) * a1;
+  T t;
+  if (a2 == T(0)) {
+    if (a1 == T(0)) return std::nullopt;
+    t = -a0 / a1;
+    if (!in_range(t, r.tmin, r.tmax)) return std::nullopt;
+  } else {
+    const T disc = a1 * a1 - T(4) * a2 * a0;
+    if (disc < T(0)) return std::nullopt;
+    using std::sqrt;
+    const T sq = sqrt(disc);
+    T r0 = (-a1 - sq) / (T(2) * a2), r1 = (-a1 + sq) / (T(2) * a2);
+    if (r1 < r0) std::swap(r0, r1);
+    if (!first_root(r0, r1, r, t)) return std::nullopt;
+  }
+  HitT<T> h;
+  h.t = t;
+  h.has = out::t;
+  if (q.wants(out::point) || q.wants(out::normal)) {
+    h.point = r.origin + t * r.dir;
+    if (q.wants(out::point)) h.has |= out::point;
+  }
+  if (q.wants(out::normal)) {
+    const T x[4] = {h.point.x, h.point.y, h.point.z, T(1)};
+    Vec3<T> g;
+    for (int i = 0; i < 3; ++i) {
+      T v = T(0);
+      for (int j = 0; j < 4; ++j) v = v + s.q[i][j] * x[j];
+      g[i] = v;
+    }
+    using std::sqrt;
+    h.normal = (T(1) / sqrt(dot(g, g))) * g;
+    h.has |= out::normal;
+  }
+  return h;
+}
+
+template <class T>
+void sphere_outputs(const SphereT<T>& s, const RayT<T>& r, Query q, HitT<T>& h) {
+  if (q.wants(out::point) || q.wants(out::normal)) {
+    h.point = r.origin + h.t * r.dir;
+    if (q.wants(out::point)) h.has |= out::point;
+  }
+  if (q.wants(out::normal)) {
+    h.normal = (T(1) / s.radius) * (h.point - s.center);
+    h.has |= out::normal;
+  }
+}
+
+// The algebraic solution, any direction.
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect(const SphereT<T>& s, const RayT<T>& r, Query q) {
+  const Vec3<T> f = r.origin - s.center;
+  const T A = dot(r.dir, r.dir), B = dot(f, r.dir), C = dot(f, f) - s.r2;
+  const T disc = B * B - A * C;
+  if (disc < T(0)) return std::nullopt;
+  using std::sqrt;
+  const T sq = sqrt(disc);
+  HitT<T> h;
+  if (!first_root((-B - sq) / A, (-B + sq) / A, r, h.t)) return std::nullopt;
+  h.has = out::t;
+  sphere_outputs(s, r, q, h);
+  return h;
+}
+
+// The seed's geometric solution; p1 must be a unit vector (DESIGN.md: a separate entry
+// point). A miss costs 9± 7* and one comparison, a hit 2± and a square root more.
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect_geometric(const SphereT<T>& s, const RayT<T>& r, Query q) {
+  const Vec3<T> v = s.center - r.origin;  // 3±
+  const T t0 = dot(v, r.dir);             // 2± 3*
+  const T d2 = dot(v, v) - t0 * t0;       // 3± 4*
+  const T td2 = s.r2 - d2;                // 1±
+  if (td2 < T(0)) return std::nullopt;    // 1 comparison
+  using std::sqrt;
+  const T td = sqrt(td2);
+  HitT<T> h;
+  if (!first_root(t0 - td, t0 + td, r, h.t)) return std::nullopt;  // 2±
+  h.has = out::t;
+  sphere_outputs(s, r, q, h);
+  return h;
+}
+
+}  // namespace fast
+
+namespace robust {
+[[nodiscard]] std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q);
+}  // namespace robust
+
+}  // namespace raycert

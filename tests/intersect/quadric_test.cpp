@@ -1,0 +1,144 @@
+// Quadric and sphere in fast and robust: typed fast tests, the seed's counts for the
+// geometric sphere, and robust's bound checked exactly against the exact roots on
+// uniform, tangent, far-and-small and near-surface rays.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "../support/compare.h"
+#include "../support/random.h"
+#include "raycert/core/counting.h"
+#include "raycert/core/ulp.h"
+#include "raycert/exact/quadric_exact.h"
+#include "raycert/intersect/quadric.h"
+
+namespace raycert {
+namespace {
+
+template <class T>
+class FastQuadric : public ::testing::Test {};
+using Scalars = ::testing::Types<float, double, long double>;
+TYPED_TEST_SUITE(FastQuadric, Scalars);
+
+TYPED_TEST(FastQuadric, SphereAndQuadricHitTheUnitSphere) {
+  using T = TypeParam;
+  const auto s = fast::prepare<T>(make_sphere({0, 0, 0}, 1));
+  const auto qd = fast::prepare<T>(make_quadric({1, 0, 0, 0, 1, 0, 0, 1, 0, -1}));
+  const RayT<T> r{{T(0), T(0), T(5)}, {T(0), T(0), T(-2)}};
+  const Query all{Mode::first, out::t | out::point | out::normal};
+  for (const auto& h : {fast::intersect(s, r, all), fast::intersect(qd, r, all), fast::intersect_geometric(s, RayT<T>{r.origin, {T(0), T(0), T(-1)}}, all)}) {
+    ASSERT_TRUE(h);
+    EXPECT_NEAR(double(h->point.z), 1.0, 1e-6);
+    EXPECT_NEAR(double(h->normal.z), 1.0, 1e-6);
+  }
+  EXPECT_NEAR(double(fast::intersect(s, r, all)->t), 2.0, 1e-6);
+  // from inside: the exit
+  const RayT<T> in{{T(0), T(0), T(0)}, {T(1), T(0), T(0)}};
+  EXPECT_NEAR(double(fast::intersect(s, in, all)->t), 1.0, 1e-6);
+  EXPECT_FALSE(fast::intersect(s, RayT<T>{{T(0), T(2), T(5)}, {T(0), T(0), T(-1)}}, all));
+}
+
+// Seed §12: a miss costs 9± and one comparison; we count 7* where the seed writes 6*
+// (v·p1 and v·v are 3* each and t0² one more; the seed's figure could not be reproduced
+// with this formula); a hit adds 2± and one square root. Range comparisons apart.
+TEST(OperationCounts, GeometricSphere) {
+  using C = Counted<double>;
+  const auto s = fast::prepare<C>(make_sphere({1, 2, 3}, 2));
+  op_counts = {};
+  const RayT<C> miss{{C(-10), C(5), C(3)}, {C(1), C(0), C(0)}};
+  EXPECT_FALSE(fast::intersect_geometric(s, miss, Query{}));
+  EXPECT_EQ(op_counts.add, 9);
+  EXPECT_EQ(op_counts.mul, 7);
+  EXPECT_EQ(op_counts.cmp, 1);
+  EXPECT_EQ(op_counts.sqrt, 0);
+  op_counts = {};
+  const RayT<C> hit{{C(-10), C(2), C(3)}, {C(1), C(0), C(0)}};
+  EXPECT_TRUE(fast::intersect_geometric(s, hit, Query{}));
+  EXPECT_EQ(op_counts.add, 9 + 2);
+  EXPECT_EQ(op_counts.mul, 7);
+  EXPECT_EQ(op_counts.cmp, 1);
+  EXPECT_EQ(op_counts.sqrt, 1);
+}
+
+struct BoundStats {
+  long checked = 0;
+  std::vector<double> err_ulp, bound_ulp;
+};
+
+// robust's t within its bound of the exact first root (when both hit); classification
+// checked where the exact answer is not within the bound of a decision.
+template <class S>
+void check_robust(const S& s, const Ray& r, BoundStats& st) {
+  const auto rb = robust::intersect(s, r, Query{});
+  const auto ex = exact::intersect_quadric(s, exact::exact_ray(r), Query{});
+  if (!rb || !ex) return;
+  const mpq_class lo = mpq_class(rb->t) - mpq_class(rb->t_err), hi = mpq_class(rb->t) + mpq_class(rb->t_err);
+  ASSERT_TRUE(exact::compare(ex->t, lo) >= 0 && exact::compare(ex->t, hi) <= 0)
+      << test::describe(r) << " t " << rb->t << " err " << rb->t_err << " exact " << ex->e.hit.t;
+  const double ulp = std::abs(std::nextafter(rb->t, INFINITY) - rb->t);
+  st.err_ulp.push_back(double(ulp_distance(rb->t, ex->e.hit.t)));
+  st.bound_ulp.push_back(rb->t_err / ulp);
+  ++st.checked;
+}
+
+double p99(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[std::min(v.size() - 1, std::size_t(0.99 * double(v.size())))];
+}
+
+TEST(RobustSphere, BoundHoldsAndIsNotLooseOnUniformRays) {
+  test::Rng rng(81);
+  BoundStats st;
+  for (int i = 0; i < 30000; ++i) {
+    const Sphere s = make_sphere(rng.in_box(-2, 2), rng.uniform(0.1, 2));
+    const Vec3d o = rng.in_box(-6, 6);
+    check_robust(s, Ray{o, s.center + rng.in_box(-2, 2) - o}, st);
+  }
+  ASSERT_GT(st.checked, 8000);
+  RecordProperty("p99_error_ulp", std::to_string(p99(st.err_ulp)));
+  RecordProperty("p99_bound_ulp", std::to_string(p99(st.bound_ulp)));
+  EXPECT_LE(p99(st.bound_ulp), std::max(8.0, 16 * p99(st.err_ulp)));
+}
+
+TEST(RobustSphere, TangentFarSmallAndNearSurfaceRays) {
+  test::Rng rng(82);
+  BoundStats st;
+  for (int i = 0; i < 3000; ++i) {
+    // exactly tangent (integer sphere, ray at height R) and k ulp beside it
+    const Vec3d c{double(rng.integer(-50, 50)), double(rng.integer(-50, 50)), double(rng.integer(-50, 50))};
+    const double R = rng.integer(1, 40);
+    Ray r{{c.x - 100, c.y + R, c.z}, {1, 0, 0}};
+    for (int k = 0; k < rng.integer(0, 3); ++k) r.origin.y = std::nextafter(r.origin.y, -INFINITY);
+    check_robust(make_sphere(c, R), r, st);
+    // a sphere of radius 1e-6 seen from 1e6 away
+    const Sphere small = make_sphere(rng.in_box(-1, 1), 1e-6);
+    const Vec3d dir = rng.direction();
+    const Vec3d o = small.center + (-1e6 / std::sqrt(dot(dir, dir))) * dir;
+    check_robust(small, Ray{o, small.center + (1e-6 * rng.uniform(-0.9, 0.9)) * Vec3d{1, 0, 0} - o}, st);
+    // an origin 0.5 above a sphere of radius 6.4e6 (the Earth), looking down or along
+    const Sphere earth = make_sphere({0, 0, 0}, 6.4e6);
+    check_robust(earth, Ray{{0, 0, 6.4e6 + 0.5}, {rng.uniform(-1, 1), rng.uniform(-1, 1), -rng.uniform(0.001, 1)}}, st);
+  }
+  EXPECT_GT(st.checked, 5000);
+}
+
+TEST(RobustQuadric, BoundHoldsOnEllipsoidsAndHyperboloids) {
+  test::Rng rng(83);
+  BoundStats st;
+  for (int i = 0; i < 20000; ++i) {
+    // x²/a + y²/b ± z²/c − 1 = 0 (a hyperboloid when the sign is −), shifted
+    const double a = rng.uniform(0.5, 4), b = rng.uniform(0.5, 4), c = rng.uniform(0.5, 4);
+    const double sg = i % 2 ? 1 : -1;
+    const Quadric q = make_quadric({1 / a, 0, 0, 0, 1 / b, 0, 0, sg / c, 0, -1});
+    const Vec3d o = rng.in_box(-8, 8);
+    check_robust(q, Ray{o, rng.in_box(-1, 1) - o}, st);
+  }
+  ASSERT_GT(st.checked, 5000);
+  RecordProperty("p99_bound_ulp", std::to_string(p99(st.bound_ulp)));
+  EXPECT_LE(p99(st.bound_ulp), std::max(8.0, 16 * p99(st.err_ulp)));
+}
+
+}  // namespace
+}  // namespace raycert

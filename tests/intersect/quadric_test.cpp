@@ -11,6 +11,7 @@
 #include "../support/random.h"
 #include "raycert/core/counting.h"
 #include "raycert/core/ulp.h"
+#include "raycert/exact/certified.h"
 #include "raycert/exact/quadric_exact.h"
 #include "raycert/intersect/quadric.h"
 
@@ -138,6 +139,71 @@ TEST(RobustQuadric, BoundHoldsOnEllipsoidsAndHyperboloids) {
   ASSERT_GT(st.checked, 5000);
   RecordProperty("p99_bound_ulp", std::to_string(p99(st.bound_ulp)));
   EXPECT_LE(p99(st.bound_ulp), std::max(8.0, 16 * p99(st.err_ulp)));
+}
+
+}  // namespace
+}  // namespace raycert
+
+namespace raycert {
+namespace {
+
+template <class S>
+void expect_certified_equals_exact(const S& s, const Ray& r, certified::Stats* st) {
+  const Query all{Mode::first, out::t | out::point};
+  const auto c = certified::intersect(s, r, all, st);
+  const auto e = exact::intersect_exact(s, r, all);
+  ASSERT_TRUE(test::same_hit(c, e ? std::optional<Hit>(e->hit) : std::nullopt, all.outputs)) << test::describe(r);
+  if (c && e) EXPECT_EQ(c->tangent, e->hit.tangent) << test::describe(r);
+}
+
+TEST(CertifiedQuadric, EqualsExactOnUniformRaysAndRarelyFallsBack) {
+  test::Rng rng(91);
+  certified::Stats st_s, st_q;
+  for (int i = 0; i < 100000; ++i) {
+    const Sphere s = make_sphere(rng.in_box(-2, 2), rng.uniform(0.1, 2));
+    const Vec3d o = rng.in_box(-6, 6);
+    const Ray r{o, s.center + rng.in_box(-2, 2) - o};
+    if (i % 20 == 0) expect_certified_equals_exact(s, r, &st_s);
+    else (void)certified::intersect(s, r, Query{}, &st_s);
+  }
+  for (int i = 0; i < 20000; ++i) {
+    const double a = rng.uniform(0.5, 4), b = rng.uniform(0.5, 4), c = rng.uniform(0.5, 4);
+    const Quadric q = make_quadric({1 / a, 0, 0, 0, 1 / b, 0, 0, (i % 2 ? 1 : -1) / c, 0, -1});
+    const Vec3d o = rng.in_box(-8, 8);
+    expect_certified_equals_exact(q, Ray{o, rng.in_box(-1, 1) - o}, &st_q);
+  }
+  RecordProperty("sphere_fallbacks_per_1e5", std::to_string(st_s.fallbacks));
+  RecordProperty("quadric_fallbacks_per_2e4", std::to_string(st_q.fallbacks));
+  EXPECT_LT(st_s.fallbacks, 100);
+  EXPECT_LT(st_q.fallbacks, 20);
+}
+
+TEST(CertifiedQuadric, EqualsExactOnTangentFarSmallAndNearSurfaceRays) {
+  test::Rng rng(92);
+  certified::Stats st;
+  long tangent_decided = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3d c{double(rng.integer(-50, 50)), double(rng.integer(-50, 50)), double(rng.integer(-50, 50))};
+    const double R = rng.integer(1, 40);
+    const Sphere s = make_sphere(c, R);
+    Ray r{{c.x - 100, c.y + R, c.z}, {double(rng.integer(1, 4)), 0, 0}};
+    const int k = rng.integer(-3, 3);  // k ulp beside the exact tangent
+    for (int j = 0; j < std::abs(k); ++j) r.origin.y = std::nextafter(r.origin.y, k > 0 ? INFINITY : -INFINITY);
+    const auto before = st.fallbacks;
+    expect_certified_equals_exact(s, r, &st);
+    tangent_decided += k == 0 && st.fallbacks == before;
+    // a general quadric version of the same sphere
+    const Quadric q = make_quadric({1, 0, 0, -c.x, 1, 0, -c.y, 1, -c.z, dot(c, c) - R * R});
+    expect_certified_equals_exact(q, r, &st);
+    const Sphere small = make_sphere(rng.in_box(-1, 1), 1e-6);
+    const Vec3d dir = rng.direction();
+    const Vec3d o = small.center + (-1e6 / std::sqrt(dot(dir, dir))) * dir;
+    expect_certified_equals_exact(small, Ray{o, small.center + (1e-6 * rng.uniform(-1.2, 1.2)) * Vec3d{1, 0, 0} - o}, &st);
+    const Sphere earth = make_sphere({0, 0, 0}, 6.4e6);
+    expect_certified_equals_exact(earth, Ray{{0, 0, 6.4e6 + 0.5}, {rng.uniform(-1, 1), rng.uniform(-1, 1), -rng.uniform(1e-9, 1)}}, &st);
+  }
+  RecordProperty("fallbacks", std::to_string(st.fallbacks));
+  EXPECT_GT(tangent_decided, 100) << "exact tangents with exact data are decided by the filter";
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "raycert/exact/certified.h"
 
 #include "raycert/exact/exact.h"
+#include "raycert/exact/quadric_exact.h"
 
 namespace raycert::certified {
 namespace {
@@ -12,7 +13,9 @@ std::optional<Hit> run(const S& s, const Ray& r, Query q, Stats* st) {
   if (f.verdict == Verdict::hit) return f.hit;
   if (f.verdict == Verdict::miss) return std::nullopt;
   if (st) ++st->fallbacks;
-  return exact::intersect(s, r, q);
+  auto e = exact::intersect_exact(s, r, q);
+  if (!e) return std::nullopt;
+  return e->hit;
 }
 
 template <class S>
@@ -39,6 +42,8 @@ Crossings run_crossings(const S& s, const Ray& r, Query q, Stats* st) {
 }  // namespace
 
 std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
+std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
+std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }

@@ -12,6 +12,7 @@
 #include "raycert/intersect/plane.h"
 #include "raycert/intersect/polygon.h"
 #include "raycert/intersect/polyhedral.h"
+#include "raycert/intersect/quadric.h"
 #include "raycert/intersect/triangle.h"
 
 namespace raycert::certified {
@@ -22,6 +23,8 @@ struct Stats {
 };
 
 [[nodiscard]] std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, Stats* st = nullptr);
+[[nodiscard]] std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q, Stats* st = nullptr);
+[[nodiscard]] std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q, Stats* st = nullptr);

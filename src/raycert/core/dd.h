@@ -95,6 +95,15 @@ struct DD {
   return fast_two_sum(th, tl);
 }
 
+// √x for x > 0: one Newton step from the rounded √x.hi (x.hi − s² is exact by Sterbenz),
+// relative error about u²/2 + u² from the step's rounding; we use 4u².
+[[nodiscard]] inline DD dd_sqrt(DD x) {
+  const double s = std::sqrt(x.hi);
+  const DD s2 = two_prod(s, s);
+  const double r = ((x.hi - s2.hi) - s2.lo + x.lo) / (2 * s);
+  return fast_two_sum(s, r);
+}
+
 // Compensated dot product, Dot2 of Ogita, Rump, Oishi, "Accurate sum and dot product",
 // SIAM J. Sci. Comput. 26(6), 2005: the result is as accurate as if computed in twice
 // the working precision and then rounded,
@@ -212,6 +221,22 @@ inline constexpr double up = 1.0 + 0x1p-50;  // covers the rounding of a few bou
   const double bm = std::abs(b.v.hi) * (1.0 - 0x1p-52);
   const double prop = (a.mag() * b.err + b.mag() * a.err) / (bm * bl);
   r.err = (prop + 16 * detail::u2 * r.mag() + detail::eta) * (1.0 + 0x1p-48);
+  return r;
+}
+
+// √a when a is certainly positive: |√x − √y| = |x − y|/(√x + √y), so the bound carries
+// over as err/(√lower + √upper), plus dd_sqrt's own 4u². Undecided (infinite bound) when
+// a may be ≤ 0.
+[[nodiscard]] inline Bounded sqrt(const Bounded& a) {
+  Bounded r;
+  const double lower = (a.v.hi - std::abs(a.v.lo) - a.err) * (1 - 0x1p-50);
+  if (!(lower > 0) || !std::isfinite(a.err)) {
+    r.err = std::numeric_limits<double>::infinity();
+    return r;
+  }
+  r.v = dd_sqrt(a.v);
+  const double prop = a.err / (std::sqrt(lower) * (1 - 0x1p-52) + std::sqrt(a.v.hi) * (1 - 0x1p-52));
+  r.err = (prop + 4 * detail::u2 * r.mag() + detail::eta) * (1.0 + 0x1p-48);
   return r;
 }
 

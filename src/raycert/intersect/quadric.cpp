@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "raycert/core/dd.h"
+#include "raycert/intersect/certified_detail.h"
 #include "raycert/roots/quadratic.h"
 
 namespace raycert {
@@ -140,4 +141,136 @@ std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q) {
 }
 
 }  // namespace robust
+
+namespace certified {
+namespace {
+using detail::B;
+using detail::BV;
+
+// Roots of A·t² + 2·Bc·t + C with D = Bc² − A·C, all bounded. Returns false when
+// undecided; n = 0, 1 (exact tangency) or 2 roots in increasing order.
+bool croots(const B& A, const B& Bc, const B& C, const B& D, int& n, B (&t)[2], bool& tangent) {
+  tangent = false;
+  n = 0;
+  const int sa = A.sign();
+  if (sa == 0) return false;  // A near 0: a root near infinity or the linear case; exact decides
+  if (D.is_exact_zero()) {    // exactly tangent
+    n = 1;
+    t[0] = -Bc / A;
+    tangent = true;
+    return std::isfinite(t[0].err);
+  }
+  const int sd = D.sign();
+  if (sd < 0) return true;
+  if (sd == 0) return false;
+  const B s = sqrt(D);
+  if (!std::isfinite(s.err)) return false;
+  const int sb = Bc.is_exact_zero() ? 1 : Bc.sign();
+  if (sb == 0) return false;
+  const B q = -(Bc + (sb > 0 ? s : -s));  // no cancellation: Bc and ±s of one sign
+  const B r1 = q / A, r2 = C / q;
+  if (!std::isfinite(r1.err) || !std::isfinite(r2.err)) return false;
+  // (−Bc − sb·s)/A is the smaller root iff sb·sa > 0
+  const bool r1_first = sb * sa > 0;
+  t[0] = r1_first ? r1 : r2;
+  t[1] = r1_first ? r2 : r1;
+  n = 2;
+  return true;
+}
+
+// The first root in [tmin, tmax], decided, then its outputs.
+Filtered finish(int n, const B (&t)[2], bool tangent, const Ray& r, Query q, int& picked) {
+  Filtered f;
+  picked = -1;
+  for (int k = 0; k < n; ++k) {
+    detail::Conditions c;
+    detail::check_range(t[k], r, c);
+    if (c.undecided) return f;
+    if (!c.failed) {
+      picked = k;
+      break;
+    }
+  }
+  if (picked < 0) return {Verdict::miss, {}};
+  if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+  Hit& h = f.hit;
+  if (!detail::round_outputs(t[picked], r, q, h)) return f;
+  h.tangent = tangent;
+  f.t = t[picked];
+  f.verdict = Verdict::hit;
+  return f;
+}
+}  // namespace
+
+Filtered filter(const Sphere& s, const Ray& r, Query q) {
+  Filtered f;
+  if (!detail::ray_in_range(r) || !detail::vec_in_range(s.center) || !in_certified_range(s.radius)) return f;
+  const BV fv = detail::origin_minus(r, s.center);
+  const BV d = detail::bv(r.dir);
+  const B R = B::exact(s.radius);
+  const B A = detail::bdot(d, d), Bc = detail::bdot(fv, d), C = detail::bdot(fv, fv) - R * R;
+  const BV w = detail::bcross(fv, d);
+  const B D = A * (R * R) - detail::bdot(w, w);  // Ray Tracing Gems ch. 7: A·R² − |f × p1|²
+  int n;
+  B t[2];
+  bool tangent;
+  if (!croots(A, Bc, C, D, n, t, tangent)) return f;
+  int k;
+  f = finish(n, t, tangent, r, q, k);
+  if (f.verdict == Verdict::hit && q.wants(out::normal)) {
+    // the unit normal from the rounded point (within a few ulp; exact rounds it from MPFR)
+    Vec3d p;
+    for (int i = 0; i < 3; ++i) p[i] = r.origin[i] + f.hit.t * r.dir[i];
+    f.hit.normal = (1 / s.radius) * (p - s.center);
+    f.hit.has |= out::normal;
+  }
+  return f;
+}
+
+Filtered filter(const Quadric& s, const Ray& r, Query q) {
+  Filtered f;
+  if (!detail::ray_in_range(r)) return f;
+  for (double x : s.q)
+    if (!in_certified_range(x)) return f;
+  const B o[4] = {B::exact(r.origin.x), B::exact(r.origin.y), B::exact(r.origin.z), B::exact(1.0)};
+  const B d[3] = {B::exact(r.dir.x), B::exact(r.dir.y), B::exact(r.dir.z)};
+  B A = B::exact(0.0), Bc = B::exact(0.0), C = B::exact(0.0);
+  for (int i = 0; i < 4; ++i) {
+    B qo = B::exact(0.0), qd = B::exact(0.0);
+    for (int j = 0; j < 4; ++j) {
+      const double qij = s.at(i, j);
+      if (qij == 0) continue;
+      qo = qo + o[j] * qij;
+      if (j < 3) qd = qd + d[j] * qij;
+    }
+    C = C + o[i] * qo;
+    if (i < 3) {
+      A = A + d[i] * qd;
+      Bc = Bc + d[i] * qo;
+    }
+  }
+  const B D = Bc * Bc - A * C;
+  int n;
+  B t[2];
+  bool tangent;
+  if (!croots(A, Bc, C, D, n, t, tangent)) return f;
+  int k;
+  f = finish(n, t, tangent, r, q, k);
+  if (f.verdict == Verdict::hit && q.wants(out::normal)) {
+    Vec3d p;
+    for (int i = 0; i < 3; ++i) p[i] = r.origin[i] + f.hit.t * r.dir[i];
+    const double x[4] = {p.x, p.y, p.z, 1};
+    Vec3d g;
+    for (int i = 0; i < 3; ++i) {
+      CompensatedDot gi;
+      for (int j = 0; j < 4; ++j) gi.add(s.at(i, j), x[j]);
+      g[i] = gi.value();
+    }
+    f.hit.normal = (1 / std::sqrt(dot(g, g))) * g;
+    f.hit.has |= out::normal;
+  }
+  return f;
+}
+
+}  // namespace certified
 }  // namespace raycert

@@ -18,6 +18,7 @@
 
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
+#include "raycert/intersect/verdict.h"
 #include "raycert/shapes/quadric.h"
 
 namespace raycert {
@@ -168,5 +169,14 @@ namespace robust {
 [[nodiscard]] std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q);
 [[nodiscard]] std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q);
 }  // namespace robust
+
+// certified: A, B, C (and for the sphere the perpendicular-distance discriminant) in
+// double-double with bounds; undecided when the sign of the discriminant, the sign of A,
+// the order of the roots, a root against tmin/tmax or a rounding is not decided. An exact
+// zero discriminant from exact data is a decided tangent touch.
+namespace certified {
+[[nodiscard]] Filtered filter(const Quadric& s, const Ray& r, Query q);
+[[nodiscard]] Filtered filter(const Sphere& s, const Ray& r, Query q);
+}  // namespace certified
 
 }  // namespace raycert

@@ -208,3 +208,85 @@ TEST(CertifiedQuadric, EqualsExactOnTangentFarSmallAndNearSurfaceRays) {
 
 }  // namespace
 }  // namespace raycert
+
+#include "raycert/exact/trace.h"
+
+namespace raycert {
+namespace {
+
+// A sphere under an integer shear with det 1 (so M⁻¹ is an integer matrix too) against the
+// same surface written as a general quadric in world space, Q' = M⁻ᵀ·Q·M⁻¹: two exact
+// paths (the mapped ray with quadratic-field roots, and the world quadric) must agree bit
+// for bit on t, the point and the normal; certified equals exact; fast and robust are close.
+TEST(TransformedQuadric, ShearedSphereEqualsItsWorldQuadric) {
+  test::Rng rng(93);
+  long hits = 0;
+  for (int k = 0; k < 20; ++k) {
+    // M = [[1, a, 0, tx], [0, 1, b, ty], [0, 0, 1, tz]]: det 1, M⁻¹ integer
+    const double a = rng.integer(-2, 2), b = rng.integer(-2, 2);
+    const Vec3d tr{double(rng.integer(-3, 3)), double(rng.integer(-3, 3)), double(rng.integer(-3, 3))};
+    const Transform T = make_transform({1, a, 0, tr.x, 0, 1, b, tr.y, 0, 0, 1, tr.z, 0, 0, 0, 1});
+    const double R = rng.integer(1, 3);
+    const Object sph = make_object("s", make_sphere({0, 0, 0}, R), T);
+    // Q = diag(1, 1, 1, −R²); M⁻¹ as a 4×4 (rows 0–2 from T.inv, exact here), Q' = M⁻ᵀ Q M⁻¹
+    double Mi[4][4] = {};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 4; ++j) Mi[i][j] = T.ai(i, j);
+    Mi[3][3] = 1;
+    const double Qd[4] = {1, 1, 1, -R * R};
+    double Qw[4][4];
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        Qw[i][j] = 0;
+        for (int m = 0; m < 4; ++m) Qw[i][j] += Mi[m][i] * Qd[m] * Mi[m][j];
+      }
+    const Object quad = make_object(
+        "q", make_quadric({Qw[0][0], Qw[0][1], Qw[0][2], Qw[0][3], Qw[1][1], Qw[1][2], Qw[1][3], Qw[2][2], Qw[2][3], Qw[3][3]}));
+    for (int i = 0; i < 200; ++i) {
+      const Vec3d o = rng.in_box(-10, 10);
+      const Vec3d target = tr + rng.in_box(-R, R);
+      const Ray r{o, target - o};
+      const Query all{Mode::first, out::t | out::point | out::normal};
+      const auto es = intersect(sph, r, all, Tier::exact);
+      const auto eq = intersect(quad, r, all, Tier::exact);
+      ASSERT_TRUE(test::same_hit(es, eq, all.outputs)) << test::describe(r);
+      const auto cs = intersect(sph, r, all, Tier::certified);
+      ASSERT_TRUE(test::same_hit(cs, es, all.outputs)) << test::describe(r);
+      if (!es) continue;
+      ++hits;
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(es->normal[c], eq->normal[c]) << "normal " << test::describe(r);
+      for (Tier t : {Tier::fast, Tier::robust}) {
+        const auto h = intersect(sph, r, all, t);
+        if (!h) continue;  // grazing rays may be missed
+        EXPECT_NEAR(h->t, es->t, 1e-9 * (1 + std::abs(es->t)));
+        EXPECT_GT(dot(h->normal, es->normal), 1 - 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(hits, 1000);
+}
+
+// Scene-level: the first of several quadrics and planes, ties by the exact t.
+TEST(TransformedQuadric, SceneFirstHitAcrossQuadricsAndPlanes) {
+  Scene s;
+  s.objects.push_back(make_object("big", make_sphere({0, 0, 0}, 2)));
+  s.objects.push_back(make_object("floor", make_plane({0, 0, 1}, 2)));  // z = −2, tangent to big
+  s.objects.push_back(make_object("cyl", make_quadric({1, 0, 0, 0, 1, 0, 0, 0, 0, -1})));  // x² + y² = 1
+  const Ray down{{0, 0, 10}, {0, 0, -1}};
+  for (Tier t : all_tiers) {
+    const auto h = trace_first(s, down, Query{}, t);
+    ASSERT_TRUE(h) << tier_name(t);
+    EXPECT_EQ(h->object, 0u) << tier_name(t);
+    EXPECT_EQ(h->hit.t, 8.0) << tier_name(t);
+  }
+  // along the floor's tangent point from the side: sphere and plane touch at (0,0,−2)
+  const Ray side{{-5, 0, -2}, {1, 0, 0}};
+  for (Tier t : {Tier::certified, Tier::exact}) {
+    const auto h = trace_first(s, side, Query{}, t);
+    ASSERT_TRUE(h);
+    EXPECT_EQ(h->object, 1u) << "the ray lies in the floor: hit at tmin";
+  }
+}
+
+}  // namespace
+}  // namespace raycert

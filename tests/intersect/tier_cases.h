@@ -5,6 +5,7 @@
 
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
+#include "raycert/exact/quadric_exact.h"
 #include "raycert/exact/rounding.h"
 #include "raycert/fuzz/planar_sets.h"
 

@@ -19,6 +19,7 @@
 #include "raycert/shapes/planar.h"
 #include "raycert/shapes/polygon.h"
 #include "raycert/shapes/polyhedral.h"
+#include "raycert/shapes/quadric.h"
 #include "raycert/scene/transform.h"
 
 namespace raycert::exact {
@@ -116,6 +117,10 @@ struct ExactInverse {
 // Throws InputError naming `field` when the half-spaces have no common point (an exact
 // linear program, CGAL's QP solver on rationals).
 void check_nonempty(const ConvexPolyhedron& s, const std::string& field = "convex_polyhedron");
+
+// Quadrics (exact/raycert/exact/quadric_exact.h has the rest: roots, rational rays).
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Quadric& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Sphere& s, const Ray& r, Query q);
 
 template <class S>
 [[nodiscard]] std::optional<Hit> intersect(const S& s, const Ray& r, Query q) {

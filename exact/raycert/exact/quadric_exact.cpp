@@ -65,7 +65,9 @@ void coefficients(const Sphere& s, const ExactRay& r, mpq_class& A, mpq_class& B
 // The point P0 + t·p1, one coordinate.
 QuadNum coord(const ExactRay& r, std::size_t i, const QuadNum& t) { return affine(r.origin[i], r.dir[i], t); }
 
-// A vector of quadratic-field numbers (same radicand) to a unit double vector, 256 bits.
+}  // namespace
+
+// A vector of quadratic-field numbers to a unit double vector, 256 bits.
 Vec3d unit_of(const std::array<QuadNum, 3>& n) {
   mpfr_t c[3], len, tmp, s;
   for (auto& x : c) mpfr_init2(x, 256);
@@ -92,6 +94,8 @@ Vec3d unit_of(const std::array<QuadNum, 3>& n) {
   mpfr_clears(len, tmp, s, static_cast<mpfr_ptr>(nullptr));
   return out;
 }
+
+namespace {
 
 // ∇(x·Q·xᵀ)/2 = (Q·x)_{0..2} at the point x(t).
 std::array<QuadNum, 3> gradient(const Quadric& s, const ExactRay& r, const QuadNum& t) {
@@ -210,6 +214,7 @@ QuadricHit make_hit(const S& s, const ExactRay& r, Query q, const QuadNum& t) {
     const auto g = gradient(s, r, t);
     if (q.wants(out::normal)) {
       h.normal = unit_of(g);
+      out.gradient = g;
       h.has |= out::normal;
     }
     if constexpr (std::is_same_v<S, Sphere>)

@@ -23,7 +23,11 @@ struct Roots {
 struct QuadricHit {
   ExactHit e;   // e.hit rounded; e.t unused (0) unless the root is rational
   QuadNum t;    // the exact root
+  std::array<QuadNum, 3> gradient;  // the exact (not unit) normal, when the normal was asked for
 };
+
+// n/|n| through 256-bit MPFR for quadratic-field components, each rounded.
+[[nodiscard]] Vec3d unit_of(const std::array<QuadNum, 3>& n);
 
 [[nodiscard]] std::optional<QuadricHit> intersect_quadric(const Quadric& s, const ExactRay& r, Query q);
 [[nodiscard]] std::optional<QuadricHit> intersect_quadric(const Sphere& s, const ExactRay& r, Query q);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "raycert/exact/exact.h"
+#include "raycert/exact/quadric_exact.h"
 #include "raycert/intersect/parallelogram.h"
 #include "raycert/intersect/triangle.h"
 
@@ -18,11 +19,17 @@ std::optional<Hit> fast_hit(const S& s, const FastData& fd, const Ray& r, Query 
     return fast::intersect_parallelogram(std::get<fast::PatchT<double>>(fd), r, q);
   else if constexpr (std::is_same_v<S, Plane>) return fast::intersect(std::get<fast::PlaneT<double>>(fd), r, q);
   else if constexpr (std::is_same_v<S, Polygon>) return fast::intersect(std::get<fast::PolygonT<double>>(fd), r, q);
+  else if constexpr (std::is_same_v<S, Quadric>) return fast::intersect(std::get<fast::QuadricT<double>>(fd), r, q);
+  else if constexpr (std::is_same_v<S, Sphere>) return fast::intersect(std::get<fast::SphereT<double>>(fd), r, q);
   else return fast::intersect(std::get<decltype(fast::prepare<double>(s))>(fd), r, q, prim);
 }
 
 template <class S>
-constexpr bool with_prim = !std::is_base_of_v<PlanarPatch, S> && !std::is_same_v<S, Plane> && !std::is_same_v<S, Polygon>;
+constexpr bool is_quadric = std::is_same_v<S, Quadric> || std::is_same_v<S, Sphere>;
+
+template <class S>
+constexpr bool with_prim = !std::is_base_of_v<PlanarPatch, S> && !std::is_same_v<S, Plane> &&
+                           !std::is_same_v<S, Polygon> && !is_quadric<S>;
 
 template <class S>
 std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st,
@@ -48,7 +55,35 @@ std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query 
 
 template <class S>
 Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  if constexpr (std::is_same_v<S, Mesh>) {
+  if constexpr (is_quadric<S>) {
+    if (tier == Tier::exact || tier == Tier::certified) {
+      // certified mode all on a quadric asks exact (an event-list filter is not built yet)
+      if (tier == Tier::certified && st) {
+        ++st->rays;
+        ++st->fallbacks;
+      }
+      return exact::crossings(s, exact::exact_ray(r), q);
+    }
+    // fast, robust: the first root, then the first root after it
+    Crossings x;
+    x.solid = std::is_same_v<S, Sphere>;
+    if constexpr (std::is_same_v<S, Sphere>) {
+      const Vec3d p = r.origin + r.tmin * r.dir - s.center;
+      x.inside_at_tmin = dot(p, p) <= s.radius * s.radius;
+    }
+    Ray rr = r;
+    for (int k = 0; k < 2; ++k) {
+      auto h = tier_hit(s, fd, rr, Query{Mode::first, q.outputs | out::t}, tier, st, nullptr);
+      if (!h) break;
+      EventKind kind = EventKind::cross;
+      if constexpr (std::is_same_v<S, Sphere>) kind = (k == 0 && !x.inside_at_tmin) ? EventKind::enter : EventKind::leave;
+      x.events.push_back({*h, kind, -1});
+      if (kind == EventKind::leave) break;
+      rr.tmin = std::nextafter(h->t + h->t_err, INFINITY);
+      if (rr.tmin > rr.tmax) break;
+    }
+    return x;
+  } else if constexpr (std::is_same_v<S, Mesh>) {
     switch (tier) {
       case Tier::fast: return fast::crossings(std::get<fast::MeshT<double>>(fd), r, q);
       case Tier::robust: return robust::crossings(s, r, q);
@@ -104,19 +139,51 @@ void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
   if (h.has & out::normal) h.normal = normal_to_world(T, h.normal);
 }
 
+// The exact root of the last transformed quadric hit (for exact_t; one per thread).
+exact::QuadNum& last_quadric_t() {
+  thread_local exact::QuadNum t;
+  return t;
+}
+
 // exact: the ray mapped by the exact M⁻¹ (rationals); the point rounded from the exact t
 // on the world ray; the normal (M⁻¹)ᵀ·n exactly, then normalised in MPFR.
 std::optional<exact::ExactHit> exact_transformed(const Object& o, const Ray& r, Query q, long* prim) {
   const exact::ExactInverse inv = exact::exact_inverse(*o.transform);
   const exact::ExactRay er = exact::to_object(inv, r);
+  bool quadric = false;
   auto e = std::visit(
       [&](const auto& s) -> std::optional<exact::ExactHit> {
         using S = std::decay_t<decltype(s)>;
-        if constexpr (with_prim<S>) return exact::intersect_exact(s, er, q, prim);
-        else return exact::intersect_exact(s, er, q);
+        if constexpr (is_quadric<S>) {
+          quadric = true;
+          auto h = exact::intersect_quadric(s, er, q);
+          if (!h) return std::nullopt;
+          // the point on the world ray and the normal (M⁻¹)ᵀ·∇F, both from the exact root
+          if (q.wants(out::point))
+            for (int i = 0; i < 3; ++i)
+              h->e.hit.point[i] = exact::nearest_double(exact::affine(r.origin[i], r.dir[i], h->t));
+          if (q.wants(out::normal)) {
+            std::array<exact::QuadNum, 3> w;
+            for (std::size_t i = 0; i < 3; ++i) {
+              w[i].d = h->gradient[0].d;
+              for (std::size_t j = 0; j < 3; ++j) {
+                w[i].p += inv.normal[3 * i + j] * h->gradient[j].p;
+                w[i].q += inv.normal[3 * i + j] * h->gradient[j].q;
+              }
+            }
+            h->e.hit.normal = exact::unit_of(w);
+          }
+          if (prim) *prim = -1;
+          last_quadric_t() = h->t;
+          return h->e;
+        } else if constexpr (with_prim<S>) {
+          return exact::intersect_exact(s, er, q, prim);
+        } else {
+          return exact::intersect_exact(s, er, q);
+        }
       },
       o.shape);
-  if (!e) return e;
+  if (!e || quadric) return e;
   if (q.wants(out::point)) e->hit.point = exact::point_on(r, e->t);
   if (q.wants(out::normal)) {
     e->normal_exact = exact::normal_to_world(inv, e->normal_exact);
@@ -138,6 +205,7 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
       [&](const auto& s) -> certified::Filtered {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, Box>) return certified::filter(s.planes, br, qo, prim);
+        else if constexpr (is_quadric<S>) return {};  // no bounded-ray filter yet: exact decides
         else if constexpr (with_prim<S>) return certified::filter(s, br, qo, prim);
         else return certified::filter(s, br, qo);
       },
@@ -182,6 +250,17 @@ Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q) {
         if constexpr (std::is_same_v<S, ParallelPlanes> || std::is_same_v<S, ConvexPolyhedron> ||
                       std::is_same_v<S, Box> || std::is_same_v<S, Mesh>) {
           return exact::crossings(s, er, q, &ts);
+        } else if constexpr (is_quadric<S>) {
+          std::vector<exact::QuadNum> qts;
+          Crossings c = exact::crossings(s, er, Query{q.mode, q.outputs & ~(out::point | out::normal)}, &qts);
+          for (std::size_t k = 0; k < c.events.size(); ++k) {
+            if (q.wants(out::point)) {
+              for (int i = 0; i < 3; ++i)
+                c.events[k].hit.point[i] = exact::nearest_double(exact::affine(r.origin[i], r.dir[i], qts[k]));
+              c.events[k].hit.has |= out::point;
+            }
+          }
+          return c;  // events of a transformed quadric carry t and the point, no normal
         } else {
           Crossings c;
           if (auto h = exact_transformed(o, r, Query{Mode::first, q.outputs | out::t}, nullptr))
@@ -200,15 +279,22 @@ Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q) {
   return x;
 }
 
-// The exact t of object o's hit (o is known to be hit).
-mpq_class exact_t(const Object& o, const Ray& r) {
-  if (o.transform) return exact_transformed(o, r, Query{Mode::first, out::t}, nullptr)->t;
+// The exact t of object o's hit (o is known to be hit), as a quadratic-field number.
+exact::QuadNum exact_t(const Object& o, const Ray& r) {
+  const bool quadric = std::holds_alternative<Quadric>(o.shape) || std::holds_alternative<Sphere>(o.shape);
+  if (o.transform) {
+    const auto e = exact_transformed(o, r, Query{Mode::first, out::t}, nullptr);
+    return quadric ? last_quadric_t() : exact::QuadNum::rational(e->t);
+  }
   return std::visit(
-      [&](const auto& s) {
-        if constexpr (with_prim<std::decay_t<decltype(s)>>)
-          return exact::intersect_exact(s, r, Query{Mode::first, out::t}, nullptr)->t;
+      [&](const auto& s) -> exact::QuadNum {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (is_quadric<S>)
+          return exact::intersect_quadric(s, exact::exact_ray(r), Query{Mode::first, out::t})->t;
+        else if constexpr (with_prim<S>)
+          return exact::QuadNum::rational(exact::intersect_exact(s, r, Query{Mode::first, out::t}, nullptr)->t);
         else
-          return exact::intersect_exact(s, r, Query{Mode::first, out::t})->t;
+          return exact::QuadNum::rational(exact::intersect_exact(s, r, Query{Mode::first, out::t})->t);
       },
       o.shape);
 }
@@ -259,7 +345,7 @@ std::optional<SceneHit> trace_first(const Scene& s, const Ray& r, Query q, Tier 
     if (q.mode == Mode::any) return SceneHit{i, prim, *h};
     bool better = !best || h->t < best->hit.t;
     if (best && h->t == best->hit.t && exact_ties)
-      better = exact_t(s.objects[i], r) < exact_t(s.objects[best->object], r);
+      better = exact::compare(exact_t(s.objects[i], r), exact_t(s.objects[best->object], r)) < 0;
     if (better) best = SceneHit{i, prim, *h};
   }
   return best;

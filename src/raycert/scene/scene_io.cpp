@@ -392,11 +392,10 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
 
 // Types of DESIGN.md that this reader does not build yet.
 constexpr std::string_view unsupported_types[] = {
-    "quadric",
-    "revolution_quadric", "sphere",          "cylinder",              "cone",     "torus",
+    "revolution_quadric",          "cylinder",              "cone",     "torus",
     "algebraic",          "surface_of_revolution", "implicit",        "csg"};
 constexpr std::string_view supported_types =
-    "plane, triangle, parallelogram, polygon, parallel_planes, convex_polyhedron, box, mesh";
+    "plane, triangle, parallelogram, polygon, parallel_planes, convex_polyhedron, box, mesh, quadric, sphere";
 
 std::string describe(const Node& n) {
   switch (n.kind) {
@@ -535,7 +534,7 @@ class SceneReader {
     for (const auto u : unsupported_types)
       if (t == u) fail(type.pos, tpath, "type '" + t + "' is not supported yet");
     if (t != "plane" && t != "triangle" && t != "parallelogram" && t != "parallel_planes" &&
-        t != "convex_polyhedron" && t != "box" && t != "polygon" && t != "mesh")
+        t != "convex_polyhedron" && t != "box" && t != "polygon" && t != "mesh" && t != "quadric" && t != "sphere")
       fail(type.pos, tpath, "unknown type '" + shown(t) + "' (supported: " + std::string(supported_types) + ")");
     std::optional<Transform> xf;
     if (const Member* m = find(n, "transform")) {
@@ -620,6 +619,47 @@ class SceneReader {
         hs.push_back(h);
       }
       return make_object(id, shape(n, path, [&] { return make_convex_polyhedron(hs, path); }));
+    }
+    if (t == "sphere") {
+      only_fields(n, path, {"id", "type", "center", "radius", "pole", "equator", "transform"}, what);
+      const Vec3d c = vec3_field(n, path, "center");
+      const double radius = number(field(n, path, "radius"), key_path(path, "radius"));
+      const Vec3d pole = find(n, "pole") ? vec3_field(n, path, "pole") : Vec3d{0, 0, 1};
+      const Vec3d equator = find(n, "equator") ? vec3_field(n, path, "equator") : Vec3d{1, 0, 0};
+      return make_object(id, shape(n, path, [&] { return make_sphere(c, radius, pole, equator, path); }));
+    }
+    if (t == "quadric") {
+      // q: the symmetric 4×4 matrix, 16 numbers row by row (or 4 rows of 4)
+      only_fields(n, path, {"id", "type", "q", "transform"}, what);
+      const Node& qn = field(n, path, "q");
+      const std::string qpath = key_path(path, "q");
+      std::array<double, 16> m{};
+      std::array<Pos, 16> pos{};
+      if (qn.kind == Node::Kind::array && qn.items.size() == 16) {
+        for (std::size_t k = 0; k < 16; ++k) {
+          m[k] = number(qn.items[k], index_path(qpath, k));
+          pos[k] = qn.items[k].pos;
+        }
+      } else if (qn.kind == Node::Kind::array && qn.items.size() == 4) {
+        for (std::size_t i = 0; i < 4; ++i) {
+          const Node& row = qn.items[i];
+          if (row.kind != Node::Kind::array || row.items.size() != 4)
+            fail(row.pos, index_path(qpath, i), "expected a row of 4 numbers, got " + describe(row));
+          for (std::size_t j = 0; j < 4; ++j) {
+            m[4 * i + j] = number(row.items[j], index_path(index_path(qpath, i), j));
+            pos[4 * i + j] = row.items[j].pos;
+          }
+        }
+      } else {
+        fail(qn.pos, qpath, "expected a symmetric 4×4 matrix (16 numbers row by row, or 4 rows of 4), got " + describe(qn));
+      }
+      for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = i + 1; j < 4; ++j)
+          if (m[4 * i + j] != m[4 * j + i])
+            fail(pos[4 * j + i], qpath, "not symmetric: entry (" + std::to_string(j) + ", " + std::to_string(i) +
+                                            ") differs from (" + std::to_string(i) + ", " + std::to_string(j) + ")");
+      const std::array<double, 10> q10{m[0], m[1], m[2], m[3], m[5], m[6], m[7], m[10], m[11], m[15]};
+      return make_object(id, shape(n, path, [&] { return make_quadric(q10, path); }));
     }
     if (t == "polygon") {
       only_fields(n, path, {"id", "type", "vertices", "planarity_tolerance", "transform"}, what);

@@ -32,6 +32,8 @@ const char* shape_type_name(const Shape& s) {
     const char* operator()(const Box&) const { return "box"; }
     const char* operator()(const Polygon&) const { return "polygon"; }
     const char* operator()(const Mesh&) const { return "mesh"; }
+    const char* operator()(const Quadric&) const { return "quadric"; }
+    const char* operator()(const Sphere&) const { return "sphere"; }
   };
   return std::visit(V{}, s);
 }

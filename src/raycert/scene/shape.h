@@ -10,20 +10,23 @@
 #include "raycert/intersect/plane.h"
 #include "raycert/intersect/polygon.h"
 #include "raycert/intersect/polyhedral.h"
+#include "raycert/intersect/quadric.h"
 #include "raycert/shapes/mesh.h"
 #include "raycert/shapes/planar.h"
 #include "raycert/shapes/polygon.h"
 #include "raycert/shapes/polyhedral.h"
+#include "raycert/shapes/quadric.h"
 #include "raycert/scene/transform.h"
 
 namespace raycert {
 
-using Shape = std::variant<Plane, Triangle, Parallelogram, ParallelPlanes, ConvexPolyhedron, Box, Polygon, Mesh>;
+using Shape =
+    std::variant<Plane, Triangle, Parallelogram, ParallelPlanes, ConvexPolyhedron, Box, Polygon, Mesh, Quadric, Sphere>;
 
 // The fast tier's data for each shape, prepared once per object.
 using FastData = std::variant<fast::PlaneT<double>, fast::PatchT<double>, fast::ParallelPlanesT<double>,
                               fast::ConvexPolyhedronT<double>, fast::BoxT<double>, fast::PolygonT<double>,
-                              fast::MeshT<double>>;
+                              fast::MeshT<double>, fast::QuadricT<double>, fast::SphereT<double>>;
 
 enum class Tier { fast, robust, certified, exact };
 

@@ -290,3 +290,56 @@ TEST(TransformedQuadric, SceneFirstHitAcrossQuadricsAndPlanes) {
 
 }  // namespace
 }  // namespace raycert
+
+namespace raycert {
+namespace {
+
+// Sphere [u,v] (SEED-NOTES §13) in every tier against exact's 256-bit MPFR values; the
+// poles and the seam exactly (u = 0 there).
+TEST(SphereUV, EveryTierNearExactAndExactAtPolesAndSeam) {
+  test::Rng rng(94);
+  const Query uvq{Mode::first, out::t | out::uv};
+  long n = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Sphere s = make_sphere(rng.in_box(-2, 2), rng.uniform(0.5, 2), {0, 0, 1}, {1, 0, 0});
+    const Object o = make_object("s", s);
+    const Vec3d org = s.center + Vec3d{rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-6, 6)};
+    const Ray r{org, s.center + (0.7 * s.radius) * rng.direction() - org};
+    const auto e = intersect(o, r, uvq, Tier::exact);
+    if (!e) continue;
+    ASSERT_TRUE(e->has & out::uv);
+    EXPECT_GE(e->u, 0);
+    EXPECT_LE(e->u, 1);
+    EXPECT_GE(e->v, 0);
+    EXPECT_LE(e->v, 1);
+    if (std::abs(e->u) < 1e-6 || std::abs(e->u - 1) < 1e-6 || e->v < 1e-6 || e->v > 1 - 1e-6) continue;  // seam, poles
+    for (Tier t : {Tier::fast, Tier::robust, Tier::certified}) {
+      const auto h = intersect(o, r, uvq, t);
+      ASSERT_TRUE(h) << tier_name(t);
+      EXPECT_NEAR(h->u, e->u, 1e-9) << tier_name(t);
+      EXPECT_NEAR(h->v, e->v, 1e-9) << tier_name(t);
+    }
+    ++n;
+  }
+  EXPECT_GT(n, 1000);
+  // exactly at the poles and on the seam of a sphere with integer data
+  const Sphere s = make_sphere({1, 2, 3}, 2, {0, 0, 5}, {3, 0, 0});
+  const Object o = make_object("s", s);
+  const struct {
+    Ray r;
+    double u, v;
+  } cases[] = {{{{1, 2, 10}, {0, 0, -1}}, 0, 1},    // the north pole (N = P): v = 1
+               {{{1, 2, -10}, {0, 0, 1}}, 0, 0},    // the south pole: v = 0
+               {{{10, 2, 3}, {-1, 0, 0}}, 0, 0.5},  // on the seam, on the equator (N = E)
+               {{{-10, 2, 3}, {1, 0, 0}}, 0.5, 0.5}};
+  for (const auto& c : cases)
+    for (Tier t : all_tiers) {
+      const auto h = intersect(o, c.r, uvq, t);
+      ASSERT_TRUE(h) << tier_name(t);
+      EXPECT_EQ(h->u, c.u) << tier_name(t) << " " << test::describe(c.r);
+      EXPECT_NEAR(h->v, c.v, t == Tier::exact ? 0 : 1e-15) << tier_name(t);
+    }
+}
+
+}  // namespace
+}  // namespace raycert

@@ -8,7 +8,7 @@
 namespace raycert {
 
 struct OpCounts {
-  long add = 0, mul = 0, div = 0, sqrt = 0, cmp = 0, range_cmp = 0;
+  long add = 0, mul = 0, div = 0, sqrt = 0, cmp = 0, range_cmp = 0, trig = 0;
 };
 
 inline thread_local OpCounts op_counts;
@@ -37,6 +37,8 @@ struct Counted {
 
   friend Counted sqrt(Counted a) { ++op_counts.sqrt; using std::sqrt; return sqrt(a.v); }
   friend Counted abs(Counted a) { using std::abs; return abs(a.v); }  // a sign clear, not counted
+  friend Counted acos(Counted a) { ++op_counts.trig; using std::acos; return acos(a.v); }
+  friend Counted sin(Counted a) { ++op_counts.trig; using std::sin; return sin(a.v); }
 
   // in_range for counted scalars: tally into range_cmp, same short-circuit as the generic one.
   friend bool in_range(const Counted& t, const Counted& lo, const Counted& hi) {

@@ -43,6 +43,22 @@ Hit make_hit(double t, double err, const Ray& r, Query q) {
 
 }  // namespace
 
+// The sphere's normal and [u,v] from the hit point (double; robust and certified promise
+// no bound on them beyond the point's).
+void sphere_normal_uv(const Sphere& s, Hit& h, Query q) {
+  if (!q.wants(out::normal) && !q.wants(out::uv)) return;
+  const Vec3d n = (1 / s.radius) * (h.point - s.center);
+  if (q.wants(out::normal)) {
+    h.normal = n;
+    h.has |= out::normal;
+  }
+  if (q.wants(out::uv)) {
+    const auto f = fast::prepare<double>(s);
+    fast::sphere_uv(f, n, h.u, h.v);
+    h.has |= out::uv;
+  }
+}
+
 namespace robust {
 
 // A, B, C as compensated dot products over exact products: Q_ij·x_i = ph + pl exactly
@@ -132,11 +148,11 @@ std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q) {
   const auto rr = roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
   const int k = first_root(rr, r);
   if (k < 0) return std::nullopt;
-  Hit h = make_hit(rr.t[k], rr.err[k], r, q);
-  if (q.wants(out::normal)) {
-    h.normal = (1 / s.radius) * (h.point - s.center);
-    h.has |= out::normal;
-  }
+  Query qp = q;
+  if (q.wants(out::uv)) qp.outputs |= out::point;  // [u,v] from the point
+  Hit h = make_hit(rr.t[k], rr.err[k], r, qp);
+  if (!q.wants(out::point)) h.has &= ~out::point;
+  sphere_normal_uv(s, h, q);
   return h;
 }
 
@@ -217,12 +233,16 @@ Filtered filter(const Sphere& s, const Ray& r, Query q) {
   if (!croots(A, Bc, C, D, n, t, tangent)) return f;
   int k;
   f = finish(n, t, tangent, r, q, k);
-  if (f.verdict == Verdict::hit && q.wants(out::normal)) {
-    // the unit normal from the rounded point (within a few ulp; exact rounds it from MPFR)
-    Vec3d p;
-    for (int i = 0; i < 3; ++i) p[i] = r.origin[i] + f.hit.t * r.dir[i];
-    f.hit.normal = (1 / s.radius) * (p - s.center);
-    f.hit.has |= out::normal;
+  if (f.verdict == Verdict::hit && (q.wants(out::normal) || q.wants(out::uv))) {
+    // the unit normal and [u,v] from the point (within a few ulp; exact rounds them from MPFR)
+    Hit tmp = f.hit;
+    if (!(tmp.has & out::point))
+      for (int i = 0; i < 3; ++i) tmp.point[i] = r.origin[i] + f.hit.t * r.dir[i];
+    sphere_normal_uv(s, tmp, q);
+    f.hit.normal = tmp.normal;
+    f.hit.u = tmp.u;
+    f.hit.v = tmp.v;
+    f.hit.has |= tmp.has & (out::normal | out::uv);
   }
   return f;
 }

@@ -42,11 +42,37 @@ template <class T>
 struct SphereT {
   Vec3<T> center;
   T radius, r2;
+  Vec3<T> pole, equator, pole_x_equator;  // unit, for [u,v]
 };
 
 template <class T>
 [[nodiscard]] SphereT<T> prepare(const Sphere& s) {
-  return {Vec3<T>(s.center), T(s.radius), T(s.radius) * T(s.radius)};
+  using std::sqrt;
+  const Vec3<T> p(s.pole), e(s.equator);
+  const Vec3<T> pu = (T(1) / sqrt(dot(p, p))) * p, eu = (T(1) / sqrt(dot(e, e))) * e;
+  return {Vec3<T>(s.center), T(s.radius), T(s.radius) * T(s.radius), pu, eu, cross(pu, eu)};
+}
+
+// [u,v] on the sphere from the unit normal N (SEED-NOTES §13): v = arccos(−N·P)/π,
+// θ = arccos((E·N)/sin(πv))/(2π), u = θ if (P × E)·N > 0 else 1 − θ; u = 0 at the poles
+// (sin(πv) = 0) and on the seam (θ = 0), as the exact tier defines it.
+template <class T>
+void sphere_uv(const SphereT<T>& s, const Vec3<T>& n, T& u, T& v) {
+  using std::acos;
+  using std::sin;
+  const T pi = T(3.141592653589793238462643383279502884L);
+  const T c = -dot(n, s.pole);
+  const T pv = acos(c < T(-1) ? T(-1) : (c > T(1) ? T(1) : c));
+  v = pv / pi;
+  const T sv = sin(pv);
+  if (!(c > T(-1) && c < T(1)) || !(sv > T(0))) {  // a pole (sin(π) is not 0 in floating point)
+    u = T(0);
+    return;
+  }
+  T x = dot(s.equator, n) / sv;
+  x = x < T(-1) ? T(-1) : (x > T(1) ? T(1) : x);
+  const T theta = acos(x) / (T(2) * pi);
+  u = (dot(s.pole_x_equator, n) > T(0) || theta == T(0)) ? theta : T(1) - theta;
 }
 
 // The first of the two roots r0 ≤ r1 (or the double root) in [tmin, tmax].
@@ -119,13 +145,20 @@ template <class T>
 
 template <class T>
 void sphere_outputs(const SphereT<T>& s, const RayT<T>& r, Query q, HitT<T>& h) {
-  if (q.wants(out::point) || q.wants(out::normal)) {
+  if (q.wants(out::point) || q.wants(out::normal) || q.wants(out::uv)) {
     h.point = r.origin + h.t * r.dir;
     if (q.wants(out::point)) h.has |= out::point;
   }
-  if (q.wants(out::normal)) {
-    h.normal = (T(1) / s.radius) * (h.point - s.center);
-    h.has |= out::normal;
+  if (q.wants(out::normal) || q.wants(out::uv)) {
+    const Vec3<T> n = (T(1) / s.radius) * (h.point - s.center);
+    if (q.wants(out::normal)) {
+      h.normal = n;
+      h.has |= out::normal;
+    }
+    if (q.wants(out::uv)) {
+      sphere_uv(s, n, h.u, h.v);
+      h.has |= out::uv;
+    }
   }
 }
 

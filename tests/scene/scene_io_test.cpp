@@ -249,6 +249,28 @@ TEST(scene_io_json, PolygonAndMeshErrorsAreLocated) {
   EXPECT_EQ(std::get<Mesh>(ms.objects[0].shape).triangles.size(), 1u);
 }
 
+TEST(scene_io_json, QuadricsSphereAndRevolutionQuadric) {
+  const Scene s = parse(R"({"raycert_scene": 1, "objects": [
+    {"id": "q", "type": "quadric", "q": [1, 0, 0, 0,  0, 2, 0, 0.5,  0, 0, -1, 0,  0, 0.5, 0, -3]},
+    {"id": "r", "type": "revolution_quadric", "a": -1, "b": 3, "c": -2},
+    {"id": "s", "type": "sphere", "center": [1, 2, 3], "radius": "0x1.8p+0", "pole": [0, 1, 0], "equator": [0, 0, 2]}]})");
+  ASSERT_EQ(s.objects.size(), 3u);
+  const auto& q = std::get<Quadric>(s.objects[0].shape);
+  EXPECT_EQ(q.at(1, 3), 0.5);
+  EXPECT_EQ(q.at(3, 1), 0.5);
+  EXPECT_EQ(q.at(2, 2), -1);
+  EXPECT_EQ(q.at(3, 3), -3);
+  // x² + y² − z² + 3z − 2 = 0: a = −1 on z², b/2 = 1.5 in (2, 3), c in (3, 3)
+  const auto& r = std::get<Quadric>(s.objects[1].shape);
+  EXPECT_EQ(r.at(0, 0), 1);
+  EXPECT_EQ(r.at(2, 2), -1);
+  EXPECT_EQ(r.at(2, 3), 1.5);
+  EXPECT_EQ(r.at(3, 3), -2);
+  const auto& sp = std::get<Sphere>(s.objects[2].shape);
+  EXPECT_EQ(sp.radius, 1.5);
+  EXPECT_EQ(sp.equator.z, 2);
+}
+
 TEST(scene_io_json, ShapeCheckErrorsAreLocated) {
   const std::string text = R"({"raycert_scene": 1, "objects": [
     {"id": "ok", "type": "box", "min": [0, 0, 0], "max": [1, 1, 1]},

@@ -392,10 +392,11 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
 
 // Types of DESIGN.md that this reader does not build yet.
 constexpr std::string_view unsupported_types[] = {
-    "revolution_quadric",          "cylinder",              "cone",     "torus",
+          "cylinder",              "cone",     "torus",
     "algebraic",          "surface_of_revolution", "implicit",        "csg"};
 constexpr std::string_view supported_types =
-    "plane, triangle, parallelogram, polygon, parallel_planes, convex_polyhedron, box, mesh, quadric, sphere";
+    "plane, triangle, parallelogram, polygon, parallel_planes, convex_polyhedron, box, mesh, quadric, "
+    "revolution_quadric, sphere";
 
 std::string describe(const Node& n) {
   switch (n.kind) {
@@ -534,7 +535,8 @@ class SceneReader {
     for (const auto u : unsupported_types)
       if (t == u) fail(type.pos, tpath, "type '" + t + "' is not supported yet");
     if (t != "plane" && t != "triangle" && t != "parallelogram" && t != "parallel_planes" &&
-        t != "convex_polyhedron" && t != "box" && t != "polygon" && t != "mesh" && t != "quadric" && t != "sphere")
+        t != "convex_polyhedron" && t != "box" && t != "polygon" && t != "mesh" && t != "quadric" && t != "sphere" &&
+        t != "revolution_quadric")
       fail(type.pos, tpath, "unknown type '" + shown(t) + "' (supported: " + std::string(supported_types) + ")");
     std::optional<Transform> xf;
     if (const Member* m = find(n, "transform")) {
@@ -619,6 +621,13 @@ class SceneReader {
         hs.push_back(h);
       }
       return make_object(id, shape(n, path, [&] { return make_convex_polyhedron(hs, path); }));
+    }
+    if (t == "revolution_quadric") {
+      only_fields(n, path, {"id", "type", "a", "b", "c", "transform"}, what);
+      const double a = number(field(n, path, "a"), key_path(path, "a"));
+      const double b = number(field(n, path, "b"), key_path(path, "b"));
+      const double c = number(field(n, path, "c"), key_path(path, "c"));
+      return make_object(id, shape(n, path, [&] { return make_revolution_quadric(a, b, c, path); }));
     }
     if (t == "sphere") {
       only_fields(n, path, {"id", "type", "center", "radius", "pole", "equator", "transform"}, what);

@@ -25,6 +25,12 @@ Quadric make_quadric(const std::array<double, 10>& q, const std::string& field) 
   return Quadric{q};
 }
 
+Quadric make_revolution_quadric(double a, double b, double c, const std::string& field) {
+  for (const auto& [v, name] : {std::pair{a, ".a"}, std::pair{b, ".b"}, std::pair{c, ".c"}})
+    if (!std::isfinite(v)) throw InputError(field + name, "not finite");
+  return make_quadric({1, 0, 0, 0, 1, 0, 0, a, b / 2, c}, field);
+}
+
 Sphere make_sphere(const Vec3d& center, double radius, const Vec3d& pole, const Vec3d& equator,
                    const std::string& field) {
   for (int i = 0; i < 3; ++i) {

@@ -29,6 +29,9 @@ struct Sphere {
 // positive and finite, a zero pole or equator, a pole not orthogonal to the equator
 // (decided exactly).
 [[nodiscard]] Quadric make_quadric(const std::array<double, 10>& q, const std::string& field = "quadric");
+// The quadric of revolution in base position x² + y² + a·z² + b·z + c = 0 (SEED-NOTES §11)
+// as a general quadric (b/2 is exact).
+[[nodiscard]] Quadric make_revolution_quadric(double a, double b, double c, const std::string& field = "revolution_quadric");
 [[nodiscard]] Sphere make_sphere(const Vec3d& center, double radius, const Vec3d& pole = {0, 0, 1},
                                  const Vec3d& equator = {1, 0, 0}, const std::string& field = "sphere");
 

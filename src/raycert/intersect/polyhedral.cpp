@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "raycert/core/expansion.h"
 #include "raycert/intersect/certified_detail.h"
@@ -424,9 +425,45 @@ FilteredCrossings filter_crossings(const ParallelPlanes& s, const Ray& r, Query 
   return f;
 }
 
+// Stage 1, plain double with static bounds: a miss that is clear by more than the
+// rounding costs a few flops per face instead of a double-double division.
+// den = n·p1 and num = n·P0 + d are dot products of exact inputs: |fl − exact| ≤ γ(3)·Σ|n_i p1_i|
+// and γ(4)·(Σ|n_i P0_i| + |d|) (Higham §3.1). For |den| above its bound,
+//   |t̂ − t| ≤ (|num|·e_den + |den|·e_num)/(|den|·(|den| − e_den)) + u|t̂|
+// (the quotient rule of docs/guarantees.md), inflated by 1 + 8u for its own rounding. The
+// entry E is at least the largest lower end over entering faces, the exit X at most the
+// smallest upper end over leaving ones: E_lo > X_hi, X_hi < tmin or E_lo > tmax is a miss.
+bool stage1_miss(const ConvexPolyhedron& s, const Ray& r) {
+  const double g3 = gamma(3) * (1 + 4 * u), g4 = gamma(4) * (1 + 4 * u);
+  double e_lo = r.tmin, x_hi = r.tmax;
+  for (const HalfSpace& h : s.planes) {
+    const double den = h.n.x * r.dir.x + h.n.y * r.dir.y + h.n.z * r.dir.z;
+    const double num = h.n.x * r.origin.x + h.n.y * r.origin.y + h.n.z * r.origin.z + h.d;
+    const double eden =
+        g3 * (std::abs(h.n.x * r.dir.x) + std::abs(h.n.y * r.dir.y) + std::abs(h.n.z * r.dir.z));
+    const double enum_ = g4 * (std::abs(h.n.x * r.origin.x) + std::abs(h.n.y * r.origin.y) +
+                               std::abs(h.n.z * r.origin.z) + std::abs(h.d));
+    const double ad = std::abs(den);
+    if (!(ad > 2 * eden)) {
+      // (nearly) parallel: outside for the whole line when num is surely positive
+      if (ad == 0 && eden == 0 && num - enum_ > 0) return true;
+      continue;  // no information from this face
+    }
+    const double t = -num / den;
+    const double et = ((std::abs(num) * eden + ad * enum_) / (ad * (ad - eden)) + u * std::abs(t)) * (1 + 8 * u);
+    if (!std::isfinite(et)) return false;
+    if (den < 0) e_lo = std::max(e_lo, t - et);
+    else x_hi = std::min(x_hi, t + et);
+    if (e_lo > x_hi) return true;
+  }
+  return false;
+}
+
 template <class R>
 Filtered poly_filter(const ConvexPolyhedron& s, const R& r, Query q, long* prim) {
   Filtered f;
+  if constexpr (std::is_same_v<R, Ray>)
+    if (ray_in_range(r) && stage1_miss(s, r)) return {Verdict::miss, {}};
   const auto c = cinterval(s, r);
   if (!c) return f;
   if (c->empty) return {Verdict::miss, {}};

@@ -151,8 +151,74 @@ Extreme extreme(const std::vector<CFace>& faces, int side) {
 
 // Builds the faces; returns false when a parallel face is undecided or the ray lies in a
 // face plane (exact decides), sets `outside` when a parallel face excludes the ray.
+// Stage 1, plain double with static bounds: decides clear misses in a few flops per face,
+// and spares stage 2 the double-double division of every face that cannot be the entry
+// or the exit. den = n·p1 and num = n·P0 + d are dot products of exact inputs:
+// |fl − exact| ≤ γ(3)·Σ|n_i p1_i| and γ(4)·(Σ|n_i P0_i| + |d|) (Higham §3.1). For |den|
+// above twice its bound,
+//   |t̂ − t| ≤ (|num|·e_den + |den|·e_num)/(|den|·(|den| − e_den)) + u|t̂|
+// (the quotient rule of docs/guarantees.md), inflated by 1 + 8u for its own rounding.
+// The entry E is at least the largest lower end over entering faces, the exit X at most
+// the smallest upper end over leaving ones: max(E_lo, tmin) > min(X_hi, tmax) is a miss;
+// an entering face whose upper end lies below E_lo cannot be the entry (nor a leaving one
+// above X_hi the exit) and is skipped. Skipping only drops faces that cannot be extremes,
+// so E, X, their faces and every later decision are unchanged.
+struct Stage1 {
+  bool miss = false;
+  const std::vector<char>* skip = nullptr;  // per face (thread-local storage)
+};
+
+Stage1 stage1(const ConvexPolyhedron& s, const Ray& r) {
+  Stage1 out;
+  const std::size_t K = s.planes.size();
+  thread_local std::vector<double> lo, hi;
+  thread_local std::vector<signed char> side;
+  thread_local std::vector<char> skip;
+  lo.resize(K);
+  hi.resize(K);
+  side.assign(K, 0);
+  skip.assign(K, 0);
+  const double g3 = gamma(3) * (1 + 4 * u), g4 = gamma(4) * (1 + 4 * u);
+  double e_lo = -INFINITY, x_hi = INFINITY;
+  for (std::size_t k = 0; k < K; ++k) {
+    const HalfSpace& h = s.planes[k];
+    const double den = h.n.x * r.dir.x + h.n.y * r.dir.y + h.n.z * r.dir.z;
+    const double num = h.n.x * r.origin.x + h.n.y * r.origin.y + h.n.z * r.origin.z + h.d;
+    const double eden =
+        g3 * (std::abs(h.n.x * r.dir.x) + std::abs(h.n.y * r.dir.y) + std::abs(h.n.z * r.dir.z));
+    const double enum_ = g4 * (std::abs(h.n.x * r.origin.x) + std::abs(h.n.y * r.origin.y) +
+                               std::abs(h.n.z * r.origin.z) + std::abs(h.d));
+    const double ad = std::abs(den);
+    if (!(ad > 2 * eden)) {
+      // (nearly) parallel: outside for the whole line when num is surely positive
+      if (ad == 0 && eden == 0 && num - enum_ > 0) {
+        out.miss = true;
+        return out;
+      }
+      continue;  // no information from this face
+    }
+    const double t = -num / den;
+    const double et = ((std::abs(num) * eden + ad * enum_) / (ad * (ad - eden)) + u * std::abs(t)) * (1 + 8 * u);
+    if (!std::isfinite(et)) return out;  // no skipping, no miss
+    lo[k] = t - et;
+    hi[k] = t + et;
+    side[k] = den < 0 ? -1 : 1;
+    if (den < 0) e_lo = std::max(e_lo, lo[k]);
+    else x_hi = std::min(x_hi, hi[k]);
+    if (std::max(e_lo, r.tmin) > std::min(x_hi, r.tmax)) {  // early exit
+      out.miss = true;
+      return out;
+    }
+  }
+  for (std::size_t k = 0; k < K; ++k)
+    if ((side[k] < 0 && hi[k] < e_lo) || (side[k] > 0 && lo[k] > x_hi)) skip[k] = 1;
+  out.skip = &skip;
+  return out;
+}
+
 template <class R>
-bool cfaces(const ConvexPolyhedron& s, const R& r, std::vector<CFace>& faces, bool& outside) {
+bool cfaces(const ConvexPolyhedron& s, const R& r, std::vector<CFace>& faces, bool& outside,
+            const std::vector<char>* skip = nullptr) {
   outside = false;
   if (!ray_in_range(r)) return false;
   const BV& o = origin_of(r);
@@ -160,6 +226,7 @@ bool cfaces(const ConvexPolyhedron& s, const R& r, std::vector<CFace>& faces, bo
   for (std::size_t k = 0; k < s.planes.size(); ++k) {
     const HalfSpace& h = s.planes[k];
     if (!vec_in_range(h.n) || !certified::in_certified_range(h.d)) return false;
+    if (skip && (*skip)[k]) continue;  // cannot be the entry or the exit (stage 1)
     const BV n = bv(h.n);
     const B den = bdot(n, d);
     const B num = bdot(n, o) + B::exact(h.d);
@@ -208,8 +275,18 @@ template <class R>
 std::optional<CInterval> cinterval(const ConvexPolyhedron& s, const R& r) {
   std::vector<CFace> faces;
   bool outside = false;
-  if (!cfaces(s, r, faces, outside)) return std::nullopt;
   CInterval c;
+  if constexpr (std::is_same_v<R, Ray>) {
+    if (!ray_in_range(r)) return std::nullopt;
+    const Stage1 st = stage1(s, r);
+    if (st.miss) {
+      c.empty = true;
+      return c;
+    }
+    if (!cfaces(s, r, faces, outside, st.skip)) return std::nullopt;
+  } else if (!cfaces(s, r, faces, outside)) {
+    return std::nullopt;
+  }
   if (outside) {
     c.empty = true;
     return c;
@@ -425,45 +502,9 @@ FilteredCrossings filter_crossings(const ParallelPlanes& s, const Ray& r, Query 
   return f;
 }
 
-// Stage 1, plain double with static bounds: a miss that is clear by more than the
-// rounding costs a few flops per face instead of a double-double division.
-// den = n·p1 and num = n·P0 + d are dot products of exact inputs: |fl − exact| ≤ γ(3)·Σ|n_i p1_i|
-// and γ(4)·(Σ|n_i P0_i| + |d|) (Higham §3.1). For |den| above its bound,
-//   |t̂ − t| ≤ (|num|·e_den + |den|·e_num)/(|den|·(|den| − e_den)) + u|t̂|
-// (the quotient rule of docs/guarantees.md), inflated by 1 + 8u for its own rounding. The
-// entry E is at least the largest lower end over entering faces, the exit X at most the
-// smallest upper end over leaving ones: E_lo > X_hi, X_hi < tmin or E_lo > tmax is a miss.
-bool stage1_miss(const ConvexPolyhedron& s, const Ray& r) {
-  const double g3 = gamma(3) * (1 + 4 * u), g4 = gamma(4) * (1 + 4 * u);
-  double e_lo = r.tmin, x_hi = r.tmax;
-  for (const HalfSpace& h : s.planes) {
-    const double den = h.n.x * r.dir.x + h.n.y * r.dir.y + h.n.z * r.dir.z;
-    const double num = h.n.x * r.origin.x + h.n.y * r.origin.y + h.n.z * r.origin.z + h.d;
-    const double eden =
-        g3 * (std::abs(h.n.x * r.dir.x) + std::abs(h.n.y * r.dir.y) + std::abs(h.n.z * r.dir.z));
-    const double enum_ = g4 * (std::abs(h.n.x * r.origin.x) + std::abs(h.n.y * r.origin.y) +
-                               std::abs(h.n.z * r.origin.z) + std::abs(h.d));
-    const double ad = std::abs(den);
-    if (!(ad > 2 * eden)) {
-      // (nearly) parallel: outside for the whole line when num is surely positive
-      if (ad == 0 && eden == 0 && num - enum_ > 0) return true;
-      continue;  // no information from this face
-    }
-    const double t = -num / den;
-    const double et = ((std::abs(num) * eden + ad * enum_) / (ad * (ad - eden)) + u * std::abs(t)) * (1 + 8 * u);
-    if (!std::isfinite(et)) return false;
-    if (den < 0) e_lo = std::max(e_lo, t - et);
-    else x_hi = std::min(x_hi, t + et);
-    if (e_lo > x_hi) return true;
-  }
-  return false;
-}
-
 template <class R>
 Filtered poly_filter(const ConvexPolyhedron& s, const R& r, Query q, long* prim) {
   Filtered f;
-  if constexpr (std::is_same_v<R, Ray>)
-    if (ray_in_range(r) && stage1_miss(s, r)) return {Verdict::miss, {}};
   const auto c = cinterval(s, r);
   if (!c) return f;
   if (c->empty) return {Verdict::miss, {}};

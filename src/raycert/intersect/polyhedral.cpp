@@ -171,13 +171,24 @@ struct Stage1 {
 Stage1 stage1(const ConvexPolyhedron& s, const Ray& r) {
   Stage1 out;
   const std::size_t K = s.planes.size();
-  thread_local std::vector<double> lo, hi;
-  thread_local std::vector<signed char> side;
+  // scratch per face, on the stack for up to 32 faces
+  constexpr std::size_t small = 32;
+  double lo_s[small], hi_s[small];
+  signed char side_s[small] = {};
+  thread_local std::vector<double> lo_v, hi_v;
+  thread_local std::vector<signed char> side_v;
   thread_local std::vector<char> skip;
-  lo.resize(K);
-  hi.resize(K);
-  side.assign(K, 0);
-  skip.assign(K, 0);
+  double* lo = lo_s;
+  double* hi = hi_s;
+  signed char* side = side_s;
+  if (K > small) {
+    lo_v.resize(K);
+    hi_v.resize(K);
+    side_v.assign(K, 0);
+    lo = lo_v.data();
+    hi = hi_v.data();
+    side = side_v.data();
+  }
   const double g3 = gamma(3) * (1 + 4 * u), g4 = gamma(4) * (1 + 4 * u);
   double e_lo = -INFINITY, x_hi = INFINITY;
   for (std::size_t k = 0; k < K; ++k) {
@@ -210,6 +221,7 @@ Stage1 stage1(const ConvexPolyhedron& s, const Ray& r) {
       return out;
     }
   }
+  skip.assign(K, 0);
   for (std::size_t k = 0; k < K; ++k)
     if ((side[k] < 0 && hi[k] < e_lo) || (side[k] > 0 && lo[k] > x_hi)) skip[k] = 1;
   out.skip = &skip;

@@ -2,7 +2,6 @@
 #include <CGAL/Gmpq.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/intersections.h>
-#include <mpfr.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,28 +24,6 @@ using V3 = K::Vector_3;
 V3 vec(const Vec3d& a) { return {Q(a.x), Q(a.y), Q(a.z)}; }
 P3 pt(const Vec3d& a) { return {Q(a.x), Q(a.y), Q(a.z)}; }
 double nearest(const Q& q) { return nearest_double(mpq(q)); }
-
-// The unit vector n/|n| through 256-bit MPFR, each component rounded to nearest.
-Vec3d unit_normal(const V3& n) {
-  mpfr_t c[3], len, tmp;
-  for (auto& x : c) mpfr_init2(x, 256);
-  mpfr_inits2(256, len, tmp, static_cast<mpfr_ptr>(nullptr));
-  mpfr_set_zero(len, 1);
-  for (int i = 0; i < 3; ++i) {
-    mpfr_set_q(c[i], n[i].mpq(), MPFR_RNDN);
-    mpfr_sqr(tmp, c[i], MPFR_RNDN);
-    mpfr_add(len, len, tmp, MPFR_RNDN);
-  }
-  mpfr_sqrt(len, len, MPFR_RNDN);
-  Vec3d r;
-  for (int i = 0; i < 3; ++i) {
-    mpfr_div(c[i], c[i], len, MPFR_RNDN);
-    r[i] = mpfr_get_d(c[i], MPFR_RNDN);
-    mpfr_clear(c[i]);
-  }
-  mpfr_clears(len, tmp, static_cast<mpfr_ptr>(nullptr));
-  return r;
-}
 
 struct Interval {  // [lo, hi] ⊂ ℝ, hi possibly +∞
   Q lo, hi;
@@ -73,8 +50,8 @@ struct Interval {  // [lo, hi] ⊂ ℝ, hi possibly +∞
 V3 vec(const std::array<Q, 3>& a) { return {a[0], a[1], a[2]}; }
 P3 pt(const std::array<Q, 3>& a) { return {a[0], a[1], a[2]}; }
 void set_normal(ExactHit& e, const V3& n) {
-  e.hit.normal = unit_normal(n);
   for (int i = 0; i < 3; ++i) e.normal_exact[std::size_t(i)] = mpq(n[i]);
+  e.hit.normal = unit_vector(e.normal_exact);
   e.hit.has |= out::normal;
 }
 

@@ -2,7 +2,6 @@
 // Plane n·(X − V0) = 0 with the exact Newell normal n = Σ Vi × V(i+1); t = n·(V0 − P0)/(n·p1);
 // the closed point-in-polygon test on the projection that drops the stored axis.
 // A ray lying in the plane hits at the first t ≥ tmin of the overlap (degenerate).
-#include <mpfr.h>
 
 #include <algorithm>
 #include <optional>
@@ -50,28 +49,6 @@ Where locate(const std::vector<Q2>& poly, const Q2& p) {
     if (above_a != above_b && (above_b ? so > 0 : so < 0)) w.inside = !w.inside;
   }
   return w;
-}
-
-// The unit vector n/|n| through 256-bit MPFR, each component rounded to nearest.
-Vec3d unit_normal(const Q3& n) {
-  mpfr_t c[3], len, tmp;
-  for (auto& x : c) mpfr_init2(x, 256);
-  mpfr_inits2(256, len, tmp, static_cast<mpfr_ptr>(nullptr));
-  mpfr_set_zero(len, 1);
-  for (int i = 0; i < 3; ++i) {
-    mpfr_set_q(c[i], n[std::size_t(i)].get_mpq_t(), MPFR_RNDN);
-    mpfr_sqr(tmp, c[i], MPFR_RNDN);
-    mpfr_add(len, len, tmp, MPFR_RNDN);
-  }
-  mpfr_sqrt(len, len, MPFR_RNDN);
-  Vec3d r;
-  for (int i = 0; i < 3; ++i) {
-    mpfr_div(c[i], c[i], len, MPFR_RNDN);
-    r[i] = mpfr_get_d(c[i], MPFR_RNDN);
-    mpfr_clear(c[i]);
-  }
-  mpfr_clears(len, tmp, static_cast<mpfr_ptr>(nullptr));
-  return r;
 }
 
 bool le_tmax(const Q& t, const ExactRay& r) { return !r.tmax || t <= *r.tmax; }
@@ -161,7 +138,7 @@ std::optional<ExactHit> intersect_exact(const Polygon& s, const ExactRay& r, Que
     e.hit.has |= out::point;
   }
   if (q.wants(out::normal)) {
-    e.hit.normal = unit_normal(n);
+    e.hit.normal = unit_vector(n);
     e.normal_exact = n;
     e.hit.has |= out::normal;
   }

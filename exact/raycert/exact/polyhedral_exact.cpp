@@ -2,7 +2,6 @@
 #include <CGAL/Gmpq.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
-#include <mpfr.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,27 +22,6 @@ double nearest(const Q& q) { return nearest_double(mpq(q)); }
 
 Q qdot(const Vec3d& a, const std::array<Q, 3>& b) { return Q(a.x) * b[0] + Q(a.y) * b[1] + Q(a.z) * b[2]; }
 
-Vec3d unit_normal(const Vec3d& n) {
-  // n is a vector of doubles: its length in 256-bit MPFR, each quotient rounded
-  mpfr_t c, len, tmp;
-  mpfr_inits2(256, c, len, tmp, static_cast<mpfr_ptr>(nullptr));
-  mpfr_set_zero(len, 1);
-  for (int i = 0; i < 3; ++i) {
-    mpfr_set_d(tmp, n[i], MPFR_RNDN);
-    mpfr_sqr(tmp, tmp, MPFR_RNDN);
-    mpfr_add(len, len, tmp, MPFR_RNDN);
-  }
-  mpfr_sqrt(len, len, MPFR_RNDN);
-  Vec3d r;
-  for (int i = 0; i < 3; ++i) {
-    mpfr_set_d(c, n[i], MPFR_RNDN);
-    mpfr_div(c, c, len, MPFR_RNDN);
-    r[i] = mpfr_get_d(c, MPFR_RNDN);
-  }
-  mpfr_clears(c, len, tmp, static_cast<mpfr_ptr>(nullptr));
-  return r;
-}
-
 bool le_tmax(const Q& t, const QRay& r) { return r.le_tmax(t); }
 
 ExactHit make_hit(const Q& t, const QRay& r, Query q, const Vec3d& normal) {
@@ -56,8 +34,8 @@ ExactHit make_hit(const Q& t, const QRay& r, Query q, const Vec3d& normal) {
     e.hit.has |= out::point;
   }
   if (q.wants(out::normal)) {
-    e.hit.normal = unit_normal(normal);
     for (int i = 0; i < 3; ++i) e.normal_exact[std::size_t(i)] = mpq_class(normal[i]);
+    e.hit.normal = unit_vector(e.normal_exact);
     e.hit.has |= out::normal;
   }
   return e;

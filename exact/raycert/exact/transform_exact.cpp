@@ -1,6 +1,5 @@
 // Exact inverse of an affine transform in rationals (GMP), and the exact mapping of rays
 // and normals. No CGAL here: gmpxx is enough.
-#include <mpfr.h>
 
 #include "raycert/exact/exact.h"
 #include "raycert/exact/rounding.h"
@@ -56,27 +55,6 @@ std::array<mpq_class, 3> normal_to_world(const ExactInverse& t, const std::array
   std::array<mpq_class, 3> w;
   for (std::size_t i = 0; i < 3; ++i) w[i] = t.normal[3 * i] * n[0] + t.normal[3 * i + 1] * n[1] + t.normal[3 * i + 2] * n[2];
   return w;
-}
-
-Vec3d unit_vector(const std::array<mpq_class, 3>& n) {
-  mpfr_t c[3], len, tmp;
-  for (auto& x : c) mpfr_init2(x, 256);
-  mpfr_inits2(256, len, tmp, static_cast<mpfr_ptr>(nullptr));
-  mpfr_set_zero(len, 1);
-  for (int i = 0; i < 3; ++i) {
-    mpfr_set_q(c[i], n[std::size_t(i)].get_mpq_t(), MPFR_RNDN);
-    mpfr_sqr(tmp, c[i], MPFR_RNDN);
-    mpfr_add(len, len, tmp, MPFR_RNDN);
-  }
-  mpfr_sqrt(len, len, MPFR_RNDN);
-  Vec3d r;
-  for (int i = 0; i < 3; ++i) {
-    mpfr_div(c[i], c[i], len, MPFR_RNDN);
-    r[i] = mpfr_get_d(c[i], MPFR_RNDN);
-    mpfr_clear(c[i]);
-  }
-  mpfr_clears(len, tmp, static_cast<mpfr_ptr>(nullptr));
-  return r;
 }
 
 Vec3d point_on(const Ray& r, const mpq_class& t) {

@@ -11,29 +11,6 @@ namespace raycert {
 using namespace detail;
 namespace {
 
-// t = N/D with N = n_exact·(V0 − P0), D = n_exact·p1, the exact Newell normal within
-// normal_err of normal + normal_lo: the bound of patch_t (docs/guarantees.md, robust).
-TBound polygon_t(const Polygon& s, const Ray& r) {
-  CompensatedDot num, den;
-  double dropped = 0, from_n = 0, from_n_den = 0;
-  const Vec3d& v0 = s.vertices[0];
-  for (int i = 0; i < 3; ++i) {
-    const DD sd = two_sum(v0[i], -r.origin[i]);
-    num.add(s.normal[i], sd.hi);
-    num.add(s.normal[i], sd.lo);
-    num.add(s.normal_lo[i], sd.hi);
-    dropped += std::abs(s.normal_lo[i] * sd.lo);
-    from_n += s.normal_err[i] * (std::abs(sd.hi) + std::abs(sd.lo));
-    den.add(s.normal[i], r.dir[i]);
-    den.add(s.normal_lo[i], r.dir[i]);
-    from_n_den += s.normal_err[i] * std::abs(r.dir[i]);
-  }
-  const double nv = num.value(), dv = den.value();
-  const double en = (num.bound(nv) + dropped * (1 + 4 * u) + from_n) * (1 + 4 * u);
-  const double ed = (den.bound(dv) + from_n_den) * (1 + 4 * u);
-  return finish(nv, dv, en, ed);
-}
-
 // robust: is the ray's origin in the closed polygon whose vertices are the rounded
 // sheared vertices (the polygon projected along the ray)? Every decision is an exact
 // sign of those coordinates or of an edge function a_x·b_y − a_y·b_x, so it is an exact
@@ -93,7 +70,9 @@ namespace robust {
 
 std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q) {
   if (!sheared_inside(s, r)) return std::nullopt;
-  const TBound tb = polygon_t(s, r);  // a ray in (or nearly in) the plane: infinite bound, a miss
+  // the plane through vertex 0 with the Newell normal (docs/guarantees.md, robust); a ray
+  // in (or nearly in) the plane gets an infinite bound: a miss
+  const TBound tb = plane_through_t(s.vertices[0], s.normal, s.normal_lo, s.normal_err, r);
   if (!robust_range(tb, r)) return std::nullopt;
   Hit h;
   h.t = tb.t;

@@ -42,28 +42,31 @@ inline TBound finish(double num, double den, double en, double ed) {
   return {t, err * (1 + 32 * u)};
 }
 
-// Patch: N = n_exact·(V0 − P0), D = n_exact·p1, n_exact within n_err of n + n_lo.
+// A plane through V0 whose exact normal lies within n_err of n + n_lo (a patch's U × V,
+// a polygon's Newell normal): N = n_exact·(V0 − P0), D = n_exact·p1.
 //   s = V0 − P0 exactly as sh + sl (two_sum); num = Σ n·sh + n·sl + n_lo·sh, dropping
 //   n_lo·sl (bounded); den = Σ n·p1 + n_lo·p1.
-inline TBound patch_t(const PlanarPatch& s, const Ray& r) {
+inline TBound plane_through_t(const Vec3d& v0, const Vec3d& n, const Vec3d& n_lo, const Vec3d& n_err, const Ray& r) {
   CompensatedDot num, den;
   double dropped = 0, from_n = 0, from_n_den = 0;
   for (int i = 0; i < 3; ++i) {
-    const DD sd = two_sum(s.v0[i], -r.origin[i]);
-    num.add(s.n[i], sd.hi);
-    num.add(s.n[i], sd.lo);
-    num.add(s.n_lo[i], sd.hi);
-    dropped += std::abs(s.n_lo[i] * sd.lo);
-    from_n += s.n_err[i] * (std::abs(sd.hi) + std::abs(sd.lo));
-    den.add(s.n[i], r.dir[i]);
-    den.add(s.n_lo[i], r.dir[i]);
-    from_n_den += s.n_err[i] * std::abs(r.dir[i]);
+    const DD sd = two_sum(v0[i], -r.origin[i]);
+    num.add(n[i], sd.hi);
+    num.add(n[i], sd.lo);
+    num.add(n_lo[i], sd.hi);
+    dropped += std::abs(n_lo[i] * sd.lo);
+    from_n += n_err[i] * (std::abs(sd.hi) + std::abs(sd.lo));
+    den.add(n[i], r.dir[i]);
+    den.add(n_lo[i], r.dir[i]);
+    from_n_den += n_err[i] * std::abs(r.dir[i]);
   }
   const double nv = num.value(), dv = den.value();
   const double en = (num.bound(nv) + dropped * (1 + 4 * u) + from_n) * (1 + 4 * u);
   const double ed = (den.bound(dv) + from_n_den) * (1 + 4 * u);
   return finish(nv, dv, en, ed);
 }
+
+inline TBound patch_t(const PlanarPatch& s, const Ray& r) { return plane_through_t(s.v0, s.n, s.n_lo, s.n_err, r); }
 
 // Plane: N = −(n·P0 + d), D = n·p1 with n, d exact.
 inline TBound plane_t(const Plane& s, const Ray& r) {

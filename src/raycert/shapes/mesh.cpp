@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "raycert/core/error.h"
+#include "raycert/shapes/validate_impl.h"
 
 namespace raycert {
 namespace {
@@ -74,10 +75,7 @@ Aabb bounds(const Triangle& t) {
 Mesh make_mesh(std::vector<Vec3d> vertices, std::vector<std::array<std::uint32_t, 3>> indices,
                const std::string& field) {
   for (std::size_t i = 0; i < vertices.size(); ++i)
-    for (int c = 0; c < 3; ++c)
-      if (!std::isfinite(vertices[i][c]))
-        throw InputError(field + ".vertices[" + std::to_string(i) + "]",
-                         "coordinate " + std::to_string(c) + " is not finite");
+    detail::require_finite(vertices[i], field + ".vertices[" + std::to_string(i) + "]");
   if (indices.empty()) throw InputError(field + ".triangles", "no triangles");
   if (indices.size() > UINT32_MAX) throw InputError(field + ".triangles", "more than 2^32 - 1 triangles");
   return build(std::move(vertices), std::move(indices), [&](std::size_t k, const std::string& msg) {

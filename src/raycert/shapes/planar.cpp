@@ -5,22 +5,13 @@
 
 #include "raycert/core/dd.h"
 #include "raycert/core/error.h"
+#include "raycert/shapes/validate_impl.h"
 #include "raycert/core/expansion.h"
 
 namespace raycert {
+using detail::require_finite;
+using detail::unit;
 namespace {
-
-void require_finite(const Vec3d& v, const std::string& field) {
-  for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(v[i])) throw InputError(field, "coordinate " + std::to_string(i) + " is not finite");
-}
-
-Vec3d unit(const Vec3d& n) {
-  const double s = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
-  const Vec3d m{n.x / s, n.y / s, n.z / s};
-  const double l = std::sqrt(dot(m, m));
-  return {m.x / l, m.y / l, m.z / l};
-}
 
 // One component of a × b where a = p − q, b = r − s are taken exactly:
 // (a_j b_k − a_k b_j) as an expansion of products of two-term differences.

@@ -6,6 +6,7 @@
 
 #include "raycert/core/dd.h"
 #include "raycert/core/error.h"
+#include "raycert/shapes/validate_impl.h"
 #include "raycert/core/expansion.h"
 
 namespace raycert {
@@ -89,10 +90,7 @@ Polygon make_polygon(std::vector<Vec3d> vertices, const std::string& field, doub
   if (!(planarity_tolerance >= 0) || !std::isfinite(planarity_tolerance))
     throw InputError(field + ".planarity_tolerance", "must be a finite number ≥ 0");
   if (m < 3) throw InputError(field + ".vertices", "needs at least 3 vertices, got " + std::to_string(m));
-  for (std::size_t i = 0; i < m; ++i)
-    for (int c = 0; c < 3; ++c)
-      if (!std::isfinite(vertices[i][c]))
-        throw InputError(vname(field, i), "coordinate " + std::to_string(c) + " is not finite");
+  for (std::size_t i = 0; i < m; ++i) detail::require_finite(vertices[i], vname(field, i));
   for (std::size_t i = 0; i < m; ++i)
     if (vertices[i] == vertices[(i + 1) % m])
       throw InputError(vname(field, (i + 1) % m),
@@ -193,10 +191,7 @@ Polygon make_polygon(std::vector<Vec3d> vertices, const std::string& field, doub
                                                   " intersect in the projection: self-intersecting polygon");
     }
 
-  const double s = std::max({std::abs(p.normal.x), std::abs(p.normal.y), std::abs(p.normal.z)});
-  const Vec3d sc{p.normal.x / s, p.normal.y / s, p.normal.z / s};
-  const double l = std::sqrt(dot(sc, sc));
-  p.unit_normal = {sc.x / l, sc.y / l, sc.z / l};
+  p.unit_normal = detail::unit(p.normal);
   p.d = -dot(p.normal, vertices[0]);
   // the certified filter evaluates polynomials of degree 5: |x| ∈ [2^-150, 2^150] or 0
   for (const Vec3d& v : vertices)

@@ -4,21 +4,12 @@
 #include <cmath>
 
 #include "raycert/core/error.h"
+#include "raycert/shapes/validate_impl.h"
 
 namespace raycert {
+using detail::require_finite;
+using detail::unit;
 namespace {
-
-void require_finite(const Vec3d& v, const std::string& field) {
-  for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(v[i])) throw InputError(field, "coordinate " + std::to_string(i) + " is not finite");
-}
-
-Vec3d unit(const Vec3d& n) {
-  const double s = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
-  const Vec3d m{n.x / s, n.y / s, n.z / s};
-  const double l = std::sqrt(dot(m, m));
-  return {m.x / l, m.y / l, m.z / l};
-}
 
 bool is_zero(const Vec3d& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
 

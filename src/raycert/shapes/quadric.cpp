@@ -5,6 +5,7 @@
 #include "raycert/core/dd.h"
 #include "raycert/core/error.h"
 #include "raycert/core/expansion.h"
+#include "raycert/shapes/validate_impl.h"
 
 namespace raycert {
 
@@ -33,12 +34,9 @@ Quadric make_revolution_quadric(double a, double b, double c, const std::string&
 
 Sphere make_sphere(const Vec3d& center, double radius, const Vec3d& pole, const Vec3d& equator,
                    const std::string& field) {
-  for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(center[i])) throw InputError(field + ".center", "coordinate " + std::to_string(i) + " is not finite");
-    if (!std::isfinite(pole[i])) throw InputError(field + ".pole", "coordinate " + std::to_string(i) + " is not finite");
-    if (!std::isfinite(equator[i]))
-      throw InputError(field + ".equator", "coordinate " + std::to_string(i) + " is not finite");
-  }
+  detail::require_finite(center, field + ".center");
+  detail::require_finite(pole, field + ".pole");
+  detail::require_finite(equator, field + ".equator");
   if (!(radius > 0) || !std::isfinite(radius)) throw InputError(field + ".radius", "must be positive and finite");
   if (pole == Vec3d{0, 0, 0}) throw InputError(field + ".pole", "zero vector");
   if (equator == Vec3d{0, 0, 0}) throw InputError(field + ".equator", "zero vector");

@@ -74,18 +74,4 @@ double nearest_double(const QuadNum& x) {
   return nearest_double(enclose, compare_to);
 }
 
-double approx(const QuadNum& x) {
-  mpfr_t s, qq, pp;
-  mpfr_inits2(128, s, qq, pp, static_cast<mpfr_ptr>(nullptr));
-  mpfr_set_q(s, x.d.get_mpq_t(), MPFR_RNDN);
-  mpfr_sqrt(s, s, MPFR_RNDN);
-  mpfr_set_q(qq, x.q.get_mpq_t(), MPFR_RNDN);
-  mpfr_mul(s, s, qq, MPFR_RNDN);
-  mpfr_set_q(pp, x.p.get_mpq_t(), MPFR_RNDN);
-  mpfr_add(s, s, pp, MPFR_RNDN);
-  const double r = mpfr_get_d(s, MPFR_RNDN);
-  mpfr_clears(s, qq, pp, static_cast<mpfr_ptr>(nullptr));
-  return r;
-}
-
 }  // namespace raycert::exact

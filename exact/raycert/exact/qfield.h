@@ -27,8 +27,5 @@ struct QuadNum {
 
 // The double nearest x (ties to even).
 [[nodiscard]] double nearest_double(const QuadNum& x);
-// x at `bits` of precision (an MPFR value converted to double when bits ≤ 53 is not
-// correctly rounded: use nearest_double for outputs).
-[[nodiscard]] double approx(const QuadNum& x);
 
 }  // namespace raycert::exact

@@ -65,22 +65,26 @@ void coefficients(const Sphere& s, const ExactRay& r, mpq_class& A, mpq_class& B
 // The point P0 + t·p1, one coordinate.
 QuadNum coord(const ExactRay& r, std::size_t i, const QuadNum& t) { return affine(r.origin[i], r.dir[i], t); }
 
+// x = p + q·√d at the precision of `out`, each step rounded to nearest; tmp is scratch.
+void set_mpfr(mpfr_t out, mpfr_t tmp, const QuadNum& x) {
+  mpfr_set_q(out, x.d.get_mpq_t(), MPFR_RNDN);
+  mpfr_sqrt(out, out, MPFR_RNDN);
+  mpfr_set_q(tmp, x.q.get_mpq_t(), MPFR_RNDN);
+  mpfr_mul(out, out, tmp, MPFR_RNDN);
+  mpfr_set_q(tmp, x.p.get_mpq_t(), MPFR_RNDN);
+  mpfr_add(out, out, tmp, MPFR_RNDN);
+}
+
 }  // namespace
 
 // A vector of quadratic-field numbers to a unit double vector, 256 bits.
 Vec3d unit_of(const std::array<QuadNum, 3>& n) {
-  mpfr_t c[3], len, tmp, s;
+  mpfr_t c[3], len, tmp;
   for (auto& x : c) mpfr_init2(x, 256);
-  mpfr_inits2(256, len, tmp, s, static_cast<mpfr_ptr>(nullptr));
+  mpfr_inits2(256, len, tmp, static_cast<mpfr_ptr>(nullptr));
   mpfr_set_zero(len, 1);
   for (int i = 0; i < 3; ++i) {
-    const QuadNum& v = n[std::size_t(i)];
-    mpfr_set_q(s, v.d.get_mpq_t(), MPFR_RNDN);
-    mpfr_sqrt(s, s, MPFR_RNDN);
-    mpfr_set_q(tmp, v.q.get_mpq_t(), MPFR_RNDN);
-    mpfr_mul(s, s, tmp, MPFR_RNDN);
-    mpfr_set_q(tmp, v.p.get_mpq_t(), MPFR_RNDN);
-    mpfr_add(c[i], s, tmp, MPFR_RNDN);
+    set_mpfr(c[i], tmp, n[std::size_t(i)]);
     mpfr_sqr(tmp, c[i], MPFR_RNDN);
     mpfr_add(len, len, tmp, MPFR_RNDN);
   }
@@ -91,7 +95,7 @@ Vec3d unit_of(const std::array<QuadNum, 3>& n) {
     out[i] = mpfr_get_d(c[i], MPFR_RNDN);
     mpfr_clear(c[i]);
   }
-  mpfr_clears(len, tmp, s, static_cast<mpfr_ptr>(nullptr));
+  mpfr_clears(len, tmp, static_cast<mpfr_ptr>(nullptr));
   return out;
 }
 
@@ -136,13 +140,7 @@ void sphere_uv(const Sphere& s, const std::array<QuadNum, 3>& g, Hit& h) {
     for (int i = 0; i < 3; ++i) mpfr_div(v[i], v[i], len, MPFR_RNDN);
   };
   for (int i = 0; i < 3; ++i) {
-    const QuadNum& v = g[std::size_t(i)];
-    mpfr_set_q(a, v.d.get_mpq_t(), MPFR_RNDN);
-    mpfr_sqrt(a, a, MPFR_RNDN);
-    mpfr_set_q(tmp, v.q.get_mpq_t(), MPFR_RNDN);
-    mpfr_mul(a, a, tmp, MPFR_RNDN);
-    mpfr_set_q(tmp, v.p.get_mpq_t(), MPFR_RNDN);
-    mpfr_add(n[i], a, tmp, MPFR_RNDN);
+    set_mpfr(n[i], tmp, g[std::size_t(i)]);
     mpfr_set_d(P[i], s.pole[i], MPFR_RNDN);
     mpfr_set_d(E[i], s.equator[i], MPFR_RNDN);
   }

@@ -139,12 +139,6 @@ void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
   if (h.has & out::normal) h.normal = normal_to_world(T, h.normal);
 }
 
-// The exact root of the last transformed quadric hit (for exact_t; one per thread).
-exact::QuadNum& last_quadric_t() {
-  thread_local exact::QuadNum t;
-  return t;
-}
-
 // exact: the ray mapped by the exact M⁻¹ (rationals); the point rounded from the exact t
 // on the world ray; the normal (M⁻¹)ᵀ·n exactly, then normalised in MPFR.
 std::optional<exact::ExactHit> exact_transformed(const Object& o, const Ray& r, Query q, long* prim) {
@@ -174,7 +168,6 @@ std::optional<exact::ExactHit> exact_transformed(const Object& o, const Ray& r, 
             h->e.hit.normal = exact::unit_of(w);
           }
           if (prim) *prim = -1;
-          last_quadric_t() = h->t;
           return h->e;
         } else if constexpr (with_prim<S>) {
           return exact::intersect_exact(s, er, q, prim);
@@ -281,20 +274,20 @@ Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q) {
 
 // The exact t of object o's hit (o is known to be hit), as a quadratic-field number.
 exact::QuadNum exact_t(const Object& o, const Ray& r) {
-  const bool quadric = std::holds_alternative<Quadric>(o.shape) || std::holds_alternative<Sphere>(o.shape);
-  if (o.transform) {
-    const auto e = exact_transformed(o, r, Query{Mode::first, out::t}, nullptr);
-    return quadric ? last_quadric_t() : exact::QuadNum::rational(e->t);
-  }
+  if (o.transform && !std::holds_alternative<Quadric>(o.shape) && !std::holds_alternative<Sphere>(o.shape))
+    return exact::QuadNum::rational(exact_transformed(o, r, Query{Mode::first, out::t}, nullptr)->t);
   return std::visit(
       [&](const auto& s) -> exact::QuadNum {
         using S = std::decay_t<decltype(s)>;
-        if constexpr (is_quadric<S>)
-          return exact::intersect_quadric(s, exact::exact_ray(r), Query{Mode::first, out::t})->t;
-        else if constexpr (with_prim<S>)
+        if constexpr (is_quadric<S>) {
+          const exact::ExactRay er =
+              o.transform ? exact::to_object(exact::exact_inverse(*o.transform), r) : exact::exact_ray(r);
+          return exact::intersect_quadric(s, er, Query{Mode::first, out::t})->t;
+        } else if constexpr (with_prim<S>) {
           return exact::QuadNum::rational(exact::intersect_exact(s, r, Query{Mode::first, out::t}, nullptr)->t);
-        else
+        } else {
           return exact::QuadNum::rational(exact::intersect_exact(s, r, Query{Mode::first, out::t})->t);
+        }
       },
       o.shape);
 }

@@ -39,8 +39,20 @@ Crossings run_crossings(const S& s, const Ray& r, Query q, Stats* st) {
   return exact::crossings(s, r, q);
 }
 
+template <class S>
+Crossings run_capped_crossings(const S& s, const Ray& r, Query q, Stats* st) {
+  if (st) ++st->rays;
+  if (auto x = crossings_filter(s, r, q)) return *x;
+  if (st) ++st->fallbacks;
+  return exact::crossings(s, exact::exact_ray(r), q);
+}
+
 }  // namespace
 
+std::optional<Hit> intersect(const Cylinder& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
+std::optional<Hit> intersect(const Cone& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
+Crossings crossings(const Cylinder& s, const Ray& r, Query q, Stats* st) { return run_capped_crossings(s, r, q, st); }
+Crossings crossings(const Cone& s, const Ray& r, Query q, Stats* st) { return run_capped_crossings(s, r, q, st); }
 std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }

@@ -25,6 +25,11 @@ struct Stats {
 [[nodiscard]] std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q, Stats* st = nullptr);
+[[nodiscard]] std::optional<Hit> intersect(const Cylinder& s, const Ray& r, Query q, Stats* st = nullptr);
+[[nodiscard]] std::optional<Hit> intersect(const Cone& s, const Ray& r, Query q, Stats* st = nullptr);
+// mode all: the filter's events, or exact's when one is undecided (counted)
+[[nodiscard]] Crossings crossings(const Cylinder& s, const Ray& r, Query q, Stats* st = nullptr);
+[[nodiscard]] Crossings crossings(const Cone& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q, Stats* st = nullptr);

@@ -121,6 +121,8 @@ void check_nonempty(const ConvexPolyhedron& s, const std::string& field = "conve
 // Quadrics (exact/raycert/exact/quadric_exact.h has the rest: roots, rational rays).
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Quadric& s, const Ray& r, Query q);
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Sphere& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Cylinder& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Cone& s, const Ray& r, Query q);
 
 template <class S>
 [[nodiscard]] std::optional<Hit> intersect(const S& s, const Ray& r, Query q) {

@@ -38,4 +38,17 @@ struct QuadricHit {
 [[nodiscard]] Crossings crossings(const Quadric& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts = nullptr);
 [[nodiscard]] Crossings crossings(const Sphere& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts = nullptr);
 
+// The cylinder and the cone (solids, capped or not): the side's roots as quadratic-field
+// numbers, the caps' t as rationals, compared exactly (a tie is the rim: the cap is
+// reported, boundary = true); a ray through the cone's apex is a touch (tangent,
+// boundary). `gradient` is the side's (x, y, 0) or (x, y, −z), a cap's (0, 0, ±1), at the
+// apex (0, 0, −1) if zmax > 0 else (0, 0, 1). [u,v]: u = atan2(y, x)/2π in [0, 1) (0 on
+// the axis); v = (z − zmin)/(zmax − zmin) on the side of a capped solid, z on an uncapped
+// one, the distance from the axis over the cap's radius on a cap. Each output rounded
+// from the exact value (u and a cap's v through 256-bit MPFR).
+[[nodiscard]] std::optional<QuadricHit> intersect_quadric(const Cylinder& s, const ExactRay& r, Query q);
+[[nodiscard]] std::optional<QuadricHit> intersect_quadric(const Cone& s, const ExactRay& r, Query q);
+[[nodiscard]] Crossings crossings(const Cylinder& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts = nullptr);
+[[nodiscard]] Crossings crossings(const Cone& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts = nullptr);
+
 }  // namespace raycert::exact

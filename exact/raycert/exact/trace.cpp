@@ -21,11 +21,15 @@ std::optional<Hit> fast_hit(const S& s, const FastData& fd, const Ray& r, Query 
   else if constexpr (std::is_same_v<S, Polygon>) return fast::intersect(std::get<fast::PolygonT<double>>(fd), r, q);
   else if constexpr (std::is_same_v<S, Quadric>) return fast::intersect(std::get<fast::QuadricT<double>>(fd), r, q);
   else if constexpr (std::is_same_v<S, Sphere>) return fast::intersect(std::get<fast::SphereT<double>>(fd), r, q);
+  else if constexpr (std::is_same_v<S, Cylinder>) return fast::intersect(std::get<fast::CylinderT<double>>(fd), r, q);
+  else if constexpr (std::is_same_v<S, Cone>) return fast::intersect(std::get<fast::ConeT<double>>(fd), r, q);
   else return fast::intersect(std::get<decltype(fast::prepare<double>(s))>(fd), r, q, prim);
 }
 
 template <class S>
-constexpr bool is_quadric = std::is_same_v<S, Quadric> || std::is_same_v<S, Sphere>;
+constexpr bool is_capped = std::is_same_v<S, Cylinder> || std::is_same_v<S, Cone>;
+template <class S>
+constexpr bool is_quadric = std::is_same_v<S, Quadric> || std::is_same_v<S, Sphere> || is_capped<S>;
 
 template <class S>
 constexpr bool with_prim = !std::is_base_of_v<PlanarPatch, S> && !std::is_same_v<S, Plane> &&
@@ -55,7 +59,15 @@ std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query 
 
 template <class S>
 Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  if constexpr (is_quadric<S>) {
+  if constexpr (is_capped<S>) {
+    switch (tier) {
+      case Tier::fast: return fast::crossings(std::get<decltype(fast::prepare<double>(s))>(fd), r, q);
+      case Tier::robust: return robust::crossings(s, r, q);
+      case Tier::certified: return certified::crossings(s, r, q, st);
+      case Tier::exact: return exact::crossings(s, exact::exact_ray(r), q);
+    }
+    return {};
+  } else if constexpr (is_quadric<S>) {
     if (tier == Tier::exact || tier == Tier::certified) {
       // certified mode all on a quadric asks exact (an event-list filter is not built yet)
       if (tier == Tier::certified && st) {
@@ -198,6 +210,7 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
       [&](const auto& s) -> certified::Filtered {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, Box>) return certified::filter(s.planes, br, qo, prim);
+        else if constexpr (is_capped<S>) return certified::filter(s, br, qo);
         else if constexpr (is_quadric<S>) return {};  // no bounded-ray filter yet: exact decides
         else if constexpr (with_prim<S>) return certified::filter(s, br, qo, prim);
         else return certified::filter(s, br, qo);
@@ -274,7 +287,8 @@ Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q) {
 
 // The exact t of object o's hit (o is known to be hit), as a quadratic-field number.
 exact::QuadNum exact_t(const Object& o, const Ray& r) {
-  if (o.transform && !std::holds_alternative<Quadric>(o.shape) && !std::holds_alternative<Sphere>(o.shape))
+  const bool quadric = std::visit([](const auto& s) { return is_quadric<std::decay_t<decltype(s)>>; }, o.shape);
+  if (o.transform && !quadric)
     return exact::QuadNum::rational(exact_transformed(o, r, Query{Mode::first, out::t}, nullptr)->t);
   return std::visit(
       [&](const auto& s) -> exact::QuadNum {

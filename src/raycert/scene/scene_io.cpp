@@ -392,11 +392,10 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
 
 // Types of DESIGN.md that this reader does not build yet.
 constexpr std::string_view unsupported_types[] = {
-          "cylinder",              "cone",     "torus",
-    "algebraic",          "surface_of_revolution", "implicit",        "csg"};
+    "torus", "algebraic",          "surface_of_revolution", "implicit",        "csg"};
 constexpr std::string_view supported_types =
     "plane, triangle, parallelogram, polygon, parallel_planes, convex_polyhedron, box, mesh, quadric, "
-    "revolution_quadric, sphere";
+    "revolution_quadric, sphere, cylinder, cone";
 
 std::string describe(const Node& n) {
   switch (n.kind) {
@@ -536,7 +535,7 @@ class SceneReader {
       if (t == u) fail(type.pos, tpath, "type '" + t + "' is not supported yet");
     if (t != "plane" && t != "triangle" && t != "parallelogram" && t != "parallel_planes" &&
         t != "convex_polyhedron" && t != "box" && t != "polygon" && t != "mesh" && t != "quadric" && t != "sphere" &&
-        t != "revolution_quadric")
+        t != "revolution_quadric" && t != "cylinder" && t != "cone")
       fail(type.pos, tpath, "unknown type '" + shown(t) + "' (supported: " + std::string(supported_types) + ")");
     std::optional<Transform> xf;
     if (const Member* m = find(n, "transform")) {
@@ -636,6 +635,16 @@ class SceneReader {
       const Vec3d pole = find(n, "pole") ? vec3_field(n, path, "pole") : Vec3d{0, 0, 1};
       const Vec3d equator = find(n, "equator") ? vec3_field(n, path, "equator") : Vec3d{1, 0, 0};
       return make_object(id, shape(n, path, [&] { return make_sphere(c, radius, pole, equator, path); }));
+    }
+    if (t == "cylinder" || t == "cone") {
+      // unit, in base position; zmin, zmax cut it (default: uncapped, -inf and inf)
+      only_fields(n, path, {"id", "type", "zmin", "zmax", "transform"}, what);
+      const double zmin = find(n, "zmin") ? number(field(n, path, "zmin"), key_path(path, "zmin"))
+                                          : -std::numeric_limits<double>::infinity();
+      const double zmax = find(n, "zmax") ? number(field(n, path, "zmax"), key_path(path, "zmax"))
+                                          : std::numeric_limits<double>::infinity();
+      if (t == "cylinder") return make_object(id, shape(n, path, [&] { return make_cylinder(zmin, zmax, path); }));
+      return make_object(id, shape(n, path, [&] { return make_cone(zmin, zmax, path); }));
     }
     if (t == "quadric") {
       // q: the symmetric 4×4 matrix, 16 numbers row by row (or 4 rows of 4)

@@ -34,6 +34,8 @@ const char* shape_type_name(const Shape& s) {
     const char* operator()(const Mesh&) const { return "mesh"; }
     const char* operator()(const Quadric&) const { return "quadric"; }
     const char* operator()(const Sphere&) const { return "sphere"; }
+    const char* operator()(const Cylinder&) const { return "cylinder"; }
+    const char* operator()(const Cone&) const { return "cone"; }
   };
   return std::visit(V{}, s);
 }

@@ -5,3 +5,4 @@ raycert_test(test_intersect_tiers SOURCES exact_test.cpp robust_test.cpp certifi
 raycert_test(test_intersect_mesh SOURCES mesh_test.cpp bvh_test.cpp LIBS raycert::exact raycert_sets)
 raycert_test(test_intersect_polygon SOURCES polygon_test.cpp LIBS raycert::exact)
 raycert_test(test_intersect_quadric SOURCES quadric_exact_test.cpp quadric_test.cpp LIBS raycert::exact)
+raycert_test(test_intersect_capped SOURCES capped_test.cpp LIBS raycert::exact)

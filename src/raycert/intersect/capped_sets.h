@@ -164,6 +164,8 @@ struct Capped {
         const auto ca = q.a.t ? k.cmp(*p.pinch, *q.a.t) : std::optional<int>(1);
         const auto cb = q.b.t ? k.cmp(*p.pinch, *q.b.t) : std::optional<int>(-1);
         if (!ca || !cb) return std::nullopt;
+        if (q.a.t) k.widen(*q.a.t, *p.pinch);
+        if (q.b.t) k.widen(*q.b.t, *p.pinch);
         if (*ca == 0) q.a.tangent = true;
         else if (*cb == 0) q.b.tangent = true;
         else if (*ca > 0 && *cb < 0) q.pinch = p.pinch;

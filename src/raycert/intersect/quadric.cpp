@@ -429,16 +429,23 @@ auto certified_events(const S& s, const R& r, bool* inside) -> std::optional<det
 template <class S, class R>
 bool certified_event_hit(const S& s, const R& r, Query q, const detail::CEvent<B>& e, Hit& h) {
   h = Hit{};
-  if (!detail::round_outputs(e.t, r, q, h)) return false;
+  if (!certified::decide_rounding(e.t, h.t)) return false;
+  h.has = out::t;
   h.boundary = e.boundary;
   h.tangent = e.tangent;
   h.degenerate = e.degenerate;
   detail::Surf surf = e.surf;
   Vec3d p;
   B P[3];
-  for (int i = 0; i < 3; ++i) {
-    P[i] = detail::point_coord(r, e.t, i);
-    p[i] = P[i].v.hi;
+  for (int i = 0; i < 3; ++i) P[i] = detail::point_coord(r, e.t, i);
+  // on a cap the point's z is the cap's exactly (a cap at z = 0 would otherwise straddle 0)
+  if (surf == detail::Surf::lo) P[2] = B::exact(s.zmin);
+  if (surf == detail::Surf::hi) P[2] = B::exact(s.zmax);
+  for (int i = 0; i < 3; ++i) p[i] = P[i].v.hi;
+  if (q.wants(out::point)) {
+    for (int i = 0; i < 3; ++i)
+      if (!certified::decide_rounding(P[i], h.point[i])) return false;
+    h.has |= out::point;
   }
   if constexpr (is_cone<S>) {
     bool all_zero = true, some_nonzero = false;

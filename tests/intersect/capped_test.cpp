@@ -387,6 +387,34 @@ TEST(CertifiedCapped, TransformedSolidsEqualExact) {
   }
 }
 
+// Ellipsoids and hyperboloids as general quadrics, and a sphere, under a transform:
+// certified's bounded-ray filter decides almost every ray and equals exact.
+TEST(CertifiedTransformedQuadric, EllipsoidHyperboloidAndSphereEqualExact) {
+  test::Rng rng(411);
+  const Transform T = make_transform({0.5, -1.25, 0.0, 0.75, 1.0, 0.5, 0.25, -1.0, 0.0, 0.125, 2.0, 0.5, 0, 0, 0, 1});
+  const Object objs[] = {
+      make_object("ellipsoid", make_quadric({1, 0, 0, 0, 4, 0, 0, 9, 0, -1}), T),
+      make_object("hyperboloid1", make_quadric({1, 0, 0, 0, 1, 0, 0, -1, 0, -1}), T),
+      make_object("hyperboloid2", make_quadric({-1, 0, 0, 0, -1, 0, 0, 1, 0, -1}), T),
+      make_object("sphere", make_sphere({0.25, 0, -0.5}, 1.5), T)};
+  const Query q{Mode::first, out::t | out::point | out::normal};
+  for (const Object& o : objs) {
+    certified::Stats st;
+    long hits = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const Ray r{rng.in_box(-4, 4), rng.direction()};
+      const auto e = intersect(o, r, q, Tier::exact);
+      const auto c = intersect(o, r, q, Tier::certified, &st);
+      ASSERT_TRUE(test::same_hit(c, e, q.outputs)) << o.id << " " << test::describe(r);
+      if (!e) continue;
+      ++hits;
+      EXPECT_GT(dot(c->normal, e->normal), 1 - 1e-12) << o.id;
+    }
+    EXPECT_GT(hits, 30) << o.id;
+    EXPECT_LT(st.fallbacks, 30) << o.id << ": the filter decides transformed quadrics";
+  }
+}
+
 TEST(CappedInput, BadCapsAreNamed) {
   auto field_of = [](const std::function<void()>& f) -> std::string {
     try {

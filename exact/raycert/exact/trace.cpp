@@ -210,8 +210,7 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
       [&](const auto& s) -> certified::Filtered {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, Box>) return certified::filter(s.planes, br, qo, prim);
-        else if constexpr (is_capped<S>) return certified::filter(s, br, qo);
-        else if constexpr (is_quadric<S>) return {};  // no bounded-ray filter yet: exact decides
+        else if constexpr (is_quadric<S>) return certified::filter(s, br, qo);
         else if constexpr (with_prim<S>) return certified::filter(s, br, qo, prim);
         else return certified::filter(s, br, qo);
       },

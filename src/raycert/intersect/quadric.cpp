@@ -199,7 +199,8 @@ bool croots(const B& A, const B& Bc, const B& C, const B& D, int& n, B (&t)[2], 
 }
 
 // The first root in [tmin, tmax], decided, then its outputs.
-Filtered finish(int n, const B (&t)[2], bool tangent, const Ray& r, Query q, int& picked) {
+template <class R>
+Filtered finish(int n, const B (&t)[2], bool tangent, const R& r, Query q, int& picked) {
   Filtered f;
   picked = -1;
   for (int k = 0; k < n; ++k) {
@@ -222,11 +223,14 @@ Filtered finish(int n, const B (&t)[2], bool tangent, const Ray& r, Query q, int
 }
 }  // namespace
 
-Filtered filter(const Sphere& s, const Ray& r, Query q) {
+namespace {
+
+template <class RayType>
+Filtered sphere_filter(const Sphere& s, const RayType& r, Query q) {
   Filtered f;
   if (!detail::ray_in_range(r) || !detail::vec_in_range(s.center) || !in_certified_range(s.radius)) return f;
   const BV fv = detail::origin_minus(r, s.center);
-  const BV d = detail::bv(r.dir);
+  const BV d = detail::dir_of(r);
   const B R = B::exact(s.radius);
   const B A = detail::bdot(d, d), Bc = detail::bdot(fv, d), C = detail::bdot(fv, fv) - R * R;
   const BV w = detail::bcross(fv, d);
@@ -241,7 +245,7 @@ Filtered filter(const Sphere& s, const Ray& r, Query q) {
     // the unit normal and [u,v] from the point (within a few ulp; exact rounds them from MPFR)
     Hit tmp = f.hit;
     if (!(tmp.has & out::point))
-      for (int i = 0; i < 3; ++i) tmp.point[i] = r.origin[i] + f.hit.t * r.dir[i];
+      for (int i = 0; i < 3; ++i) tmp.point[i] = detail::point_coord(r, f.t, i).v.hi;
     sphere_normal_uv(s, tmp, q);
     f.hit.normal = tmp.normal;
     f.hit.u = tmp.u;
@@ -251,13 +255,15 @@ Filtered filter(const Sphere& s, const Ray& r, Query q) {
   return f;
 }
 
-Filtered filter(const Quadric& s, const Ray& r, Query q) {
+template <class R>
+Filtered quadric_filter(const Quadric& s, const R& r, Query q) {
   Filtered f;
   if (!detail::ray_in_range(r)) return f;
   for (double x : s.q)
     if (!in_certified_range(x)) return f;
-  const B o[4] = {B::exact(r.origin.x), B::exact(r.origin.y), B::exact(r.origin.z), B::exact(1.0)};
-  const B d[3] = {B::exact(r.dir.x), B::exact(r.dir.y), B::exact(r.dir.z)};
+  const BV ov = detail::origin_of(r), dv = detail::dir_of(r);
+  const B o[4] = {ov.x, ov.y, ov.z, B::exact(1.0)};
+  const B d[3] = {dv.x, dv.y, dv.z};
   B A = B::exact(0.0), Bc = B::exact(0.0), C = B::exact(0.0);
   for (int i = 0; i < 4; ++i) {
     B qo = B::exact(0.0), qd = B::exact(0.0);
@@ -282,7 +288,7 @@ Filtered filter(const Quadric& s, const Ray& r, Query q) {
   f = finish(n, t, tangent, r, q, k);
   if (f.verdict == Verdict::hit && q.wants(out::normal)) {
     Vec3d p;
-    for (int i = 0; i < 3; ++i) p[i] = r.origin[i] + f.hit.t * r.dir[i];
+    for (int i = 0; i < 3; ++i) p[i] = detail::point_coord(r, f.t, i).v.hi;
     const double x[4] = {p.x, p.y, p.z, 1};
     Vec3d g;
     for (int i = 0; i < 3; ++i) {
@@ -295,6 +301,8 @@ Filtered filter(const Quadric& s, const Ray& r, Query q) {
   }
   return f;
 }
+
+}  // namespace
 
 // --- cylinder and cone -----------------------------------------------------------------
 namespace {
@@ -507,6 +515,12 @@ std::optional<Crossings> crossings_filter(const Cylinder& s, const Ray& r, Query
   return capped_crossings_filter(s, r, q);
 }
 std::optional<Crossings> crossings_filter(const Cone& s, const Ray& r, Query q) { return capped_crossings_filter(s, r, q); }
+
+
+Filtered filter(const Sphere& s, const Ray& r, Query q) { return sphere_filter(s, r, q); }
+Filtered filter(const Sphere& s, const BRay& r, Query q) { return sphere_filter(s, r, q); }
+Filtered filter(const Quadric& s, const Ray& r, Query q) { return quadric_filter(s, r, q); }
+Filtered filter(const Quadric& s, const BRay& r, Query q) { return quadric_filter(s, r, q); }
 
 }  // namespace certified
 

@@ -418,6 +418,8 @@ namespace robust {
 namespace certified {
 [[nodiscard]] Filtered filter(const Quadric& s, const Ray& r, Query q);
 [[nodiscard]] Filtered filter(const Sphere& s, const Ray& r, Query q);
+[[nodiscard]] Filtered filter(const Quadric& s, const BRay& r, Query q);
+[[nodiscard]] Filtered filter(const Sphere& s, const BRay& r, Query q);
 // Cylinder and cone: the side's and caps' decisions as bounded signs (capped_sets.h over
 // Bounded); undecided also when the side and a cap cannot be ordered (the rim) or a
 // cone's point cannot be told from the apex. The BRay forms serve transformed objects

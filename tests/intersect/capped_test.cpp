@@ -415,6 +415,74 @@ TEST(CertifiedTransformedQuadric, EllipsoidHyperboloidAndSphereEqualExact) {
   }
 }
 
+// Mode all on the sphere and general quadrics: certified's events equal exact's (t and
+// point bit for bit, kinds, inside at tmin), also on exactly tangent rays; robust's roots
+// lie within their bounds of exact's and fast finds the same number on clear rays.
+template <class S>
+void check_all(const S& s, const Ray& r, certified::Stats& st, long& events) {
+  const Query qa{Mode::all, out::t | out::point};
+  std::vector<exact::QuadNum> ts;
+  const Crossings xe = exact::crossings(s, exact::exact_ray(r), qa, &ts);
+  const Crossings xc = certified::crossings(s, r, qa, &st);
+  ASSERT_EQ(xe.events.size(), xc.events.size()) << test::describe(r);
+  EXPECT_EQ(xe.inside_at_tmin, xc.inside_at_tmin) << test::describe(r);
+  for (std::size_t k = 0; k < xe.events.size(); ++k) {
+    EXPECT_TRUE(test::same_hit(xc.events[k].hit, xe.events[k].hit, qa.outputs)) << test::describe(r);
+    EXPECT_EQ(xc.events[k].kind, xe.events[k].kind) << test::describe(r);
+  }
+  events += long(xe.events.size());
+  const Crossings xr = robust::crossings(s, r, qa);
+  for (const Event& e : xr.events) {
+    if (ts.empty()) break;  // robust promises a bound on t, not the classification
+    const mpq_class lo = mpq_class(e.hit.t) - mpq_class(e.hit.t_err), hi = mpq_class(e.hit.t) + mpq_class(e.hit.t_err);
+    bool covered = false;
+    for (const auto& t : ts) covered = covered || (exact::compare(t, lo) >= 0 && exact::compare(t, hi) <= 0);
+    EXPECT_TRUE(covered) << test::describe(r) << " robust t " << e.hit.t << " ± " << e.hit.t_err;
+  }
+  // a clear ray (no touch, no root near tmin): fast and robust find every crossing
+  bool clear = true;
+  for (const Event& e : xr.events) clear = clear && e.kind != EventKind::touch;
+  for (std::size_t k = 0; k < xe.events.size(); ++k) {
+    const Event& e = xe.events[k];
+    clear = clear && e.kind != EventKind::touch && std::abs(e.hit.t - r.tmin) > 1e-6;
+    if (k > 0) clear = clear && e.hit.t - xe.events[k - 1].hit.t > 1e-6;  // not nearly tangent
+  }
+  if (clear) {
+    EXPECT_EQ(xr.events.size(), xe.events.size()) << test::describe(r);
+    EXPECT_EQ(fast::crossings(fast::prepare<double>(s), r, qa).events.size(), xe.events.size()) << test::describe(r);
+  }
+}
+
+TEST(QuadricModeAll, CertifiedEqualsExactRobustBoundedFastCounts) {
+  test::Rng rng(412);
+  const Sphere sph = make_sphere({0.25, -0.5, 0.125}, 1.5);
+  const Quadric qs[] = {make_quadric({1, 0, 0, 0, 4, 0, 0, 9, 0, -1}), make_quadric({1, 0, 0, 0, 1, 0, 0, -1, 0, -1}),
+                        make_quadric({1, 0, 0, 0, 1, 0, 0, 0, 0, -1})};
+  certified::Stats st;
+  long events = 0, n = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Ray r{rng.in_box(-3, 3), rng.direction()};
+    check_all(sph, r, st, events);
+    for (const Quadric& q : qs) check_all(q, r, st, events);
+    n += 4;
+  }
+  // exactly tangent to the sphere x² + y² + z² = 1 (y0 = 1, the ray along x) and k ulp beside
+  const Sphere unit = make_sphere({0, 0, 0}, 1);
+  long touches = 0;
+  for (int k = -2; k <= 2; ++k) {
+    double y0 = 1;
+    for (int j = 0; j < std::abs(k); ++j) y0 = std::nextafter(y0, k > 0 ? 2.0 : 0.0);
+    const Ray r{{-3, y0, 0}, {1, 0, 0}};
+    check_all(unit, r, st, events);
+    const auto x = exact::crossings(unit, exact::exact_ray(r), Query{Mode::all, out::t});
+    if (k == 0) EXPECT_EQ(x.events.size(), 1u);
+    if (k == 0 && !x.events.empty()) touches += x.events[0].kind == EventKind::touch;
+  }
+  EXPECT_EQ(touches, 1);
+  EXPECT_GT(events, 5000);
+  EXPECT_LT(st.fallbacks, n / 100) << "certified mode all decides quadrics in the filter";
+}
+
 TEST(CappedInput, BadCapsAreNamed) {
   auto field_of = [](const std::function<void()>& f) -> std::string {
     try {

@@ -40,7 +40,7 @@ Crossings run_crossings(const S& s, const Ray& r, Query q, Stats* st) {
 }
 
 template <class S>
-Crossings run_capped_crossings(const S& s, const Ray& r, Query q, Stats* st) {
+Crossings run_quadric_crossings(const S& s, const Ray& r, Query q, Stats* st) {
   if (st) ++st->rays;
   if (auto x = crossings_filter(s, r, q)) return *x;
   if (st) ++st->fallbacks;
@@ -51,8 +51,10 @@ Crossings run_capped_crossings(const S& s, const Ray& r, Query q, Stats* st) {
 
 std::optional<Hit> intersect(const Cylinder& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Cone& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
-Crossings crossings(const Cylinder& s, const Ray& r, Query q, Stats* st) { return run_capped_crossings(s, r, q, st); }
-Crossings crossings(const Cone& s, const Ray& r, Query q, Stats* st) { return run_capped_crossings(s, r, q, st); }
+Crossings crossings(const Cylinder& s, const Ray& r, Query q, Stats* st) { return run_quadric_crossings(s, r, q, st); }
+Crossings crossings(const Cone& s, const Ray& r, Query q, Stats* st) { return run_quadric_crossings(s, r, q, st); }
+Crossings crossings(const Sphere& s, const Ray& r, Query q, Stats* st) { return run_quadric_crossings(s, r, q, st); }
+Crossings crossings(const Quadric& s, const Ray& r, Query q, Stats* st) { return run_quadric_crossings(s, r, q, st); }
 std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }

@@ -30,6 +30,8 @@ struct Stats {
 // mode all: the filter's events, or exact's when one is undecided (counted)
 [[nodiscard]] Crossings crossings(const Cylinder& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] Crossings crossings(const Cone& s, const Ray& r, Query q, Stats* st = nullptr);
+[[nodiscard]] Crossings crossings(const Sphere& s, const Ray& r, Query q, Stats* st = nullptr);
+[[nodiscard]] Crossings crossings(const Quadric& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q, Stats* st = nullptr);
 [[nodiscard]] std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q, Stats* st = nullptr);

@@ -59,7 +59,7 @@ std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query 
 
 template <class S>
 Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  if constexpr (is_capped<S>) {
+  if constexpr (is_quadric<S>) {
     switch (tier) {
       case Tier::fast: return fast::crossings(std::get<decltype(fast::prepare<double>(s))>(fd), r, q);
       case Tier::robust: return robust::crossings(s, r, q);
@@ -67,34 +67,6 @@ Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, 
       case Tier::exact: return exact::crossings(s, exact::exact_ray(r), q);
     }
     return {};
-  } else if constexpr (is_quadric<S>) {
-    if (tier == Tier::exact || tier == Tier::certified) {
-      // certified mode all on a quadric asks exact (an event-list filter is not built yet)
-      if (tier == Tier::certified && st) {
-        ++st->rays;
-        ++st->fallbacks;
-      }
-      return exact::crossings(s, exact::exact_ray(r), q);
-    }
-    // fast, robust: the first root, then the first root after it
-    Crossings x;
-    x.solid = std::is_same_v<S, Sphere>;
-    if constexpr (std::is_same_v<S, Sphere>) {
-      const Vec3d p = r.origin + r.tmin * r.dir - s.center;
-      x.inside_at_tmin = dot(p, p) <= s.radius * s.radius;
-    }
-    Ray rr = r;
-    for (int k = 0; k < 2; ++k) {
-      auto h = tier_hit(s, fd, rr, Query{Mode::first, q.outputs | out::t}, tier, st, nullptr);
-      if (!h) break;
-      EventKind kind = EventKind::cross;
-      if constexpr (std::is_same_v<S, Sphere>) kind = (k == 0 && !x.inside_at_tmin) ? EventKind::enter : EventKind::leave;
-      x.events.push_back({*h, kind, -1});
-      if (kind == EventKind::leave) break;
-      rr.tmin = std::nextafter(h->t + h->t_err, INFINITY);
-      if (rr.tmin > rr.tmax) break;
-    }
-    return x;
   } else if constexpr (std::is_same_v<S, Mesh>) {
     switch (tier) {
       case Tier::fast: return fast::crossings(std::get<fast::MeshT<double>>(fd), r, q);

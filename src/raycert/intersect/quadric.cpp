@@ -67,7 +67,8 @@ namespace robust {
 
 // A, B, C as compensated dot products over exact products: Q_ij·x_i = ph + pl exactly
 // (TwoProduct), then ph·x_j and pl·x_j are Dot2's terms, so its bound covers the sums.
-std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q) {
+namespace {
+roots::QuadraticRoots solve_along(const Quadric& s, const Ray& r) {
   const double o[4] = {r.origin.x, r.origin.y, r.origin.z, 1};
   const double d[4] = {r.dir.x, r.dir.y, r.dir.z, 0};
   CompensatedDot A, B, C;
@@ -88,10 +89,11 @@ std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q) {
       C.add(po.lo, o[j]);
     }
   const double a = A.value(), b = B.value(), c = C.value();
-  const auto rr = roots::solve(a, b, c, A.bound(a), B.bound(b), C.bound(c));
-  const int k = first_root(rr, r);
-  if (k < 0) return std::nullopt;
-  Hit h = make_hit(rr.t[k], rr.err[k], r, q);
+  return roots::solve(a, b, c, A.bound(a), B.bound(b), C.bound(c));
+}
+
+Hit hit_at(const Quadric& s, const Ray& r, Query q, double t, double err) {
+  Hit h = make_hit(t, err, r, q);
   if (q.wants(out::normal)) {
     const double x[4] = {h.point.x, h.point.y, h.point.z, 1};
     Vec3d g;
@@ -110,7 +112,7 @@ std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q) {
 // compensated dot products (fl·fl is dropped and added to the bound); the discriminant
 // in the perpendicular-distance form D = A·R² − |f × p1|² (Ray Tracing Gems ch. 7), each
 // component of f × p1 a compensated dot product of four exact terms.
-std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q) {
+roots::QuadraticRoots solve_along(const Sphere& s, const Ray& r) {
   Vec3d fh, fl;
   for (int i = 0; i < 3; ++i) {
     const DD f = two_sum(r.origin[i], -s.center[i]);
@@ -149,16 +151,53 @@ std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q) {
   const double D = aR2 - w2;
   // |A·R² − Â·R̂²| ≤ R²·ea + Â·u·R² (R² rounded) + u·|aR2| (the product), then the subtraction
   const double eD = (R2 * ea * (1 + u) + 2 * u * std::abs(aR2) + ew2 + u * std::abs(D)) * (1 + 8 * u);
-  const auto rr = roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
-  const int k = first_root(rr, r);
-  if (k < 0) return std::nullopt;
+  return roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
+}
+
+Hit hit_at(const Sphere& s, const Ray& r, Query q, double t, double err) {
   Query qp = q;
   if (q.wants(out::uv)) qp.outputs |= out::point;  // [u,v] from the point
-  Hit h = make_hit(rr.t[k], rr.err[k], r, qp);
+  Hit h = make_hit(t, err, r, qp);
   if (!q.wants(out::point)) h.has &= ~out::point;
   sphere_normal_uv(s, h, q);
   return h;
 }
+
+template <class S>
+std::optional<Hit> first(const S& s, const Ray& r, Query q) {
+  const auto rr = solve_along(s, r);
+  const int k = first_root(rr, r);
+  if (k < 0) return std::nullopt;
+  return hit_at(s, r, q, rr.t[k], rr.err[k]);
+}
+
+// Mode all: the roots in range (conservatively against tmin, as the first hit), a double
+// root a touch; the sphere a solid (enter, leave; P(tmin) inside from the computed C(tmin)).
+template <class S>
+Crossings all(const S& s, const Ray& r, Query q) {
+  Crossings x;
+  const auto rr = solve_along(s, r);
+  constexpr bool solid = std::is_same_v<S, Sphere>;
+  x.solid = solid;
+  if constexpr (solid) {
+    const Vec3d p = r.origin + r.tmin * r.dir - s.center;
+    x.inside_at_tmin = dot(p, p) <= s.radius * s.radius;
+  }
+  for (int k = 0; k < rr.n; ++k) {
+    if (!std::isfinite(rr.err[k]) || rr.t[k] - rr.err[k] < r.tmin || rr.t[k] > r.tmax) continue;
+    EventKind kind = EventKind::cross;
+    if (rr.n == 1 && rr.near_tangent) kind = EventKind::touch;
+    else if (solid) kind = k == 0 ? EventKind::enter : EventKind::leave;
+    x.events.push_back({hit_at(s, r, q, rr.t[k], rr.err[k]), kind, -1});
+  }
+  return x;
+}
+}  // namespace
+
+std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q) { return first(s, r, q); }
+std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q) { return first(s, r, q); }
+Crossings crossings(const Quadric& s, const Ray& r, Query q) { return all(s, r, q); }
+Crossings crossings(const Sphere& s, const Ray& r, Query q) { return all(s, r, q); }
 
 }  // namespace robust
 
@@ -225,42 +264,29 @@ Filtered finish(int n, const B (&t)[2], bool tangent, const R& r, Query q, int& 
 
 namespace {
 
+// The roots along the ray, bounded (croots); false: undecided. `F0` receives F(P(tmin))
+// for the inside test of a solid.
 template <class RayType>
-Filtered sphere_filter(const Sphere& s, const RayType& r, Query q) {
-  Filtered f;
-  if (!detail::ray_in_range(r) || !detail::vec_in_range(s.center) || !in_certified_range(s.radius)) return f;
+bool bounded_roots(const Sphere& s, const RayType& r, int& n, B (&t)[2], bool& tangent, B* F0) {
+  if (!detail::ray_in_range(r) || !detail::vec_in_range(s.center) || !in_certified_range(s.radius)) return false;
   const BV fv = detail::origin_minus(r, s.center);
   const BV d = detail::dir_of(r);
   const B R = B::exact(s.radius);
   const B A = detail::bdot(d, d), Bc = detail::bdot(fv, d), C = detail::bdot(fv, fv) - R * R;
   const BV w = detail::bcross(fv, d);
   const B D = A * (R * R) - detail::bdot(w, w);  // Ray Tracing Gems ch. 7: A·R² − |f × p1|²
-  int n;
-  B t[2];
-  bool tangent;
-  if (!croots(A, Bc, C, D, n, t, tangent)) return f;
-  int k;
-  f = finish(n, t, tangent, r, q, k);
-  if (f.verdict == Verdict::hit && (q.wants(out::normal) || q.wants(out::uv))) {
-    // the unit normal and [u,v] from the point (within a few ulp; exact rounds them from MPFR)
-    Hit tmp = f.hit;
-    if (!(tmp.has & out::point))
-      for (int i = 0; i < 3; ++i) tmp.point[i] = detail::point_coord(r, f.t, i).v.hi;
-    sphere_normal_uv(s, tmp, q);
-    f.hit.normal = tmp.normal;
-    f.hit.u = tmp.u;
-    f.hit.v = tmp.v;
-    f.hit.has |= tmp.has & (out::normal | out::uv);
+  if (F0) {
+    const B t0 = B::exact(r.tmin);
+    *F0 = (A * t0 + Bc * 2.0) * t0 + C;
   }
-  return f;
+  return croots(A, Bc, C, D, n, t, tangent);
 }
 
-template <class R>
-Filtered quadric_filter(const Quadric& s, const R& r, Query q) {
-  Filtered f;
-  if (!detail::ray_in_range(r)) return f;
+template <class RayType>
+bool bounded_roots(const Quadric& s, const RayType& r, int& n, B (&t)[2], bool& tangent, B* F0) {
+  if (!detail::ray_in_range(r)) return false;
   for (double x : s.q)
-    if (!in_certified_range(x)) return f;
+    if (!in_certified_range(x)) return false;
   const BV ov = detail::origin_of(r), dv = detail::dir_of(r);
   const B o[4] = {ov.x, ov.y, ov.z, B::exact(1.0)};
   const B d[3] = {dv.x, dv.y, dv.z};
@@ -279,27 +305,84 @@ Filtered quadric_filter(const Quadric& s, const R& r, Query q) {
       Bc = Bc + d[i] * qo;
     }
   }
+  if (F0) *F0 = B::exact(0.0);
   const B D = Bc * Bc - A * C;
+  return croots(A, Bc, C, D, n, t, tangent);
+}
+
+// The unit normal (and the sphere's [u,v]) from the point near P(t), in double (within a
+// few ulp; exact rounds them from MPFR).
+template <class RayType>
+void normal_uv(const Sphere& s, const RayType& r, const B& t, Query q, Hit& h) {
+  if (!q.wants(out::normal) && !q.wants(out::uv)) return;
+  Hit tmp = h;
+  for (int i = 0; i < 3; ++i) tmp.point[i] = detail::point_coord(r, t, i).v.hi;
+  sphere_normal_uv(s, tmp, q);
+  h.normal = tmp.normal;
+  h.u = tmp.u;
+  h.v = tmp.v;
+  h.has |= tmp.has & (out::normal | out::uv);
+}
+
+template <class RayType>
+void normal_uv(const Quadric& s, const RayType& r, const B& t, Query q, Hit& h) {
+  if (!q.wants(out::normal)) return;
+  double x[4] = {0, 0, 0, 1};
+  for (int i = 0; i < 3; ++i) x[i] = detail::point_coord(r, t, i).v.hi;
+  Vec3d g;
+  for (int i = 0; i < 3; ++i) {
+    CompensatedDot gi;
+    for (int j = 0; j < 4; ++j) gi.add(s.at(i, j), x[j]);
+    g[i] = gi.value();
+  }
+  h.normal = (1 / std::sqrt(dot(g, g))) * g;
+  h.has |= out::normal;
+}
+
+template <class S, class RayType>
+Filtered first_filter(const S& s, const RayType& r, Query q) {
   int n;
   B t[2];
   bool tangent;
-  if (!croots(A, Bc, C, D, n, t, tangent)) return f;
+  if (!bounded_roots(s, r, n, t, tangent, nullptr)) return {};
   int k;
-  f = finish(n, t, tangent, r, q, k);
-  if (f.verdict == Verdict::hit && q.wants(out::normal)) {
-    Vec3d p;
-    for (int i = 0; i < 3; ++i) p[i] = detail::point_coord(r, f.t, i).v.hi;
-    const double x[4] = {p.x, p.y, p.z, 1};
-    Vec3d g;
-    for (int i = 0; i < 3; ++i) {
-      CompensatedDot gi;
-      for (int j = 0; j < 4; ++j) gi.add(s.at(i, j), x[j]);
-      g[i] = gi.value();
-    }
-    f.hit.normal = (1 / std::sqrt(dot(g, g))) * g;
-    f.hit.has |= out::normal;
-  }
+  Filtered f = finish(n, t, tangent, r, q, k);
+  if (f.verdict == Verdict::hit) normal_uv(s, r, f.t, q, f.hit);
   return f;
+}
+
+// Mode all: every root decided against the range and rounded; the sphere's inside at tmin
+// from the sign of F(P(tmin)) (exactly 0: on the surface, inside the closed solid).
+template <class S>
+std::optional<Crossings> all_filter(const S& s, const Ray& r, Query q) {
+  int n;
+  B t[2];
+  bool tangent;
+  B F0;
+  if (!bounded_roots(s, r, n, t, tangent, &F0)) return std::nullopt;
+  constexpr bool solid = std::is_same_v<S, Sphere>;
+  Crossings x;
+  x.solid = solid;
+  if constexpr (solid) {
+    const int sf = F0.is_exact_zero() ? -1 : F0.sign();
+    if (sf == 0) return std::nullopt;
+    x.inside_at_tmin = sf < 0;
+  }
+  for (int k = 0; k < n; ++k) {
+    detail::Conditions c;
+    detail::check_range(t[k], r, c);
+    if (c.undecided) return std::nullopt;
+    if (c.failed) continue;
+    Hit h;
+    if (!detail::round_outputs(t[k], r, Query{Mode::all, q.outputs | out::t}, h)) return std::nullopt;
+    h.tangent = tangent;
+    normal_uv(s, r, t[k], q, h);
+    EventKind kind = EventKind::cross;
+    if (tangent) kind = EventKind::touch;
+    else if (solid) kind = k == 0 ? EventKind::enter : EventKind::leave;
+    x.events.push_back({h, kind, -1});
+  }
+  return x;
 }
 
 }  // namespace
@@ -517,10 +600,12 @@ std::optional<Crossings> crossings_filter(const Cylinder& s, const Ray& r, Query
 std::optional<Crossings> crossings_filter(const Cone& s, const Ray& r, Query q) { return capped_crossings_filter(s, r, q); }
 
 
-Filtered filter(const Sphere& s, const Ray& r, Query q) { return sphere_filter(s, r, q); }
-Filtered filter(const Sphere& s, const BRay& r, Query q) { return sphere_filter(s, r, q); }
-Filtered filter(const Quadric& s, const Ray& r, Query q) { return quadric_filter(s, r, q); }
-Filtered filter(const Quadric& s, const BRay& r, Query q) { return quadric_filter(s, r, q); }
+Filtered filter(const Sphere& s, const Ray& r, Query q) { return first_filter(s, r, q); }
+Filtered filter(const Sphere& s, const BRay& r, Query q) { return first_filter(s, r, q); }
+Filtered filter(const Quadric& s, const Ray& r, Query q) { return first_filter(s, r, q); }
+Filtered filter(const Quadric& s, const BRay& r, Query q) { return first_filter(s, r, q); }
+std::optional<Crossings> crossings_filter(const Sphere& s, const Ray& r, Query q) { return all_filter(s, r, q); }
+std::optional<Crossings> crossings_filter(const Quadric& s, const Ray& r, Query q) { return all_filter(s, r, q); }
 
 }  // namespace certified
 

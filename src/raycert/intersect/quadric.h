@@ -90,8 +90,10 @@ template <class T>
   return false;
 }
 
+// The real roots along the ray, increasing; n = 1 for the linear case (a2 = 0) or a
+// double root (`touch`).
 template <class T>
-[[nodiscard]] std::optional<HitT<T>> intersect(const QuadricT<T>& s, const RayT<T>& r, Query q) {
+int quadric_roots(const QuadricT<T>& s, const RayT<T>& r, T (&t)[2], bool& touch) {
   const T o[4] = {r.origin.x, r.origin.y, r.origin.z, T(1)};
   const T d[3] = {r.dir.x, r.dir.y, r.dir.z};
   T a2 = T(0), a1 = T(0), a0 = T(0);
@@ -108,25 +110,28 @@ template <class T>
     a0 = a0 + o[i] * qo;
   }
   a1 = T(2) * a1;
-  T t;
+  touch = false;
   if (a2 == T(0)) {
-    if (a1 == T(0)) return std::nullopt;
-    t = -a0 / a1;
-    if (!in_range(t, r.tmin, r.tmax)) return std::nullopt;
-  } else {
-    const T disc = a1 * a1 - T(4) * a2 * a0;
-    if (disc < T(0)) return std::nullopt;
-    using std::sqrt;
-    const T sq = sqrt(disc);
-    T r0 = (-a1 - sq) / (T(2) * a2), r1 = (-a1 + sq) / (T(2) * a2);
-    if (r1 < r0) std::swap(r0, r1);
-    if (!first_root(r0, r1, r, t)) return std::nullopt;
+    if (a1 == T(0)) return 0;
+    t[0] = -a0 / a1;
+    return 1;
   }
-  HitT<T> h;
-  h.t = t;
-  h.has = out::t;
+  const T disc = a1 * a1 - T(4) * a2 * a0;
+  if (disc < T(0)) return 0;
+  using std::sqrt;
+  const T sq = sqrt(disc);
+  T r0 = (-a1 - sq) / (T(2) * a2), r1 = (-a1 + sq) / (T(2) * a2);
+  if (r1 < r0) std::swap(r0, r1);
+  t[0] = r0;
+  t[1] = r1;
+  touch = disc == T(0);
+  return touch ? 1 : 2;
+}
+
+template <class T>
+void quadric_outputs(const QuadricT<T>& s, const RayT<T>& r, Query q, HitT<T>& h) {
   if (q.wants(out::point) || q.wants(out::normal)) {
-    h.point = r.origin + t * r.dir;
+    h.point = r.origin + h.t * r.dir;
     if (q.wants(out::point)) h.has |= out::point;
   }
   if (q.wants(out::normal)) {
@@ -141,6 +146,17 @@ template <class T>
     h.normal = (T(1) / sqrt(dot(g, g))) * g;
     h.has |= out::normal;
   }
+}
+
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect(const QuadricT<T>& s, const RayT<T>& r, Query q) {
+  T t[2];
+  bool touch;
+  const int n = quadric_roots(s, r, t, touch);
+  HitT<T> h;
+  if (n == 0 || !first_root(t[0], n == 2 ? t[1] : t[0], r, h.t)) return std::nullopt;
+  h.has = out::t;
+  quadric_outputs(s, r, q, h);
   return h;
 }
 
@@ -177,6 +193,46 @@ template <class T>
   h.has = out::t;
   sphere_outputs(s, r, q, h);
   return h;
+}
+
+// Mode all (double): both roots of the quadric (cross, a double root a touch); the
+// sphere's enter and leave, and whether P(tmin) is inside.
+[[nodiscard]] inline Crossings crossings(const QuadricT<double>& s, const Ray& r, Query q) {
+  Crossings x;
+  double t[2];
+  bool touch;
+  const int n = quadric_roots(s, r, t, touch);
+  for (int k = 0; k < n; ++k) {
+    if (!in_range(t[k], r.tmin, r.tmax)) continue;
+    Hit h;
+    h.t = t[k];
+    h.has = out::t;
+    quadric_outputs(s, r, q, h);
+    x.events.push_back({h, touch ? EventKind::touch : EventKind::cross, -1});
+  }
+  return x;
+}
+
+[[nodiscard]] inline Crossings crossings(const SphereT<double>& s, const Ray& r, Query q) {
+  Crossings x;
+  x.solid = true;
+  const Vec3d f = r.origin - s.center;
+  const Vec3d p = f + r.tmin * r.dir;
+  x.inside_at_tmin = dot(p, p) <= s.r2;
+  const double A = dot(r.dir, r.dir), B = dot(f, r.dir), C = dot(f, f) - s.r2;
+  const double disc = B * B - A * C;
+  if (disc < 0) return x;
+  const double sq = std::sqrt(disc);
+  const double t[2] = {(-B - sq) / A, (-B + sq) / A};
+  for (int k = 0; k < (disc == 0 ? 1 : 2); ++k) {
+    if (!in_range(t[k], r.tmin, r.tmax)) continue;
+    Hit h;
+    h.t = t[k];
+    h.has = out::t;
+    sphere_outputs(s, r, q, h);
+    x.events.push_back({h, disc == 0 ? EventKind::touch : (k == 0 ? EventKind::enter : EventKind::leave), -1});
+  }
+  return x;
 }
 
 // The seed's geometric solution; p1 must be a unit vector (DESIGN.md: a separate entry
@@ -402,6 +458,9 @@ template <bool cone>
 namespace robust {
 [[nodiscard]] std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q);
 [[nodiscard]] std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q);
+// Mode all: both roots (a near-double root, within its bound of tangency, is one touch).
+[[nodiscard]] Crossings crossings(const Quadric& s, const Ray& r, Query q);
+[[nodiscard]] Crossings crossings(const Sphere& s, const Ray& r, Query q);
 // Cylinder and cone: compensated coefficients, the shared solver, the caps' t with a
 // bound; where the side and a cap are within their bounds of each other the reported t
 // carries the larger bound (the exact answer is either).
@@ -430,6 +489,8 @@ namespace certified {
 [[nodiscard]] Filtered filter(const Cone& s, const BRay& r, Query q);
 // Mode all: every event decided, or empty optional (the caller asks exact).
 [[nodiscard]] std::optional<Crossings> crossings_filter(const Cylinder& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<Crossings> crossings_filter(const Sphere& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<Crossings> crossings_filter(const Quadric& s, const Ray& r, Query q);
 [[nodiscard]] std::optional<Crossings> crossings_filter(const Cone& s, const Ray& r, Query q);
 }  // namespace certified
 

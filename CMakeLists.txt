@@ -85,7 +85,7 @@ set_source_files_properties(exact/raycert/exact/planar_exact.cpp exact/raycert/e
 
 # --- raycert_sets: the seeded ray sets shared by tests, benchmarks and the command ------------
 add_library(raycert_sets STATIC fuzz/raycert/fuzz/planar_sets.cpp fuzz/raycert/fuzz/mesh_sets.cpp
-            fuzz/raycert/fuzz/polyhedral_sets.cpp)
+            fuzz/raycert/fuzz/polyhedral_sets.cpp fuzz/raycert/fuzz/quadric_sets.cpp)
 target_include_directories(raycert_sets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/fuzz>)
 target_link_libraries(raycert_sets PUBLIC raycert)
 

@@ -1,5 +1,6 @@
 // raycert demo: the built-in scene is every planar primitive, the families of planes and
-// solids, the polygon, transformed objects and a 10^4-triangle mesh under every ray set
+// solids, the polygon, the quadrics (sphere, ellipsoid, hyperboloid, cylinder, cone),
+// transformed objects and a 10^4-triangle mesh under every ray set
 // (uniform and hard); each tier is judged against exact (computed once per set) and the
 // table says how often it agrees, how far its t is, and what it costs. Every tier goes
 // through raycert::intersect(Object, …).
@@ -18,6 +19,7 @@
 #include "raycert/fuzz/mesh_sets.h"
 #include "raycert/fuzz/planar_sets.h"
 #include "raycert/fuzz/polyhedral_sets.h"
+#include "raycert/fuzz/quadric_sets.h"
 
 namespace raycert::cli {
 namespace {
@@ -138,6 +140,9 @@ int run_demo(const DemoOptions& opt) {
     for (const auto& h : sets::hard_object_sets())
       report(sets::solid_name(k), h.name, h.make(k, opt.seed, opt.rays_per_set), &certified_disagreements);
   }
+  for (sets::QuadricKind k : sets::all_quadric_kinds)
+    for (const auto& qs : sets::quadric_sets())
+      report(sets::quadric_kind_name(k), qs.name, qs.make(k, opt.seed, opt.rays_per_set), &certified_disagreements);
   {
     // a closed 10092-triangle cube mesh, rays from inside exactly through its vertices,
     // edges and faces (every ray leaves at t = 1)

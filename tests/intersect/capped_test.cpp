@@ -86,6 +86,34 @@ TYPED_TEST(FastCapped, ConeNappesAndApex) {
   EXPECT_FALSE(fast::intersect(one, RayT<T>{{T(-3), T(0), T(-0.5)}, {T(1), T(0), T(0)}}, q));
 }
 
+// fast's first hit (its own short path) against its mode all and against exact's
+// classification on uniform rays
+TEST(FastCappedDouble, FirstHitAgreesWithItsEventsAndWithExact) {
+  test::Rng rng(413);
+  const Cylinder cs[] = {make_cylinder(-1, 1), make_cylinder(-inf, inf), make_cylinder(0, inf)};
+  const Cone ks[] = {make_cone(0, 1), make_cone(-1, 1), make_cone(-inf, inf)};
+  long disagree = 0, n = 0, hits = 0;
+  auto check = [&](const auto& s, const Ray& r) {
+    const auto f = fast::intersect(fast::prepare<double>(s), r, Query{});
+    const Crossings x = fast::crossings(fast::prepare<double>(s), r, Query{Mode::all, out::t});
+    ASSERT_EQ(f.has_value(), !x.events.empty()) << test::describe(r);
+    if (f) {
+      EXPECT_EQ(f->t, x.events.front().hit.t) << test::describe(r);
+      ++hits;
+    }
+    const auto e = exact::intersect_exact(s, r, Query{});
+    disagree += f.has_value() != e.has_value() || (f && std::abs(f->t - e->hit.t) > 1e-9 * (1 + std::abs(e->hit.t)));
+    ++n;
+  };
+  for (int i = 0; i < 5000; ++i) {
+    const Ray r{rng.in_box(-3, 3), rng.direction()};
+    for (const auto& c : cs) check(c, r);
+    for (const auto& k : ks) check(k, r);
+  }
+  EXPECT_GT(hits, n / 8);
+  EXPECT_LT(disagree, n / 1000);
+}
+
 // ---------------------------------------------------------------------------------
 // exact against constructed facts
 

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "raycert/core/query.h"
@@ -421,11 +422,106 @@ template <class T, bool cone>
   return h;
 }
 
+// The first hit without the event machinery: the side's one or two intervals (ends ±∞)
+// clipped by the slab, the first end in [tmin, tmax]; a tie of side and cap goes to the
+// cap, as in exact. The ray lying in the side or a cap's plane hits at max(start, tmin).
 template <class T, bool cone>
 [[nodiscard]] std::optional<HitT<T>> capped_first(T zmin, T zmax, const RayT<T>& r, Query q) {
-  const auto ev = capped_events<T, cone>(zmin, zmax, r, nullptr);
-  if (ev->empty()) return std::nullopt;
-  return capped_hit<T, cone>(zmin, zmax, ev->front(), r, q);
+  using detail::Surf;
+  const T inf = std::numeric_limits<T>::infinity();
+  const Vec3<T>& o = r.origin;
+  const Vec3<T>& d = r.dir;
+  T A = d.x * d.x + d.y * d.y, B = o.x * d.x + o.y * d.y, C = o.x * o.x + o.y * o.y;
+  if constexpr (cone) {
+    A = A - d.z * d.z;
+    B = B - o.z * d.z;
+    C = C - o.z * o.z;
+  } else {
+    C = C - T(1);
+  }
+  T lo[2] = {-inf, -inf}, hi[2] = {inf, inf};
+  int n = 1;
+  bool deg = false;
+  if (A == T(0)) {
+    if (B == T(0)) {
+      if (C > T(0)) return std::nullopt;
+      deg = C == T(0);
+    } else {
+      const T root = -C / (T(2) * B);
+      (B > T(0) ? hi[0] : lo[0]) = root;
+    }
+  } else {
+    const T D = B * B - A * C;
+    if (D < T(0)) {
+      if (A > T(0)) return std::nullopt;
+    } else {
+      using std::sqrt;
+      const T sq = sqrt(D);
+      T r0 = (-B - sq) / A, r1 = (-B + sq) / A;
+      if (r1 < r0) std::swap(r0, r1);
+      if (A > T(0)) {
+        lo[0] = r0;
+        hi[0] = r1;
+      } else {
+        hi[0] = r0;
+        lo[1] = r1;
+        n = 2;
+      }
+    }
+  }
+  // the slab
+  T c0 = -inf, c1 = inf;
+  Surf s0 = Surf::lo, s1 = Surf::hi;
+  if (d.z == T(0)) {
+    if (o.z < zmin || o.z > zmax) return std::nullopt;
+    deg = deg || o.z == zmin || o.z == zmax;
+    if (o.z == zmin) s0 = s1 = Surf::lo;
+    if (o.z == zmax) s0 = s1 = Surf::hi;
+  } else {
+    using std::isinf;
+    const T ta = isinf(zmin) ? -inf * d.z : (zmin - o.z) / d.z, tb = isinf(zmax) ? inf * d.z : (zmax - o.z) / d.z;
+    if (d.z > T(0)) {
+      c0 = ta;
+      c1 = tb;
+    } else {
+      c0 = tb;
+      c1 = ta;
+      s0 = Surf::hi;
+      s1 = Surf::lo;
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    const T a = c0 >= lo[k] ? c0 : lo[k], b = c1 <= hi[k] ? c1 : hi[k];
+    const Surf sa = c0 >= lo[k] ? s0 : Surf::side, sb = c1 <= hi[k] ? s1 : Surf::side;
+    if (a > b) continue;
+    T t;
+    Surf surf;
+    if (deg) {
+      t = a >= r.tmin ? a : r.tmin;
+      surf = d.z == T(0) && (o.z == zmin || o.z == zmax) ? s0 : Surf::side;
+      if (t > b) continue;
+    } else if (a >= r.tmin) {
+      t = a;
+      surf = sa;
+    } else if (b >= r.tmin && b < inf) {
+      t = b;
+      surf = sb;
+    } else {
+      continue;
+    }
+    if (!(t <= r.tmax)) return std::nullopt;
+    HitT<T> h;
+    h.t = t;
+    h.has = out::t;
+    h.degenerate = deg;
+    if (q.wants(out::point) || q.wants(out::normal) || q.wants(out::uv)) {
+      h.point = r.origin + t * r.dir;
+      if (q.wants(out::point)) h.has |= out::point;
+      capped_normal_uv(zmin, zmax, cone, surf, h.point, q, h);
+    }
+    return h;
+  }
+  return std::nullopt;
 }
 
 template <class T>

@@ -45,7 +45,14 @@ QuadraticRoots solve(double A, double B, double C, double eA, double eB, double 
     // t = −C/(2B): relative errors of C and B, one division
     r.err[0] = std::abs(t) * ((C != 0 ? eC / std::abs(C) : 0) + eB / std::abs(B) + u) * margin +
                (C == 0 ? eC / (2 * std::abs(B)) : 0);
-    if (eA > 0) r.err[0] = INFINITY;  // A might not be 0: no bound
+    if (eA > 0) {
+      // A* may be a tiny non-zero: then one root runs off to infinity and the other is
+      // C*/q* with |q* + 2B*| ≤ |A*·C*|/|B*|, i.e. −C*/(2B*)·1/(1 − ε), ε ≤ eA·|C*|/(2B*²);
+      // for ε ≤ 1/4 that moves it by at most 2ε relative
+      const double bl = std::abs(B) - eB;
+      const double eps = bl > 0 ? eA * (std::abs(C) + eC) / (2 * bl * bl) * margin : INFINITY;
+      r.err[0] = eps <= 0.25 ? r.err[0] + (std::abs(t) + r.err[0]) * 2 * eps * margin : INFINITY;
+    }
     return r;
   }
   const double D = kahan_discriminant(A, B, C);

@@ -18,7 +18,9 @@
 // the range where the bound is finite, which the margin absorbs). When D̂ lies within eD
 // of 0 the ray is within the bound of tangency: the roots are reported as one double
 // root −B/A with the bound (√(D̂ + eD) + eB)/(|A| − eA) + …, and `near_tangent` set.
-// A = 0 (exactly) is the linear case t = −C/(2B).
+// A = 0 (the computed value) is the linear case t = −C/(2B); when A's bound eA is not 0 the
+// true A may be a tiny non-zero, whose second root lies near infinity: the bound then adds
+// 2ε·|t| with ε = eA·|C|/(2B²) (no bound when ε > 1/4).
 #pragma once
 
 #include <cmath>

@@ -88,6 +88,21 @@ add_library(raycert_sets STATIC fuzz/raycert/fuzz/planar_sets.cpp fuzz/raycert/f
             fuzz/raycert/fuzz/polyhedral_sets.cpp fuzz/raycert/fuzz/quadric_sets.cpp)
 target_include_directories(raycert_sets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/fuzz>)
 target_link_libraries(raycert_sets PUBLIC raycert)
+# --- raycert_fuzz: the precision fuzzer (campaigns, reports, reproducers) ---------------
+find_package(Threads REQUIRED)
+add_library(raycert_fuzz STATIC fuzz/raycert/fuzz/families.cpp fuzz/raycert/fuzz/campaign.cpp
+            fuzz/raycert/fuzz/report.cpp fuzz/raycert/fuzz/plugin_loader.cpp)
+target_link_libraries(raycert_fuzz PUBLIC raycert_sets raycert::exact Threads::Threads ${CMAKE_DL_LIBS}
+                      PRIVATE nlohmann_json::nlohmann_json)
+# what results.json says about the build
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE RAYCERT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT RAYCERT_COMMIT)
+  set(RAYCERT_COMMIT unknown)
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" raycert_bt)
+set_source_files_properties(fuzz/raycert/fuzz/report.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RAYCERT_COMMIT=\"${RAYCERT_COMMIT}\";RAYCERT_VERSION=\"${PROJECT_VERSION}\";RAYCERT_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";RAYCERT_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${raycert_bt}} -ffp-contract=off\"")
 
 # --- the command, tests, benchmarks ------------------------------------------------------
 if(RAYCERT_BUILD_CLI)

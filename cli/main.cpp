@@ -2,7 +2,13 @@
 //   raycert trace --scene S --rays R --tier fast|robust|certified|exact
 //                 [--mode first|any|all] [--outputs t,point,normal,uv] [--out FILE]
 //   raycert demo [--seed N] [--rays N]
-// Exit codes: 0 success; 2 bad usage or bad input, with the message on stderr.
+//   raycert fuzz [--seed N] [--rays N] [--threads N] [--shard i/N] [--family F]… [--generator G]…
+//                [--tiers fast,robust,certified] [--plugin lib.so] [--out-dir DIR] [--worst K]
+//   raycert replay FILE… [--plugin lib.so] [--regress]
+//   raycert merge FILE… [--out merged.json]
+// Exit codes: 0 success; 1 the run worked and found disagreements (fuzz: certified or the
+// plug-in against exact; replay: different metrics, or a failed regression); 2 bad usage
+// or bad input, with the message on stderr.
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +24,7 @@
 #include <CLI/CLI.hpp>
 
 #include "demo.h"
+#include "fuzz_cmd.h"
 #include "raycert/core/error.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/trace.h"
@@ -137,6 +144,33 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1L, std::numeric_limits<long>::max()));
 
+  raycert::cli::FuzzOptions fz;
+  CLI::App* fuzz_cmd = app.add_subcommand("fuzz", "A precision-fuzzing campaign: every family and generator, each tier against exact");
+  fuzz_cmd->add_option("--seed", fz.seed, "Campaign seed")->capture_default_str();
+  fuzz_cmd->add_option("--rays", fz.rays, "Rays per family and generator")
+      ->capture_default_str()
+      ->check(CLI::Range(1L, std::numeric_limits<long>::max()));
+  fuzz_cmd->add_option("--threads", fz.threads, "Worker threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  fuzz_cmd->add_option("--shard", fz.shard, "This machine's share i/N of the campaign")->capture_default_str();
+  fuzz_cmd->add_option("--family", fz.families, "Only these families (repeatable; default: all)");
+  fuzz_cmd->add_option("--generator", fz.generators, "Only these generators (repeatable; default: all)");
+  fuzz_cmd->add_option("--tiers", fz.tiers, "Our tiers to judge (comma-separated)")->capture_default_str();
+  fuzz_cmd->add_option("--plugin", fz.plugin, "A shared library implementing src/raycert/plugin.h, judged too");
+  fuzz_cmd->add_option("--out-dir", fz.out_dir, "Where results.json, repro.jsonl and summary.md go")->capture_default_str();
+  fuzz_cmd->add_option("--worst", fz.worst, "Reproducers kept per family, generator and subject")->capture_default_str()->check(CLI::NonNegativeNumber);
+  fuzz_cmd->add_flag("--quiet", fz.quiet, "No progress line on stderr");
+
+  raycert::cli::ReplayOptions rp;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "Re-run reproducer files (JSON lines) against exact");
+  replay_cmd->add_option("files", rp.files, "Reproducer files")->required();
+  replay_cmd->add_option("--plugin", rp.plugin, "The plug-in the reproducers name");
+  replay_cmd->add_flag("--regress", rp.regress, "Check the regression contract: certified equals exact, robust within its bound");
+
+  raycert::cli::MergeOptions mg;
+  CLI::App* merge_cmd = app.add_subcommand("merge", "Combine the results.json of shards into one");
+  merge_cmd->add_option("files", mg.files, "results.json files")->required();
+  merge_cmd->add_option("--out", mg.out, "The merged results.json")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -147,6 +181,9 @@ int main(int argc, char** argv) {
   try {
     if (*trace_cmd) return run_trace(trace);
     if (*demo_cmd) return raycert::cli::run_demo(demo);
+    if (*fuzz_cmd) return raycert::cli::run_fuzz(fz);
+    if (*replay_cmd) return raycert::cli::run_replay(rp);
+    if (*merge_cmd) return raycert::cli::run_merge(mg);
   } catch (const raycert::InputError& e) {
     std::cerr << "raycert: " << e.what() << '\n';
     return exit_bad_input;

@@ -645,6 +645,8 @@ detail::SideSet<TBound> side_set_r(const Ray& r) {
   }
   const double a = A.value(), b = B.value(), c = C.value();
   S s;
+  // outside robust's range (a square overflowed): no bound, so no hit, as every robust tier
+  if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) return s;
   if (a == 0 && b == 0) {
     s.kind = c < 0 ? S::all : (c > 0 ? S::none : S::on_surface);
     return s;

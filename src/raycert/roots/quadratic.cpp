@@ -22,6 +22,9 @@ QuadraticRoots solve(double A, double B, double C, double eA, double eB, double 
   // Scale all three by one power of two so the largest is near 1: the roots do not change,
   // B² and A·C neither overflow nor underflow; a coefficient pushed into the subnormal
   // range is rounded there, which its bound absorbs (2^-1074).
+  if (!std::isfinite(A) || !std::isfinite(B) || !std::isfinite(C) || !std::isfinite(eA) || !std::isfinite(eB) ||
+      !std::isfinite(eC))
+    return r;  // no bound: no roots reported
   const double m = std::max({std::abs(A), std::abs(B), std::abs(C)});
   if (!(m > 0) || !std::isfinite(m)) {
     if (m == 0) r.linear = true;
@@ -64,6 +67,7 @@ QuadraticRoots solve(double A, double B, double C, double eA, double eB, double 
 QuadraticRoots solve_with_discriminant(double A, double B, double C, double D, double eA, double eB, double eC,
                                        double eD) {
   QuadraticRoots r;
+  if (!std::isfinite(D) || !std::isfinite(eD)) return r;  // no bound: no roots reported
   if (A == 0) return solve(A, B, C, eA, eB, eC);
   if (D + eD < 0) return r;  // decided: no real root
   const double aA = std::abs(A);

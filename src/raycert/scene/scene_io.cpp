@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <istream>
 #include <iterator>
@@ -1026,6 +1027,89 @@ void EventsWriter::write(std::string_view ray, long k, double t, std::string_vie
   row_ += kind;
   row_ += '\n';
   out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));
+}
+
+// --- object writer ---------------------------------------------------------------------
+
+std::string hexfloat(double x) {
+  if (std::isnan(x)) return "\"nan\"";
+  if (std::isinf(x)) return x > 0 ? "\"inf\"" : "\"-inf\"";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "\"%a\"", x);
+  return buf;
+}
+
+namespace {
+std::string vec_json(const Vec3d& v) { return "[" + hexfloat(v.x) + ", " + hexfloat(v.y) + ", " + hexfloat(v.z) + "]"; }
+std::string list_json(const std::vector<Vec3d>& vs) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < vs.size(); ++i) s += (i ? ", " : "") + vec_json(vs[i]);
+  return s + "]";
+}
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+}  // namespace
+
+std::string object_json(const Object& o) {
+  std::string s = "{\"id\": " + quoted(o.id) + ", \"type\": \"" + shape_type_name(o.shape) + "\"";
+  std::visit(
+      [&](const auto& sh) {
+        using S = std::decay_t<decltype(sh)>;
+        if constexpr (std::is_same_v<S, Plane>) {
+          s += ", \"normal\": " + vec_json(sh.normal) + ", \"d\": " + hexfloat(sh.d);
+          if (sh.frame)
+            s += ", \"origin\": " + vec_json(sh.frame->origin) + ", \"u\": " + vec_json(sh.frame->u) +
+                 ", \"v\": " + vec_json(sh.frame->v);
+        } else if constexpr (std::is_same_v<S, Triangle>) {
+          s += ", \"vertices\": " + list_json({sh.v0, sh.v1, sh.v2});
+        } else if constexpr (std::is_same_v<S, Parallelogram>) {
+          s += ", \"origin\": " + vec_json(sh.v0) + ", \"u\": " + vec_json(sh.e1) + ", \"v\": " + vec_json(sh.e2);
+        } else if constexpr (std::is_same_v<S, ParallelPlanes>) {
+          s += ", \"normal\": " + vec_json(sh.normal) + ", \"d\": [";
+          for (std::size_t i = 0; i < sh.d.size(); ++i) s += (i ? ", " : "") + hexfloat(sh.d[i]);
+          s += "]";
+        } else if constexpr (std::is_same_v<S, ConvexPolyhedron>) {
+          s += ", \"planes\": [";
+          for (std::size_t i = 0; i < sh.planes.size(); ++i) {
+            const HalfSpace& h = sh.planes[i];
+            s += std::string(i ? ", " : "") + "[" + hexfloat(h.n.x) + ", " + hexfloat(h.n.y) + ", " + hexfloat(h.n.z) +
+                 ", " + hexfloat(h.d) + "]";
+          }
+          s += "]";
+        } else if constexpr (std::is_same_v<S, Box>) {
+          s += ", \"min\": " + vec_json(sh.min) + ", \"max\": " + vec_json(sh.max);
+        } else if constexpr (std::is_same_v<S, Polygon>) {
+          s += ", \"vertices\": " + list_json(sh.vertices);
+        } else if constexpr (std::is_same_v<S, Mesh>) {
+          s += ", \"vertices\": " + list_json(sh.vertices) + ", \"triangles\": [";
+          for (std::size_t i = 0; i < sh.indices.size(); ++i)
+            s += std::string(i ? ", " : "") + "[" + std::to_string(sh.indices[i][0]) + ", " +
+                 std::to_string(sh.indices[i][1]) + ", " + std::to_string(sh.indices[i][2]) + "]";
+          s += "]";
+        } else if constexpr (std::is_same_v<S, Quadric>) {
+          s += ", \"q\": [";
+          for (int i = 0; i < 16; ++i) s += (i ? ", " : "") + hexfloat(sh.at(i / 4, i % 4));
+          s += "]";
+        } else if constexpr (std::is_same_v<S, Sphere>) {
+          s += ", \"center\": " + vec_json(sh.center) + ", \"radius\": " + hexfloat(sh.radius) +
+               ", \"pole\": " + vec_json(sh.pole) + ", \"equator\": " + vec_json(sh.equator);
+        } else if constexpr (std::is_same_v<S, Cylinder> || std::is_same_v<S, Cone>) {
+          s += ", \"zmin\": " + hexfloat(sh.zmin) + ", \"zmax\": " + hexfloat(sh.zmax);
+        }
+      },
+      o.shape);
+  if (o.transform) {
+    s += ", \"transform\": [";
+    for (int i = 0; i < 16; ++i) s += (i ? ", " : "") + hexfloat(o.transform->m[std::size_t(i)]);
+    s += "]";
+  }
+  return s + "}";
 }
 
 }  // namespace raycert

@@ -32,6 +32,14 @@ namespace raycert {
 using ShapeCheck = std::function<void(const Shape&, const std::string& path)>;
 [[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck& check = {});
 
+// One object as the scene file writes it (id, type, parameters, transform), every number
+// a C99 hexfloat string ("0x1.8p+1", "inf", "-0x0p+0") so that it reads back to the same
+// double: reproducer files embed it (a scene {"raycert_scene": 1, "objects": [it]} reads
+// back to the same object).
+[[nodiscard]] std::string object_json(const Object& o);
+// A double as such a string.
+[[nodiscard]] std::string hexfloat(double x);
+
 // --- rays ------------------------------------------------------------------------------
 struct RayRow {
   std::string id;

@@ -1,0 +1,201 @@
+// raycert fuzz: a campaign over every family and generator (fuzz/raycert/fuzz/campaign.h),
+// results.json, reproducers and the Markdown summary; replay and merge.
+#include "fuzz_cmd.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <gmpxx.h>
+
+#include "raycert/core/error.h"
+#include "raycert/fuzz/families.h"
+#include "raycert/fuzz/plugin_loader.h"
+#include "raycert/fuzz/report.h"
+
+namespace raycert::cli {
+namespace {
+
+using fuzz::RayClass;
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string w;
+  while (std::getline(ss, w, ','))
+    if (!w.empty()) out.push_back(w);
+  return out;
+}
+
+// A subject that promises exact classification: certified, or a user's plug-in (whose
+// disagreements are what the user came for).
+bool judged_strictly(const std::string& subject) { return subject != "fast" && subject != "robust"; }
+
+std::uint64_t disagreements(const fuzz::RunStats& s) {
+  std::uint64_t n = 0;
+  for (RayClass c : {RayClass::false_hit, RayClass::false_miss, RayClass::wrong_root_count, RayClass::wrong_first_root,
+                     RayClass::nan_inf, RayClass::error})
+    n += s.classes[std::size_t(c)];
+  return n + (s.classes[std::size_t(RayClass::degenerate)] - s.degenerate_agree);
+}
+
+std::ofstream open_out(const std::filesystem::path& p) {
+  std::ofstream f(p, std::ios::binary | std::ios::trunc);
+  if (!f) throw InputError(p.string(), "cannot write");
+  return f;
+}
+
+std::ifstream open_in(const std::string& p) {
+  std::ifstream f(p, std::ios::binary);
+  if (!f) throw InputError(p, "cannot open");
+  return f;
+}
+
+}  // namespace
+
+int run_fuzz(const FuzzOptions& opt) {
+  fuzz::Options o;
+  o.seed = opt.seed;
+  o.rays = opt.rays;
+  o.threads = opt.threads;
+  o.worst = opt.worst;
+  o.progress = !opt.quiet;
+  if (std::sscanf(opt.shard.c_str(), "%d/%d", &o.shard, &o.shards) != 2 || o.shards < 1 || o.shard < 0 ||
+      o.shard >= o.shards)
+    throw InputError("--shard", "expected i/N with 0 ≤ i < N, got '" + opt.shard + "'");
+  // families and generators by name, checked against the catalogue
+  for (const std::string& f : opt.families) {
+    bool known = false;
+    for (const auto& fam : sets::families()) known = known || fam.name == f;
+    if (!known) {
+      std::string names;
+      for (const auto& fam : sets::families()) names += (names.empty() ? "" : ", ") + fam.name;
+      throw InputError("--family", "unknown family '" + f + "' (" + names + ")");
+    }
+  }
+  for (const std::string& g : opt.generators) {
+    bool known = false;
+    for (const auto& fam : sets::families())
+      for (const auto& gen : fam.generators) known = known || gen.name == g;
+    if (!known) throw InputError("--generator", "unknown generator '" + g + "'");
+  }
+  o.families = opt.families;
+  o.generators = opt.generators;
+  std::vector<fuzz::Subject> subjects;
+  for (const std::string& t : split(opt.tiers)) {
+    const Tier tier = parse_tier(t);
+    if (tier == Tier::exact) throw InputError("--tiers", "exact is the reference, not a subject");
+    subjects.push_back(fuzz::tier_subject(tier));
+  }
+  if (!opt.plugin.empty()) subjects.push_back(fuzz::load_plugin(opt.plugin));
+  if (subjects.empty()) throw InputError("--tiers", "nothing to judge");
+
+  const fuzz::Results r = fuzz::run_campaign(o, subjects);
+
+  std::filesystem::create_directories(opt.out_dir);
+  const std::filesystem::path dir(opt.out_dir);
+  {
+    auto f = open_out(dir / "results.json");
+    fuzz::write_results_json(r, f);
+  }
+  {
+    auto f = open_out(dir / "repro.jsonl");
+    fuzz::write_reproducers(r, f);
+  }
+  std::ostringstream md;
+  fuzz::write_summary(r, md);
+  {
+    auto f = open_out(dir / "summary.md");
+    f << md.str();
+  }
+  std::cout << md.str();
+  std::uint64_t bad = 0;
+  for (const auto& s : r.runs)
+    if (judged_strictly(s.subject)) bad += disagreements(s);
+  std::cout << "\nwrote " << (dir / "results.json").string() << ", " << (dir / "repro.jsonl").string() << " ("
+            << r.worst.size() << " worst rays), " << (dir / "summary.md").string() << "\n";
+  std::cout << "disagreements of certified" << (opt.plugin.empty() ? "" : " and the plug-in") << " with exact: " << bad
+            << "\n";
+  return bad == 0 ? 0 : 1;
+}
+
+int run_replay(const ReplayOptions& opt) {
+  std::optional<fuzz::Subject> plugin;
+  if (!opt.plugin.empty()) plugin = fuzz::load_plugin(opt.plugin);
+  long differ = 0, failed = 0, n = 0;
+  for (const std::string& file : opt.files) {
+    auto in = open_in(file);
+    for (const fuzz::Reproducer& rep : fuzz::read_reproducers(in, file)) {
+      ++n;
+      const std::string where = file + ":" + std::to_string(rep.line);
+      if (opt.regress) {
+        // the regression contract, recomputed against exact: certified agrees exactly,
+        // robust's t lies within its bound
+        const fuzz::Answer c = fuzz::ask(fuzz::tier_subject(Tier::certified), rep.object, rep.ray, nullptr);
+        const fuzz::RayVerdict v = fuzz::judge(rep.object, rep.ray, c);
+        const bool ok_c = (v.cls == RayClass::agree && (!v.both_hit || v.t_ulp == 0)) ||
+                          (v.cls == RayClass::degenerate && v.degenerate_agree && (!v.both_hit || v.t_ulp == 0)) ||
+                          v.cls == RayClass::rejected;
+        // robust promises a bound on t where it found the same root (not the classification,
+        // and not on transformed objects: docs/guarantees.md)
+        bool ok_r = true;
+        if (v.cls == RayClass::agree && !rep.object.transform) {
+          const fuzz::RayVerdict vr =
+              fuzz::judge(rep.object, rep.ray, fuzz::ask(fuzz::tier_subject(Tier::robust), rep.object, rep.ray, nullptr));
+          const auto rb = intersect(rep.object, rep.ray, Query{}, Tier::robust);
+          const auto ex = intersect(rep.object, rep.ray, Query{}, Tier::exact);
+          if (vr.cls == RayClass::agree && rb && ex) {
+            // |t − t*| ≤ t_err, with exact's rounded t within one ulp of t*
+            const double ulp = std::nextafter(std::abs(ex->t), INFINITY) - std::abs(ex->t);
+            ok_r = abs(mpq_class(rb->t) - mpq_class(ex->t)) <= mpq_class(rb->t_err) + mpq_class(ulp);
+          }
+        }
+        std::cout << where << ": " << rep.family << " " << rep.generator << ": certified " << fuzz::class_name(v.cls)
+                  << " (t " << v.t_ulp << " ulp)" << (ok_r ? "" : ", robust outside its bound")
+                  << (ok_c && ok_r ? "" : "  FAILED") << "\n";
+        failed += !(ok_c && ok_r);
+        continue;
+      }
+      fuzz::Subject s;
+      if (plugin && rep.subject == plugin->name) s = *plugin;
+      else if (rep.subject == "fast" || rep.subject == "robust" || rep.subject == "certified")
+        s = fuzz::tier_subject(parse_tier(rep.subject));
+      else
+        throw InputError(where + ": subject", "'" + rep.subject + "' is not a tier; give its --plugin");
+      if (!s.tier && s.supports && !s.supports(rep.object)) throw InputError(where, "the plug-in does not support this shape");
+      const fuzz::RayVerdict v = fuzz::judge(rep.object, rep.ray, fuzz::ask(s, rep.object, rep.ray, nullptr));
+      const bool same = v.cls == rep.cls && v.t_ulp == rep.t_ulp && v.point_ulp == rep.point_ulp;
+      differ += !same;
+      std::cout << where << ": " << rep.family << " " << rep.generator << " " << rep.subject << ": "
+                << fuzz::class_name(v.cls) << ", t " << v.t_ulp << " ulp, point " << v.point_ulp << " ulp"
+                << (same ? "" : std::string("  DIFFERS from the recorded ") + fuzz::class_name(rep.cls) + ", t " +
+                                    std::to_string(rep.t_ulp) + " ulp, point " + std::to_string(rep.point_ulp) + " ulp")
+                << "\n";
+    }
+  }
+  if (opt.regress) {
+    std::cout << n << " reproducers, " << failed << " failed\n";
+    return failed == 0 ? 0 : 1;
+  }
+  std::cout << n << " reproducers, " << differ << " with different metrics\n";
+  return differ == 0 ? 0 : 1;
+}
+
+int run_merge(const MergeOptions& opt) {
+  std::vector<fuzz::Results> parts;
+  for (const std::string& f : opt.files) {
+    auto in = open_in(f);
+    parts.push_back(fuzz::read_results_json(in, f));
+  }
+  const fuzz::Results m = fuzz::merge(parts);
+  {
+    auto f = open_out(opt.out);
+    fuzz::write_results_json(m, f);
+  }
+  fuzz::write_summary(m, std::cout);
+  return 0;
+}
+
+}  // namespace raycert::cli

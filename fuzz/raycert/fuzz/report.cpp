@@ -1,0 +1,268 @@
+#include "raycert/fuzz/report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <istream>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "raycert/core/error.h"
+#include "raycert/scene/scene_io.h"
+
+#ifndef RAYCERT_COMMIT
+#define RAYCERT_COMMIT "unknown"
+#endif
+#ifndef RAYCERT_COMPILER
+#define RAYCERT_COMPILER "unknown"
+#endif
+#ifndef RAYCERT_FLAGS
+#define RAYCERT_FLAGS ""
+#endif
+#ifndef RAYCERT_VERSION
+#define RAYCERT_VERSION "0"
+#endif
+
+namespace raycert::fuzz {
+namespace {
+
+using nlohmann::json;
+
+template <class H>
+json histogram_json(const H& h) {
+  json bins = json::array();
+  for (int b = 0; b < H::bins; ++b)
+    if (h.count[std::size_t(b)]) bins.push_back({b, h.count[std::size_t(b)]});
+  return {{"n", h.n}, {"max", h.max}, {"p50", h.percentile(0.5)}, {"p99", h.percentile(0.99)},
+          {"p99.9", h.percentile(0.999)}, {"bins", bins}};
+}
+
+[[noreturn]] void bad(const std::string& file, const std::string& field, const std::string& msg) {
+  throw InputError(file + ": " + field, msg);
+}
+
+template <class H>
+H histogram_from(const json& j, const std::string& file, const std::string& field) {
+  H h;
+  if (!j.is_object() || !j.contains("bins") || !j.contains("n") || !j.contains("max")) bad(file, field, "expected a histogram");
+  for (const auto& b : j.at("bins")) {
+    if (!b.is_array() || b.size() != 2) bad(file, field + ".bins", "expected [bin, count] pairs");
+    const int bin = b[0].get<int>();
+    if (bin < 0 || bin >= H::bins) bad(file, field + ".bins", "bin " + std::to_string(bin) + " out of range");
+    h.count[std::size_t(bin)] = b[1].get<std::uint64_t>();
+  }
+  h.n = j.at("n").get<std::uint64_t>();
+  h.max = j.at("max").get<decltype(h.max)>();
+  return h;
+}
+
+std::string key_of(const RunStats& r) { return r.family + "\x1f" + r.subject + "\x1f" + r.generator; }
+
+double read_hex(const json& j, const std::string& file, const std::string& field) {
+  if (j.is_number()) return j.get<double>();
+  if (!j.is_string()) bad(file, field, "expected a number (a hexfloat string)");
+  const std::string s = j.get<std::string>();
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0') bad(file, field, "not a number '" + s + "'");
+  return v;
+}
+
+}  // namespace
+
+BuildInfo build_info() { return {RAYCERT_VERSION, RAYCERT_COMMIT, RAYCERT_COMPILER, RAYCERT_FLAGS}; }
+
+void write_results_json(const Results& r, std::ostream& out) {
+  const BuildInfo b = build_info();
+  json j;
+  j["raycert_fuzz"] = 1;
+  j["version"] = b.version;
+  j["commit"] = b.commit;
+  j["compiler"] = b.compiler;
+  j["flags"] = b.flags;
+  j["seed"] = r.options.seed;
+  j["rays_per_generator"] = r.options.rays;
+  j["shard"] = std::to_string(r.options.shard) + "/" + std::to_string(r.options.shards);
+  json counts;
+  std::array<std::uint64_t, class_count> total{};
+  for (const RunStats& s : r.runs)
+    for (int c = 0; c < class_count; ++c) total[std::size_t(c)] += s.classes[std::size_t(c)];
+  for (int c = 0; c < class_count; ++c) counts[class_name(RayClass(c))] = total[std::size_t(c)];
+  j["counts"] = counts;
+  json runs = json::array();
+  for (const RunStats& s : r.runs) {
+    json cl;
+    for (int c = 0; c < class_count; ++c) cl[class_name(RayClass(c))] = s.classes[std::size_t(c)];
+    runs.push_back({{"family", s.family},
+                    {"subject", s.subject},
+                    {"generator", s.generator},
+                    {"rays", s.rays},
+                    {"classes", cl},
+                    {"degenerate_agree", s.degenerate_agree},
+                    {"fallbacks", s.fallbacks},
+                    {"seconds", s.seconds},
+                    {"t_ulp", histogram_json(s.t_ulp)},
+                    {"point_ulp", histogram_json(s.point_ulp)},
+                    {"normal_angle", histogram_json(s.normal_angle)},
+                    {"uv_error", histogram_json(s.uv_error)}});
+  }
+  j["runs"] = runs;
+  out << j.dump(1) << "\n";
+}
+
+Results read_results_json(std::istream& in, const std::string& file) {
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    bad(file, "(file)", std::string("not JSON: ") + e.what());
+  }
+  if (!j.is_object() || !j.contains("raycert_fuzz")) bad(file, "raycert_fuzz", "missing: not a raycert fuzz results file?");
+  if (j.at("raycert_fuzz") != 1) bad(file, "raycert_fuzz", "unsupported version");
+  Results r;
+  try {
+    r.options.seed = j.at("seed").get<std::uint64_t>();
+    r.options.rays = j.at("rays_per_generator").get<long>();
+    const std::string shard = j.at("shard").get<std::string>();
+    std::sscanf(shard.c_str(), "%d/%d", &r.options.shard, &r.options.shards);
+    const auto& runs = j.at("runs");
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const json& x = runs[i];
+      const std::string f = "runs[" + std::to_string(i) + "]";
+      RunStats s;
+      s.family = x.at("family").get<std::string>();
+      s.subject = x.at("subject").get<std::string>();
+      s.generator = x.at("generator").get<std::string>();
+      s.rays = x.at("rays").get<std::uint64_t>();
+      for (int c = 0; c < class_count; ++c) s.classes[std::size_t(c)] = x.at("classes").at(class_name(RayClass(c))).get<std::uint64_t>();
+      s.degenerate_agree = x.at("degenerate_agree").get<std::uint64_t>();
+      s.fallbacks = x.at("fallbacks").get<std::uint64_t>();
+      s.seconds = x.at("seconds").get<double>();
+      s.t_ulp = histogram_from<UlpHistogram>(x.at("t_ulp"), file, f + ".t_ulp");
+      s.point_ulp = histogram_from<UlpHistogram>(x.at("point_ulp"), file, f + ".point_ulp");
+      s.normal_angle = histogram_from<LogHistogram>(x.at("normal_angle"), file, f + ".normal_angle");
+      s.uv_error = histogram_from<LogHistogram>(x.at("uv_error"), file, f + ".uv_error");
+      r.runs.push_back(s);
+    }
+  } catch (const json::exception& e) {
+    bad(file, "(field)", std::string("malformed: ") + e.what());
+  }
+  return r;
+}
+
+Results merge(const std::vector<Results>& parts) {
+  Results out;
+  if (parts.empty()) return out;
+  out.options = parts.front().options;
+  out.options.shard = 0;
+  out.options.shards = 1;
+  std::map<std::string, std::size_t> index;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    const Results& r = parts[p];
+    if (r.options.seed != out.options.seed || r.options.rays != out.options.rays)
+      throw InputError("part " + std::to_string(p + 1), "seed or rays per generator differ from the first part's");
+    for (const RunStats& s : r.runs) {
+      const auto [it, fresh] = index.emplace(key_of(s), out.runs.size());
+      if (fresh) out.runs.push_back(s);
+      else out.runs[it->second].merge(s);
+    }
+  }
+  return out;
+}
+
+void write_summary(const Results& r, std::ostream& out) {
+  char line[512];
+  out << "# raycert fuzz — seed " << r.options.seed << ", " << r.options.rays << " rays per family and generator";
+  if (r.options.shards > 1) out << ", shard " << r.options.shard << "/" << r.options.shards;
+  out << "\n\nEach ray is judged against `exact`. `degenerate`: exactly on an edge, vertex or tangent, or lying in the "
+         "surface (in brackets: how many of them the subject classified as exact did). ulp: distance of `t` from "
+         "exact's correctly rounded `t` where both hit.\n\n";
+  out << "| family | generator | subject | rays | agree | false hit | false miss | wrong roots | wrong first | nan/inf | "
+         "error | degenerate | rejected | p50 ulp | p99 ulp | p99.9 ulp | max ulp | max point ulp | max normal angle | "
+         "fallbacks | ns/ray |\n";
+  out << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const RunStats& s : r.runs) {
+    auto c = [&](RayClass k) { return (unsigned long long)s.classes[std::size_t(k)]; };
+    const double judged = double(s.rays - s.classes[std::size_t(RayClass::rejected)]);
+    std::snprintf(line, sizeof line,
+                  "| %s | %s | %s | %llu | %llu | %llu | %llu | %llu | %llu | %llu | %llu | %llu (%llu) | %llu | %llu | "
+                  "%llu | %llu | %llu | %llu | %.2g | %s | %.0f |\n",
+                  s.family.c_str(), s.generator.c_str(), s.subject.c_str(), (unsigned long long)s.rays, c(RayClass::agree),
+                  c(RayClass::false_hit), c(RayClass::false_miss), c(RayClass::wrong_root_count),
+                  c(RayClass::wrong_first_root), c(RayClass::nan_inf), c(RayClass::error), c(RayClass::degenerate),
+                  (unsigned long long)s.degenerate_agree, c(RayClass::rejected),
+                  (unsigned long long)s.t_ulp.percentile(0.5), (unsigned long long)s.t_ulp.percentile(0.99),
+                  (unsigned long long)s.t_ulp.percentile(0.999), (unsigned long long)s.t_ulp.max,
+                  (unsigned long long)s.point_ulp.max, s.normal_angle.max,
+                  s.subject == "certified" ? std::to_string(s.fallbacks).c_str() : "",
+                  judged > 0 ? 1e9 * s.seconds / judged : 0.0);
+    out << line;
+  }
+}
+
+void write_reproducers(const Results& r, std::ostream& out) {
+  for (const Worst& w : r.worst) {
+    json j;
+    j["family"] = w.family;
+    j["generator"] = w.generator;
+    j["subject"] = w.subject;
+    j["class"] = class_name(w.verdict.cls);
+    j["t_ulp"] = w.verdict.t_ulp;
+    j["point_ulp"] = w.verdict.point_ulp;
+    std::string ray = "{\"origin\": [" + hexfloat(w.ray.origin.x) + ", " + hexfloat(w.ray.origin.y) + ", " +
+                      hexfloat(w.ray.origin.z) + "], \"dir\": [" + hexfloat(w.ray.dir.x) + ", " + hexfloat(w.ray.dir.y) +
+                      ", " + hexfloat(w.ray.dir.z) + "], \"tmin\": " + hexfloat(w.ray.tmin) +
+                      ", \"tmax\": " + hexfloat(w.ray.tmax) + "}";
+    std::string s = j.dump();
+    s.pop_back();  // the closing brace: the object and the ray follow, as written by scene_io
+    out << s << ", \"object\": " << object_json(w.object) << ", \"ray\": " << ray << "}\n";
+  }
+}
+
+std::vector<Reproducer> read_reproducers(std::istream& in, const std::string& file) {
+  std::vector<Reproducer> out;
+  std::string text;
+  long line_no = 0;
+  while (std::getline(in, text)) {
+    ++line_no;
+    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = file + ":" + std::to_string(line_no);
+    json j;
+    try {
+      j = json::parse(text);
+    } catch (const json::exception& e) {
+      throw InputError(where, std::string("not a JSON line: ") + e.what());
+    }
+    Reproducer r;
+    r.line = line_no;
+    try {
+      r.family = j.value("family", "");
+      r.generator = j.value("generator", "");
+      r.subject = j.at("subject").get<std::string>();
+      const auto cls = parse_class(j.at("class").get<std::string>());
+      if (!cls) throw InputError(where + ": class", "unknown class '" + j.at("class").get<std::string>() + "'");
+      r.cls = *cls;
+      r.t_ulp = j.value("t_ulp", std::uint64_t(0));
+      r.point_ulp = j.value("point_ulp", std::uint64_t(0));
+      const json& ray = j.at("ray");
+      for (int i = 0; i < 3; ++i) {
+        r.ray.origin[i] = read_hex(ray.at("origin").at(std::size_t(i)), where, "ray.origin[" + std::to_string(i) + "]");
+        r.ray.dir[i] = read_hex(ray.at("dir").at(std::size_t(i)), where, "ray.dir[" + std::to_string(i) + "]");
+      }
+      r.ray.tmin = read_hex(ray.at("tmin"), where, "ray.tmin");
+      r.ray.tmax = read_hex(ray.at("tmax"), where, "ray.tmax");
+      // the object through the scene reader: every check a scene file gets
+      std::istringstream scene("{\"raycert_scene\": 1, \"objects\": [" + j.at("object").dump() + "]}");
+      r.object = read_scene(scene, where + " object").objects.at(0);
+    } catch (const json::exception& e) {
+      throw InputError(where, std::string("malformed reproducer: ") + e.what());
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace raycert::fuzz

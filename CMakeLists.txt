@@ -107,6 +107,8 @@ set_source_files_properties(fuzz/raycert/fuzz/report.cpp PROPERTIES COMPILE_DEFI
 # --- the command, tests, benchmarks ------------------------------------------------------
 if(RAYCERT_BUILD_CLI)
   add_subdirectory(cli)
+  enable_language(C)
+  add_subdirectory(examples/naive_plugin)
 endif()
 if(RAYCERT_BUILD_TESTS)
   enable_testing()

@@ -1,1 +1,15 @@
 raycert_test(test_fuzz_sets SOURCES polyhedral_sets_test.cpp LIBS raycert::exact raycert_sets)
+raycert_test(test_fuzz_campaign SOURCES campaign_test.cpp LIBS raycert_fuzz)
+target_compile_definitions(test_fuzz_campaign PRIVATE RAYCERT_NAIVE_PLUGIN="$<TARGET_FILE:raycert_naive_plugin>")
+add_dependencies(test_fuzz_campaign raycert_naive_plugin)
+
+# raycert fuzz end to end: a short campaign, a shard-and-merge, a replay of its reproducers
+add_test(NAME fuzz_command COMMAND ${CMAKE_COMMAND} -DRAYCERT=$<TARGET_FILE:raycert_cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_command
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_command.cmake)
+# Every reproducer file dropped into tests/regress/ is a regression test: certified equals
+# exact and robust keeps its bound, recomputed when the test runs.
+file(GLOB regress_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/regress/*.jsonl)
+foreach(f IN LISTS regress_files)
+  get_filename_component(n ${f} NAME_WE)
+  add_test(NAME regress_${n} COMMAND raycert_cli replay --regress ${f})
+endforeach()

@@ -276,7 +276,7 @@ Results run_campaign(const Options& opt, const std::vector<Subject>& subjects) {
         for (std::size_t i = 0; i < os.items.size(); ++i) {
           const auto& item = os.items[i];
           const Object& obj = os.objects[item.object];
-          if (refs[i].valid && !sub.tier && sub.supports && !sub.supports(obj)) continue;
+          if (!sub.tier && sub.supports && !sub.supports(obj)) continue;
           if (refs[i].valid) ask_events(sub, obj, item.ray, answers[i]);
           const RayVerdict v = judge_against(refs[i], answers[i]);
           ++rs.rays;

@@ -91,9 +91,10 @@ target_link_libraries(raycert_sets PUBLIC raycert)
 # --- raycert_fuzz: the precision fuzzer (campaigns, reports, reproducers) ---------------
 find_package(Threads REQUIRED)
 add_library(raycert_fuzz STATIC fuzz/raycert/fuzz/families.cpp fuzz/raycert/fuzz/campaign.cpp
-            fuzz/raycert/fuzz/report.cpp fuzz/raycert/fuzz/plugin_loader.cpp)
+            fuzz/raycert/fuzz/report.cpp fuzz/raycert/fuzz/plugin_loader.cpp fuzz/raycert/fuzz/plot.cpp)
+find_package(PNG REQUIRED)
 target_link_libraries(raycert_fuzz PUBLIC raycert_sets raycert::exact Threads::Threads ${CMAKE_DL_LIBS}
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
 # what results.json says about the build
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE RAYCERT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -12,6 +12,7 @@
 
 #include "raycert/core/error.h"
 #include "raycert/fuzz/families.h"
+#include "raycert/fuzz/plot.h"
 #include "raycert/fuzz/plugin_loader.h"
 #include "raycert/fuzz/report.h"
 
@@ -110,12 +111,14 @@ int run_fuzz(const FuzzOptions& opt) {
     auto f = open_out(dir / "summary.md");
     f << md.str();
   }
+  const auto pngs = fuzz::write_histogram_pngs(r, dir);
   std::cout << md.str();
   std::uint64_t bad = 0;
   for (const auto& s : r.runs)
     if (judged_strictly(s.subject)) bad += disagreements(s);
   std::cout << "\nwrote " << (dir / "results.json").string() << ", " << (dir / "repro.jsonl").string() << " ("
-            << r.worst.size() << " worst rays), " << (dir / "summary.md").string() << "\n";
+            << r.worst.size() << " worst rays), " << (dir / "summary.md").string() << " and " << pngs.size()
+            << " histogram pictures (t's ulp error per subject: fast red, robust orange, certified green, plug-in blue)\n";
   std::cout << "disagreements of certified" << (opt.plugin.empty() ? "" : " and the plug-in") << " with exact: " << bad
             << "\n";
   return bad == 0 ? 0 : 1;

@@ -6,7 +6,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev
   libeigen3-dev libboost-dev
   libgtest-dev googletest libbenchmark-dev
-  nlohmann-json3-dev libcli11-dev libfmt-dev
+  nlohmann-json3-dev libcli11-dev libfmt-dev libpng-dev
 )
 missing=()
 for p in "${packages[@]}"; do

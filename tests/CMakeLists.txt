@@ -15,3 +15,5 @@ set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
 
 # The README's main command runs clean: certified never disagrees with exact.
 add_test(NAME demo_runs COMMAND raycert_cli demo --rays 2000)
+# The README's main command on every family (fewer rays): certified never disagrees.
+add_test(NAME fuzz_default_runs COMMAND raycert_cli fuzz --rays 96 --quiet --out-dir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_default)

@@ -36,6 +36,18 @@ bool sphere_clear_miss(const Sphere& s, const Ray& r) {
   return std::isfinite(lo) && std::isfinite(hi) && lo * (1 - 8 * u) > hi * (1 + 8 * u);
 }
 
+// The same for the unit cylinder's side: the ray's line passes farther than 1 from the z
+// axis, (x0·y1 − y0·x1)² > x1² + y1², the cross product within 2u(1 + u)(|x0y1| + |y0x1|)
+// (+ 2^-1070 for underflow). False: not decided here (also for a line parallel to the axis).
+bool cylinder_clear_miss(const Ray& r) {
+  const double a = r.origin.x * r.dir.y, b = r.origin.y * r.dir.x;
+  const double w = a - b;
+  const double ew = 2 * u * (1 + u) * (std::abs(a) + std::abs(b)) * (1 + 4 * u) + 0x1p-1070;
+  const double lo = std::abs(w) - ew;
+  const double hi = (r.dir.x * r.dir.x + r.dir.y * r.dir.y) * (1 + 4 * u);
+  return lo > 0 && std::isfinite(lo) && std::isfinite(hi) && hi > 0 && lo * lo * (1 - 4 * u) > hi;
+}
+
 // The first root in [tmin, tmax], conservatively against tmin (t − err ≥ tmin) as every
 // robust tier; returns the index or −1.
 int first_root(const roots::QuadraticRoots& rr, const Ray& r) {
@@ -585,6 +597,8 @@ Filtered capped_filter(const S& s, const R& r, Query q) {
   if (!detail::ray_in_range(r) || !in_certified_range(std::isinf(s.zmin) ? 0 : s.zmin) ||
       !in_certified_range(std::isinf(s.zmax) ? 0 : s.zmax))
     return f;
+  if constexpr (std::is_same_v<S, Cylinder> && std::is_same_v<R, Ray>)
+    if (cylinder_clear_miss(r)) return {Verdict::miss, {}};  // a miss costs less than a hit
   const auto ev = certified_events(s, r, nullptr);
   if (!ev) return f;
   if (ev->empty()) return {Verdict::miss, {}};
@@ -738,6 +752,8 @@ bool robust_keep(const detail::CEvent<TBound>& e, const Ray& r) {
 
 template <class S>
 std::optional<Hit> capped_intersect(const S& s, const Ray& r, Query q) {
+  if constexpr (std::is_same_v<S, Cylinder>)
+    if (cylinder_clear_miss(r)) return std::nullopt;
   for (const auto& e : robust_events(s, r, nullptr))
     if (robust_keep(e, r)) return robust_event_hit(s, r, q, e);
   return std::nullopt;

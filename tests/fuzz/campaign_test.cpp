@@ -52,6 +52,7 @@ void expect_same(const Results& a, const Results& b) {
     EXPECT_EQ(x.t_ulp.count, y.t_ulp.count) << what;
     EXPECT_EQ(x.t_ulp.max, y.t_ulp.max) << what;
     EXPECT_EQ(x.point_ulp.count, y.point_ulp.count) << what;
+    EXPECT_EQ(x.point_distance.count, y.point_distance.count) << what;
     EXPECT_EQ(x.normal_angle.count, y.normal_angle.count) << what;
     EXPECT_EQ(x.uv_error.count, y.uv_error.count) << what;
   }

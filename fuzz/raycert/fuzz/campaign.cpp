@@ -8,6 +8,8 @@
 #include <mutex>
 #include <thread>
 
+#include <gmpxx.h>
+
 #include "raycert/core/error.h"
 #include "raycert/core/ulp.h"
 #include "raycert/fuzz/families.h"
@@ -84,6 +86,11 @@ RayVerdict judge_against(const Reference& ref, const Answer& a) {
     v.t_ulp = ulp_distance(h->t, e->t);
     if ((h->has & out::point) && (e->has & out::point))
       for (int i = 0; i < 3; ++i) v.point_ulp = std::max(v.point_ulp, ulp_distance(h->point[i], e->point[i]));
+    if ((h->has & out::point) && (e->has & out::point) && (e->has & out::normal) && finite(h->point)) {
+      mpq_class d = 0;
+      for (int i = 0; i < 3; ++i) d += (mpq_class(h->point[i]) - mpq_class(e->point[i])) * mpq_class(e->normal[i]);
+      v.point_distance = std::abs(d.get_d());
+    }
     if ((h->has & out::normal) && (e->has & out::normal))
       v.normal_angle = std::atan2(std::sqrt(dot(cross(h->normal, e->normal), cross(h->normal, e->normal))),
                                   dot(h->normal, e->normal));
@@ -197,6 +204,7 @@ void RunStats::merge(const RunStats& o) {
   for (int c = 0; c < class_count; ++c) classes[std::size_t(c)] += o.classes[std::size_t(c)];
   t_ulp.merge(o.t_ulp);
   point_ulp.merge(o.point_ulp);
+  point_distance.merge(o.point_distance);
   normal_angle.merge(o.normal_angle);
   uv_error.merge(o.uv_error);
   seconds += o.seconds;
@@ -285,6 +293,7 @@ Results run_campaign(const Options& opt, const std::vector<Subject>& subjects) {
           if (v.both_hit) {
             rs.t_ulp.add(v.t_ulp);
             rs.point_ulp.add(v.point_ulp);
+            if (v.point_distance) rs.point_distance.add(*v.point_distance);
             if (v.normal_angle) rs.normal_angle.add(*v.normal_angle);
             if (v.uv_error) rs.uv_error.add(*v.uv_error);
           }

@@ -16,7 +16,11 @@
 //   agree             otherwise
 // and, where both hit with finite outputs: the ulp distance of t from exact's (histogram;
 // bits of error = log2(1 + ulp)), the largest ulp distance of a point coordinate from the
-// correctly rounded exact point, the angle between the normals, the larger [u,v] error.
+// correctly rounded exact point, the point's distance from the surface — measured along
+// exact's unit normal n* from the exact point P*, |(P − P*)·n*| in rationals: the distance
+// to the tangent plane at the exact hit, the distance from the surface to first order
+// (exact for planar shapes up to the rounding of P* and n*) — the angle between the
+// normals, and the larger [u,v] error.
 //
 // Seeding is by counter: block b (16 rays, one shape) of a family and generator is drawn
 // from mix(seed, family, generator, b) alone, so threads and shards (--shard i/N takes the
@@ -66,6 +70,7 @@ struct RayVerdict {
   bool degenerate_agree = false;
   bool both_hit = false;  // metrics below are set
   std::uint64_t t_ulp = 0, point_ulp = 0;
+  std::optional<double> point_distance;  // from the surface: |(P − P*)·n*| (below)
   std::optional<double> normal_angle, uv_error;
 };
 
@@ -84,7 +89,7 @@ struct RunStats {  // one family × subject × generator
   std::uint64_t rays = 0, degenerate_agree = 0, fallbacks = 0;
   std::array<std::uint64_t, class_count> classes{};
   UlpHistogram t_ulp, point_ulp;
-  LogHistogram normal_angle, uv_error;
+  LogHistogram point_distance, normal_angle, uv_error;
   double seconds = 0;  // in the subject's first-hit calls
   void merge(const RunStats& o);
 };

@@ -106,6 +106,7 @@ void write_results_json(const Results& r, std::ostream& out) {
                     {"seconds", s.seconds},
                     {"t_ulp", histogram_json(s.t_ulp)},
                     {"point_ulp", histogram_json(s.point_ulp)},
+                    {"point_distance", histogram_json(s.point_distance)},
                     {"normal_angle", histogram_json(s.normal_angle)},
                     {"uv_error", histogram_json(s.uv_error)}});
   }
@@ -143,6 +144,7 @@ Results read_results_json(std::istream& in, const std::string& file) {
       s.seconds = x.at("seconds").get<double>();
       s.t_ulp = histogram_from<UlpHistogram>(x.at("t_ulp"), file, f + ".t_ulp");
       s.point_ulp = histogram_from<UlpHistogram>(x.at("point_ulp"), file, f + ".point_ulp");
+      s.point_distance = histogram_from<LogHistogram>(x.at("point_distance"), file, f + ".point_distance");
       s.normal_angle = histogram_from<LogHistogram>(x.at("normal_angle"), file, f + ".normal_angle");
       s.uv_error = histogram_from<LogHistogram>(x.at("uv_error"), file, f + ".uv_error");
       r.runs.push_back(s);
@@ -181,22 +183,23 @@ void write_summary(const Results& r, std::ostream& out) {
          "surface (in brackets: how many of them the subject classified as exact did). ulp: distance of `t` from "
          "exact's correctly rounded `t` where both hit.\n\n";
   out << "| family | generator | subject | rays | agree | false hit | false miss | wrong roots | wrong first | nan/inf | "
-         "error | degenerate | rejected | p50 ulp | p99 ulp | p99.9 ulp | max ulp | max point ulp | max normal angle | "
-         "fallbacks | ns/ray |\n";
-  out << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+         "error | degenerate | rejected | p50 ulp | p99 ulp | p99.9 ulp | max ulp | max bits | max point ulp | max point distance | "
+         "max normal angle | fallbacks | ns/ray |\n";
+  out << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const RunStats& s : r.runs) {
     auto c = [&](RayClass k) { return (unsigned long long)s.classes[std::size_t(k)]; };
     const double judged = double(s.rays - s.classes[std::size_t(RayClass::rejected)]);
     std::snprintf(line, sizeof line,
                   "| %s | %s | %s | %llu | %llu | %llu | %llu | %llu | %llu | %llu | %llu | %llu (%llu) | %llu | %llu | "
-                  "%llu | %llu | %llu | %llu | %.2g | %s | %.0f |\n",
+                  "%llu | %llu | %llu | %.1f | %llu | %.2g | %.2g | %s | %.0f |\n",
                   s.family.c_str(), s.generator.c_str(), s.subject.c_str(), (unsigned long long)s.rays, c(RayClass::agree),
                   c(RayClass::false_hit), c(RayClass::false_miss), c(RayClass::wrong_root_count),
                   c(RayClass::wrong_first_root), c(RayClass::nan_inf), c(RayClass::error), c(RayClass::degenerate),
                   (unsigned long long)s.degenerate_agree, c(RayClass::rejected),
                   (unsigned long long)s.t_ulp.percentile(0.5), (unsigned long long)s.t_ulp.percentile(0.99),
                   (unsigned long long)s.t_ulp.percentile(0.999), (unsigned long long)s.t_ulp.max,
-                  (unsigned long long)s.point_ulp.max, s.normal_angle.max,
+                  std::log2(1.0 + double(s.t_ulp.max)), (unsigned long long)s.point_ulp.max, s.point_distance.max,
+                  s.normal_angle.max,
                   s.subject == "certified" ? std::to_string(s.fallbacks).c_str() : "",
                   judged > 0 ? 1e9 * s.seconds / judged : 0.0);
     out << line;

@@ -398,21 +398,10 @@ SlabSet<QuadNum> slab_set(double zmin, double zmax, const ExactRay& r) {
     else z.kind = SlabSet<QuadNum>::none;
     return z;
   }
-  z.kind = SlabSet<QuadNum>::between;
   std::optional<QuadNum> tlo, thi;
   if (has_lo) tlo = QuadNum::rational((mpq_class(zmin) - z0) / z1);
   if (has_hi) thi = QuadNum::rational((mpq_class(zmax) - z0) / z1);
-  if (sgn(z1) > 0) {
-    z.c0 = tlo;
-    z.c1 = thi;
-    z.s0 = Surf::lo;
-    z.s1 = Surf::hi;
-  } else {
-    z.c0 = thi;
-    z.c1 = tlo;
-    z.s0 = Surf::hi;
-    z.s1 = Surf::lo;
-  }
+  detail::order_caps(z, tlo, thi, sgn(z1) > 0);
   return z;
 }
 

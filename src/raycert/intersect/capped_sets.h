@@ -59,6 +59,17 @@ struct SlabSet {
   Surf s0 = Surf::lo, s1 = Surf::hi;
 };
 
+// [c0, c1] from the caps' t (empty: that cap is absent) in the order of the ray's z1
+// (rising: zmin's cap first).
+template <class N>
+void order_caps(SlabSet<N>& z, const std::optional<N>& tlo, const std::optional<N>& thi, bool rising) {
+  z.kind = SlabSet<N>::between;
+  z.c0 = rising ? tlo : thi;
+  z.c1 = rising ? thi : tlo;
+  z.s0 = rising ? Surf::lo : Surf::hi;
+  z.s1 = rising ? Surf::hi : Surf::lo;
+}
+
 template <class N>
 struct End {
   std::optional<N> t;  // empty: infinite

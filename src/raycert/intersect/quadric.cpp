@@ -508,20 +508,11 @@ std::optional<detail::SlabSet<B>> slab_set_b(double zmin, double zmax, const R& 
   }
   const int sz = z1.sign();
   if (sz == 0) return std::nullopt;
-  z.kind = Z::between;
   std::optional<B> tlo, thi;
   if (has_lo) tlo = (B::exact(zmin) - z0) / z1;
   if (has_hi) thi = (B::exact(zmax) - z0) / z1;
   if ((tlo && !std::isfinite(tlo->err)) || (thi && !std::isfinite(thi->err))) return std::nullopt;
-  if (sz > 0) {
-    z.c0 = tlo;
-    z.c1 = thi;
-  } else {
-    z.c0 = thi;
-    z.c1 = tlo;
-    z.s0 = detail::Surf::hi;
-    z.s1 = detail::Surf::lo;
-  }
+  detail::order_caps(z, tlo, thi, sz > 0);
   return z;
 }
 

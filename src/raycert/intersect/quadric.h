@@ -315,11 +315,14 @@ template <class T>
   return s;
 }
 
+// The side's A, B, C along the ray (SEED-NOTES §14).
 template <class T, bool cone>
-[[nodiscard]] detail::SideSet<T> side_set(const RayT<T>& r) {
+void side_coefficients(const RayT<T>& r, T& A, T& B, T& C) {
   const Vec3<T>& o = r.origin;
   const Vec3<T>& d = r.dir;
-  T A = d.x * d.x + d.y * d.y, B = o.x * d.x + o.y * d.y, C = o.x * o.x + o.y * o.y;
+  A = d.x * d.x + d.y * d.y;
+  B = o.x * d.x + o.y * d.y;
+  C = o.x * o.x + o.y * o.y;
   if constexpr (cone) {
     A = A - d.z * d.z;
     B = B - o.z * d.z;
@@ -327,6 +330,12 @@ template <class T, bool cone>
   } else {
     C = C - T(1);
   }
+}
+
+template <class T, bool cone>
+[[nodiscard]] detail::SideSet<T> side_set(const RayT<T>& r) {
+  T A, B, C;
+  side_coefficients<T, cone>(r, A, B, C);
   return side_set_from(A, B, C);
 }
 
@@ -342,19 +351,10 @@ template <class T>
     else z.kind = (z0 > zmin && z0 < zmax) ? Z::all : Z::none;
     return z;
   }
-  z.kind = Z::between;
   std::optional<T> tlo, thi;
   if (has_lo) tlo = (zmin - z0) / z1;
   if (has_hi) thi = (zmax - z0) / z1;
-  if (z1 > T(0)) {
-    z.c0 = tlo;
-    z.c1 = thi;
-  } else {
-    z.c0 = thi;
-    z.c1 = tlo;
-    z.s0 = detail::Surf::hi;
-    z.s1 = detail::Surf::lo;
-  }
+  detail::order_caps(z, tlo, thi, z1 > T(0));
   return z;
 }
 
@@ -431,14 +431,8 @@ template <class T, bool cone>
   const T inf = std::numeric_limits<T>::infinity();
   const Vec3<T>& o = r.origin;
   const Vec3<T>& d = r.dir;
-  T A = d.x * d.x + d.y * d.y, B = o.x * d.x + o.y * d.y, C = o.x * o.x + o.y * o.y;
-  if constexpr (cone) {
-    A = A - d.z * d.z;
-    B = B - o.z * d.z;
-    C = C - o.z * o.z;
-  } else {
-    C = C - T(1);
-  }
+  T A, B, C;
+  side_coefficients<T, cone>(r, A, B, C);
   T lo[2] = {-inf, -inf}, hi[2] = {inf, inf};
   int n = 1;
   bool deg = false;

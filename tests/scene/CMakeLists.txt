@@ -26,26 +26,28 @@ if(TARGET raycert_cli)
   # Every planar type, transforms and an OBJ mesh: every tier runs; certified writes
   # exactly what exact writes (points and t's; normals are "within a bound" in certified,
   # so they are compared in the gtest, not here).
-  set(trace_every "trace|--scene|${data}/every_planar.json|--rays|${data}/every_planar.csv")
+  foreach(every planar quadric)
+  set(trace_every "trace|--scene|${data}/every_${every}.json|--rays|${data}/every_${every}.csv")
   foreach(mode first all)
     if(mode STREQUAL "all")
       set(outs t)  # events carry t only
     else()
       set(outs t,point)
     endif()
-    add_test(NAME scene.cli_every_planar_${mode}_exact
-      COMMAND ${check} "-DARGS=${trace_every}|--tier|exact|--mode|${mode}|--outputs|${outs}|--out|${work}/every_${mode}_exact.csv"
+    add_test(NAME scene.cli_every_${every}_${mode}_exact
+      COMMAND ${check} "-DARGS=${trace_every}|--tier|exact|--mode|${mode}|--outputs|${outs}|--out|${work}/every_${every}_${mode}_exact.csv"
               -DEXPECT_EXIT=0 ${script})
-    set_tests_properties(scene.cli_every_planar_${mode}_exact PROPERTIES FIXTURES_SETUP every_${mode})
-    add_test(NAME scene.cli_every_planar_${mode}_certified
-      COMMAND ${check} "-DARGS=${trace_every}|--tier|certified|--mode|${mode}|--outputs|${outs}|--out|${work}/every_${mode}_certified.csv"
-              -DEXPECT_EXIT=0 -DOUT=${work}/every_${mode}_certified.csv -DEXPECT_OUT=${work}/every_${mode}_exact.csv
+    set_tests_properties(scene.cli_every_${every}_${mode}_exact PROPERTIES FIXTURES_SETUP every_${every}_${mode})
+    add_test(NAME scene.cli_every_${every}_${mode}_certified
+      COMMAND ${check} "-DARGS=${trace_every}|--tier|certified|--mode|${mode}|--outputs|${outs}|--out|${work}/every_${every}_${mode}_certified.csv"
+              -DEXPECT_EXIT=0 -DOUT=${work}/every_${every}_${mode}_certified.csv -DEXPECT_OUT=${work}/every_${every}_${mode}_exact.csv
               ${script})
-    set_tests_properties(scene.cli_every_planar_${mode}_certified PROPERTIES FIXTURES_REQUIRED every_${mode})
+    set_tests_properties(scene.cli_every_${every}_${mode}_certified PROPERTIES FIXTURES_REQUIRED every_${every}_${mode})
     foreach(tier fast robust)
-      add_test(NAME scene.cli_every_planar_${mode}_${tier}
+      add_test(NAME scene.cli_every_${every}_${mode}_${tier}
         COMMAND ${check} "-DARGS=${trace_every}|--tier|${tier}|--mode|${mode}|--outputs|${outs}" -DEXPECT_EXIT=0 ${script})
     endforeach()
+  endforeach()
   endforeach()
 
   add_test(NAME scene.cli_bad_scene

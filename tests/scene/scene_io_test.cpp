@@ -271,6 +271,22 @@ TEST(scene_io_json, QuadricsSphereAndRevolutionQuadric) {
   EXPECT_EQ(sp.equator.z, 2);
 }
 
+TEST(scene_io_json, CylinderAndConeWithAndWithoutCaps) {
+  const Scene s = parse(R"({"raycert_scene": 1, "objects": [
+    {"id": "c", "type": "cylinder"},
+    {"id": "d", "type": "cylinder", "zmin": -1, "zmax": "0x1.8p+1"},
+    {"id": "k", "type": "cone", "zmin": 0},
+    {"id": "l", "type": "cone", "zmin": "-inf", "zmax": 2, "transform": [2,0,0,0, 0,2,0,0, 0,0,1,0, 0,0,0,1]}]})");
+  ASSERT_EQ(s.objects.size(), 4u);
+  EXPECT_TRUE(std::isinf(std::get<Cylinder>(s.objects[0].shape).zmin));
+  EXPECT_TRUE(std::isinf(std::get<Cylinder>(s.objects[0].shape).zmax));
+  EXPECT_EQ(std::get<Cylinder>(s.objects[1].shape).zmax, 3.0);
+  EXPECT_EQ(std::get<Cone>(s.objects[2].shape).zmin, 0.0);
+  EXPECT_TRUE(std::isinf(std::get<Cone>(s.objects[2].shape).zmax));
+  EXPECT_EQ(std::get<Cone>(s.objects[3].shape).zmax, 2.0);
+  EXPECT_TRUE(s.objects[3].transform);
+}
+
 TEST(scene_io_json, ShapeCheckErrorsAreLocated) {
   const std::string text = R"({"raycert_scene": 1, "objects": [
     {"id": "ok", "type": "box", "min": [0, 0, 0], "max": [1, 1, 1]},
@@ -336,6 +352,12 @@ std::vector<BadScene> bad_scenes() {
        "\"torus\"", 1, "objects[0].type", "type 'torus' is not supported yet"},
       {"negative radius", wrap(R"({"id": "s", "type": "sphere", "center": [0, 0, 0], "radius": -1})"), "-1", 1,
        "objects[0].radius", "positive"},
+      {"cylinder caps reversed", wrap(R"({"id": "c", "type": "cylinder", "zmin": 2, "zmax": 1})"), "1}", 1,
+       "objects[0].zmax", "greater than zmin"},
+      {"cone zmin +inf", wrap(R"({"id": "k", "type": "cone", "zmin": "inf"})"), "\"inf\"", 1, "objects[0].zmin",
+       "-inf"},
+      {"cylinder unknown field", wrap(R"({"id": "c", "type": "cylinder", "radius": 2})"), "\"radius\"", 1,
+       "objects[0].radius", "unknown field"},
       {"asymmetric quadric", wrap(R"({"id": "q", "type": "quadric",
           "q": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.5], [0, 0, 0, -1]]})"), "0, -1]", 1, "objects[0].q",
        "not symmetric"},

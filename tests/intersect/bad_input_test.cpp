@@ -4,7 +4,11 @@
 
 #include "raycert/core/error.h"
 #include "raycert/core/ray.h"
+#include "raycert/exact/trace.h"
 #include "raycert/shapes/planar.h"
+#include "raycert/shapes/polygon.h"
+#include "raycert/shapes/polyhedral.h"
+#include "raycert/scene/transform.h"
 
 namespace raycert {
 namespace {
@@ -46,6 +50,36 @@ TEST(BadInput, Shapes) {
   expect_error([] { (void)make_plane({0, 0, 0}, 1); }, "zero normal");
   expect_error([] { (void)make_plane({0, 0, 1}, nan); }, "plane.d");
   expect_error([] { (void)make_plane({0, 0, 1}, 0, PlaneFrame{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}); }, "parallel");
+}
+
+// Found by the libFuzzer targets (fuzz/targets): products of coordinates that overflow or
+// underflow made the exact degeneracy tests wrong (collinear vertices and singular matrices
+// accepted, then a division by zero in the exact tier); a polyhedron with subnormal planes
+// was called a miss by certified's stage 1.
+TEST(BadInput, ProductsOutsideTheExactRangeAreRefused) {
+  expect_error([] { (void)make_triangle({0, 0, 0}, {0x1p600, 0x1p600, 0x1p600}, {0x1p601, 0x1p601, 0x1p601}); },
+               "triangle.vertices: products of the edge coordinates overflow");
+  expect_error([] { (void)make_parallelogram({0, 0, 0}, {0x1p600, 0x1p600, 0}, {0x1p601, 0x1p601, 0}); },
+               "parallelogram.u: products");
+  expect_error([] { (void)make_triangle({0, 0, 0}, {0x1p-600, 0, 0}, {0, 0x1p-600, 0}); }, "underflow");
+  expect_error([] {
+    (void)make_transform({0x1p600, 0x1p600, 0x1p600, 0, 0x1p600, 0x1p600, 0x1p600, 0, 0, 0x1p-200, 0x1p-100, 0, 0, 0, 0, 1});
+  }, "transform: products of the matrix entries");
+  expect_error([] { (void)make_polygon({{0, 0, 0}, {0x1p-600, 0, 0}, {0, 0x1p-600, 0}}); }, "polygon.vertices: products");
+  // in range, the same shapes scaled are fine
+  EXPECT_NO_THROW((void)make_triangle({0, 0, 0}, {0x1p400, 0, 0}, {0, 0x1p400, 0}));
+  EXPECT_NO_THROW((void)make_transform({0x1p300, 0, 0, 0, 0, 0x1p300, 0, 0, 0, 0, 0x1p-300, 0, 0, 0, 0, 1}));
+}
+
+TEST(BadInput, SubnormalPlanesGoToExact) {
+  const Object o = make_object("p", make_convex_polyhedron({{{0x1p-1040, 0, 0}, 0x1p-1060}}));
+  const Ray r{{0, 0, 0}, {-0x1p-100, 0, 0}};
+  const auto e = intersect(o, r, Query{}, Tier::exact);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->t, 0x1p80);
+  const auto c = intersect(o, r, Query{}, Tier::certified);
+  ASSERT_TRUE(c) << "certified must not call this a miss";
+  EXPECT_EQ(c->t, e->t);
 }
 
 }  // namespace

@@ -290,6 +290,10 @@ std::optional<CInterval> cinterval(const ConvexPolyhedron& s, const R& r) {
   CInterval c;
   if constexpr (std::is_same_v<R, Ray>) {
     if (!ray_in_range(r)) return std::nullopt;
+    // stage 1's static bounds hold only inside the certified range (no underflow): the
+    // planes' data too, before it may call a miss
+    for (const HalfSpace& h : s.planes)
+      if (!vec_in_range(h.n) || !certified::in_certified_range(h.d)) return std::nullopt;
     const Stage1 st = stage1(s, r);
     if (st.miss) {
       c.empty = true;

@@ -1,6 +1,7 @@
 #include "raycert/scene/transform.h"
 
 #include <cmath>
+#include <optional>
 
 #include "raycert/core/dd.h"
 #include "raycert/core/error.h"
@@ -11,12 +12,17 @@ namespace {
 
 // Exact sign of the 3×3 determinant of doubles: the six triple products, each an exact
 // expansion of four doubles (two_prod of a two_prod), summed exactly.
-int exact_sign_det3(const Transform& t) {
+// Empty optional when a product leaves the range where TwoProduct is exact.
+std::optional<int> exact_sign_det3(const Transform& t) {
   double terms[24];
   int n = 0;
+  bool in_range = true;
+  // TwoProduct of non-zero doubles is exact only away from overflow and underflow
+  auto exact = [](double p) { return std::abs(p) >= 0x1p-960 && std::abs(p) <= 0x1p1000; };
   auto add = [&](double x, double y, double z, double s) {
     const DD p = two_prod(x, y);
     const DD a = two_prod(p.hi, z), b = two_prod(p.lo, z);
+    if (x != 0 && y != 0 && z != 0 && (!exact(p.hi) || !exact(a.hi) || (p.lo != 0 && !exact(b.hi)))) in_range = false;
     terms[n++] = s * a.hi;
     terms[n++] = s * a.lo;
     terms[n++] = s * b.hi;
@@ -28,6 +34,7 @@ int exact_sign_det3(const Transform& t) {
   add(t.a(0, 2), t.a(1, 1), t.a(2, 0), -1);
   add(t.a(0, 0), t.a(1, 2), t.a(2, 1), -1);
   add(t.a(0, 1), t.a(1, 0), t.a(2, 2), -1);
+  if (!in_range) return std::nullopt;
   return exact_sign_of_sum(terms, terms + n);
 }
 
@@ -42,7 +49,11 @@ Transform make_transform(const std::array<double, 16>& m, const std::string& fie
     if (m[k] != (k == 15 ? 1.0 : 0.0))
       throw InputError(field + "[" + std::to_string(k) + "]",
                        "the last row of an affine transform must be 0 0 0 1");
-  if (exact_sign_det3(t) == 0) throw InputError(field, "singular matrix (its 3×3 part has determinant 0)");
+  const auto sd = exact_sign_det3(t);
+  if (!sd)
+    throw InputError(field, "products of the matrix entries overflow or underflow (entries beyond about 2^330 "
+                            "or below 2^-320 in one product are not supported)");
+  if (*sd == 0) throw InputError(field, "singular matrix (its 3×3 part has determinant 0)");
   // M⁻¹ = adj(A)/det(A) for the 3×3 part A; translation −M⁻¹·b. Cofactors in long double.
   using L = long double;
   L c[3][3];

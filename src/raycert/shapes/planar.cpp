@@ -21,7 +21,12 @@ struct CrossComponent {
   int sign;          // exact sign
 };
 
-CrossComponent cross_component(DD aj, DD bk, DD ak, DD bj) {
+// TwoProduct of two non-zero doubles is exact only when the product neither overflows nor
+// comes near underflow; outside, the expansion's sign would be wrong (or NaN): the shape
+// is refused.
+bool product_exact(double p) { return std::abs(p) >= 0x1p-960 && std::abs(p) <= 0x1p1000; }
+
+CrossComponent cross_component(DD aj, DD bk, DD ak, DD bj, bool& in_range) {
   double terms[16];
   int n = 0;
   auto add_product = [&](DD x, DD y, double s) {
@@ -29,12 +34,14 @@ CrossComponent cross_component(DD aj, DD bk, DD ak, DD bj) {
     for (double a : xs)
       for (double b : ys) {
         const DD p = two_prod(a, b);
+        if (a != 0 && b != 0 && !product_exact(p.hi)) in_range = false;
         terms[n++] = s * p.hi;
         terms[n++] = s * p.lo;
       }
   };
   add_product(aj, bk, 1.0);
   add_product(ak, bj, -1.0);
+  if (!in_range) return {0, 0, 0, 0};
   const int sign = exact_sign_of_sum(terms, terms + n);
   if (sign == 0) return {0, 0, 0, 0};
   const Bounded v = Bounded::exact(aj) * Bounded::exact(bk) - Bounded::exact(ak) * Bounded::exact(bj);
@@ -62,10 +69,13 @@ PlanarPatch make_patch(const Vec3d& v0, const Vec3d& p1, const Vec3d& p2, bool e
   }
   s.v1 = edges_given ? Vec3d{} : p1;
   s.v2 = edges_given ? Vec3d{} : p2;
-  bool zero = true;
+  bool zero = true, in_range = true;
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
-    const CrossComponent c = cross_component(e1[j], e2[k], e1[k], e2[j]);
+    const CrossComponent c = cross_component(e1[j], e2[k], e1[k], e2[j], in_range);
+    if (!in_range)
+      throw InputError(field, "products of the edge coordinates overflow or underflow (edges beyond about "
+                              "2^500 or below 2^-480 are not supported: scale the scene)");
     s.n[i] = c.value;
     s.n_lo[i] = c.lo;
     s.n_err[i] = c.err;

@@ -29,8 +29,10 @@ struct Expansion {
     e.resize(m);
     if (q != 0) e.push_back(q);
   }
+  bool inexact = false;  // a product left the range where TwoProduct is exact
   void add_product(double a, double b) {
     const DD p = two_prod(a, b);
+    if (a != 0 && b != 0 && !(std::abs(p.hi) >= 0x1p-960 && std::abs(p.hi) <= 0x1p1000)) inexact = true;
     add(p.lo);
     add(p.hi);
   }
@@ -107,6 +109,9 @@ Polygon make_polygon(std::vector<Vec3d> vertices, const std::string& field, doub
       n[c].add_product(-a[c2], b[c1]);
     }
   }
+  if (n[0].inexact || n[1].inexact || n[2].inexact)
+    throw InputError(field + ".vertices", "products of the coordinates overflow or underflow (coordinates beyond "
+                                          "about 2^500 or below 2^-480 are not supported: scale the scene)");
   if (n[0].sign() == 0 && n[1].sign() == 0 && n[2].sign() == 0)
     throw InputError(field + ".vertices", "zero Newell normal: the vertices are collinear (or enclose no area)");
 

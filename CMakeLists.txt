@@ -100,6 +100,7 @@ endif()
 if(RAYCERT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(fuzz/targets)
 
 # --- install and package config ------------------------------------------------------------
 install(TARGETS raycert raycert_exact EXPORT raycertTargets

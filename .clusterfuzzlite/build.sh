@@ -6,13 +6,17 @@
 # $CFLAGS go unused), the sanitizer and coverage flags ($CXXFLAGS, which CMake reads on
 # the first configure) and the engine's link flags ($LIB_FUZZING_ENGINE).
 # GMP, MPFR and MPFI are linked statically: the image that runs the fuzzers does not have
-# them. Static libraries are order-sensitive and the CMake link line puts MPFI last, so
-# MPFR and GMP are named once more at the very end.
+# them. find_library is told to look for .a files only after project() (the platform
+# files set the suffixes there, so a -D on the command line would not hold); static
+# libraries are order-sensitive and the CMake link line puts MPFI last, so MPFR and GMP
+# are named once more at the very end.
 
 build="$WORK/raycert-build"
+static="$WORK/raycert-static-libraries.cmake"
+echo 'set(CMAKE_FIND_LIBRARY_SUFFIXES .a)' > "$static"
 cmake -S "$SRC/raycert" -B "$build" -G Ninja \
   -DCMAKE_CXX_COMPILER="$CXX" \
-  -DCMAKE_FIND_LIBRARY_SUFFIXES=.a \
+  "-DCMAKE_PROJECT_INCLUDE=$static" \
   "-DCMAKE_CXX_STANDARD_LIBRARIES=-l:libmpfr.a -l:libgmp.a" \
   -DRAYCERT_BUILD_CLI=OFF -DRAYCERT_BUILD_TESTS=OFF -DRAYCERT_BUILD_BENCH=OFF \
   -DRAYCERT_BUILD_FUZZ_REPLAY=OFF \

@@ -40,7 +40,7 @@
 
 namespace raycert::fuzz {
 
-inline Shape decode_planar(FuzzInput& in) {
+[[nodiscard]] inline Shape decode_planar(FuzzInput& in) {
   switch (in.byte() % 3) {
     case 0: {
       const Vec3d n = in.vec3();
@@ -63,7 +63,7 @@ inline Shape decode_planar(FuzzInput& in) {
   }
 }
 
-inline Shape decode_polygon(FuzzInput& in) {
+[[nodiscard]] inline Shape decode_polygon(FuzzInput& in) {
   const int m = 3 + in.byte() % 8;
   const int form = in.byte() % 3;
   const double tolerance = (in.byte() & 1u) ? 0.0 : default_planarity_tolerance;
@@ -88,7 +88,7 @@ inline Shape decode_polygon(FuzzInput& in) {
   return make_polygon(std::move(vs), "polygon", tolerance);
 }
 
-inline Shape decode_polyhedral(FuzzInput& in) {
+[[nodiscard]] inline Shape decode_polyhedral(FuzzInput& in) {
   switch (in.byte() % 3) {
     case 0: {
       const Vec3d n = in.vec3();
@@ -113,7 +113,7 @@ inline Shape decode_polyhedral(FuzzInput& in) {
   }
 }
 
-inline Shape decode_mesh(FuzzInput& in) {
+[[nodiscard]] inline Shape decode_mesh(FuzzInput& in) {
   const std::uint32_t nv = 3 + in.byte() % 6;
   const int nt = 1 + in.byte() % 6;
   const bool grid = in.byte() & 1u;
@@ -125,7 +125,7 @@ inline Shape decode_mesh(FuzzInput& in) {
   return make_mesh(std::move(vs), std::move(tris));
 }
 
-inline Shape decode_quadric(FuzzInput& in) {
+[[nodiscard]] inline Shape decode_quadric(FuzzInput& in) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   const int kind = in.byte() % 5;
   switch (kind) {
@@ -157,7 +157,7 @@ inline Shape decode_quadric(FuzzInput& in) {
   }
 }
 
-inline Transform decode_transform(FuzzInput& in) {
+[[nodiscard]] inline Transform decode_transform(FuzzInput& in) {
   std::array<double, 16> m{};
   const bool raw_last_row = in.byte() & 1u;
   for (std::size_t i = 0; i < 12; ++i) m[i] = in.raw_double();

@@ -135,10 +135,12 @@ inline void print_object(const Object& o) {
   __builtin_trap();
 }
 
-inline bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+[[nodiscard]] inline bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 // What differs between certified's and exact's answer, or nullptr.
-inline const char* difference(const std::optional<Hit>& c, const std::optional<Hit>& e, Query q) {
+[[nodiscard]] inline const char* difference(const std::optional<Hit>& c, const std::optional<Hit>& e, Query q) {
   if (c.has_value() != e.has_value()) return c ? "certified hits, exact misses" : "certified misses, exact hits";
   if (!c || q.mode == Mode::any) return nullptr;
   if (!same_bits(c->t, e->t)) return "t";

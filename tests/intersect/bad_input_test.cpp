@@ -71,6 +71,21 @@ TEST(BadInput, ProductsOutsideTheExactRangeAreRefused) {
   EXPECT_NO_THROW((void)make_transform({0x1p300, 0, 0, 0, 0, 0x1p300, 0, 0, 0, 0, 0x1p-300, 0, 0, 0, 0, 1}));
 }
 
+// Found by the libFuzzer planar target: a bounded quotient's error term divided by
+// |b|·(|b| − eb), which overflows to ∞ for |b| ≥ 2^512 and made the bound 0; certified then
+// called a hit at t = 2^-426 where exact misses (t is −2^-426).
+TEST(BadInput, CertifiedTriangleWithHugeEdges) {
+  const Object o = make_object("t", make_triangle({0, 0, 0}, {0x1p+2, 0, 0x1.d4d4d4d4dp+213},
+                                                  {0x1.d4d4d4d4d4d4dp+213, 0x1.d4d4d4d4d4d4dp+213, 0x1.d4d4d4d4d4d4dp+213}));
+  const Ray r{{1, 1, 4}, {0, 0x1.d4dp+213, -0x1.800000000004dp+1}};
+  EXPECT_FALSE(intersect(o, r, Query{}, Tier::exact));
+  EXPECT_FALSE(intersect(o, r, Query{}, Tier::certified));
+  // (2^300 ± 2^200)/(2^600 ± 2^500) is 2^-300 within about 2^-399
+  const Bounded q = Bounded{{0x1p300, 0}, 0x1p200} / Bounded{{0x1p600, 0}, 0x1p500};
+  EXPECT_GE(q.err, 0x1p-400);
+  EXPECT_TRUE(std::isfinite(q.err));
+}
+
 TEST(BadInput, SubnormalPlanesGoToExact) {
   const Object o = make_object("p", make_convex_polyhedron({{{0x1p-1040, 0, 0}, 0x1p-1060}}));
   const Ray r{{0, 0, 0}, {-0x1p-100, 0, 0}};

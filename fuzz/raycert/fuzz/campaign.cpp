@@ -86,7 +86,8 @@ RayVerdict judge_against(const Reference& ref, const Answer& a) {
     v.t_ulp = ulp_distance(h->t, e->t);
     if ((h->has & out::point) && (e->has & out::point))
       for (int i = 0; i < 3; ++i) v.point_ulp = std::max(v.point_ulp, ulp_distance(h->point[i], e->point[i]));
-    if ((h->has & out::point) && (e->has & out::point) && (e->has & out::normal) && finite(h->point)) {
+    if ((h->has & out::point) && (e->has & out::point) && (e->has & out::normal) && finite(h->point) &&
+        finite(e->point) && finite(e->normal)) {  // (exact's point is ∞ when the true one is beyond the doubles)
       mpq_class d = 0;
       for (int i = 0; i < 3; ++i) d += (mpq_class(h->point[i]) - mpq_class(e->point[i])) * mpq_class(e->normal[i]);
       v.point_distance = std::abs(d.get_d());

@@ -219,7 +219,9 @@ inline constexpr double up = 1.0 + 0x1p-50;  // covers the rounding of a few bou
     return r;
   }
   const double bm = std::abs(b.v.hi) * (1.0 - 0x1p-52);
-  const double prop = (a.mag() * b.err + b.mag() * a.err) / (bm * bl);
+  // (|a|·eb + |b|·ea)/(|b|·bl), as two quotients: the product bm·bl overflows for |b| near
+  // 2^512 and above, which made the bound 0 (found by the libFuzzer planar target)
+  const double prop = (a.mag() / bm) * (b.err / bl) + a.err * (b.mag() / bm) / bl;
   r.err = (prop + 16 * detail::u2 * r.mag() + detail::eta) * (1.0 + 0x1p-48);
   return r;
 }

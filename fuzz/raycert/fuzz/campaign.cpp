@@ -140,6 +140,17 @@ bool worse(const Worst& a, const Worst& b) {
   return a.index < b.index;
 }
 
+// Whether keep_worst would keep a ray with this verdict (checked before copying its object).
+bool admits(const std::vector<Worst>& v, const RayVerdict& verdict, std::uint64_t block, std::uint64_t index, int k) {
+  if (k <= 0) return false;
+  const auto b = badness(verdict);
+  if (b.first == 0 && b.second == 0) return false;
+  if (int(v.size()) < k) return true;
+  const auto bb = badness(v.back().verdict);
+  if (b != bb) return b > bb;
+  return std::make_pair(block, index) < std::make_pair(v.back().block, v.back().index);
+}
+
 void keep_worst(std::vector<Worst>& v, Worst w, int k) {
   if (k <= 0) return;
   const auto b = badness(w.verdict);
@@ -298,10 +309,10 @@ Results run_campaign(const Options& opt, const std::vector<Subject>& subjects) {
             if (v.normal_angle) rs.normal_angle.add(*v.normal_angle);
             if (v.uv_error) rs.uv_error.add(*v.uv_error);
           }
-          keep_worst(local_worst[run_index(j.f, j.g, s)],
-                     Worst{rs.family.empty() ? fams[j.f].name : rs.family, fams[j.f].generators[j.g].name, sub.name, obj,
-                           item.ray, v, j.block, i},
-                     opt.worst);
+          auto& lw = local_worst[run_index(j.f, j.g, s)];
+          if (admits(lw, v, j.block, i, opt.worst))
+            keep_worst(lw, Worst{fams[j.f].name, fams[j.f].generators[j.g].name, sub.name, obj, item.ray, v, j.block, i},
+                       opt.worst);
         }
       }
       done += j.n;

@@ -263,8 +263,22 @@ Hit certified_hit(const Extreme& e, const ConvexPolyhedron& s, const R& r, Query
   h.has = out::t;
   if (q.wants(out::point)) {
     if (!e.unique && !e.exact_tie) return h;  // the point needs the one exact t
+    // on an axis-aligned face n_a·x_a + d = 0 the point's x_a is −d/n_a exactly: taken as
+    // it is when that quotient is a double (a face at x = 0 would otherwise straddle 0)
+    const HalfSpace& f = s.planes[std::size_t(e.k)];
+    int axis = -1;
     for (int i = 0; i < 3; ++i)
+      if (f.n[i] != 0) axis = axis == -1 ? i : 3;
+    for (int i = 0; i < 3; ++i) {
+      if (i == axis && std::is_same_v<R, Ray>) {
+        const double x = -f.d / f.n[i];
+        if (std::isfinite(x) && std::fma(x, f.n[i], f.d) == 0 && (x != 0 || f.d == 0)) {
+          h.point[i] = x + 0.0;  // no −0
+          continue;
+        }
+      }
       if (!certified::decide_rounding(point_coord(r, e.t, i), h.point[i])) return h;
+    }
     h.has |= out::point;
   }
   if (q.wants(out::normal)) {

@@ -82,17 +82,37 @@ inline void check_range(const B& t, const R& r, Conditions& c) {
   if (!std::isinf(r.tmax)) c.nonneg(B::exact(r.tmax) - t, 1);
 }
 
+// `fixed_axis` ≥ 0: the hit lies in the plane x[fixed_axis] = fixed_value (a double), so
+// that coordinate is taken as it is (an axis-aligned plane at 0 would otherwise straddle 0).
 template <class R>
-inline bool round_outputs(const B& t, const R& r, Query q, Hit& h) {
+inline bool round_outputs(const B& t, const R& r, Query q, Hit& h, int fixed_axis = -1, double fixed_value = 0) {
   if (!certified::decide_rounding(t, h.t)) return false;
   h.has = out::t;
   if (q.wants(out::point)) {
     // each coordinate P0_i + t·p1_i rounded to nearest, when the bound decides it
-    for (int i = 0; i < 3; ++i)
+    for (int i = 0; i < 3; ++i) {
+      if (i == fixed_axis) {
+        h.point[i] = fixed_value + 0.0;  // no −0
+        continue;
+      }
       if (!certified::decide_rounding(point_coord(r, t, i), h.point[i])) return false;
+    }
     h.has |= out::point;
   }
   return true;
+}
+
+// The axis a with n_b = n_c = 0 of an axis-aligned plane n·X + d = 0 whose x_a = −d/n_a is a
+// double (then *value = it); −1 otherwise.
+inline int axis_plane(const Vec3d& n, double d, double* value) {
+  int axis = -1;
+  for (int i = 0; i < 3; ++i)
+    if (n[i] != 0) axis = axis == -1 ? i : 3;
+  if (axis < 0 || axis > 2) return -1;
+  const double x = -d / n[axis];
+  if (!std::isfinite(x) || std::fma(x, n[axis], d) != 0 || (x == 0 && d != 0)) return -1;
+  *value = x;
+  return axis;
 }
 
 }  // namespace raycert::detail

@@ -91,7 +91,12 @@ certified::Filtered certified_patch(const PlanarPatch& s, const R& r, Query q) {
   if (c.undecided) return f;
   if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
   Hit& h = f.hit;
-  if (!round_outputs(t, r, q, h)) return f;
+  // a patch in an axis-aligned plane (its edges have a zero coordinate in common)
+  int fixed = -1;
+  if constexpr (std::is_same_v<R, Ray>)
+    for (int i = 0; i < 3 && fixed < 0; ++i)
+      if (e1[i].is_exact_zero() && e2[i].is_exact_zero()) fixed = i;
+  if (!round_outputs(t, r, q, h, fixed, fixed >= 0 ? s.v0[fixed] : 0.0)) return f;
   if (q.wants(out::normal)) { h.normal = s.unit_normal; h.has |= out::normal; }
   if (q.wants(out::uv)) {
     if (!certified::decide_rounding(nu / det, h.u) || !certified::decide_rounding(nv / det, h.v)) return f;
@@ -209,7 +214,9 @@ Filtered plane_filter(const Plane& s, const R& r, Query q) {
   if (c.undecided) return f;
   if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
   Hit& h = f.hit;
-  if (!round_outputs(t, r, q, h)) return f;
+  double fixed_value = 0;
+  const int fixed = std::is_same_v<R, Ray> ? axis_plane(s.normal, s.d, &fixed_value) : -1;
+  if (!round_outputs(t, r, q, h, fixed, fixed_value)) return f;
   if (q.wants(out::normal)) { h.normal = s.unit_normal; h.has |= out::normal; }
   if (q.wants(out::uv) && s.frame) {
     // solve the projected 2×2 system in double-double from the double-double point

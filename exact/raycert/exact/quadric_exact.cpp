@@ -8,6 +8,7 @@
 #include "raycert/intersect/capped_sets.h"
 
 #include "raycert/exact/rounding.h"
+#include "raycert/exact/unit_impl.h"
 
 namespace raycert::exact {
 namespace {
@@ -83,23 +84,15 @@ void set_mpfr(mpfr_t out, mpfr_t tmp, const QuadNum& x) {
 
 // A vector of quadratic-field numbers to a unit double vector, 256 bits.
 Vec3d unit_of(const std::array<QuadNum, 3>& n) {
-  mpfr_t c[3], len, tmp;
-  for (auto& x : c) mpfr_init2(x, 256);
-  mpfr_inits2(256, len, tmp, static_cast<mpfr_ptr>(nullptr));
-  mpfr_set_zero(len, 1);
+  mpfr_t c[3], tmp;
+  mpfr_init2(tmp, 256);
   for (int i = 0; i < 3; ++i) {
+    mpfr_init2(c[i], 256);
     set_mpfr(c[i], tmp, n[std::size_t(i)]);
-    mpfr_sqr(tmp, c[i], MPFR_RNDN);
-    mpfr_add(len, len, tmp, MPFR_RNDN);
   }
-  mpfr_sqrt(len, len, MPFR_RNDN);
-  Vec3d out;
-  for (int i = 0; i < 3; ++i) {
-    mpfr_div(c[i], c[i], len, MPFR_RNDN);
-    out[i] = mpfr_get_d(c[i], MPFR_RNDN);
-    mpfr_clear(c[i]);
-  }
-  mpfr_clears(len, tmp, static_cast<mpfr_ptr>(nullptr));
+  const Vec3d out = round_unit(c);
+  for (auto& x : c) mpfr_clear(x);
+  mpfr_clear(tmp);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "raycert/exact/rounding.h"
 #include "raycert/exact/exact.h"
+#include "raycert/exact/unit_impl.h"
 
 #include <mpfr.h>
 
@@ -104,15 +105,11 @@ float nearest_float(const Enclose& e, const CompareTo& c) { return round_enclose
 }  // namespace raycert::exact
 
 namespace raycert::exact {
-// One MPFR unit vector for every exact tier's normal: the squares summed, the root and
-// the quotients at 256 bits, each component then rounded to nearest.
-Vec3d unit_vector(const std::array<mpq_class, 3>& n) {
-  mpfr_t c[3], len, tmp;
-  for (auto& x : c) mpfr_init2(x, 256);
-  mpfr_inits2(256, len, tmp, static_cast<mpfr_ptr>(nullptr));
+Vec3d round_unit(mpfr_t (&c)[3]) {
+  mpfr_t len, tmp;
+  mpfr_inits2(mpfr_get_prec(c[0]), len, tmp, static_cast<mpfr_ptr>(nullptr));
   mpfr_set_zero(len, 1);
   for (int i = 0; i < 3; ++i) {
-    mpfr_set_q(c[i], n[std::size_t(i)].get_mpq_t(), MPFR_RNDN);
     mpfr_sqr(tmp, c[i], MPFR_RNDN);
     mpfr_add(len, len, tmp, MPFR_RNDN);
   }
@@ -121,9 +118,20 @@ Vec3d unit_vector(const std::array<mpq_class, 3>& n) {
   for (int i = 0; i < 3; ++i) {
     mpfr_div(c[i], c[i], len, MPFR_RNDN);
     r[i] = mpfr_get_d(c[i], MPFR_RNDN);
-    mpfr_clear(c[i]);
   }
   mpfr_clears(len, tmp, static_cast<mpfr_ptr>(nullptr));
+  return r;
+}
+
+// One MPFR unit vector for every exact tier's normal (256 bits, each component rounded).
+Vec3d unit_vector(const std::array<mpq_class, 3>& n) {
+  mpfr_t c[3];
+  for (int i = 0; i < 3; ++i) {
+    mpfr_init2(c[i], 256);
+    mpfr_set_q(c[i], n[std::size_t(i)].get_mpq_t(), MPFR_RNDN);
+  }
+  const Vec3d r = round_unit(c);
+  for (auto& x : c) mpfr_clear(x);
   return r;
 }
 

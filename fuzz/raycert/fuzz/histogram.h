@@ -15,54 +15,30 @@
 
 namespace raycert::fuzz {
 
-struct UlpHistogram {
+// The two axes: bin of a value and lower edge of a bin.
+struct UlpAxis {
+  using Value = std::uint64_t;
   static constexpr int bins = 16 + 60 * 8;
-  std::array<std::uint64_t, bins> count{};
-  std::uint64_t n = 0, max = 0;
-
-  static int bin_of(std::uint64_t v) {
+  static Value clean(Value v) { return v; }
+  static int bin_of(Value v) {
     if (v < 16) return int(v);
     const int e = 63 - __builtin_clzll(v);  // 4 … 63
     const int sub = int((v >> (e - 3)) & 7);
     return 16 + (e - 4) * 8 + sub;
   }
-  static std::uint64_t lower_edge(int b) {
-    if (b < 16) return std::uint64_t(b);
+  static Value lower_edge(int b) {
+    if (b < 16) return Value(b);
     const int e = 4 + (b - 16) / 8, sub = (b - 16) % 8;
-    return (std::uint64_t(8 + sub)) << (e - 3);
-  }
-  void add(std::uint64_t v) {
-    ++count[std::size_t(bin_of(v))];
-    ++n;
-    if (v > max) max = v;
-  }
-  void merge(const UlpHistogram& o) {
-    for (int b = 0; b < bins; ++b) count[std::size_t(b)] += o.count[std::size_t(b)];
-    n += o.n;
-    if (o.max > max) max = o.max;
-  }
-  // the lower edge of the bin of the value of rank ceil(p·n) (1-based); max for p = 1
-  [[nodiscard]] std::uint64_t percentile(double p) const {
-    if (n == 0) return 0;
-    if (p >= 1) return max;
-    const std::uint64_t rank = std::max<std::uint64_t>(1, std::uint64_t(std::ceil(p * double(n))));
-    std::uint64_t seen = 0;
-    for (int b = 0; b < bins; ++b) {
-      seen += count[std::size_t(b)];
-      if (seen >= rank) return std::min(lower_edge(b), max);
-    }
-    return max;
+    return (Value(8 + sub)) << (e - 3);
   }
 };
 
-struct LogHistogram {
+struct LogAxis {
+  using Value = double;
   static constexpr int lo_exp = -80, hi_exp = 16;
   static constexpr int bins = 3 + (hi_exp - lo_exp) * 8;  // zero, underflow, …, overflow
-  std::array<std::uint64_t, bins> count{};
-  std::uint64_t n = 0;
-  double max = 0;
-
-  static int bin_of(double v) {
+  static Value clean(Value v) { return std::isnan(v) ? INFINITY : v; }
+  static int bin_of(Value v) {
     if (!(v > 0)) return 0;
     if (!std::isfinite(v)) return bins - 1;
     int e;
@@ -73,35 +49,50 @@ struct LogHistogram {
     const int sub = std::min(7, int((2 * m - 1) * 8));
     return 2 + (e - lo_exp) * 8 + sub;
   }
-  static double lower_edge(int b) {
+  static Value lower_edge(int b) {
     if (b == 0) return 0;
     if (b == 1) return 0;
     if (b == bins - 1) return std::ldexp(1.0, hi_exp);
     const int e = lo_exp + (b - 2) / 8, sub = (b - 2) % 8;
     return std::ldexp(1 + sub / 8.0, e);
   }
-  void add(double v) {
-    if (std::isnan(v)) v = INFINITY;
+};
+
+template <class Axis>
+struct Histogram {
+  using Value = typename Axis::Value;
+  static constexpr int bins = Axis::bins;
+  std::array<std::uint64_t, bins> count{};
+  std::uint64_t n = 0;
+  Value max = 0;
+
+  static int bin_of(Value v) { return Axis::bin_of(v); }
+  void add(Value v) {
+    v = Axis::clean(v);
     ++count[std::size_t(bin_of(v))];
     ++n;
     if (v > max) max = v;
   }
-  void merge(const LogHistogram& o) {
+  void merge(const Histogram& o) {
     for (int b = 0; b < bins; ++b) count[std::size_t(b)] += o.count[std::size_t(b)];
     n += o.n;
     if (o.max > max) max = o.max;
   }
-  [[nodiscard]] double percentile(double p) const {
+  // the lower edge of the bin of the value of rank ceil(p·n) (1-based); max for p = 1
+  [[nodiscard]] Value percentile(double p) const {
     if (n == 0) return 0;
     if (p >= 1) return max;
     const std::uint64_t rank = std::max<std::uint64_t>(1, std::uint64_t(std::ceil(p * double(n))));
     std::uint64_t seen = 0;
     for (int b = 0; b < bins; ++b) {
       seen += count[std::size_t(b)];
-      if (seen >= rank) return std::min(lower_edge(b), max);
+      if (seen >= rank) return std::min(Axis::lower_edge(b), max);
     }
     return max;
   }
 };
+
+using UlpHistogram = Histogram<UlpAxis>;
+using LogHistogram = Histogram<LogAxis>;
 
 }  // namespace raycert::fuzz

@@ -34,14 +34,6 @@ std::vector<std::string> split(const std::string& s) {
 // disagreements are what the user came for).
 bool judged_strictly(const std::string& subject) { return subject != "fast" && subject != "robust"; }
 
-std::uint64_t disagreements(const fuzz::RunStats& s) {
-  std::uint64_t n = 0;
-  for (RayClass c : {RayClass::false_hit, RayClass::false_miss, RayClass::wrong_root_count, RayClass::wrong_first_root,
-                     RayClass::nan_inf, RayClass::error})
-    n += s.classes[std::size_t(c)];
-  return n + (s.classes[std::size_t(RayClass::degenerate)] - s.degenerate_agree);
-}
-
 std::ofstream open_out(const std::filesystem::path& p) {
   std::ofstream f(p, std::ios::binary | std::ios::trunc);
   if (!f) throw InputError(p.string(), "cannot write");
@@ -115,7 +107,7 @@ int run_fuzz(const FuzzOptions& opt) {
   std::cout << md.str();
   std::uint64_t bad = 0;
   for (const auto& s : r.runs)
-    if (judged_strictly(s.subject)) bad += disagreements(s);
+    if (judged_strictly(s.subject)) bad += s.disagreements();
   std::cout << "\nwrote " << (dir / "results.json").string() << ", " << (dir / "repro.jsonl").string() << " ("
             << r.worst.size() << " worst rays), " << (dir / "summary.md").string() << " and " << pngs.size()
             << " histogram pictures (t's ulp error per subject: fast red, robust orange, certified green, plug-in blue)\n";

@@ -31,13 +31,6 @@ Options quick(long rays) {
   return o;
 }
 
-std::uint64_t disagreements(const RunStats& s) {
-  std::uint64_t n = s.classes[std::size_t(RayClass::degenerate)] - s.degenerate_agree;
-  for (RayClass c : {RayClass::false_hit, RayClass::false_miss, RayClass::wrong_root_count, RayClass::wrong_first_root,
-                     RayClass::nan_inf, RayClass::error})
-    n += s.classes[std::size_t(c)];
-  return n;
-}
 
 void expect_same(const Results& a, const Results& b) {
   ASSERT_EQ(a.runs.size(), b.runs.size());
@@ -71,8 +64,8 @@ TEST(Campaign, CertifiedNeverDisagreesAndEveryRayHasOneClass) {
     for (auto c : s.classes) sum += c;
     EXPECT_EQ(sum, s.rays) << what << ": the classes partition the rays";
     EXPECT_LE(s.degenerate_agree, s.classes[std::size_t(RayClass::degenerate)]) << what;
-    if (s.subject == "certified") EXPECT_EQ(disagreements(s), 0u) << what;
-    if (s.subject == "fast") fast_bad += disagreements(s);
+    if (s.subject == "certified") EXPECT_EQ(s.disagreements(), 0u) << what;
+    if (s.subject == "fast") fast_bad += s.disagreements();
     degenerate += s.classes[std::size_t(RayClass::degenerate)];
     rejected += s.classes[std::size_t(RayClass::rejected)];
   }
@@ -149,10 +142,10 @@ TEST(Campaign, TheNaivePluginIsCaught) {
   const Results r = run_campaign(o, {tier_subject(Tier::certified), naive});
   std::uint64_t caught = 0, judged = 0;
   for (const RunStats& s : r.runs) {
-    if (s.subject == "certified") EXPECT_EQ(disagreements(s), 0u) << s.family << " " << s.generator;
+    if (s.subject == "certified") EXPECT_EQ(s.disagreements(), 0u) << s.family << " " << s.generator;
     if (s.subject != "naive") continue;
     if (s.family == "box") EXPECT_EQ(s.rays, 0u) << "the plug-in does not support boxes";
-    caught += disagreements(s);
+    caught += s.disagreements();
     judged += s.rays;
   }
   EXPECT_GT(judged, 1000u);

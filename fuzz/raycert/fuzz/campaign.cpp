@@ -209,6 +209,14 @@ Answer ask(const Subject& s, const Object& o, const Ray& r, certified::Stats* st
 
 RayVerdict judge(const Object& o, const Ray& r, const Answer& a) { return judge_against(reference(o, r), a); }
 
+std::uint64_t RunStats::disagreements() const {
+  std::uint64_t n = classes[std::size_t(RayClass::degenerate)] - degenerate_agree;
+  for (RayClass c : {RayClass::false_hit, RayClass::false_miss, RayClass::wrong_root_count, RayClass::wrong_first_root,
+                     RayClass::nan_inf, RayClass::error})
+    n += classes[std::size_t(c)];
+  return n;
+}
+
 void RunStats::merge(const RunStats& o) {
   rays += o.rays;
   degenerate_agree += o.degenerate_agree;

@@ -92,6 +92,9 @@ struct RunStats {  // one family × subject × generator
   LogHistogram point_distance, normal_angle, uv_error;
   double seconds = 0;  // in the subject's first-hit calls
   void merge(const RunStats& o);
+  // rays the subject got wrong: every class but agree and rejected, and the degenerate
+  // rays whose hit/miss differed from exact's
+  [[nodiscard]] std::uint64_t disagreements() const;
 };
 
 // One of the worst rays of a run, to be written as a reproducer.

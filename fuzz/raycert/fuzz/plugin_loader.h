@@ -8,8 +8,6 @@
 
 namespace raycert::fuzz {
 
-class Plugin;
-
 // Throws InputError naming `path` when the library cannot be loaded, lacks a symbol or
 // speaks another ABI version. The subject keeps the library loaded.
 [[nodiscard]] Subject load_plugin(const std::string& path);

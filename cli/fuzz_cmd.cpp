@@ -2,7 +2,9 @@
 // results.json, reproducers and the Markdown summary; replay and merge.
 #include "fuzz_cmd.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,6 +17,7 @@
 #include "raycert/fuzz/plot.h"
 #include "raycert/fuzz/plugin_loader.h"
 #include "raycert/fuzz/report.h"
+#include "raycert/scene/output_file.h"
 
 namespace raycert::cli {
 namespace {
@@ -34,15 +37,11 @@ std::vector<std::string> split(const std::string& s) {
 // disagreements are what the user came for).
 bool judged_strictly(const std::string& subject) { return subject != "fast" && subject != "robust"; }
 
-std::ofstream open_out(const std::filesystem::path& p) {
-  std::ofstream f(p, std::ios::binary | std::ios::trunc);
-  if (!f) throw InputError(p.string(), "cannot write");
-  return f;
-}
-
 std::ifstream open_in(const std::string& p) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(p, ec)) throw InputError(p, "is a directory");
   std::ifstream f(p, std::ios::binary);
-  if (!f) throw InputError(p, "cannot open");
+  if (!f) throw InputError(p, std::string("cannot open: ") + std::strerror(errno));
   return f;
 }
 
@@ -55,9 +54,7 @@ int run_fuzz(const FuzzOptions& opt) {
   o.threads = opt.threads;
   o.worst = opt.worst;
   o.progress = !opt.quiet;
-  if (std::sscanf(opt.shard.c_str(), "%d/%d", &o.shard, &o.shards) != 2 || o.shards < 1 || o.shard < 0 ||
-      o.shard >= o.shards)
-    throw InputError("--shard", "expected i/N with 0 ≤ i < N, got '" + opt.shard + "'");
+  fuzz::parse_shard(opt.shard, o.shard, o.shards, "--shard");
   // families and generators by name, checked against the catalogue
   for (const std::string& f : opt.families) {
     bool known = false;
@@ -85,24 +82,31 @@ int run_fuzz(const FuzzOptions& opt) {
   if (!opt.plugin.empty()) subjects.push_back(fuzz::load_plugin(opt.plugin));
   if (subjects.empty()) throw InputError("--tiers", "nothing to judge");
 
-  const fuzz::Results r = fuzz::run_campaign(o, subjects);
-
-  std::filesystem::create_directories(opt.out_dir);
+  // the output folder is made and checked before the campaign, not after it has run
   const std::filesystem::path dir(opt.out_dir);
-  {
-    auto f = open_out(dir / "results.json");
-    fuzz::write_results_json(r, f);
-  }
-  {
-    auto f = open_out(dir / "repro.jsonl");
-    fuzz::write_reproducers(r, f);
-  }
+  prepare_output_dir(dir, "--out-dir");
+  if (!opt.plugin.empty())
+    for (const char* name : {"results.json", "repro.jsonl", "summary.md"})
+      refuse_output_equal_to_input((dir / name).string(), {opt.plugin}, "--out-dir");
+
+  const fuzz::Results r = fuzz::run_campaign(o, subjects);
+  std::uint64_t traced = 0;
+  for (const auto& s : r.runs) traced += s.rays;
+  if (traced == 0)
+    throw InputError(r.runs.empty() ? "--family/--generator" : "--shard",
+                     r.runs.empty() ? "no generator of the families chosen is among the generators chosen: no ray was traced"
+                                    : "this shard holds no ray of the campaign (more shards than blocks of 16 rays?)");
+
+  auto write = [&](const char* name, auto&& body) {
+    OutputFile f((dir / name).string(), {}, "--out-dir");
+    body(f.stream());
+    f.commit();
+  };
+  write("results.json", [&](std::ostream& f) { fuzz::write_results_json(r, f); });
+  write("repro.jsonl", [&](std::ostream& f) { fuzz::write_reproducers(r, f); });
   std::ostringstream md;
   fuzz::write_summary(r, md);
-  {
-    auto f = open_out(dir / "summary.md");
-    f << md.str();
-  }
+  write("summary.md", [&](std::ostream& f) { f << md.str(); });
   const auto pngs = fuzz::write_histogram_pngs(r, dir);
   std::cout << md.str();
   std::uint64_t bad = 0;
@@ -170,6 +174,8 @@ int run_replay(const ReplayOptions& opt) {
                 << "\n";
     }
   }
+  // a check that ran on nothing is an error, not a pass
+  if (n == 0) throw InputError(opt.files.size() == 1 ? opt.files[0] : "replay", "no reproducer to replay (empty file?)");
   if (opt.regress) {
     std::cout << n << " reproducers, " << failed << " failed\n";
     return failed == 0 ? 0 : 1;
@@ -179,16 +185,16 @@ int run_replay(const ReplayOptions& opt) {
 }
 
 int run_merge(const MergeOptions& opt) {
+  refuse_output_equal_to_input(opt.out, opt.files, "--out");
   std::vector<fuzz::Results> parts;
   for (const std::string& f : opt.files) {
     auto in = open_in(f);
     parts.push_back(fuzz::read_results_json(in, f));
   }
   const fuzz::Results m = fuzz::merge(parts);
-  {
-    auto f = open_out(opt.out);
-    fuzz::write_results_json(m, f);
-  }
+  OutputFile out(opt.out, opt.files, "--out");
+  fuzz::write_results_json(m, out.stream());
+  out.commit();
   fuzz::write_summary(m, std::cout);
   return 0;
 }

@@ -28,6 +28,7 @@
 #include "raycert/core/error.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/trace.h"
+#include "raycert/scene/output_file.h"
 #include "raycert/scene/scene_io.h"
 
 namespace {
@@ -54,33 +55,19 @@ int run_trace(const TraceOptions& opt) {
   if (q.mode == raycert::Mode::all && (q.outputs & ~raycert::out::t) != 0)
     throw raycert::InputError("--outputs", "mode all writes events (ray,k,t,object,prim,kind): only 't' applies");
 
+  // The output is refused if it is an input, and written through a temporary file.
+  raycert::OutputFile out_file(opt.out.empty() ? "-" : opt.out, {opt.scene, opt.rays}, "--out");
+  std::ostream* out = &out_file.stream();
+
   std::ifstream scene_file = open_input(opt.scene);
   // a convex polyhedron must have a common point of its half-spaces (an exact LP)
   const raycert::Scene scene = raycert::read_scene(scene_file, opt.scene, [](const raycert::Shape& s, const std::string& path) {
     if (const auto* p = std::get_if<raycert::ConvexPolyhedron>(&s)) raycert::exact::check_nonempty(*p, path);
   });
 
+  // nor may it be a file the scene reads (an OBJ mesh)
+  raycert::refuse_output_equal_to_input(opt.out, scene.files, "--out");
   std::ifstream rays_file = open_input(opt.rays);
-
-  std::ofstream out_file;
-  std::ostream* out = &std::cout;
-  if (!opt.out.empty()) {
-    out_file.open(opt.out, std::ios::binary | std::ios::trunc);
-    if (!out_file) throw raycert::InputError(opt.out, std::string("cannot write: ") + std::strerror(errno));
-    out = &out_file;
-  }
-  // A partial output file would look like a result: remove it when the run fails.
-  struct RemoveOnFailure {
-    const std::string& path;
-    std::ofstream& file;
-    bool done = false;
-    ~RemoveOnFailure() {
-      if (!done && !path.empty()) {
-        file.close();
-        std::remove(path.c_str());
-      }
-    }
-  } guard{opt.out, out_file};
 
   raycert::RayReader reader(rays_file, opt.rays);
   raycert::RayRow row;
@@ -112,9 +99,7 @@ int run_trace(const TraceOptions& opt) {
       count_fallback(before);
     }
   }
-  out->flush();
-  if (!*out) throw raycert::InputError(opt.out.empty() ? "stdout" : opt.out, "write failed");
-  guard.done = true;
+  out_file.commit();
   if (tier == raycert::Tier::certified)
     std::cerr << "certified: " << fell_back << " of " << rays << " rays fell back to exact\n";
   return exit_ok;
@@ -124,8 +109,23 @@ int run_trace(const TraceOptions& opt) {
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
+  // an interrupted run leaves no partial output behind
+  raycert::remove_temporaries_on_signals();
   CLI::App app{"raycert: ray-primitive intersection with certified answers", "raycert"};
   app.require_subcommand(1);
+  // usage errors start with "raycert:" like every other error
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("raycert: ") + e.what() + "\nRun with --help for more information.\n";
+  });
+  // a seed is digits only, below 2^64: no sign, no exponent, no wrap-around
+  const CLI::Validator seed_check(
+      [](std::string& s) -> std::string {
+        if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos)
+          return "expected a whole number 0 … 18446744073709551615, got '" + s + "'";
+        if (s.size() == 20 && s > "18446744073709551615") return "above 2^64 − 1: '" + s + "'";
+        return {};
+      },
+      "SEED");
 
   TraceOptions trace;
   CLI::App* trace_cmd = app.add_subcommand("trace", "Intersect every ray of a rays CSV with a scene");
@@ -139,25 +139,29 @@ int main(int argc, char** argv) {
 
   raycert::cli::DemoOptions demo;
   CLI::App* demo_cmd = app.add_subcommand("demo", "Trace a built-in scene with hard rays in every tier");
-  demo_cmd->add_option("--seed", demo.seed, "Random seed")->capture_default_str();
+  demo_cmd->add_option("--seed", demo.seed, "Random seed (a whole number, 0 … 2^64 − 1)")
+      ->capture_default_str()
+      ->check(seed_check);
   demo_cmd->add_option("--rays", demo.rays_per_set, "Rays per set")
       ->capture_default_str()
       ->check(CLI::Range(1L, std::numeric_limits<long>::max()));
 
   raycert::cli::FuzzOptions fz;
   CLI::App* fuzz_cmd = app.add_subcommand("fuzz", "A precision-fuzzing campaign: every family and generator, each tier against exact");
-  fuzz_cmd->add_option("--seed", fz.seed, "Campaign seed")->capture_default_str();
+  fuzz_cmd->add_option("--seed", fz.seed, "Campaign seed (a whole number, 0 … 2^64 − 1)")
+      ->capture_default_str()
+      ->check(seed_check);
   fuzz_cmd->add_option("--rays", fz.rays, "Rays per family and generator")
       ->capture_default_str()
       ->check(CLI::Range(1L, std::numeric_limits<long>::max()));
-  fuzz_cmd->add_option("--threads", fz.threads, "Worker threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  fuzz_cmd->add_option("--threads", fz.threads, "Worker threads (0: all cores)")->capture_default_str()->check(CLI::Range(0, 4096));
   fuzz_cmd->add_option("--shard", fz.shard, "This machine's share i/N of the campaign")->capture_default_str();
   fuzz_cmd->add_option("--family", fz.families, "Only these families (repeatable; default: all)");
   fuzz_cmd->add_option("--generator", fz.generators, "Only these generators (repeatable; default: all)");
   fuzz_cmd->add_option("--tiers", fz.tiers, "Our tiers to judge (comma-separated)")->capture_default_str();
   fuzz_cmd->add_option("--plugin", fz.plugin, "A shared library implementing src/raycert/plugin.h, judged too");
   fuzz_cmd->add_option("--out-dir", fz.out_dir, "Where results.json, repro.jsonl and summary.md go")->capture_default_str();
-  fuzz_cmd->add_option("--worst", fz.worst, "Reproducers kept per family, generator and subject")->capture_default_str()->check(CLI::NonNegativeNumber);
+  fuzz_cmd->add_option("--worst", fz.worst, "Reproducers kept per family, generator and subject")->capture_default_str()->check(CLI::Range(0, 1000000));
   fuzz_cmd->add_flag("--quiet", fz.quiet, "No progress line on stderr");
 
   raycert::cli::ReplayOptions rp;

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libboost-dev
   libgtest-dev googletest libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev libpng-dev
+  parallel python3
 )
 missing=()
 for p in "${packages[@]}"; do

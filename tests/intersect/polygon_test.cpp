@@ -513,8 +513,10 @@ TEST(PolygonBadInput, EachErrorNamesItsField) {
   expect_error([] { (void)make_polygon(V{{0, 0, 0}, {4, 4, 0}, {4, 0, 0}, {0, 1, 0}}); },
                {"polygon.vertices", "edge 0 (vertices[0]–vertices[1])", "edge 2 (vertices[2]–vertices[3])",
                 "self-intersecting"});
+  // (vertex 4 lies on edge 0: both edges at vertex 4, edge 3 and edge 4, meet edge 0; the
+  // sweep may name either)
   expect_error([] { (void)make_polygon(V{{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {3, 4, 0}, {2, 0, 0}, {0, 4, 0}}); },
-               {"edge 0", "edge 3", "self-intersecting"});
+               {"edge 0", "vertices[4]", "intersect in the projection", "self-intersecting"});
   expect_error([] { (void)make_polygon(V{{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {2, 0, 0}}); },
                {"overlap", "self-intersecting"});
   // touching only in exact arithmetic: vertex 4 on edge 0 of a tilted, exactly planar hexagon
@@ -523,7 +525,91 @@ TEST(PolygonBadInput, EachErrorNamesItsField) {
     std::vector<Vec3d> v;
     for (auto [a, b] : hex) v.push_back(tilted.at(a, b));
     (void)make_polygon(v);
-  }, {"edge 0", "edge 3", "self-intersecting"});
+  }, {"edge 0", "vertices[4]", "intersect in the projection", "self-intersecting"});
+}
+
+// The sweep's verdict against the brute-force O(m²) test on small integer polygons, where
+// a double orientation is exact: random vertex lists, most of them self-intersecting.
+int orient_exact(P2 a, P2 b, P2 c) {
+  const double d = (b.first - a.first) * (c.second - a.second) - (b.second - a.second) * (c.first - a.first);
+  return (d > 0) - (d < 0);
+}
+bool on_closed_segment(P2 a, P2 b, P2 p) {
+  return orient_exact(a, b, p) == 0 && std::min(a.first, b.first) <= p.first && p.first <= std::max(a.first, b.first) &&
+         std::min(a.second, b.second) <= p.second && p.second <= std::max(a.second, b.second);
+}
+bool closed_segments_meet(P2 a, P2 b, P2 c, P2 d) {
+  const int o1 = orient_exact(a, b, c), o2 = orient_exact(a, b, d), o3 = orient_exact(c, d, a), o4 = orient_exact(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return on_closed_segment(a, b, c) || on_closed_segment(a, b, d) || on_closed_segment(c, d, a) ||
+         on_closed_segment(c, d, b);
+}
+bool simple_by_brute_force(const std::vector<P2>& q) {
+  const std::size_t m = q.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const P2 a = q[i], b = q[(i + 1) % m], c = q[(i + 2) % m];
+    if (orient_exact(a, b, c) == 0 && (on_closed_segment(a, b, c) || on_closed_segment(b, c, a))) return false;
+  }
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 2; j < m; ++j)
+      if (!(i == 0 && j == m - 1) && closed_segments_meet(q[i], q[(i + 1) % m], q[j], q[(j + 1) % m])) return false;
+  return true;
+}
+
+TEST(PolygonBadInput, SweepAgreesWithBruteForceOnRandomIntegerPolygons) {
+  test::Rng rng(20261217);
+  int simple = 0, refused = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int m = rng.integer(3, 9);
+    std::vector<P2> q;
+    std::vector<Vec3d> v;
+    for (int i = 0; i < m; ++i) {
+      const double x = rng.integer(0, 6), y = rng.integer(0, 6);
+      q.push_back({x, y});
+      v.push_back({x, y, 0});
+    }
+    bool degenerate = false;  // repeated consecutive vertices or collinear: other errors
+    for (int i = 0; i < m; ++i) degenerate = degenerate || q[std::size_t(i)] == q[std::size_t((i + 1) % m)];
+    if (degenerate) continue;
+    double area2 = 0;
+    for (int i = 0; i < m; ++i)
+      area2 += q[std::size_t(i)].first * q[std::size_t((i + 1) % m)].second -
+               q[std::size_t((i + 1) % m)].first * q[std::size_t(i)].second;
+    if (area2 == 0) continue;
+    const bool want = simple_by_brute_force(q);
+    bool got = true;
+    try {
+      (void)make_polygon(v);
+    } catch (const InputError& e) {
+      got = false;
+      EXPECT_NE(std::string(e.what()).find("self-intersecting"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(got, want) << "trial " << trial;
+    simple += want;
+    refused += !want;
+  }
+  EXPECT_GT(simple, 100);  // both verdicts occur often enough to matter
+  EXPECT_GT(refused, 1000);
+}
+
+// A 20,000-vertex outline loads (the O(m²) check took 74 s); the same outline with two
+// vertices swapped is refused; a comb of 30,000 long edges stacked over one another is
+// refused with a message saying why, not checked for minutes.
+TEST(PolygonBadInput, LargePolygonsAreCheckedOrRefusedWithAReason) {
+  const int m = 20000;
+  std::vector<Vec3d> circle;
+  for (int i = 0; i < m; ++i) {
+    const double a = 2 * M_PI * i / m;
+    circle.push_back({1000 * std::cos(a), 1000 * std::sin(a), 0});
+  }
+  EXPECT_EQ(make_polygon(circle).vertices.size(), std::size_t(m));
+  std::swap(circle[100], circle[9000]);
+  EXPECT_THROW((void)make_polygon(circle), InputError);
+  std::vector<Vec3d> comb;
+  for (int i = 0; i < 30000; ++i) comb.push_back({i % 2 == 0 ? 0.0 : 1000.0, double(i), 0});
+  comb.push_back({-1, 30000, 0});
+  comb.push_back({-1, -1, 0});
+  expect_error([&] { (void)make_polygon(comb); }, {"polygon.vertices", "too many edges overlap", "split the polygon"});
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 raycert_test(test_scene_io SOURCES scene_io_test.cpp LIBS raycert::exact)
+raycert_test(test_output_file SOURCES output_file_test.cpp LIBS raycert::raycert)
 
 # The raycert command on the files under data/: every tier gives the hand-checked answers
 # (the scene is axis-aligned, so every hit is exact in every tier); bad input exits with 2.
@@ -77,4 +78,7 @@ if(TARGET raycert_cli)
   add_test(NAME scene.cli_unknown_argument
     COMMAND ${check} "-DARGS=${trace_small}|--tier|fast|--frobnicate" -DEXPECT_EXIT=2 ${script})
   add_test(NAME scene.cli_help COMMAND ${check} "-DARGS=trace|--help" -DEXPECT_EXIT=0 ${script})
+  # output = input refused, failed and interrupted runs leave old files, FIFOs stay FIFOs
+  add_test(NAME scene.cli_output_files
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_files.sh $<TARGET_FILE:raycert_cli> ${data} ${work}/output_files)
 endif()

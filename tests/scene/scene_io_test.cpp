@@ -374,7 +374,7 @@ std::vector<BadScene> bad_scenes() {
           "transform": [1,2,3,0, 2,4,6,0, 0,0,1,0, 0,0,0,2]})"), "2]", 1, "objects[0].transform[15]",
        "last row"},
       {"projective transform", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 0,
-          "transform": [[1,0,0,0], [0,1,0,0], [0,0,1,0], [0,0.5,0,1]]})"), "[[1", 1, "objects[0].transform[13]",
+          "transform": [[1,0,0,0], [0,1,0,0], [0,0,1,0], [0,0.5,0,1]]})"), "0.5", 1, "objects[0].transform[3][1]",
        "last row"},
       {"short transform", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 0,
           "transform": [1,0,0,0, 0,1,0,0]})"), "[1,0", 1, "objects[0].transform", "4×4 matrix"},
@@ -431,6 +431,11 @@ std::vector<BadScene> bad_scenes() {
       {"trailing comma", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1,], "d": 0})"), "]", 1,
        "objects[0].normal[3]", "unexpected ']'"},
       {"trailing garbage", wrap("") + " x", "x", 1, "", "expected end of input"},
+      // nlohmann's lexer takes a NUL byte for the end of the input: the reader does not
+      {"NUL then garbage", wrap("") + std::string("\0garbage", 8), std::string(1, '\0'), 1, "",
+       "a NUL byte after the scene's JSON document"},
+      {"NUL at the end", wrap("") + std::string(" \0", 2), std::string(1, '\0'), 1, "",
+       "a NUL byte after the scene's JSON document"},
       {"bad utf-8", wrap("{\"id\": \"a\xff\"}"), "\xff", 1, "objects[0].id", "UTF-8"},
       {"control char in string", wrap("{\"id\": \"a\tb\"}"), "\t", 1, "objects[0].id", "control character"},
   };

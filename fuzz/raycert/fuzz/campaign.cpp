@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <string_view>
 #include <thread>
 
 #include <gmpxx.h>
@@ -42,11 +43,18 @@ struct Reference {
   bool degenerate = false;
 };
 
-Reference reference(const Object& o, const Ray& r) {
-  Reference ref;
+bool valid(const Ray& r) {
   try {
     validate(r);
   } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
+Reference reference(const Object& o, const Ray& r) {
+  Reference ref;
+  if (!valid(r)) {
     ref.valid = false;
     return ref;
   }
@@ -199,9 +207,30 @@ std::pair<int, std::uint64_t> badness(const RayVerdict& v) {
   return {c, v.both_hit ? v.t_ulp : 0};
 }
 
+void parse_shard(const std::string& text, int& shard, int& shards, const std::string& field) {
+  auto digits = [](std::string_view s, int& v) {
+    if (s.empty() || s.size() > 9) return false;
+    v = 0;
+    for (char c : s) {
+      if (c < '0' || c > '9') return false;
+      v = v * 10 + (c - '0');
+    }
+    return true;
+  };
+  const std::size_t slash = text.find('/');
+  int i = 0, n = 0;
+  if (slash == std::string::npos || !digits(std::string_view(text).substr(0, slash), i) ||
+      !digits(std::string_view(text).substr(slash + 1), n) || n < 1 || i >= n)
+    throw InputError(field, "expected i/N with 0 ≤ i < N (at most 9 digits each), got '" + text + "'");
+  shard = i;
+  shards = n;
+}
+
 Subject tier_subject(Tier t) { return Subject{tier_name(t), t, {}, {}}; }
 
 Answer ask(const Subject& s, const Object& o, const Ray& r, certified::Stats* st) {
+  // no tier or plug-in ever sees an invalid ray (judge calls it `rejected`)
+  if (!valid(r)) return {};
   Answer a = ask_first(s, o, r, st);
   ask_events(s, o, r, a);
   return a;

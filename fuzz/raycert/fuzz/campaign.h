@@ -121,7 +121,12 @@ struct Results {
   Options options;
   std::vector<RunStats> runs;
   std::vector<Worst> worst;
+  std::string version;  // of the raycert that ran it (read_results_json; empty: this one)
+  std::string source;   // the file it was read from, for messages (empty: this run)
 };
+
+// "i/N" with 0 ≤ i < N, nothing else (no sign, no suffix); throws InputError(field).
+void parse_shard(const std::string& text, int& shard, int& shards, const std::string& field);
 
 [[nodiscard]] Results run_campaign(const Options& opt, const std::vector<Subject>& subjects);
 

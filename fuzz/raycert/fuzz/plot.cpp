@@ -4,10 +4,11 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
+#include <ostream>
 #include <map>
 
 #include "raycert/core/error.h"
+#include "raycert/scene/output_file.h"
 
 namespace raycert::fuzz {
 namespace {
@@ -38,24 +39,28 @@ RGB colour(const std::string& subject) {
 
 int x_of(int bin) { return left + int(double(bin) * (W - left - right) / UlpHistogram::bins); }
 
+extern "C" void png_to_stream(png_structp png, png_bytep data, png_size_t n) {
+  static_cast<std::ostream*>(png_get_io_ptr(png))->write(reinterpret_cast<const char*>(data), std::streamsize(n));
+}
+extern "C" void png_flush_stream(png_structp png) { static_cast<std::ostream*>(png_get_io_ptr(png))->flush(); }
+
+// Through an OutputFile: a temporary file renamed into place once the picture is whole.
 void save(const Image& img, const std::filesystem::path& p) {
-  FILE* f = std::fopen(p.c_str(), "wb");
-  if (!f) throw InputError(p.string(), "cannot write");
+  OutputFile file(p.string(), {}, p.string());
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   if (!png || !info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    std::fclose(f);
     throw InputError(p.string(), "libpng failed to write");
   }
-  png_init_io(png, f);
+  png_set_write_fn(png, &file.stream(), png_to_stream, png_flush_stream);
   png_set_IHDR(png, info, W, H, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = 0; y < H; ++y) png_write_row(png, img.px.data() + std::ptrdiff_t(y * W * 3));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  std::fclose(f);
+  file.commit();
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include "raycert/fuzz/report.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <type_traits>
 #include <cstdio>
 #include <istream>
 #include <map>
@@ -44,18 +47,47 @@ json histogram_json(const H& h) {
   throw InputError(file + ": " + field, msg);
 }
 
+// Every number read is range-checked: a count is a JSON integer ≥ 0 (not -1, not 2.5, not
+// a string), so that nothing wraps to 2^64 − 3.
+const json& member(const json& j, const std::string& key, const std::string& file, const std::string& field) {
+  if (!j.is_object()) bad(file, field, "expected an object");
+  const auto it = j.find(key);
+  if (it == j.end()) bad(file, field + (field.empty() ? "" : ".") + key, "missing");
+  return *it;
+}
+std::uint64_t count_of(const json& j, const std::string& file, const std::string& field) {
+  if (!j.is_number_unsigned()) bad(file, field, "expected a whole number ≥ 0, got " + j.dump());
+  return j.get<std::uint64_t>();
+}
+double seconds_of(const json& j, const std::string& file, const std::string& field) {
+  if (!j.is_number() || !(j.get<double>() >= 0)) bad(file, field, "expected a number ≥ 0, got " + j.dump());
+  return j.get<double>();
+}
+std::string text_of(const json& j, const std::string& file, const std::string& field) {
+  if (!j.is_string()) bad(file, field, "expected a string, got " + j.dump());
+  return j.get<std::string>();
+}
+
 template <class H>
 H histogram_from(const json& j, const std::string& file, const std::string& field) {
   H h;
   if (!j.is_object() || !j.contains("bins") || !j.contains("n") || !j.contains("max")) bad(file, field, "expected a histogram");
-  for (const auto& b : j.at("bins")) {
+  const json& bins = j.at("bins");
+  if (!bins.is_array()) bad(file, field + ".bins", "expected [bin, count] pairs");
+  std::uint64_t sum = 0;
+  for (const auto& b : bins) {
     if (!b.is_array() || b.size() != 2) bad(file, field + ".bins", "expected [bin, count] pairs");
-    const int bin = b[0].get<int>();
-    if (bin < 0 || bin >= H::bins) bad(file, field + ".bins", "bin " + std::to_string(bin) + " out of range");
-    h.count[std::size_t(bin)] = b[1].get<std::uint64_t>();
+    const std::uint64_t bin = count_of(b[0], file, field + ".bins");
+    if (bin >= std::uint64_t(H::bins)) bad(file, field + ".bins", "bin " + std::to_string(bin) + " out of range");
+    const std::uint64_t c = count_of(b[1], file, field + ".bins");
+    if (c > ~std::uint64_t(0) - sum) bad(file, field + ".bins", "counts overflow");
+    h.count[std::size_t(bin)] = c;
+    sum += c;
   }
-  h.n = j.at("n").get<std::uint64_t>();
-  h.max = j.at("max").get<decltype(h.max)>();
+  h.n = count_of(j.at("n"), file, field + ".n");
+  if (h.n != sum) bad(file, field + ".n", std::to_string(h.n) + " is not the sum of the bins' counts (" + std::to_string(sum) + ")");
+  if constexpr (std::is_same_v<decltype(h.max), double>) h.max = seconds_of(j.at("max"), file, field + ".max");
+  else h.max = count_of(j.at("max"), file, field + ".max");
   return h;
 }
 
@@ -79,7 +111,7 @@ void write_results_json(const Results& r, std::ostream& out) {
   const BuildInfo b = build_info();
   json j;
   j["raycert_fuzz"] = 1;
-  j["version"] = b.version;
+  j["version"] = r.version.empty() ? b.version : r.version;
   j["commit"] = b.commit;
   j["compiler"] = b.compiler;
   j["flags"] = b.flags;
@@ -124,30 +156,55 @@ Results read_results_json(std::istream& in, const std::string& file) {
   if (!j.is_object() || !j.contains("raycert_fuzz")) bad(file, "raycert_fuzz", "missing: not a raycert fuzz results file?");
   if (j.at("raycert_fuzz") != 1) bad(file, "raycert_fuzz", "unsupported version");
   Results r;
+  r.source = file;
   try {
-    r.options.seed = j.at("seed").get<std::uint64_t>();
-    r.options.rays = j.at("rays_per_generator").get<long>();
-    const std::string shard = j.at("shard").get<std::string>();
-    std::sscanf(shard.c_str(), "%d/%d", &r.options.shard, &r.options.shards);
-    const auto& runs = j.at("runs");
+    r.version = text_of(member(j, "version", file, ""), file, "version");
+    r.options.seed = count_of(member(j, "seed", file, ""), file, "seed");
+    const std::uint64_t rays = count_of(member(j, "rays_per_generator", file, ""), file, "rays_per_generator");
+    if (rays == 0 || rays > std::uint64_t(std::numeric_limits<long>::max()))
+      bad(file, "rays_per_generator", "out of range: " + std::to_string(rays));
+    r.options.rays = long(rays);
+    parse_shard(text_of(member(j, "shard", file, ""), file, "shard"), r.options.shard, r.options.shards, file + ": shard");
+    const json& runs = member(j, "runs", file, "");
+    if (!runs.is_array()) bad(file, "runs", "expected an array");
+    std::array<std::uint64_t, class_count> total{};
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const json& x = runs[i];
       const std::string f = "runs[" + std::to_string(i) + "]";
       RunStats s;
-      s.family = x.at("family").get<std::string>();
-      s.subject = x.at("subject").get<std::string>();
-      s.generator = x.at("generator").get<std::string>();
-      s.rays = x.at("rays").get<std::uint64_t>();
-      for (int c = 0; c < class_count; ++c) s.classes[std::size_t(c)] = x.at("classes").at(class_name(RayClass(c))).get<std::uint64_t>();
-      s.degenerate_agree = x.at("degenerate_agree").get<std::uint64_t>();
-      s.fallbacks = x.at("fallbacks").get<std::uint64_t>();
-      s.seconds = x.at("seconds").get<double>();
-      s.t_ulp = histogram_from<UlpHistogram>(x.at("t_ulp"), file, f + ".t_ulp");
-      s.point_ulp = histogram_from<UlpHistogram>(x.at("point_ulp"), file, f + ".point_ulp");
-      s.point_distance = histogram_from<LogHistogram>(x.at("point_distance"), file, f + ".point_distance");
-      s.normal_angle = histogram_from<LogHistogram>(x.at("normal_angle"), file, f + ".normal_angle");
-      s.uv_error = histogram_from<LogHistogram>(x.at("uv_error"), file, f + ".uv_error");
+      s.family = text_of(member(x, "family", file, f), file, f + ".family");
+      s.subject = text_of(member(x, "subject", file, f), file, f + ".subject");
+      s.generator = text_of(member(x, "generator", file, f), file, f + ".generator");
+      s.rays = count_of(member(x, "rays", file, f), file, f + ".rays");
+      const json& classes = member(x, "classes", file, f);
+      std::uint64_t sum = 0;
+      for (int c = 0; c < class_count; ++c) {
+        const std::string name = class_name(RayClass(c));
+        s.classes[std::size_t(c)] = count_of(member(classes, name, file, f + ".classes"), file, f + ".classes." + name);
+        sum += s.classes[std::size_t(c)];
+        total[std::size_t(c)] += s.classes[std::size_t(c)];
+      }
+      if (sum != s.rays) bad(file, f + ".classes", "they add up to " + std::to_string(sum) + ", not to rays = " + std::to_string(s.rays));
+      s.degenerate_agree = count_of(member(x, "degenerate_agree", file, f), file, f + ".degenerate_agree");
+      if (s.degenerate_agree > s.classes[std::size_t(RayClass::degenerate)])
+        bad(file, f + ".degenerate_agree", "more than the degenerate rays");
+      s.fallbacks = count_of(member(x, "fallbacks", file, f), file, f + ".fallbacks");
+      s.seconds = seconds_of(member(x, "seconds", file, f), file, f + ".seconds");
+      s.t_ulp = histogram_from<UlpHistogram>(member(x, "t_ulp", file, f), file, f + ".t_ulp");
+      s.point_ulp = histogram_from<UlpHistogram>(member(x, "point_ulp", file, f), file, f + ".point_ulp");
+      s.point_distance = histogram_from<LogHistogram>(member(x, "point_distance", file, f), file, f + ".point_distance");
+      s.normal_angle = histogram_from<LogHistogram>(member(x, "normal_angle", file, f), file, f + ".normal_angle");
+      s.uv_error = histogram_from<LogHistogram>(member(x, "uv_error", file, f), file, f + ".uv_error");
+      for (const auto* h : {&s.t_ulp.n, &s.point_ulp.n, &s.point_distance.n, &s.normal_angle.n, &s.uv_error.n})
+        if (*h > s.rays) bad(file, f, "a histogram holds more rays than the run");
       r.runs.push_back(s);
+    }
+    // the totals must be the runs' sums
+    const json& counts = member(j, "counts", file, "");
+    for (int c = 0; c < class_count; ++c) {
+      const std::string name = class_name(RayClass(c));
+      if (count_of(member(counts, name, file, "counts"), file, "counts." + name) != total[std::size_t(c)])
+        bad(file, "counts." + name, "is not the sum of the runs' " + name);
     }
   } catch (const json::exception& e) {
     bad(file, "(field)", std::string("malformed: ") + e.what());
@@ -156,22 +213,52 @@ Results read_results_json(std::istream& in, const std::string& file) {
 }
 
 Results merge(const std::vector<Results>& parts) {
-  Results out;
-  if (parts.empty()) return out;
-  out.options = parts.front().options;
-  out.options.shard = 0;
-  out.options.shards = 1;
-  std::map<std::string, std::size_t> index;
+  if (parts.empty()) throw InputError("merge", "no results to merge");
+  auto name = [&](std::size_t p) { return parts[p].source.empty() ? "part " + std::to_string(p + 1) : parts[p].source; };
+  const Results& first = parts.front();
+  auto keys = [](const Results& r) {
+    std::vector<std::string> k;
+    for (const RunStats& s : r.runs) k.push_back(key_of(s));
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  const std::vector<std::string> first_keys = keys(first);
+  // the parts must be the shards 0 … N−1 of one campaign, each once
+  std::vector<std::size_t> holder(std::size_t(first.options.shards), parts.size());
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const Results& r = parts[p];
-    if (r.options.seed != out.options.seed || r.options.rays != out.options.rays)
-      throw InputError("part " + std::to_string(p + 1), "seed or rays per generator differ from the first part's");
+    const std::string against = " differs from " + name(0) + "'s";
+    if (r.version != first.version) throw InputError(name(p) + ": version", "'" + r.version + "'" + against);
+    if (r.options.seed != first.options.seed) throw InputError(name(p) + ": seed", std::to_string(r.options.seed) + against);
+    if (r.options.rays != first.options.rays)
+      throw InputError(name(p) + ": rays_per_generator", std::to_string(r.options.rays) + against);
+    if (r.options.shards != first.options.shards)
+      throw InputError(name(p) + ": shard", "a share of " + std::to_string(r.options.shards) + " shards, but " + name(0) +
+                                                " is one of " + std::to_string(first.options.shards));
+    if (keys(r) != first_keys)
+      throw InputError(name(p) + ": runs", "its families, generators or subjects differ from " + name(0) + "'s");
+    std::size_t& h = holder[std::size_t(r.options.shard)];
+    if (h != parts.size())
+      throw InputError(name(p) + ": shard", "shard " + std::to_string(r.options.shard) + "/" +
+                                                std::to_string(r.options.shards) + " is also " + name(h));
+    h = p;
+  }
+  for (std::size_t i = 0; i < holder.size(); ++i)
+    if (holder[i] == parts.size())
+      throw InputError("merge", "shard " + std::to_string(i) + "/" + std::to_string(first.options.shards) +
+                                    " is missing: give all " + std::to_string(first.options.shards) + " shards");
+  Results out;
+  out.options = first.options;
+  out.options.shard = 0;
+  out.options.shards = 1;
+  out.version = first.version;
+  std::map<std::string, std::size_t> index;
+  for (const Results& r : parts)
     for (const RunStats& s : r.runs) {
       const auto [it, fresh] = index.emplace(key_of(s), out.runs.size());
       if (fresh) out.runs.push_back(s);
       else out.runs[it->second].merge(s);
     }
-  }
   return out;
 }
 

@@ -106,6 +106,7 @@ class Tracker {
     prev_ = last_;
     last_ = here;
     ++count_;
+    if (c == '\0' && !in_string_ && !nul_) nul_ = here;  // nlohmann takes NUL for the end
     if (c == '\n') {
       ++line_;
       col_ = 1;
@@ -143,6 +144,10 @@ class Tracker {
     return last_;
   }
 
+  // where a NUL byte outside a string was consumed (nlohmann's lexer stops there)
+  [[nodiscard]] const std::optional<Pos>& nul() const { return nul_; }
+  [[nodiscard]] Pos next_pos() const { return Pos{line_, col_}; }
+
   Pos open_pos, string_pos, bare_pos;
   char bare_first = 0;
 
@@ -152,6 +157,7 @@ class Tracker {
   Pos last_, prev_;          // of the last two bytes consumed
   std::size_t count_ = 0;    // bytes consumed
   bool in_string_ = false, escape_ = false, in_bare_ = false;
+  std::optional<Pos> nul_;
 };
 
 // The input iterator nlohmann reads through: *it is the next byte, ++it consumes it.
@@ -462,6 +468,7 @@ class SceneReader {
       }
       scene.objects.push_back(object(n, path, id.text));
     }
+    scene.files = std::move(files_);
     return scene;
   }
 
@@ -566,12 +573,19 @@ class SceneReader {
     try {
       return make_transform(m, path);
     } catch (const InputError& e) {
+      // make_transform names an entry as path[k], k = 4·row + col: point at it, and in the
+      // 4-rows form name it path[row][col] as the file writes it
       Pos p = n.pos;
-      const std::string& f = e.field();
-      if (f.size() > path.size() && f.rfind(path, 0) == 0 && n.items.size() == 16) {
-        std::size_t k = 0;
+      std::string f = e.field();
+      if (f.size() > path.size() && f.rfind(path, 0) == 0) {
+        std::size_t k = 16;
         std::from_chars(f.data() + path.size() + 1, f.data() + f.size(), k);
-        if (k < 16) p = n.items[k].pos;
+        if (k < 16 && n.items.size() == 16) {
+          p = n.items[k].pos;
+        } else if (k < 16) {
+          p = n.items[k / 4].items[k % 4].pos;
+          f = index_path(index_path(path, k / 4), k % 4);
+        }
       }
       fail(p, f, bare_message(e));
     }
@@ -697,6 +711,7 @@ class SceneReader {
         std::filesystem::path f(obj->value.text);
         if (f.is_relative()) f = std::filesystem::path(file_).parent_path() / f;
         try {
+          files_.push_back(f.string());
           Mesh m = read_obj(f.string());
           if (check_) check_(Shape(m), path);
           return make_object(id, std::move(m));
@@ -805,6 +820,7 @@ class SceneReader {
 
   const std::string& file_;
   const ShapeCheck& check_;
+  mutable std::vector<std::string> files_;  // OBJ files read, in order (the object readers are const)
 };
 
 }  // namespace
@@ -820,6 +836,13 @@ Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck
   const bool ok = nlohmann::json::sax_parse(TrackingIterator(&tracker), TrackingIterator(), &builder);
   if (builder.failed()) builder.rethrow();
   if (!ok) throw InputError(filename, "cannot parse the scene");
+  // nothing but white space after the document: no NUL byte, no second document
+  if (const auto& p = tracker.nul()) throw InputError(location(filename, *p), "a NUL byte after the scene's JSON document");
+  for (; !tracker.at_end(); tracker.consume()) {
+    const int c = tracker.peek();
+    if (c != ' ' && c != '\t' && c != '\n' && c != '\r')
+      throw InputError(location(filename, tracker.next_pos()), "unexpected content after the scene's JSON document");
+  }
   return SceneReader(filename, check).read(builder.root());
 }
 

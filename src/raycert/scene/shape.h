@@ -48,6 +48,7 @@ struct Object {
 
 struct Scene {
   std::vector<Object> objects;
+  std::vector<std::string> files;  // the files read besides the scene itself (OBJ meshes)
 };
 
 }  // namespace raycert

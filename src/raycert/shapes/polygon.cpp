@@ -188,13 +188,39 @@ Polygon make_polygon(std::vector<Vec3d> vertices, const std::string& field, doub
       throw InputError(field + ".vertices", edge_name(i, m) + " and " + edge_name((i + 1) % m, m) +
                                                 " overlap in the projection: self-intersecting polygon");
   }
-  for (std::size_t i = 0; i < m; ++i)
-    for (std::size_t j = i + 2; j < m; ++j) {
-      if (i == 0 && j == m - 1) continue;  // adjacent through vertex 0
+  // Non-adjacent edges, by sort and sweep on x: only edges whose x ranges overlap are
+  // compared, and of those only the ones whose y ranges overlap get the exact test. That
+  // is O(m log m + k) for the k pairs overlapping in x — linear-ish for any polygon that
+  // is not a comb of long edges stacked over one another. Such pathological inputs are
+  // refused with a message rather than checked for minutes.
+  auto lo_x = [&](std::size_t e) { return std::min(q[e].x, q[(e + 1) % m].x); };
+  auto hi_x = [&](std::size_t e) { return std::max(q[e].x, q[(e + 1) % m].x); };
+  auto lo_y = [&](std::size_t e) { return std::min(q[e].y, q[(e + 1) % m].y); };
+  auto hi_y = [&](std::size_t e) { return std::max(q[e].y, q[(e + 1) % m].y); };
+  std::vector<std::size_t> by_x(m);
+  for (std::size_t e = 0; e < m; ++e) by_x[e] = e;
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return lo_x(a) < lo_x(b) || (lo_x(a) == lo_x(b) && a < b); });
+  std::uint64_t candidates = 0, tested = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t a = by_x[k];
+    for (std::size_t l = k + 1; l < m && lo_x(by_x[l]) <= hi_x(a); ++l) {
+      const std::size_t b = by_x[l];
+      const std::size_t i = std::min(a, b), j = std::max(a, b);
+      if (j == i + 1 || (i == 0 && j == m - 1)) continue;  // adjacent: checked above
+      if (++candidates > polygon_max_sweep_candidates || tested > polygon_max_exact_tests)
+        throw InputError(field + ".vertices",
+                         "too many edges overlap one another (more than " +
+                             std::to_string(polygon_max_sweep_candidates) + " pairs overlapping in x, or " +
+                             std::to_string(polygon_max_exact_tests) +
+                             " in x and y) for the self-intersection check to finish in seconds: split the "
+                             "polygon, or give it as a mesh");
+      if (hi_y(a) < lo_y(b) || hi_y(b) < lo_y(a)) continue;
+      ++tested;
       if (segments_meet(q[i], q[(i + 1) % m], q[j], q[(j + 1) % m]))
         throw InputError(field + ".vertices", edge_name(i, m) + " and " + edge_name(j, m) +
                                                   " intersect in the projection: self-intersecting polygon");
     }
+  }
 
   p.unit_normal = detail::unit(p.normal);
   p.d = -dot(p.normal, vertices[0]);

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <string>
+#include <cstdint>
 #include <vector>
 
 #include "raycert/core/vec3.h"
@@ -22,6 +23,13 @@ namespace raycert {
 // planarity_tolerance × size from the plane through V0 with the Newell normal, where size
 // is the largest extent of the vertices' bounding box (max over axes of max − min).
 inline constexpr double default_planarity_tolerance = 1e-9;
+
+// The self-intersection check sorts the edges by x and compares only edges whose x ranges
+// overlap (then y ranges, then the exact test). A polygon needing more comparisons than
+// these (a comb of long edges stacked over one another, not an ordinary outline of any
+// size) is refused with a message saying so, instead of taking minutes: about 1 s and 7 s.
+inline constexpr std::uint64_t polygon_max_sweep_candidates = 200'000'000;
+inline constexpr std::uint64_t polygon_max_exact_tests = 20'000'000;
 
 struct Polygon {
   std::vector<Vec3d> vertices;

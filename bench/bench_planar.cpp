@@ -44,10 +44,11 @@ void tier_bench(benchmark::State& state, const Prepared* p, Tier tier, Query q) 
       run(state, *p, [&](std::size_t i) {
         const Object& o = p->objects[i];
         const Ray& r = p->cases[i].ray;
-        if (std::holds_alternative<Plane>(o.shape)) return fast::intersect(std::get<fast::PlaneT<double>>(o.fast), r, q).has_value();
-        const auto& pp = std::get<fast::PatchT<double>>(o.fast);
-        if (std::holds_alternative<Triangle>(o.shape)) return fast::intersect_triangle(pp, r, q).has_value();
-        return fast::intersect_parallelogram(pp, r, q).has_value();
+        if (std::holds_alternative<Plane>(o.shape))
+          return fast::intersect(std::get<shape_index<Plane>>(o.fast), r, q).has_value();
+        if (std::holds_alternative<Triangle>(o.shape))
+          return fast::intersect_triangle(std::get<shape_index<Triangle>>(o.fast), r, q).has_value();
+        return fast::intersect_parallelogram(std::get<shape_index<Parallelogram>>(o.fast), r, q).has_value();
       });
       break;
     case Tier::robust:

@@ -12,34 +12,34 @@
 namespace raycert {
 namespace {
 
+// The fast tier's prepared data of shape S (FastData's alternative shape_index<S>).
 template <class S>
-std::optional<Hit> fast_hit(const S& s, const FastData& fd, const Ray& r, Query q, long* prim) {
-  if constexpr (std::is_same_v<S, Triangle>) return fast::intersect_triangle(std::get<fast::PatchT<double>>(fd), r, q);
-  else if constexpr (std::is_same_v<S, Parallelogram>)
-    return fast::intersect_parallelogram(std::get<fast::PatchT<double>>(fd), r, q);
-  else if constexpr (std::is_same_v<S, Plane>) return fast::intersect(std::get<fast::PlaneT<double>>(fd), r, q);
-  else if constexpr (std::is_same_v<S, Polygon>) return fast::intersect(std::get<fast::PolygonT<double>>(fd), r, q);
-  else if constexpr (std::is_same_v<S, Quadric>) return fast::intersect(std::get<fast::QuadricT<double>>(fd), r, q);
-  else if constexpr (std::is_same_v<S, Sphere>) return fast::intersect(std::get<fast::SphereT<double>>(fd), r, q);
-  else if constexpr (std::is_same_v<S, Cylinder>) return fast::intersect(std::get<fast::CylinderT<double>>(fd), r, q);
-  else if constexpr (std::is_same_v<S, Cone>) return fast::intersect(std::get<fast::ConeT<double>>(fd), r, q);
-  else return fast::intersect(std::get<decltype(fast::prepare<double>(s))>(fd), r, q, prim);
+const auto& fast_data(const FastData& fd) {
+  return std::get<shape_index<S>>(fd);
 }
 
 template <class S>
-constexpr bool is_capped = std::is_same_v<S, Cylinder> || std::is_same_v<S, Cone>;
-template <class S>
-constexpr bool is_quadric = std::is_same_v<S, Quadric> || std::is_same_v<S, Sphere> || is_capped<S>;
+std::optional<Hit> fast_hit(const FastData& fd, const Ray& r, Query q, long* prim) {
+  const auto& f = fast_data<S>(fd);
+  // a triangle and a parallelogram share their prepared data (PatchT) and differ in the test
+  if constexpr (std::is_same_v<S, Triangle>) return fast::intersect_triangle(f, r, q);
+  else if constexpr (std::is_same_v<S, Parallelogram>) return fast::intersect_parallelogram(f, r, q);
+  else if constexpr (requires { fast::intersect(f, r, q, prim); }) return fast::intersect(f, r, q, prim);
+  else return fast::intersect(f, r, q);
+}
 
 template <class S>
-constexpr bool with_prim = !std::is_base_of_v<PlanarPatch, S> && !std::is_same_v<S, Plane> &&
-                           !std::is_same_v<S, Polygon> && !is_quadric<S>;
+constexpr bool is_quadric = ShapeTraits<S>::family == ShapeFamily::quadratic_field;
+
+// Whether a tier's entry point for S reports the primitive (the face, plane or triangle hit).
+template <class S>
+constexpr bool with_prim = requires(const S& s, const Ray& r, Query q, long* prim) { robust::intersect(s, r, q, prim); };
 
 template <class S>
 std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st,
                             long* prim) {
   switch (tier) {
-    case Tier::fast: return fast_hit(s, fd, r, q, prim);
+    case Tier::fast: return fast_hit<S>(fd, r, q, prim);
     case Tier::robust:
       if constexpr (with_prim<S>) return robust::intersect(s, r, q, prim);
       else return robust::intersect(s, r, q);
@@ -57,45 +57,37 @@ std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query 
   return std::nullopt;
 }
 
+// fast mode all: the shape's own event list where it has one; a family of planes as each
+// plane's crossing in order; a polyhedron's clip interval as enter/leave.
+template <class S>
+Crossings fast_crossings(const S& s, const FastData& fd, const Ray& r, Query q) {
+  const auto& f = fast_data<S>(fd);
+  if constexpr (requires { fast::crossings(f, r, q); }) {
+    return fast::crossings(f, r, q);
+  } else if constexpr (std::is_same_v<S, ParallelPlanes>) {
+    Crossings x;
+    for (std::size_t i = 0; i < s.d.size(); ++i) {
+      fast::ParallelPlanesT<double> single{f.n, f.unit_normal, {f.d[i]}};
+      if (auto h = fast::intersect(single, r, q)) x.events.push_back({*h, EventKind::cross, long(i)});
+    }
+    std::stable_sort(x.events.begin(), x.events.end(), [](const Event& a, const Event& b) { return a.hit.t < b.hit.t; });
+    return x;
+  } else {
+    return fast::solid_crossings(fast::clip(f, r), f.unit_normal, r, q);
+  }
+}
+
 template <class S>
 Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  if constexpr (is_quadric<S>) {
+  if constexpr (requires { robust::crossings(s, r, q); }) {
+    // a shape with an event list of its own in every tier
     switch (tier) {
-      case Tier::fast: return fast::crossings(std::get<decltype(fast::prepare<double>(s))>(fd), r, q);
+      case Tier::fast: return fast_crossings(s, fd, r, q);
       case Tier::robust: return robust::crossings(s, r, q);
       case Tier::certified: return certified::crossings(s, r, q, st);
-      case Tier::exact: return exact::crossings(s, exact::exact_ray(r), q);
-    }
-    return {};
-  } else if constexpr (std::is_same_v<S, Mesh>) {
-    switch (tier) {
-      case Tier::fast: return fast::crossings(std::get<fast::MeshT<double>>(fd), r, q);
-      case Tier::robust: return robust::crossings(s, r, q);
-      case Tier::certified: return certified::crossings(s, r, q, st);
-      case Tier::exact: return exact::crossings(s, r, q);
-    }
-    return {};
-  } else if constexpr (std::is_same_v<S, ParallelPlanes> || std::is_same_v<S, ConvexPolyhedron> || std::is_same_v<S, Box>) {
-    switch (tier) {
-      case Tier::fast:
-        if constexpr (std::is_same_v<S, ParallelPlanes>) {
-          // every plane's crossing, in order
-          const auto& p = std::get<fast::ParallelPlanesT<double>>(fd);
-          Crossings x;
-          ParallelPlanes one = s;
-          for (std::size_t i = 0; i < s.d.size(); ++i) {
-            fast::ParallelPlanesT<double> single{p.n, p.unit_normal, {p.d[i]}};
-            if (auto h = fast::intersect(single, r, q)) x.events.push_back({*h, EventKind::cross, long(i)});
-          }
-          std::stable_sort(x.events.begin(), x.events.end(), [](const Event& a, const Event& b) { return a.hit.t < b.hit.t; });
-          return x;
-        } else {
-          const auto& f = std::get<decltype(fast::prepare<double>(s))>(fd);
-          return fast::solid_crossings(fast::clip(f, r), f.unit_normal, r, q);
-        }
-      case Tier::robust: return robust::crossings(s, r, q);
-      case Tier::certified: return certified::crossings(s, r, q, st);
-      case Tier::exact: return exact::crossings(s, r, q);
+      case Tier::exact:
+        if constexpr (is_quadric<S>) return exact::crossings(s, exact::exact_ray(r), q);
+        else return exact::crossings(s, r, q);
     }
     return {};
   } else {
@@ -106,6 +98,7 @@ Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, 
     return x;
   }
 }
+
 
 // --- transformed objects ---------------------------------------------------------------
 // fast and robust: the ray mapped by the rounded M⁻¹; the point is taken on the world ray

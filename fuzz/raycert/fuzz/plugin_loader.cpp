@@ -38,34 +38,12 @@ class Plugin {
   };
   static void describe(const Object& o, Shape& out) {
     out.params.clear();
-    auto v = [&](const Vec3d& x) { out.params.insert(out.params.end(), {x.x, x.y, x.z}); };
     int type = 0;
     std::visit(
         [&](const auto& sh) {
-          using S = std::decay_t<decltype(sh)>;
-          if constexpr (std::is_same_v<S, Plane>) type = RAYCERT_PLANE, v(sh.normal), out.params.push_back(sh.d);
-          else if constexpr (std::is_same_v<S, Triangle>) type = RAYCERT_TRIANGLE, v(sh.v0), v(sh.v1), v(sh.v2);
-          else if constexpr (std::is_same_v<S, Parallelogram>) type = RAYCERT_PARALLELOGRAM, v(sh.v0), v(sh.e1), v(sh.e2);
-          else if constexpr (std::is_same_v<S, Polygon>) {
-            type = RAYCERT_POLYGON;
-            for (const Vec3d& p : sh.vertices) v(p);
-          } else if constexpr (std::is_same_v<S, ParallelPlanes>) {
-            type = RAYCERT_PARALLEL_PLANES;
-            v(sh.normal);
-            out.params.insert(out.params.end(), sh.d.begin(), sh.d.end());
-          } else if constexpr (std::is_same_v<S, ConvexPolyhedron>) {
-            type = RAYCERT_CONVEX_POLYHEDRON;
-            for (const HalfSpace& h : sh.planes) v(h.n), out.params.push_back(h.d);
-          } else if constexpr (std::is_same_v<S, Box>) type = RAYCERT_BOX, v(sh.min), v(sh.max);
-          else if constexpr (std::is_same_v<S, Mesh>) {
-            type = RAYCERT_MESH;
-            for (const Triangle& t : sh.triangles) v(t.v0), v(t.v1), v(t.v2);
-          } else if constexpr (std::is_same_v<S, Quadric>) {
-            type = RAYCERT_QUADRIC;
-            for (int i = 0; i < 16; ++i) out.params.push_back(sh.at(i / 4, i % 4));
-          } else if constexpr (std::is_same_v<S, Sphere>) type = RAYCERT_SPHERE, v(sh.center), out.params.push_back(sh.radius);
-          else if constexpr (std::is_same_v<S, Cylinder>) type = RAYCERT_CYLINDER, out.params.insert(out.params.end(), {sh.zmin, sh.zmax});
-          else if constexpr (std::is_same_v<S, Cone>) type = RAYCERT_CONE, out.params.insert(out.params.end(), {sh.zmin, sh.zmax});
+          using T = ShapeTraits<std::decay_t<decltype(sh)>>;
+          type = T::plugin_type;
+          T::plugin_params(sh, out.params);
         },
         o.shape);
     out.json = object_json(o);

@@ -400,9 +400,21 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
 // Types of DESIGN.md that this reader does not build yet.
 constexpr std::string_view unsupported_types[] = {
     "torus", "algebraic",          "surface_of_revolution", "implicit",        "csg"};
-constexpr std::string_view supported_types =
-    "plane, triangle, parallelogram, polygon, parallel_planes, convex_polyhedron, box, mesh, quadric, "
-    "revolution_quadric, sphere, cylinder, cone";
+// Scene types that are not a registry shape of their own: read into one.
+constexpr std::string_view alias_types[] = {"revolution_quadric"};
+
+bool supported_type(const std::string& t) {
+  bool known = false;
+  for_each_shape([&](auto type) { known = known || t == ShapeTraits<typename decltype(type)::type>::name; });
+  for (const auto a : alias_types) known = known || t == a;
+  return known;
+}
+
+std::string supported_types() {
+  std::string s = shape_names();
+  for (const auto a : alias_types) s += ", " + std::string(a);
+  return s;
+}
 
 std::string describe(const Node& n) {
   switch (n.kind) {
@@ -541,10 +553,7 @@ class SceneReader {
     const std::string& t = type.text;
     for (const auto u : unsupported_types)
       if (t == u) fail(type.pos, tpath, "type '" + t + "' is not supported yet");
-    if (t != "plane" && t != "triangle" && t != "parallelogram" && t != "parallel_planes" &&
-        t != "convex_polyhedron" && t != "box" && t != "polygon" && t != "mesh" && t != "quadric" && t != "sphere" &&
-        t != "revolution_quadric" && t != "cylinder" && t != "cone")
-      fail(type.pos, tpath, "unknown type '" + shown(t) + "' (supported: " + std::string(supported_types) + ")");
+    if (!supported_type(t)) fail(type.pos, tpath, "unknown type '" + shown(t) + "' (supported: " + supported_types() + ")");
     std::optional<Transform> xf;
     if (const Member* m = find(n, "transform")) {
       xf = transform(m->value, key_path(path, "transform"));
@@ -609,177 +618,18 @@ class SceneReader {
     return v;
   }
 
-  Object shape_object(const Node& n, const std::string& path, const std::string& id, const std::string& t) const {
-    const std::string what = "a " + t;
-    if (t == "parallel_planes") {
-      only_fields(n, path, {"id", "type", "normal", "d", "transform"}, what);
-      const Vec3d normal = vec3_field(n, path, "normal");
-      std::vector<double> d = numbers(field(n, path, "d"), key_path(path, "d"), "offsets");
-      return make_object(id, shape(n, path, [&] { return make_parallel_planes(normal, d, path); }));
-    }
-    if (t == "convex_polyhedron") {
-      only_fields(n, path, {"id", "type", "planes", "transform"}, what);
-      const Node& ps = field(n, path, "planes");
-      const std::string ppath = key_path(path, "planes");
-      if (ps.kind != Node::Kind::array || ps.items.empty())
-        fail(ps.pos, ppath, "expected a non-empty array of planes [a, b, c, d], got " + describe(ps));
-      std::vector<HalfSpace> hs;
-      for (std::size_t i = 0; i < ps.items.size(); ++i) {
-        const Node& p = ps.items[i];
-        const std::string ip = index_path(ppath, i);
-        if (p.kind != Node::Kind::array || p.items.size() != 4)
-          fail(p.pos, ip, "expected a plane [a, b, c, d] (a·x + b·y + c·z + d ≤ 0), got " + describe(p));
-        HalfSpace h;
-        for (std::size_t k = 0; k < 3; ++k) h.n[int(k)] = number(p.items[k], index_path(ip, k));
-        h.d = number(p.items[3], index_path(ip, 3));
-        hs.push_back(h);
-      }
-      return make_object(id, shape(n, path, [&] { return make_convex_polyhedron(hs, path); }));
-    }
-    if (t == "revolution_quadric") {
-      only_fields(n, path, {"id", "type", "a", "b", "c", "transform"}, what);
-      const double a = number(field(n, path, "a"), key_path(path, "a"));
-      const double b = number(field(n, path, "b"), key_path(path, "b"));
-      const double c = number(field(n, path, "c"), key_path(path, "c"));
-      return make_object(id, shape(n, path, [&] { return make_revolution_quadric(a, b, c, path); }));
-    }
-    if (t == "sphere") {
-      only_fields(n, path, {"id", "type", "center", "radius", "pole", "equator", "transform"}, what);
-      const Vec3d c = vec3_field(n, path, "center");
-      const double radius = number(field(n, path, "radius"), key_path(path, "radius"));
-      const Vec3d pole = find(n, "pole") ? vec3_field(n, path, "pole") : Vec3d{0, 0, 1};
-      const Vec3d equator = find(n, "equator") ? vec3_field(n, path, "equator") : Vec3d{1, 0, 0};
-      return make_object(id, shape(n, path, [&] { return make_sphere(c, radius, pole, equator, path); }));
-    }
-    if (t == "cylinder" || t == "cone") {
-      // unit, in base position; zmin, zmax cut it (default: uncapped, -inf and inf)
-      only_fields(n, path, {"id", "type", "zmin", "zmax", "transform"}, what);
-      const double zmin = find(n, "zmin") ? number(field(n, path, "zmin"), key_path(path, "zmin"))
-                                          : -std::numeric_limits<double>::infinity();
-      const double zmax = find(n, "zmax") ? number(field(n, path, "zmax"), key_path(path, "zmax"))
-                                          : std::numeric_limits<double>::infinity();
-      if (t == "cylinder") return make_object(id, shape(n, path, [&] { return make_cylinder(zmin, zmax, path); }));
-      return make_object(id, shape(n, path, [&] { return make_cone(zmin, zmax, path); }));
-    }
-    if (t == "quadric") {
-      // q: the symmetric 4×4 matrix, 16 numbers row by row (or 4 rows of 4)
-      only_fields(n, path, {"id", "type", "q", "transform"}, what);
-      const Node& qn = field(n, path, "q");
-      const std::string qpath = key_path(path, "q");
-      std::array<double, 16> m{};
-      std::array<Pos, 16> pos{};
-      if (qn.kind == Node::Kind::array && qn.items.size() == 16) {
-        for (std::size_t k = 0; k < 16; ++k) {
-          m[k] = number(qn.items[k], index_path(qpath, k));
-          pos[k] = qn.items[k].pos;
-        }
-      } else if (qn.kind == Node::Kind::array && qn.items.size() == 4) {
-        for (std::size_t i = 0; i < 4; ++i) {
-          const Node& row = qn.items[i];
-          if (row.kind != Node::Kind::array || row.items.size() != 4)
-            fail(row.pos, index_path(qpath, i), "expected a row of 4 numbers, got " + describe(row));
-          for (std::size_t j = 0; j < 4; ++j) {
-            m[4 * i + j] = number(row.items[j], index_path(index_path(qpath, i), j));
-            pos[4 * i + j] = row.items[j].pos;
-          }
-        }
-      } else {
-        fail(qn.pos, qpath, "expected a symmetric 4×4 matrix (16 numbers row by row, or 4 rows of 4), got " + describe(qn));
-      }
-      for (std::size_t i = 0; i < 4; ++i)
-        for (std::size_t j = i + 1; j < 4; ++j)
-          if (m[4 * i + j] != m[4 * j + i])
-            fail(pos[4 * j + i], qpath, "not symmetric: entry (" + std::to_string(j) + ", " + std::to_string(i) +
-                                            ") differs from (" + std::to_string(i) + ", " + std::to_string(j) + ")");
-      const std::array<double, 10> q10{m[0], m[1], m[2], m[3], m[5], m[6], m[7], m[10], m[11], m[15]};
-      return make_object(id, shape(n, path, [&] { return make_quadric(q10, path); }));
-    }
-    if (t == "polygon") {
-      only_fields(n, path, {"id", "type", "vertices", "planarity_tolerance", "transform"}, what);
-      const std::vector<Vec3d> vs = points(field(n, path, "vertices"), key_path(path, "vertices"), 3);
-      double tol = default_planarity_tolerance;
-      if (find(n, "planarity_tolerance"))
-        tol = number(field(n, path, "planarity_tolerance"), key_path(path, "planarity_tolerance"));
-      return make_object(id, shape(n, path, [&] { return make_polygon(vs, path, tol); }));
-    }
-    if (t == "mesh") {
-      if (const Member* obj = find(n, "obj")) {
-        only_fields(n, path, {"id", "type", "obj", "transform"}, "a mesh from an OBJ file");
-        if (obj->value.kind != Node::Kind::string)
-          fail(obj->value.pos, key_path(path, "obj"), "expected a file name, got " + describe(obj->value));
-        // relative to the scene file's folder
-        std::filesystem::path f(obj->value.text);
-        if (f.is_relative()) f = std::filesystem::path(file_).parent_path() / f;
-        try {
-          files_.push_back(f.string());
-          Mesh m = read_obj(f.string());
-          if (check_) check_(Shape(m), path);
-          return make_object(id, std::move(m));
-        } catch (const InputError& e) {
-          fail(obj->value.pos, key_path(path, "obj"), e.what());
-        }
-      }
-      only_fields(n, path, {"id", "type", "vertices", "triangles", "obj", "transform"}, what);
-      const std::vector<Vec3d> vs = points(field(n, path, "vertices"), key_path(path, "vertices"), 1);
-      const Node& ts = field(n, path, "triangles");
-      const std::string tpath2 = key_path(path, "triangles");
-      if (ts.kind != Node::Kind::array || ts.items.empty())
-        fail(ts.pos, tpath2, "expected a non-empty array of index triples [i, j, k], got " + describe(ts));
-      std::vector<std::array<std::uint32_t, 3>> tri;
-      tri.reserve(ts.items.size());
-      for (std::size_t i = 0; i < ts.items.size(); ++i) {
-        const Node& e = ts.items[i];
-        const std::string ip = index_path(tpath2, i);
-        if (e.kind != Node::Kind::array || e.items.size() != 3)
-          fail(e.pos, ip, "expected 3 vertex indices [i, j, k], got " + describe(e));
-        std::array<std::uint32_t, 3> idx{};
-        for (std::size_t k = 0; k < 3; ++k) {
-          const Node& x = e.items[k];
-          if (x.kind != Node::Kind::number || !(x.number >= 0) || x.number != std::floor(x.number) ||
-              x.number > 4294967295.0)
-            fail(x.pos, index_path(ip, k), "expected a vertex index (an integer ≥ 0), got " + describe(x));
-          idx[k] = std::uint32_t(x.number);
-        }
-        tri.push_back(idx);
-      }
-      return make_object(id, shape(n, path, [&] { return make_mesh(vs, tri, path); }));
-    }
-    if (t == "box") {
-      only_fields(n, path, {"id", "type", "min", "max", "transform"}, what);
-      const Vec3d lo = vec3_field(n, path, "min"), hi = vec3_field(n, path, "max");
-      return make_object(id, shape(n, path, [&] { return make_box(lo, hi, path); }));
-    }
-
-    if (t == "plane") {
-      only_fields(n, path, {"id", "type", "normal", "d", "origin", "u", "v", "transform"}, what);
-      const Vec3d normal = vec3_field(n, path, "normal");
-      const double d = number(field(n, path, "d"), key_path(path, "d"));
-      const int frame_fields = (find(n, "origin") != nullptr) + (find(n, "u") != nullptr) + (find(n, "v") != nullptr);
-      std::optional<PlaneFrame> frame;
-      if (frame_fields == 3) {
-        frame = PlaneFrame{vec3_field(n, path, "origin"), vec3_field(n, path, "u"), vec3_field(n, path, "v")};
-      } else if (frame_fields != 0) {
-        std::string missing;
-        for (const char* k : {"origin", "u", "v"})
-          if (!find(n, k)) missing += (missing.empty() ? "" : ", ") + std::string(k);
-        fail(n.pos, path, "a plane's [u,v] frame needs all of origin, u, v (missing " + missing + ")");
-      }
-      return make_object(id, shape(n, path, [&] { return make_plane(normal, d, frame, path); }));
-    }
-    if (t == "triangle") {
-      only_fields(n, path, {"id", "type", "vertices", "transform"}, what);
-      const Node& vs = field(n, path, "vertices");
-      const std::string vpath = key_path(path, "vertices");
-      if (vs.kind != Node::Kind::array || vs.items.size() != 3)
-        fail(vs.pos, vpath, "expected 3 points [[x, y, z], [x, y, z], [x, y, z]], got " + describe(vs));
-      Vec3d v[3];
-      for (int i = 0; i < 3; ++i) v[i] = vec3(vs.items[i], index_path(vpath, i));
-      return make_object(id, shape(n, path, [&] { return make_triangle(v[0], v[1], v[2], path); }));
-    }
-    only_fields(n, path, {"id", "type", "origin", "u", "v", "transform"}, what);
-    const Vec3d o = vec3_field(n, path, "origin"), u = vec3_field(n, path, "u"), v = vec3_field(n, path, "v");
-    return make_object(id, shape(n, path, [&] { return make_parallelogram(o, u, v, path); }));
+  // The object of a scene type: one registry shape (read_shape<S>, below the class, one
+  // specialisation per shape; a shape without one fails to compile), or an alias.
+  Object shape_object(const Node& n, const std::string& path, const std::string& id, const std::string& t) const;
+  template <class S>
+  Object read_shape(const Node& n, const std::string& path, const std::string& id) const {
+    static_assert(sizeof(S) == 0, "a shape in the registry needs a SceneReader::read_shape specialisation");
+    return {};
   }
+  // `revolution_quadric`: x² + y² + a·z² + b·z + c = 0, read as a quadric
+  Object revolution_quadric(const Node& n, const std::string& path, const std::string& id) const;
+  // a cylinder's or cone's caps: zmin, zmax (default: uncapped, -inf and inf)
+  std::pair<double, double> caps(const Node& n, const std::string& path, const std::string& what) const;
 
   // Runs a shape constructor; its InputError names a field below `path` (".vertices[1]"),
   // which we locate in the tree and prefix with that node's position.
@@ -822,6 +672,233 @@ class SceneReader {
   const ShapeCheck& check_;
   mutable std::vector<std::string> files_;  // OBJ files read, in order (the object readers are const)
 };
+
+// --- each shape as a scene object ---------------------------------------------------
+template <>
+Object SceneReader::read_shape<ParallelPlanes>(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a parallel_planes";
+  only_fields(n, path, {"id", "type", "normal", "d", "transform"}, what);
+  const Vec3d normal = vec3_field(n, path, "normal");
+  std::vector<double> d = numbers(field(n, path, "d"), key_path(path, "d"), "offsets");
+  return make_object(id, shape(n, path, [&] { return make_parallel_planes(normal, d, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<ConvexPolyhedron>(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a convex_polyhedron";
+  only_fields(n, path, {"id", "type", "planes", "transform"}, what);
+  const Node& ps = field(n, path, "planes");
+  const std::string ppath = key_path(path, "planes");
+  if (ps.kind != Node::Kind::array || ps.items.empty())
+    fail(ps.pos, ppath, "expected a non-empty array of planes [a, b, c, d], got " + describe(ps));
+  std::vector<HalfSpace> hs;
+  for (std::size_t i = 0; i < ps.items.size(); ++i) {
+    const Node& p = ps.items[i];
+    const std::string ip = index_path(ppath, i);
+    if (p.kind != Node::Kind::array || p.items.size() != 4)
+      fail(p.pos, ip, "expected a plane [a, b, c, d] (a·x + b·y + c·z + d ≤ 0), got " + describe(p));
+    HalfSpace h;
+    for (std::size_t k = 0; k < 3; ++k) h.n[int(k)] = number(p.items[k], index_path(ip, k));
+    h.d = number(p.items[3], index_path(ip, 3));
+    hs.push_back(h);
+  }
+  return make_object(id, shape(n, path, [&] { return make_convex_polyhedron(hs, path); }));
+}
+
+Object SceneReader::revolution_quadric(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a revolution_quadric";
+  only_fields(n, path, {"id", "type", "a", "b", "c", "transform"}, what);
+  const double a = number(field(n, path, "a"), key_path(path, "a"));
+  const double b = number(field(n, path, "b"), key_path(path, "b"));
+  const double c = number(field(n, path, "c"), key_path(path, "c"));
+  return make_object(id, shape(n, path, [&] { return make_revolution_quadric(a, b, c, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<Sphere>(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a sphere";
+  only_fields(n, path, {"id", "type", "center", "radius", "pole", "equator", "transform"}, what);
+  const Vec3d c = vec3_field(n, path, "center");
+  const double radius = number(field(n, path, "radius"), key_path(path, "radius"));
+  const Vec3d pole = find(n, "pole") ? vec3_field(n, path, "pole") : Vec3d{0, 0, 1};
+  const Vec3d equator = find(n, "equator") ? vec3_field(n, path, "equator") : Vec3d{1, 0, 0};
+  return make_object(id, shape(n, path, [&] { return make_sphere(c, radius, pole, equator, path); }));
+}
+
+std::pair<double, double> SceneReader::caps(const Node& n, const std::string& path, const std::string& what) const {
+  // unit, in base position; zmin, zmax cut it (default: uncapped, -inf and inf)
+  only_fields(n, path, {"id", "type", "zmin", "zmax", "transform"}, what);
+  const double zmin = find(n, "zmin") ? number(field(n, path, "zmin"), key_path(path, "zmin"))
+                                      : -std::numeric_limits<double>::infinity();
+  const double zmax = find(n, "zmax") ? number(field(n, path, "zmax"), key_path(path, "zmax"))
+                                      : std::numeric_limits<double>::infinity();
+  return {zmin, zmax};
+}
+
+template <>
+Object SceneReader::read_shape<Cylinder>(const Node& n, const std::string& path, const std::string& id) const {
+  const auto [zmin, zmax] = caps(n, path, "a cylinder");
+  return make_object(id, shape(n, path, [&] { return make_cylinder(zmin, zmax, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<Cone>(const Node& n, const std::string& path, const std::string& id) const {
+  const auto [zmin, zmax] = caps(n, path, "a cone");
+  return make_object(id, shape(n, path, [&] { return make_cone(zmin, zmax, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<Quadric>(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a quadric";
+  // q: the symmetric 4×4 matrix, 16 numbers row by row (or 4 rows of 4)
+  only_fields(n, path, {"id", "type", "q", "transform"}, what);
+  const Node& qn = field(n, path, "q");
+  const std::string qpath = key_path(path, "q");
+  std::array<double, 16> m{};
+  std::array<Pos, 16> pos{};
+  if (qn.kind == Node::Kind::array && qn.items.size() == 16) {
+    for (std::size_t k = 0; k < 16; ++k) {
+      m[k] = number(qn.items[k], index_path(qpath, k));
+      pos[k] = qn.items[k].pos;
+    }
+  } else if (qn.kind == Node::Kind::array && qn.items.size() == 4) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Node& row = qn.items[i];
+      if (row.kind != Node::Kind::array || row.items.size() != 4)
+        fail(row.pos, index_path(qpath, i), "expected a row of 4 numbers, got " + describe(row));
+      for (std::size_t j = 0; j < 4; ++j) {
+        m[4 * i + j] = number(row.items[j], index_path(index_path(qpath, i), j));
+        pos[4 * i + j] = row.items[j].pos;
+      }
+    }
+  } else {
+    fail(qn.pos, qpath, "expected a symmetric 4×4 matrix (16 numbers row by row, or 4 rows of 4), got " + describe(qn));
+  }
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j)
+      if (m[4 * i + j] != m[4 * j + i])
+        fail(pos[4 * j + i], qpath, "not symmetric: entry (" + std::to_string(j) + ", " + std::to_string(i) +
+                                        ") differs from (" + std::to_string(i) + ", " + std::to_string(j) + ")");
+  const std::array<double, 10> q10{m[0], m[1], m[2], m[3], m[5], m[6], m[7], m[10], m[11], m[15]};
+  return make_object(id, shape(n, path, [&] { return make_quadric(q10, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<Polygon>(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a polygon";
+  only_fields(n, path, {"id", "type", "vertices", "planarity_tolerance", "transform"}, what);
+  const std::vector<Vec3d> vs = points(field(n, path, "vertices"), key_path(path, "vertices"), 3);
+  double tol = default_planarity_tolerance;
+  if (find(n, "planarity_tolerance"))
+    tol = number(field(n, path, "planarity_tolerance"), key_path(path, "planarity_tolerance"));
+  return make_object(id, shape(n, path, [&] { return make_polygon(vs, path, tol); }));
+}
+
+template <>
+Object SceneReader::read_shape<Mesh>(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a mesh";
+  if (const Member* obj = find(n, "obj")) {
+    only_fields(n, path, {"id", "type", "obj", "transform"}, "a mesh from an OBJ file");
+    if (obj->value.kind != Node::Kind::string)
+      fail(obj->value.pos, key_path(path, "obj"), "expected a file name, got " + describe(obj->value));
+    // relative to the scene file's folder
+    std::filesystem::path f(obj->value.text);
+    if (f.is_relative()) f = std::filesystem::path(file_).parent_path() / f;
+    try {
+      files_.push_back(f.string());
+      Mesh m = read_obj(f.string());
+      if (check_) check_(Shape(m), path);
+      return make_object(id, std::move(m));
+    } catch (const InputError& e) {
+      fail(obj->value.pos, key_path(path, "obj"), e.what());
+    }
+  }
+  only_fields(n, path, {"id", "type", "vertices", "triangles", "obj", "transform"}, what);
+  const std::vector<Vec3d> vs = points(field(n, path, "vertices"), key_path(path, "vertices"), 1);
+  const Node& ts = field(n, path, "triangles");
+  const std::string tpath2 = key_path(path, "triangles");
+  if (ts.kind != Node::Kind::array || ts.items.empty())
+    fail(ts.pos, tpath2, "expected a non-empty array of index triples [i, j, k], got " + describe(ts));
+  std::vector<std::array<std::uint32_t, 3>> tri;
+  tri.reserve(ts.items.size());
+  for (std::size_t i = 0; i < ts.items.size(); ++i) {
+    const Node& e = ts.items[i];
+    const std::string ip = index_path(tpath2, i);
+    if (e.kind != Node::Kind::array || e.items.size() != 3)
+      fail(e.pos, ip, "expected 3 vertex indices [i, j, k], got " + describe(e));
+    std::array<std::uint32_t, 3> idx{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Node& x = e.items[k];
+      if (x.kind != Node::Kind::number || !(x.number >= 0) || x.number != std::floor(x.number) ||
+          x.number > 4294967295.0)
+        fail(x.pos, index_path(ip, k), "expected a vertex index (an integer ≥ 0), got " + describe(x));
+      idx[k] = std::uint32_t(x.number);
+    }
+    tri.push_back(idx);
+  }
+  return make_object(id, shape(n, path, [&] { return make_mesh(vs, tri, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<Box>(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a box";
+  only_fields(n, path, {"id", "type", "min", "max", "transform"}, what);
+  const Vec3d lo = vec3_field(n, path, "min"), hi = vec3_field(n, path, "max");
+  return make_object(id, shape(n, path, [&] { return make_box(lo, hi, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<Plane>(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a plane";
+  only_fields(n, path, {"id", "type", "normal", "d", "origin", "u", "v", "transform"}, what);
+  const Vec3d normal = vec3_field(n, path, "normal");
+  const double d = number(field(n, path, "d"), key_path(path, "d"));
+  const int frame_fields = (find(n, "origin") != nullptr) + (find(n, "u") != nullptr) + (find(n, "v") != nullptr);
+  std::optional<PlaneFrame> frame;
+  if (frame_fields == 3) {
+    frame = PlaneFrame{vec3_field(n, path, "origin"), vec3_field(n, path, "u"), vec3_field(n, path, "v")};
+  } else if (frame_fields != 0) {
+    std::string missing;
+    for (const char* k : {"origin", "u", "v"})
+      if (!find(n, k)) missing += (missing.empty() ? "" : ", ") + std::string(k);
+    fail(n.pos, path, "a plane's [u,v] frame needs all of origin, u, v (missing " + missing + ")");
+  }
+  return make_object(id, shape(n, path, [&] { return make_plane(normal, d, frame, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<Triangle>(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a triangle";
+  only_fields(n, path, {"id", "type", "vertices", "transform"}, what);
+  const Node& vs = field(n, path, "vertices");
+  const std::string vpath = key_path(path, "vertices");
+  if (vs.kind != Node::Kind::array || vs.items.size() != 3)
+    fail(vs.pos, vpath, "expected 3 points [[x, y, z], [x, y, z], [x, y, z]], got " + describe(vs));
+  Vec3d v[3];
+  for (int i = 0; i < 3; ++i) v[i] = vec3(vs.items[i], index_path(vpath, i));
+  return make_object(id, shape(n, path, [&] { return make_triangle(v[0], v[1], v[2], path); }));
+}
+
+template <>
+Object SceneReader::read_shape<Parallelogram>(const Node& n, const std::string& path, const std::string& id) const {
+  const std::string what = "a parallelogram";
+  only_fields(n, path, {"id", "type", "origin", "u", "v", "transform"}, what);
+  const Vec3d o = vec3_field(n, path, "origin"), u = vec3_field(n, path, "u"), v = vec3_field(n, path, "v");
+  return make_object(id, shape(n, path, [&] { return make_parallelogram(o, u, v, path); }));
+}
+
+Object SceneReader::shape_object(const Node& n, const std::string& path, const std::string& id,
+                                 const std::string& t) const {
+  if (t == "revolution_quadric") return revolution_quadric(n, path, id);
+  std::optional<Object> o;
+  for_each_shape([&](auto type) {
+    using S = typename decltype(type)::type;
+    if (!o && t == ShapeTraits<S>::name) o = read_shape<S>(n, path, id);
+  });
+  if (!o) fail(n.pos, key_path(path, "type"), "unknown type '" + shown(t) + "'");  // object() checked it
+  return std::move(*o);
+}
+
 
 }  // namespace
 
@@ -1079,54 +1156,52 @@ std::string quoted(const std::string& s) {
 }
 }  // namespace
 
+void JsonFields::key(std::string_view k) {
+  out_ += ", \"";
+  out_ += k;
+  out_ += "\": ";
+}
+void JsonFields::number(std::string_view k, double x) {
+  key(k);
+  out_ += hexfloat(x);
+}
+void JsonFields::numbers(std::string_view k, const std::vector<double>& xs) {
+  key(k);
+  out_ += "[";
+  for (std::size_t i = 0; i < xs.size(); ++i) out_ += (i ? ", " : "") + hexfloat(xs[i]);
+  out_ += "]";
+}
+void JsonFields::vec(std::string_view k, const Vec3d& v) {
+  key(k);
+  out_ += vec_json(v);
+}
+void JsonFields::vecs(std::string_view k, const std::vector<Vec3d>& vs) {
+  key(k);
+  out_ += list_json(vs);
+}
+void JsonFields::rows(std::string_view k, const std::vector<std::vector<double>>& rows) {
+  key(k);
+  out_ += "[";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    out_ += i ? ", [" : "[";
+    for (std::size_t j = 0; j < rows[i].size(); ++j) out_ += (j ? ", " : "") + hexfloat(rows[i][j]);
+    out_ += "]";
+  }
+  out_ += "]";
+}
+void JsonFields::index_triples(std::string_view k, const std::vector<std::array<std::uint32_t, 3>>& t) {
+  key(k);
+  out_ += "[";
+  for (std::size_t i = 0; i < t.size(); ++i)
+    out_ += std::string(i ? ", " : "") + "[" + std::to_string(t[i][0]) + ", " + std::to_string(t[i][1]) + ", " +
+            std::to_string(t[i][2]) + "]";
+  out_ += "]";
+}
+
 std::string object_json(const Object& o) {
   std::string s = "{\"id\": " + quoted(o.id) + ", \"type\": \"" + shape_type_name(o.shape) + "\"";
-  std::visit(
-      [&](const auto& sh) {
-        using S = std::decay_t<decltype(sh)>;
-        if constexpr (std::is_same_v<S, Plane>) {
-          s += ", \"normal\": " + vec_json(sh.normal) + ", \"d\": " + hexfloat(sh.d);
-          if (sh.frame)
-            s += ", \"origin\": " + vec_json(sh.frame->origin) + ", \"u\": " + vec_json(sh.frame->u) +
-                 ", \"v\": " + vec_json(sh.frame->v);
-        } else if constexpr (std::is_same_v<S, Triangle>) {
-          s += ", \"vertices\": " + list_json({sh.v0, sh.v1, sh.v2});
-        } else if constexpr (std::is_same_v<S, Parallelogram>) {
-          s += ", \"origin\": " + vec_json(sh.v0) + ", \"u\": " + vec_json(sh.e1) + ", \"v\": " + vec_json(sh.e2);
-        } else if constexpr (std::is_same_v<S, ParallelPlanes>) {
-          s += ", \"normal\": " + vec_json(sh.normal) + ", \"d\": [";
-          for (std::size_t i = 0; i < sh.d.size(); ++i) s += (i ? ", " : "") + hexfloat(sh.d[i]);
-          s += "]";
-        } else if constexpr (std::is_same_v<S, ConvexPolyhedron>) {
-          s += ", \"planes\": [";
-          for (std::size_t i = 0; i < sh.planes.size(); ++i) {
-            const HalfSpace& h = sh.planes[i];
-            s += std::string(i ? ", " : "") + "[" + hexfloat(h.n.x) + ", " + hexfloat(h.n.y) + ", " + hexfloat(h.n.z) +
-                 ", " + hexfloat(h.d) + "]";
-          }
-          s += "]";
-        } else if constexpr (std::is_same_v<S, Box>) {
-          s += ", \"min\": " + vec_json(sh.min) + ", \"max\": " + vec_json(sh.max);
-        } else if constexpr (std::is_same_v<S, Polygon>) {
-          s += ", \"vertices\": " + list_json(sh.vertices);
-        } else if constexpr (std::is_same_v<S, Mesh>) {
-          s += ", \"vertices\": " + list_json(sh.vertices) + ", \"triangles\": [";
-          for (std::size_t i = 0; i < sh.indices.size(); ++i)
-            s += std::string(i ? ", " : "") + "[" + std::to_string(sh.indices[i][0]) + ", " +
-                 std::to_string(sh.indices[i][1]) + ", " + std::to_string(sh.indices[i][2]) + "]";
-          s += "]";
-        } else if constexpr (std::is_same_v<S, Quadric>) {
-          s += ", \"q\": [";
-          for (int i = 0; i < 16; ++i) s += (i ? ", " : "") + hexfloat(sh.at(i / 4, i % 4));
-          s += "]";
-        } else if constexpr (std::is_same_v<S, Sphere>) {
-          s += ", \"center\": " + vec_json(sh.center) + ", \"radius\": " + hexfloat(sh.radius) +
-               ", \"pole\": " + vec_json(sh.pole) + ", \"equator\": " + vec_json(sh.equator);
-        } else if constexpr (std::is_same_v<S, Cylinder> || std::is_same_v<S, Cone>) {
-          s += ", \"zmin\": " + hexfloat(sh.zmin) + ", \"zmax\": " + hexfloat(sh.zmax);
-        }
-      },
-      o.shape);
+  JsonFields w(s);
+  std::visit([&](const auto& sh) { ShapeTraits<std::decay_t<decltype(sh)>>::write_json(sh, w); }, o.shape);
   if (o.transform) {
     s += ", \"transform\": [";
     for (int i = 0; i < 16; ++i) s += (i ? ", " : "") + hexfloat(o.transform->m[std::size_t(i)]);

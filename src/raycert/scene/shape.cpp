@@ -23,26 +23,17 @@ const char* tier_name(Tier t) {
 }
 
 const char* shape_type_name(const Shape& s) {
-  struct V {
-    const char* operator()(const Plane&) const { return "plane"; }
-    const char* operator()(const Triangle&) const { return "triangle"; }
-    const char* operator()(const Parallelogram&) const { return "parallelogram"; }
-    const char* operator()(const ParallelPlanes&) const { return "parallel_planes"; }
-    const char* operator()(const ConvexPolyhedron&) const { return "convex_polyhedron"; }
-    const char* operator()(const Box&) const { return "box"; }
-    const char* operator()(const Polygon&) const { return "polygon"; }
-    const char* operator()(const Mesh&) const { return "mesh"; }
-    const char* operator()(const Quadric&) const { return "quadric"; }
-    const char* operator()(const Sphere&) const { return "sphere"; }
-    const char* operator()(const Cylinder&) const { return "cylinder"; }
-    const char* operator()(const Cone&) const { return "cone"; }
-  };
-  return std::visit(V{}, s);
+  return std::visit([](const auto& sh) { return ShapeTraits<std::decay_t<decltype(sh)>>::name.data(); }, s);
 }
 
 Object make_object(std::string id, Shape shape, std::optional<Transform> transform) {
   Object o{std::move(id), std::move(shape), {}, std::move(transform)};
-  std::visit([&](const auto& sh) { o.fast = fast::prepare<double>(sh); }, o.shape);
+  std::visit(
+      [&](const auto& sh) {
+        using S = std::decay_t<decltype(sh)>;
+        o.fast.template emplace<shape_index<S>>(fast::prepare<double>(sh));
+      },
+      o.shape);
   return o;
 }
 

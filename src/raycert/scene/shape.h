@@ -16,18 +16,22 @@
 #include "raycert/shapes/polygon.h"
 #include "raycert/shapes/polyhedral.h"
 #include "raycert/shapes/quadric.h"
+#include "raycert/shapes/registry.h"
 #include "raycert/scene/transform.h"
 
 namespace raycert {
 
-using Shape =
-    std::variant<Plane, Triangle, Parallelogram, ParallelPlanes, ConvexPolyhedron, Box, Polygon, Mesh, Quadric, Sphere, Cylinder, Cone>;
+// Shape (the variant of every shape in the registry's list) comes from registry.h.
 
-// The fast tier's data for each shape, prepared once per object.
-using FastData = std::variant<fast::PlaneT<double>, fast::PatchT<double>, fast::ParallelPlanesT<double>,
-                              fast::ConvexPolyhedronT<double>, fast::BoxT<double>, fast::PolygonT<double>,
-                              fast::MeshT<double>, fast::QuadricT<double>, fast::SphereT<double>,
-                              fast::CylinderT<double>, fast::ConeT<double>>;
+// The fast tier's data for each shape, prepared once per object: alternative k is the
+// fast::prepare<double> of the registry's shape k (read it with std::get<shape_index<S>>).
+template <class L>
+struct FastDataOf;
+template <class... S>
+struct FastDataOf<TypeList<S...>> {
+  using type = std::variant<decltype(fast::prepare<double>(std::declval<const S&>()))...>;
+};
+using FastData = FastDataOf<Shapes>::type;
 
 enum class Tier { fast, robust, certified, exact };
 

@@ -9,6 +9,7 @@
 
 #include <sstream>
 
+#include "../support/compare.h"
 #include "raycert/fuzz/campaign.h"
 #include "raycert/fuzz/families.h"
 #include "raycert/fuzz/plugin_loader.h"
@@ -127,7 +128,34 @@ TEST(Campaign, EveryObjectRoundTripsThroughTheSceneReader) {
         const std::string j = object_json(o);
         std::istringstream scene("{\"raycert_scene\": 1, \"objects\": [" + j + "]}");
         const Object back = read_scene(scene, "x").objects.at(0);
-        EXPECT_EQ(object_json(back), j) << f.name << " " << g.name;
+        // the same object, compared without the writer: type, id, transform and every
+        // parameter bit for bit, and exact's answers (which see a sphere's pole and
+        // equator and a plane's frame through [u,v]) on the set's own rays
+        ASSERT_EQ(back.shape.index(), o.shape.index()) << f.name << " " << g.name;
+        EXPECT_EQ(back.id, o.id);
+        ASSERT_EQ(back.transform.has_value(), o.transform.has_value());
+        if (o.transform)
+          for (std::size_t k = 0; k < 16; ++k) EXPECT_TRUE(test::same_bits(back.transform->m[k], o.transform->m[k]));
+        auto params = [](const Object& x) {
+          std::vector<double> p;
+          std::visit([&](const auto& sh) { ShapeTraits<std::decay_t<decltype(sh)>>::plugin_params(sh, p); }, x.shape);
+          return p;
+        };
+        const std::vector<double> pa = params(o), pb = params(back);
+        ASSERT_EQ(pa.size(), pb.size()) << f.name << " " << g.name;
+        for (std::size_t k = 0; k < pa.size(); ++k) EXPECT_TRUE(test::same_bits(pa[k], pb[k])) << f.name << " " << k;
+        const Query all{Mode::first, out::t | out::point | out::normal | out::uv};
+        for (const auto& item : s.items) {
+          if (&s.objects[item.object] != &o) continue;
+          try {
+            validate(item.ray);
+          } catch (const InputError&) {
+            continue;
+          }
+          EXPECT_TRUE(test::same_hit(intersect(back, item.ray, all, Tier::exact), intersect(o, item.ray, all, Tier::exact),
+                                     all.outputs))
+              << f.name << " " << g.name;
+        }
         ++n;
       }
     }

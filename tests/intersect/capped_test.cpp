@@ -447,7 +447,7 @@ TEST(CertifiedTransformedQuadric, EllipsoidHyperboloidAndSphereEqualExact) {
 // point bit for bit, kinds, inside at tmin), also on exactly tangent rays; robust's roots
 // lie within their bounds of exact's and fast finds the same number on clear rays.
 template <class S>
-void check_all(const S& s, const Ray& r, certified::Stats& st, long& events) {
+void check_all(const S& s, const Ray& r, certified::Stats& st, long& events, long* clear_rays = nullptr) {
   const Query qa{Mode::all, out::t | out::point};
   std::vector<exact::QuadNum> ts;
   const Crossings xe = exact::crossings(s, exact::exact_ray(r), qa, &ts);
@@ -476,6 +476,7 @@ void check_all(const S& s, const Ray& r, certified::Stats& st, long& events) {
     if (k > 0) clear = clear && e.hit.t - xe.events[k - 1].hit.t > 1e-6;  // not nearly tangent
   }
   if (clear) {
+    if (clear_rays) ++*clear_rays;
     EXPECT_EQ(xr.events.size(), xe.events.size()) << test::describe(r);
     EXPECT_EQ(fast::crossings(fast::prepare<double>(s), r, qa).events.size(), xe.events.size()) << test::describe(r);
   }
@@ -487,13 +488,15 @@ TEST(QuadricModeAll, CertifiedEqualsExactRobustBoundedFastCounts) {
   const Quadric qs[] = {make_quadric({1, 0, 0, 0, 4, 0, 0, 9, 0, -1}), make_quadric({1, 0, 0, 0, 1, 0, 0, -1, 0, -1}),
                         make_quadric({1, 0, 0, 0, 1, 0, 0, 0, 0, -1})};
   certified::Stats st;
-  long events = 0, n = 0;
+  long events = 0, n = 0, clear = 0;
   for (int i = 0; i < 4000; ++i) {
     const Ray r{rng.in_box(-3, 3), rng.direction()};
-    check_all(sph, r, st, events);
-    for (const Quadric& q : qs) check_all(q, r, st, events);
+    check_all(sph, r, st, events, &clear);
+    for (const Quadric& q : qs) check_all(q, r, st, events, &clear);
     n += 4;
   }
+  // the fast and robust counts were compared on most rays, not on none
+  EXPECT_GT(clear, n / 2);
   // exactly tangent to the sphere x² + y² + z² = 1 (y0 = 1, the ray along x) and k ulp beside
   const Sphere unit = make_sphere({0, 0, 0}, 1);
   long touches = 0;

@@ -52,10 +52,15 @@ TEST(Exact, PlaneTIsTheRoundedRational) {
   EXPECT_EQ(h->t, mpq_class(1, 3));
   EXPECT_EQ(h->hit.t, 0x1.5555555555555p-2);
   EXPECT_EQ(h->hit.normal.x, 1.0);
-  // a ray lying in the plane hits at tmin, flagged
-  auto in = exact::intersect_exact(p, Ray{{1.0 / 3, 0, 0}, {0, 1, 0}, 0.5, 2}, all_outputs);
-  ASSERT_EQ(mpq_class(1.0 / 3) * 3 == 1, false);  // 1.0/3 is not 1/3: the ray is off the plane
-  EXPECT_FALSE(in);
+  // the double 1.0/3 is not 1/3: a ray along y at x = 1.0/3 is parallel to the plane 3x = 1
+  // and off it, so it misses; the same ray lies in the plane through the double 1.0/3
+  // itself (x − 1.0/3 = 0) and hits there at tmin, flagged
+  EXPECT_FALSE(exact::intersect_exact(p, Ray{{1.0 / 3, 0, 0}, {0, 1, 0}, 0.5, 2}, all_outputs));
+  auto through = exact::intersect_exact(make_plane({1, 0, 0}, -(1.0 / 3)), Ray{{1.0 / 3, 0, 0}, {0, 1, 0}, 0.5, 2},
+                                        all_outputs);
+  ASSERT_TRUE(through);
+  EXPECT_TRUE(through->hit.degenerate);
+  EXPECT_EQ(through->hit.t, 0.5);
   auto in2 = exact::intersect_exact(make_plane({1, 0, 0}, -2), Ray{{2, 0, 0}, {0, 1, 0}, 0.5, 2}, all_outputs);
   ASSERT_TRUE(in2);
   EXPECT_TRUE(in2->hit.degenerate);

@@ -139,11 +139,17 @@ TEST(OperationCounts, TransformOfARay) {
   op_counts = {};
   const auto mapped = map_ray(inv, ray);
   expect_counts({15, 18, 0, 0, 0}, "one ray mapped by M⁻¹");
-  // and it is the same ray as the double path
-  const Ray d = to_object(t, Ray{{0.1, 0.2, 5}, {0.01, -0.02, 1}});
+  // and it is the world ray in object space: M maps it back (origin as a point, the
+  // direction as a vector) to the world ray within a few rounding errors
+  const Ray world{{0.1, 0.2, 5}, {0.01, -0.02, 1}};
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(double(mapped.origin[i]), d.origin[i]);
-    EXPECT_EQ(double(mapped.dir[i]), d.dir[i]);
+    double o = t.m[std::size_t(4 * i + 3)], d = 0;
+    for (int j = 0; j < 3; ++j) {
+      o += t.m[std::size_t(4 * i + j)] * double(mapped.origin[j]);
+      d += t.m[std::size_t(4 * i + j)] * double(mapped.dir[j]);
+    }
+    EXPECT_NEAR(o, world.origin[i], 1e-14 * 8) << i;
+    EXPECT_NEAR(d, world.dir[i], 1e-15 * 8) << i;
   }
 }
 

@@ -1,4 +1,5 @@
 raycert_test(test_scene_io SOURCES scene_io_test.cpp LIBS raycert::exact)
+target_compile_definitions(test_scene_io PRIVATE RAYCERT_SCENE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 raycert_test(test_output_file SOURCES output_file_test.cpp LIBS raycert::raycert)
 
 # The raycert command on the files under data/: every tier gives the hand-checked answers
@@ -44,9 +45,19 @@ if(TARGET raycert_cli)
               -DEXPECT_EXIT=0 -DOUT=${work}/every_${every}_${mode}_certified.csv -DEXPECT_OUT=${work}/every_${every}_${mode}_exact.csv
               ${script})
     set_tests_properties(scene.cli_every_${every}_${mode}_certified PROPERTIES FIXTURES_REQUIRED every_${every}_${mode})
+    # fast and robust promise no classification: every ray answered, in order (mode
+    # first); robust's t within its bound is checked in test_scene_io (scene_io_every)
     foreach(tier fast robust)
-      add_test(NAME scene.cli_every_${every}_${mode}_${tier}
-        COMMAND ${check} "-DARGS=${trace_every}|--tier|${tier}|--mode|${mode}|--outputs|${outs}" -DEXPECT_EXIT=0 ${script})
+      if(mode STREQUAL "first")
+        add_test(NAME scene.cli_every_${every}_${mode}_${tier}
+          COMMAND ${check} "-DARGS=${trace_every}|--tier|${tier}|--mode|${mode}|--outputs|${outs}|--out|${work}/every_${every}_${mode}_${tier}.csv"
+                  -DEXPECT_EXIT=0 -DOUT=${work}/every_${every}_${mode}_${tier}.csv
+                  -DEXPECT_SAME_RAYS_AS=${work}/every_${every}_${mode}_exact.csv ${script})
+        set_tests_properties(scene.cli_every_${every}_${mode}_${tier} PROPERTIES FIXTURES_REQUIRED every_${every}_${mode})
+      else()
+        add_test(NAME scene.cli_every_${every}_${mode}_${tier}
+          COMMAND ${check} "-DARGS=${trace_every}|--tier|${tier}|--mode|${mode}|--outputs|${outs}" -DEXPECT_EXIT=0 ${script})
+      endif()
     endforeach()
   endforeach()
   endforeach()

@@ -1,7 +1,10 @@
 # Runs a command and checks its exit code, and optionally its output.
 #   cmake -DCOMMAND=<exe> -DARGS="a|b|c" -DEXPECT_EXIT=<n>
 #         [-DEXPECT_STDERR=<regex>] [-DEXPECT_STDOUT=<file>]
-#         [-DOUT=<file> -DEXPECT_OUT=<file>] [-DEXPECT_NO_FILE=<file>] -P expect_exit.cmake
+#         [-DOUT=<file> -DEXPECT_OUT=<file>] [-DOUT=<file> -DEXPECT_SAME_RAYS_AS=<file>]
+#         [-DEXPECT_NO_FILE=<file>] -P expect_exit.cmake
+# EXPECT_SAME_RAYS_AS: OUT has the same lines' first fields (the header, then one ray id per
+# row, in order) as the given file: no row dropped, added or reordered.
 # Arguments are separated by '|' so that ctest passes them through as one value.
 string(REPLACE "|" ";" args "${ARGS}")
 if(DEFINED EXPECT_NO_FILE)
@@ -27,6 +30,25 @@ if(DEFINED EXPECT_OUT)
   if(NOT got STREQUAL want)
     message(FATAL_ERROR "${OUT} differs from ${EXPECT_OUT}:\n${got}")
   endif()
+endif()
+if(DEFINED EXPECT_SAME_RAYS_AS)
+  file(STRINGS "${OUT}" got_lines)
+  file(STRINGS "${EXPECT_SAME_RAYS_AS}" want_lines)
+  list(LENGTH got_lines ng)
+  list(LENGTH want_lines nw)
+  if(NOT ng EQUAL nw OR ng LESS 2)
+    message(FATAL_ERROR "${OUT} has ${ng} lines, ${EXPECT_SAME_RAYS_AS} ${nw}")
+  endif()
+  math(EXPR last "${ng} - 1")
+  foreach(i RANGE ${last})
+    list(GET got_lines ${i} g)
+    list(GET want_lines ${i} w)
+    string(REGEX REPLACE ",.*" "" g "${g}")
+    string(REGEX REPLACE ",.*" "" w "${w}")
+    if(NOT g STREQUAL w)
+      message(FATAL_ERROR "line ${i} of ${OUT} is ray '${g}', of ${EXPECT_SAME_RAYS_AS} '${w}'")
+    endif()
+  endforeach()
 endif()
 if(DEFINED EXPECT_NO_FILE AND EXISTS "${EXPECT_NO_FILE}")
   message(FATAL_ERROR "${EXPECT_NO_FILE} was left behind")

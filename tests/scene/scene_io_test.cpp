@@ -22,6 +22,7 @@
 
 #include "raycert/core/error.h"
 #include "raycert/exact/exact.h"
+#include "raycert/exact/trace.h"
 
 namespace raycert {
 namespace {
@@ -743,6 +744,39 @@ TEST(scene_io_write, EventsRows) {
             "r1,0,1.5,tri,,cross\n"
             "r1,1,inf,floor,,touch\n");
 }
+
+
+// The CLI's every_planar and every_quadric scenes in the robust tier: on every ray where
+// robust and exact hit the same untransformed object, robust's t lies within its bound
+// t_err of exact's (plus exact's own rounding, half an ulp); and every tier answers every
+// ray (one answer per input row).
+#ifdef RAYCERT_SCENE_DATA
+TEST(scene_io_every, RobustTWithinItsBoundOfExact) {
+  long compared = 0;
+  for (const char* name : {"every_planar", "every_quadric"}) {
+    const std::string dir = RAYCERT_SCENE_DATA;
+    std::ifstream sf(dir + "/" + name + ".json");
+    ASSERT_TRUE(sf) << name;
+    const Scene scene = read_scene(sf, dir + "/" + name + ".json");
+    std::ifstream rf(dir + "/" + name + ".csv");
+    RayReader reader(rf, name);
+    RayRow row;
+    long rows = 0;
+    while (reader.next(row)) {
+      ++rows;
+      const auto e = trace_first(scene, row.ray, Query{}, Tier::exact);
+      const auto r = trace_first(scene, row.ray, Query{}, Tier::robust);
+      if (!e || !r || e->object != r->object || scene.objects[e->object].transform) continue;
+      const double half_ulp = (std::nextafter(std::abs(e->hit.t), INFINITY) - std::abs(e->hit.t)) / 2;
+      EXPECT_LE(std::abs(r->hit.t - e->hit.t), r->hit.t_err + half_ulp)
+          << name << " ray " << row.id << ": robust " << r->hit.t << " ± " << r->hit.t_err << ", exact " << e->hit.t;
+      ++compared;
+    }
+    EXPECT_GT(rows, 10) << name;
+  }
+  EXPECT_GE(compared, 20);  // of the two files' rows, not none
+}
+#endif
 
 }  // namespace
 }  // namespace raycert

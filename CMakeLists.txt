@@ -70,7 +70,8 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/polygon_exact.cpp
   exact/raycert/exact/certified.cpp
   exact/raycert/exact/mesh_certified.cpp
-  exact/raycert/exact/trace.cpp)
+  exact/raycert/exact/trace.cpp
+  exact/raycert/exact/scene.cpp)
 add_library(raycert::exact ALIAS raycert_exact)
 set_target_properties(raycert_exact PROPERTIES EXPORT_NAME exact)
 target_include_directories(raycert_exact PUBLIC

@@ -26,7 +26,7 @@
 #include "demo.h"
 #include "fuzz_cmd.h"
 #include "raycert/core/error.h"
-#include "raycert/exact/exact.h"
+#include "raycert/exact/scene.h"
 #include "raycert/exact/trace.h"
 #include "raycert/scene/output_file.h"
 #include "raycert/scene/scene_io.h"
@@ -60,10 +60,7 @@ int run_trace(const TraceOptions& opt) {
   std::ostream* out = &out_file.stream();
 
   std::ifstream scene_file = open_input(opt.scene);
-  // a convex polyhedron must have a common point of its half-spaces (an exact LP)
-  const raycert::Scene scene = raycert::read_scene(scene_file, opt.scene, [](const raycert::Shape& s, const std::string& path) {
-    if (const auto* p = std::get_if<raycert::ConvexPolyhedron>(&s)) raycert::exact::check_nonempty(*p, path);
-  });
+  const raycert::Scene scene = raycert::exact::read_scene(scene_file, opt.scene);
 
   // nor may it be a file the scene reads (an OBJ mesh)
   raycert::refuse_output_equal_to_input(opt.out, scene.files, "--out");

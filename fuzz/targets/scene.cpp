@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "oracle.h"
-#include "raycert/exact/exact.h"
+#include "raycert/exact/scene.h"
 #include "raycert/scene/scene_io.h"
 
 namespace {
@@ -33,9 +33,7 @@ constexpr std::size_t max_scene_rays = 4;
 std::optional<raycert::Scene> read_scene_or_nothing(std::string_view text) {
   std::istringstream in{std::string(text)};
   try {
-    return raycert::read_scene(in, "fuzz.json", [](const raycert::Shape& s, const std::string& path) {
-      if (const auto* p = std::get_if<raycert::ConvexPolyhedron>(&s)) raycert::exact::check_nonempty(*p, path);
-    });
+    return raycert::exact::read_scene(in, "fuzz.json");
   } catch (const raycert::InputError&) {
     return std::nullopt;
   }

@@ -194,5 +194,21 @@ TEST(Campaign, BadPluginIsANamedError) {
   }
 }
 
+// A reproducer's object gets every check a scene file gets, the exact one too: an empty
+// convex polyhedron (x ≤ 0 and x ≥ 1) is refused, naming its planes.
+TEST(Campaign, ReproducersAreReadWithEveryCheck) {
+  const std::string ray = R"("ray": {"origin": [0, 0, 0], "dir": [1, 0, 0], "tmin": 0, "tmax": "inf"})";
+  std::istringstream ok(R"({"subject": "certified", "class": "agree", "object": {"id": "p", "type": "convex_polyhedron", "planes": [[1, 0, 0, 0], [-1, 0, 0, -1]]}, )" + ray + "}\n");
+  std::istringstream empty(R"({"subject": "certified", "class": "agree", "object": {"id": "p", "type": "convex_polyhedron", "planes": [[1, 0, 0, 0], [-1, 0, 0, 1]]}, )" + ray + "}\n");
+  EXPECT_EQ(read_reproducers(ok, "ok.jsonl").size(), 1u);
+  try {
+    (void)read_reproducers(empty, "empty.jsonl");
+    ADD_FAILURE() << "an empty polyhedron was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("objects[0].planes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no common point"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace raycert::fuzz

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "raycert/core/fp_constants.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/quadric_exact.h"
 #include "raycert/intersect/parallelogram.h"
@@ -109,7 +110,7 @@ void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
     for (int i = 0; i < 3; ++i) {
       const double td = h.t * r.dir[i];
       h.point[i] = r.origin[i] + td;
-      e = std::max(e, std::abs(r.dir[i]) * h.t_err + 0x1p-53 * (std::abs(td) + std::abs(h.point[i])));
+      e = std::max(e, std::abs(r.dir[i]) * h.t_err + fp::unit_roundoff * (std::abs(td) + std::abs(h.point[i])));
     }
     h.point_err = e * (1 + 0x1p-50);
   }

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "raycert/core/error.h"
+#include "raycert/exact/scene.h"
 #include "raycert/scene/scene_io.h"
 
 #ifndef RAYCERT_COMMIT
@@ -346,7 +347,7 @@ std::vector<Reproducer> read_reproducers(std::istream& in, const std::string& fi
       r.ray.tmax = read_hex(ray.at("tmax"), where, "ray.tmax");
       // the object through the scene reader: every check a scene file gets
       std::istringstream scene("{\"raycert_scene\": 1, \"objects\": [" + j.at("object").dump() + "]}");
-      r.object = read_scene(scene, where + " object").objects.at(0);
+      r.object = exact::read_scene(scene, where + " object").objects.at(0);
     } catch (const json::exception& e) {
       throw InputError(where, std::string("malformed reproducer: ") + e.what());
     }

@@ -17,6 +17,8 @@
 #include <cmath>
 #include <limits>
 
+#include "raycert/core/fp_constants.h"
+
 namespace raycert {
 
 struct DD {
@@ -129,7 +131,7 @@ struct CompensatedDot {
   [[nodiscard]] double value() const { return p + s; }
   // the bound above for the returned value r; mag·(1 + u) covers the rounding of |a_k·b_k|
   [[nodiscard]] double bound(double r) const {
-    constexpr double u = 0x1p-53;
+    constexpr double u = fp::unit_roundoff;
     const double g = n * u / (1 - n * u);
     return (u * std::abs(r) * (1 + 4 * u) + g * g * mag * (1 + 4 * u)) * (1 + 8 * u);
   }
@@ -187,8 +189,8 @@ inline constexpr double up = 1.0 + 0x1p-50;  // covers the rounding of a few bou
   if (a.is_exact_zero() || b.is_exact_zero()) return Bounded::exact(0.0);
   Bounded r;
   r.v = dd_mul(a.v, b.v);
-  if (a.err == 0 && b.err == 0 && a.v.lo == 0 && b.v.lo == 0 && std::abs(r.v.hi) >= 0x1p-960 &&
-      std::abs(r.v.hi) < 0x1p1020)
+  if (a.err == 0 && b.err == 0 && a.v.lo == 0 && b.v.lo == 0 && std::abs(r.v.hi) >= fp::two_product_min &&
+      std::abs(r.v.hi) < fp::exact_shortcut_max)
     return r;
   r.err = (a.mag() * b.err + b.mag() * a.err + a.err * b.err + 5 * detail::u2 * r.mag() + detail::eta) *
           detail::up;
@@ -198,7 +200,8 @@ inline constexpr double up = 1.0 + 0x1p-50;  // covers the rounding of a few bou
   if (a.is_exact_zero() || b == 0) return Bounded::exact(0.0);
   Bounded r;
   r.v = dd_mul(a.v, b);
-  if (a.err == 0 && a.v.lo == 0 && std::abs(r.v.hi) >= 0x1p-960 && std::abs(r.v.hi) < 0x1p1020) return r;
+  if (a.err == 0 && a.v.lo == 0 && std::abs(r.v.hi) >= fp::two_product_min && std::abs(r.v.hi) < fp::exact_shortcut_max)
+    return r;
   r.err = (std::abs(b) * a.err + 3 * detail::u2 * r.mag() + detail::eta) * detail::up;
   return r;
 }
@@ -208,7 +211,7 @@ inline constexpr double up = 1.0 + 0x1p-50;  // covers the rounding of a few bou
   if (a.err == 0 && b.err == 0 && a.v.lo == 0 && b.v.lo == 0 && b.v.hi != 0) {
     // a quotient of two exact doubles that is itself a double: q·b − a = 0 exactly
     const double q = a.v.hi / b.v.hi;
-    if (std::isfinite(q) && std::abs(q) >= 0x1p-960 && std::abs(a.v.hi) >= 0x1p-960 && std::fma(q, b.v.hi, -a.v.hi) == 0)
+    if (std::isfinite(q) && std::abs(q) >= fp::two_product_min && std::abs(a.v.hi) >= fp::two_product_min && std::fma(q, b.v.hi, -a.v.hi) == 0)
       return Bounded::exact(q);
   }
   Bounded r;

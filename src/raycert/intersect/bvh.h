@@ -19,6 +19,7 @@
 #include <limits>
 #include <vector>
 
+#include "raycert/core/fp_constants.h"
 #include "raycert/core/ray.h"
 #include "raycert/core/vec3.h"
 
@@ -69,8 +70,8 @@ struct Bvh {
 // left side is ≤ max(tmin, tnear_i) ≤ min(tmax, tfar_i) ≤ the right side.
 inline constexpr double slab_range = 0x1p1021;
 inline constexpr double slab_tiny = 0x1p-1072;
-inline constexpr double slab_c_dn = 1 - 6 * 0x1p-53;
-inline constexpr double slab_c_up = 1 + 6 * 0x1p-53;
+inline constexpr double slab_c_dn = 1 - 6 * fp::unit_roundoff;
+inline constexpr double slab_c_up = 1 + 6 * fp::unit_roundoff;
 
 [[nodiscard]] inline double slab_lower(double x) {
   x = std::min(x, std::numeric_limits<double>::max());

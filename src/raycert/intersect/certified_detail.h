@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "raycert/core/fp_constants.h"
 #include "raycert/core/dd.h"
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
@@ -48,7 +49,7 @@ inline bool ray_in_range(const Ray& r) {
 }
 
 inline bool b_in_range(const B& x) {
-  return certified::in_certified_range(x.v.hi) && x.err <= 0x1p250;
+  return certified::in_certified_range(x.v.hi) && x.err <= fp::certified_max<3>;
 }
 inline bool ray_in_range(const BRay& r) {
   if (!b_in_range(r.o.x) || !b_in_range(r.o.y) || !b_in_range(r.o.z)) return false;

@@ -1,6 +1,8 @@
 // robust and certified tiers of the general planar polygon.
 #include "raycert/intersect/polygon.h"
 
+#include "raycert/core/fp_constants.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -44,8 +46,7 @@ bool sheared_inside(const Polygon& s, const Ray& r) {
 // The certified filter works on degree-5 polynomials: inputs with |x| ∈ [2^-150, 2^150]
 // or 0 keep every double-double quantity inside Bounded's range.
 bool in_filter_range(double x) {
-  const double a = std::abs(x);
-  return a == 0 || (a >= 0x1p-150 && a <= 0x1p150);
+  return fp::in_certified_range<5>(x);
 }
 
 bool ray_in_filter_range(const Ray& r) {
@@ -56,7 +57,7 @@ bool ray_in_filter_range(const Ray& r) {
 
 // A bounded ray (a transformed polygon): the same range for the leading parts, and
 // bounds no larger than it (the low parts are below the leading ones).
-bool b_in_filter_range(const B& x) { return in_filter_range(x.v.hi) && x.err <= 0x1p150; }
+bool b_in_filter_range(const B& x) { return in_filter_range(x.v.hi) && x.err <= fp::certified_max<5>; }
 bool ray_in_filter_range(const BRay& r) {
   for (int i = 0; i < 3; ++i)
     if (!b_in_filter_range(r.o[i]) || !b_in_filter_range(r.d[i])) return false;

@@ -1,6 +1,8 @@
 // robust tiers of the quadric and the sphere.
 #include "raycert/intersect/quadric.h"
 
+#include "raycert/core/fp_constants.h"
+
 #include <algorithm>
 
 #include "raycert/core/dd.h"
@@ -11,7 +13,7 @@
 namespace raycert {
 namespace {
 
-constexpr double u = 0x1p-53;
+constexpr double u = fp::unit_roundoff;
 
 template <class S>
 constexpr bool is_cone = std::is_same_v<S, Cone>;

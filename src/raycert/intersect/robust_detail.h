@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "raycert/core/fp_constants.h"
 #include "raycert/core/dd.h"
 #include "raycert/core/expansion.h"
 #include "raycert/core/query.h"
@@ -15,7 +16,7 @@
 
 namespace raycert::detail {
 
-inline constexpr double u = 0x1p-53;
+inline constexpr double u = fp::unit_roundoff;
 constexpr double gamma(int n) { return n * u / (1 - n * u); }
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "raycert/core/fp_constants.h"
 #include "raycert/core/dd.h"
 #include "raycert/core/query.h"
 
@@ -55,8 +56,7 @@ struct Filtered {
 // Inputs whose magnitudes keep every double-double quantity of a degree ≤ 3 polynomial
 // inside [2^-900, 2^900]: |x| ∈ [2^-250, 2^250] or x = 0. Outside, the exact tier decides.
 [[nodiscard]] inline bool in_certified_range(double x) {
-  const double a = std::abs(x);
-  return a == 0 || (a >= 0x1p-250 && a <= 0x1p250);
+  return fp::in_certified_range<3>(x);
 }
 
 }  // namespace raycert::certified

@@ -1,11 +1,13 @@
 #include "raycert/roots/quadratic.h"
 
+#include "raycert/core/fp_constants.h"
+
 #include <algorithm>
 #include <utility>
 
 namespace raycert::roots {
 namespace {
-constexpr double u = 0x1p-53;
+constexpr double u = fp::unit_roundoff;
 constexpr double margin = 1 + 0x1p-40;
 }  // namespace
 

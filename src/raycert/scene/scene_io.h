@@ -28,7 +28,9 @@ namespace raycert {
 // Reads a whole scene. `filename` is only used in messages. Throws InputError.
 // `check`, when given, is called on every shape with its field path ("objects[2]") and may
 // throw InputError naming a field below it; the error is then located in the file like the
-// reader's own (the command passes exact::check_nonempty for convex polyhedra).
+// reader's own. Whether a convex polyhedron's half-spaces have a common point takes an
+// exact linear program: read user scenes through exact::read_scene (raycert/exact/scene.h),
+// which passes that check.
 using ShapeCheck = std::function<void(const Shape&, const std::string& path)>;
 [[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck& check = {});
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 
+#include "raycert/core/fp_constants.h"
 #include "raycert/core/dd.h"
 #include "raycert/core/error.h"
 #include "raycert/core/expansion.h"
@@ -18,7 +19,7 @@ std::optional<int> exact_sign_det3(const Transform& t) {
   int n = 0;
   bool in_range = true;
   // TwoProduct of non-zero doubles is exact only away from overflow and underflow
-  auto exact = [](double p) { return std::abs(p) >= 0x1p-960 && std::abs(p) <= 0x1p1000; };
+  auto exact = [](double p) { return fp::two_product_exact(p); };
   auto add = [&](double x, double y, double z, double s) {
     const DD p = two_prod(x, y);
     const DD a = two_prod(p.hi, z), b = two_prod(p.lo, z);

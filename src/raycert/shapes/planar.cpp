@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "raycert/core/fp_constants.h"
 #include "raycert/core/dd.h"
 #include "raycert/core/error.h"
 #include "raycert/shapes/validate_impl.h"
@@ -24,7 +25,7 @@ struct CrossComponent {
 // TwoProduct of two non-zero doubles is exact only when the product neither overflows nor
 // comes near underflow; outside, the expansion's sign would be wrong (or NaN): the shape
 // is refused.
-bool product_exact(double p) { return std::abs(p) >= 0x1p-960 && std::abs(p) <= 0x1p1000; }
+bool product_exact(double p) { return fp::two_product_exact(p); }
 
 CrossComponent cross_component(DD aj, DD bk, DD ak, DD bj, bool& in_range) {
   double terms[16];

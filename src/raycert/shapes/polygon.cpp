@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "raycert/core/fp_constants.h"
 #include "raycert/core/dd.h"
 #include "raycert/core/error.h"
 #include "raycert/shapes/validate_impl.h"
@@ -32,7 +33,7 @@ struct Expansion {
   bool inexact = false;  // a product left the range where TwoProduct is exact
   void add_product(double a, double b) {
     const DD p = two_prod(a, b);
-    if (a != 0 && b != 0 && !(std::abs(p.hi) >= 0x1p-960 && std::abs(p.hi) <= 0x1p1000)) inexact = true;
+    if (a != 0 && b != 0 && !fp::two_product_exact(p.hi)) inexact = true;
     add(p.lo);
     add(p.hi);
   }
@@ -227,8 +228,7 @@ Polygon make_polygon(std::vector<Vec3d> vertices, const std::string& field, doub
   // the certified filter evaluates polynomials of degree 5: |x| ∈ [2^-150, 2^150] or 0
   for (const Vec3d& v : vertices)
     for (int c = 0; c < 3; ++c) {
-      const double a = std::abs(v[c]);
-      if (!(a == 0 || (a >= 0x1p-150 && a <= 0x1p150))) p.filter_range = false;
+      if (!fp::in_certified_range<5>(v[c])) p.filter_range = false;
     }
   p.vertices = std::move(vertices);
   return p;

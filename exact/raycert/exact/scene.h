@@ -1,0 +1,19 @@
+// Reading a scene with every check: raycert::read_scene (src/, no CGAL) checks every field
+// it can decide in floating point and exact sums; a convex polyhedron's half-spaces must
+// also have a common point, which takes an exact linear program (check_nonempty, CGAL).
+// Every caller that reads a scene from a user — the command, the reproducer reader, the
+// scene fuzz target — reads it through here.
+#pragma once
+
+#include <istream>
+#include <string>
+
+#include "raycert/scene/shape.h"
+
+namespace raycert::exact {
+
+// As raycert::read_scene, and every convex polyhedron non-empty (an InputError naming
+// `objects[k].planes` at the object's position otherwise).
+[[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename);
+
+}  // namespace raycert::exact

@@ -85,16 +85,18 @@ target_compile_definitions(raycert_exact PRIVATE CGAL_USE_MPFI)
 set_source_files_properties(exact/raycert/exact/planar_exact.cpp exact/raycert/exact/polyhedral_exact.cpp
                             PROPERTIES COMPILE_OPTIONS -frounding-math)
 
-# --- raycert_sets: the seeded ray sets shared by tests, benchmarks and the command ------------
-add_library(raycert_sets STATIC fuzz/raycert/fuzz/planar_sets.cpp fuzz/raycert/fuzz/mesh_sets.cpp
-            fuzz/raycert/fuzz/polyhedral_sets.cpp fuzz/raycert/fuzz/quadric_sets.cpp)
-target_include_directories(raycert_sets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/fuzz>)
+# --- raycert_sets: the seeded ray sets and the family catalogue, one generator interface
+# (sets/raycert/sets/families.h), shared by tests, benchmarks and the fuzzer ----------------
+add_library(raycert_sets STATIC sets/raycert/sets/planar_sets.cpp sets/raycert/sets/mesh_sets.cpp
+            sets/raycert/sets/polyhedral_sets.cpp sets/raycert/sets/quadric_sets.cpp sets/raycert/sets/families.cpp)
+target_include_directories(raycert_sets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sets>)
 target_link_libraries(raycert_sets PUBLIC raycert)
 # --- raycert_fuzz: the precision fuzzer (campaigns, reports, reproducers) ---------------
 find_package(Threads REQUIRED)
-add_library(raycert_fuzz STATIC fuzz/raycert/fuzz/families.cpp fuzz/raycert/fuzz/campaign.cpp
+add_library(raycert_fuzz STATIC fuzz/raycert/fuzz/campaign.cpp
             fuzz/raycert/fuzz/report.cpp fuzz/raycert/fuzz/plugin_loader.cpp fuzz/raycert/fuzz/plot.cpp)
 find_package(PNG REQUIRED)
+target_include_directories(raycert_fuzz PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/fuzz>)
 target_link_libraries(raycert_fuzz PUBLIC raycert_sets raycert::exact Threads::Threads ${CMAKE_DL_LIBS}
                       PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
 # what results.json says about the build

@@ -10,7 +10,7 @@
 
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
-#include "raycert/fuzz/mesh_sets.h"
+#include "raycert/sets/mesh_sets.h"
 #include "raycert/intersect/mesh.h"
 
 namespace raycert {

@@ -9,7 +9,7 @@
 
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
-#include "raycert/fuzz/planar_sets.h"
+#include "raycert/sets/planar_sets.h"
 
 namespace raycert {
 namespace {

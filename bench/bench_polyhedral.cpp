@@ -1,6 +1,6 @@
 // ns per ray for parallel planes, the convex polyhedron, the box, the polygon and
 // transformed objects (a triangle and a box under a shear + non-uniform scale) in every
-// tier, on uniform rays and the hard sets (fuzz/raycert/fuzz/polyhedral_sets.h); and what
+// tier, on uniform rays and the hard sets (fuzz/raycert/sets/polyhedral_sets.h); and what
 // a miss costs against a hit for the box and the polyhedron. Every call goes through
 // raycert::intersect(Object, …), as the command does, so a transform costs what it costs
 // there. The exact tier runs on the first 512 rays of each set. Run:
@@ -13,7 +13,7 @@
 #include <string>
 
 #include "raycert/exact/trace.h"
-#include "raycert/fuzz/polyhedral_sets.h"
+#include "raycert/sets/polyhedral_sets.h"
 
 namespace raycert {
 namespace {

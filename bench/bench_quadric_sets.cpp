@@ -1,4 +1,4 @@
-// ns per ray for every quadric kind of the demo's ray sets (fuzz/raycert/fuzz/quadric_sets.h)
+// ns per ray for every quadric kind of the demo's ray sets (fuzz/raycert/sets/quadric_sets.h)
 // in every tier, through raycert::intersect(Object, …): uniform and tangent rays, the
 // uniform rays split into exact hits and exact misses (a miss should cost less), and the
 // uniform rays asking for t only or for t, point, normal and [u,v]. Run:
@@ -10,7 +10,7 @@
 #include <string>
 
 #include "raycert/exact/trace.h"
-#include "raycert/fuzz/quadric_sets.h"
+#include "raycert/sets/quadric_sets.h"
 
 namespace raycert {
 namespace {

@@ -16,10 +16,10 @@
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/trace.h"
-#include "raycert/fuzz/mesh_sets.h"
-#include "raycert/fuzz/planar_sets.h"
-#include "raycert/fuzz/polyhedral_sets.h"
-#include "raycert/fuzz/quadric_sets.h"
+#include "raycert/sets/mesh_sets.h"
+#include "raycert/sets/planar_sets.h"
+#include "raycert/sets/polyhedral_sets.h"
+#include "raycert/sets/quadric_sets.h"
 
 namespace raycert::cli {
 namespace {

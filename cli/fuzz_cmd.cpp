@@ -13,7 +13,7 @@
 #include <gmpxx.h>
 
 #include "raycert/core/error.h"
-#include "raycert/fuzz/families.h"
+#include "raycert/sets/families.h"
 #include "raycert/fuzz/plot.h"
 #include "raycert/fuzz/plugin_loader.h"
 #include "raycert/fuzz/report.h"

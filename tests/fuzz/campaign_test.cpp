@@ -11,7 +11,7 @@
 
 #include "../support/compare.h"
 #include "raycert/fuzz/campaign.h"
-#include "raycert/fuzz/families.h"
+#include "raycert/sets/families.h"
 #include "raycert/fuzz/plugin_loader.h"
 #include "raycert/fuzz/report.h"
 #include "raycert/scene/scene_io.h"

@@ -1,4 +1,4 @@
-// The ray sets of fuzz/raycert/fuzz/polyhedral_sets.h hold what their names promise:
+// The ray sets of fuzz/raycert/sets/polyhedral_sets.h hold what their names promise:
 // seeded (the same seed gives the same rays), the polyhedra have 8–14 faces, uniform rays
 // hit about half the time, near-parallel rays are nearly parallel to some face, and in
 // through-features every ray meets the shape exactly at its target, t = 1 (exact tier),
@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "raycert/exact/trace.h"
-#include "raycert/fuzz/polyhedral_sets.h"
+#include "raycert/sets/polyhedral_sets.h"
 
 namespace raycert {
 namespace {

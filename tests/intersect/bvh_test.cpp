@@ -10,7 +10,7 @@
 
 #include "../support/compare.h"
 #include "../support/random.h"
-#include "raycert/fuzz/mesh_sets.h"
+#include "raycert/sets/mesh_sets.h"
 #include "raycert/intersect/bvh.h"
 
 namespace raycert {

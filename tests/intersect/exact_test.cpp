@@ -3,7 +3,7 @@
 
 #include "../support/random.h"
 #include "raycert/exact/exact.h"
-#include "raycert/fuzz/planar_sets.h"
+#include "raycert/sets/planar_sets.h"
 
 namespace raycert {
 namespace {

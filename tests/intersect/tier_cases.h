@@ -7,7 +7,7 @@
 #include "raycert/exact/exact.h"
 #include "raycert/exact/quadric_exact.h"
 #include "raycert/exact/rounding.h"
-#include "raycert/fuzz/planar_sets.h"
+#include "raycert/sets/planar_sets.h"
 
 namespace raycert::test {
 

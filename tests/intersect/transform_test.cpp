@@ -15,7 +15,7 @@
 #include "raycert/core/ulp.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/trace.h"
-#include "raycert/fuzz/mesh_sets.h"
+#include "raycert/sets/mesh_sets.h"
 #include "raycert/scene/scene_io.h"
 
 namespace raycert {

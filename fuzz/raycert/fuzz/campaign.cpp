@@ -13,7 +13,7 @@
 
 #include "raycert/core/error.h"
 #include "raycert/core/ulp.h"
-#include "raycert/fuzz/families.h"
+#include "raycert/sets/families.h"
 
 namespace raycert::fuzz {
 namespace {

@@ -1,11 +1,11 @@
-#include "raycert/fuzz/polyhedral_sets.h"
+#include "raycert/sets/polyhedral_sets.h"
 
 #include <array>
 #include <cmath>
 #include <optional>
 #include <utility>
 
-#include "raycert/fuzz/rng.h"
+#include "raycert/sets/rng.h"
 
 namespace raycert::sets {
 namespace {

@@ -1,12 +1,12 @@
-#include "raycert/fuzz/families.h"
+#include "raycert/sets/families.h"
 
 #include <cmath>
 #include <limits>
 
-#include "raycert/fuzz/mesh_sets.h"
-#include "raycert/fuzz/planar_sets.h"
-#include "raycert/fuzz/quadric_sets.h"
-#include "raycert/fuzz/rng.h"
+#include "raycert/sets/mesh_sets.h"
+#include "raycert/sets/planar_sets.h"
+#include "raycert/sets/quadric_sets.h"
+#include "raycert/sets/rng.h"
 
 namespace raycert::sets {
 namespace {

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "raycert/fuzz/polyhedral_sets.h"
+#include "raycert/sets/polyhedral_sets.h"
 
 namespace raycert::sets {
 

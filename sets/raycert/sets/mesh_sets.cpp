@@ -1,4 +1,4 @@
-#include "raycert/fuzz/mesh_sets.h"
+#include "raycert/sets/mesh_sets.h"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <tuple>
 
 #include "raycert/core/error.h"
-#include "raycert/fuzz/rng.h"
+#include "raycert/sets/rng.h"
 
 namespace raycert::sets {
 namespace {

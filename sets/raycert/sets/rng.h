@@ -1,6 +1,8 @@
-// The seeded generator of the ray sets (internal to fuzz/): mt19937_64 with a mixed seed.
+// The one seeded generator of the project: the ray sets, the tests and the benchmarks draw
+// from it (mt19937_64 with a mixed seed, so that seeds 0, 1, 2 … start far apart).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -15,6 +17,11 @@ struct Rng {
   template <class I>
   I integer(I lo, I hi) {
     return std::uniform_int_distribution<I>(lo, hi)(g);
+  }
+  // ±10^e with e uniform in [lo, hi]
+  double log_uniform(double lo, double hi) {
+    const double m = std::pow(10.0, uniform(lo, hi));
+    return (g() & 1) ? m : -m;
   }
   Vec3d in_box(double lo, double hi) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
   Vec3d direction() {

@@ -1,8 +1,8 @@
-#include "raycert/fuzz/planar_sets.h"
+#include "raycert/sets/planar_sets.h"
 
 #include <cmath>
 
-#include "raycert/fuzz/rng.h"
+#include "raycert/sets/rng.h"
 
 namespace raycert::sets {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "raycert/fuzz/planar_sets.h"
+#include "raycert/sets/planar_sets.h"
 #include "raycert/shapes/mesh.h"
 
 namespace raycert::sets {

@@ -51,7 +51,8 @@ add_library(raycert STATIC
   src/raycert/roots/quadratic.cpp
   src/raycert/intersect/quadric.cpp
   src/raycert/scene/scene_io.cpp
-  src/raycert/scene/output_file.cpp)
+  src/raycert/scene/output_file.cpp
+  src/raycert/scene/trace.cpp)
 add_library(raycert::raycert ALIAS raycert)
 target_include_directories(raycert PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>

@@ -1,6 +1,9 @@
 raycert_test(test_scene_io SOURCES scene_io_test.cpp LIBS raycert::exact)
 target_compile_definitions(test_scene_io PRIVATE RAYCERT_SCENE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 raycert_test(test_output_file SOURCES output_file_test.cpp LIBS raycert::raycert)
+# linked with raycert::raycert only: fast and robust need no CGAL
+raycert_test(test_floating_trace SOURCES floating_trace_test.cpp LIBS raycert::raycert)
+target_compile_definitions(test_floating_trace PRIVATE RAYCERT_SCENE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The raycert command on the files under data/: every tier gives the hand-checked answers
 # (the scene is axis-aligned, so every hit is exact in every tier); bad input exits with 2.

@@ -4,119 +4,43 @@
 #include <array>
 #include <cmath>
 
-#include "raycert/core/fp_constants.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/quadric_exact.h"
-#include "raycert/intersect/parallelogram.h"
-#include "raycert/intersect/triangle.h"
+#include "raycert/scene/dispatch_impl.h"
 
 namespace raycert {
 namespace {
 
-// The fast tier's prepared data of shape S (FastData's alternative shape_index<S>).
-template <class S>
-const auto& fast_data(const FastData& fd) {
-  return std::get<shape_index<S>>(fd);
-}
+using dispatch::has_crossings;
+using dispatch::is_quadric;
+using dispatch::with_prim;
 
+// certified and exact on an untransformed shape
 template <class S>
-std::optional<Hit> fast_hit(const FastData& fd, const Ray& r, Query q, long* prim) {
-  const auto& f = fast_data<S>(fd);
-  // a triangle and a parallelogram share their prepared data (PatchT) and differ in the test
-  if constexpr (std::is_same_v<S, Triangle>) return fast::intersect_triangle(f, r, q);
-  else if constexpr (std::is_same_v<S, Parallelogram>) return fast::intersect_parallelogram(f, r, q);
-  else if constexpr (requires { fast::intersect(f, r, q, prim); }) return fast::intersect(f, r, q, prim);
-  else return fast::intersect(f, r, q);
-}
-
-template <class S>
-constexpr bool is_quadric = ShapeTraits<S>::family == ShapeFamily::quadratic_field;
-
-// Whether a tier's entry point for S reports the primitive (the face, plane or triangle hit).
-template <class S>
-constexpr bool with_prim = requires(const S& s, const Ray& r, Query q, long* prim) { robust::intersect(s, r, q, prim); };
-
-template <class S>
-std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st,
-                            long* prim) {
-  switch (tier) {
-    case Tier::fast: return fast_hit<S>(fd, r, q, prim);
-    case Tier::robust:
-      if constexpr (with_prim<S>) return robust::intersect(s, r, q, prim);
-      else return robust::intersect(s, r, q);
-    case Tier::certified:
-      if constexpr (with_prim<S>) return certified::intersect(s, r, q, st, prim);
-      else return certified::intersect(s, r, q, st);
-    case Tier::exact: {
-      std::optional<exact::ExactHit> e;
-      if constexpr (with_prim<S>) e = exact::intersect_exact(s, r, q, prim);
-      else e = exact::intersect_exact(s, r, q);
-      if (!e) return std::nullopt;
-      return e->hit;
-    }
+std::optional<Hit> tier_hit(const S& s, const Ray& r, Query q, Tier tier, certified::Stats* st, long* prim) {
+  if (tier == Tier::certified) {
+    if constexpr (with_prim<S>) return certified::intersect(s, r, q, st, prim);
+    else return certified::intersect(s, r, q, st);
   }
-  return std::nullopt;
+  std::optional<exact::ExactHit> e;
+  if constexpr (with_prim<S>) e = exact::intersect_exact(s, r, q, prim);
+  else e = exact::intersect_exact(s, r, q);
+  if (!e) return std::nullopt;
+  return e->hit;
 }
 
-// fast mode all: the shape's own event list where it has one; a family of planes as each
-// plane's crossing in order; a polyhedron's clip interval as enter/leave.
 template <class S>
-Crossings fast_crossings(const S& s, const FastData& fd, const Ray& r, Query q) {
-  const auto& f = fast_data<S>(fd);
-  if constexpr (requires { fast::crossings(f, r, q); }) {
-    return fast::crossings(f, r, q);
-  } else if constexpr (std::is_same_v<S, ParallelPlanes>) {
-    Crossings x;
-    for (std::size_t i = 0; i < s.d.size(); ++i) {
-      fast::ParallelPlanesT<double> single{f.n, f.unit_normal, {f.d[i]}};
-      if (auto h = fast::intersect(single, r, q)) x.events.push_back({*h, EventKind::cross, long(i)});
-    }
-    std::stable_sort(x.events.begin(), x.events.end(), [](const Event& a, const Event& b) { return a.hit.t < b.hit.t; });
-    return x;
+Crossings tier_crossings(const S& s, const Ray& r, Query q, Tier tier, certified::Stats* st) {
+  if constexpr (has_crossings<S>) {
+    if (tier == Tier::certified) return certified::crossings(s, r, q, st);
+    if constexpr (is_quadric<S>) return exact::crossings(s, exact::exact_ray(r), q);
+    else return exact::crossings(s, r, q);
   } else {
-    return fast::solid_crossings(fast::clip(f, r), f.unit_normal, r, q);
+    return dispatch::one_crossing(tier_hit(s, r, Query{Mode::first, q.outputs | out::t}, tier, st, nullptr));
   }
 }
-
-template <class S>
-Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  if constexpr (requires { robust::crossings(s, r, q); }) {
-    // a shape with an event list of its own in every tier
-    switch (tier) {
-      case Tier::fast: return fast_crossings(s, fd, r, q);
-      case Tier::robust: return robust::crossings(s, r, q);
-      case Tier::certified: return certified::crossings(s, r, q, st);
-      case Tier::exact:
-        if constexpr (is_quadric<S>) return exact::crossings(s, exact::exact_ray(r), q);
-        else return exact::crossings(s, r, q);
-    }
-    return {};
-  } else {
-    // a surface with one crossing at most
-    Crossings x;
-    if (auto h = tier_hit(s, fd, r, Query{Mode::first, q.outputs | out::t}, tier, st, nullptr))
-      x.events.push_back({*h, h->degenerate ? EventKind::touch : EventKind::cross, -1});
-    return x;
-  }
-}
-
 
 // --- transformed objects ---------------------------------------------------------------
-// fast and robust: the ray mapped by the rounded M⁻¹; the point is taken on the world ray
-// at t, the normal mapped by (M⁻¹)ᵀ. robust's t_err covers the object-space solve only.
-void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
-  if (q.wants(out::point) && (h.has & out::point)) {
-    double e = 0;
-    for (int i = 0; i < 3; ++i) {
-      const double td = h.t * r.dir[i];
-      h.point[i] = r.origin[i] + td;
-      e = std::max(e, std::abs(r.dir[i]) * h.t_err + fp::unit_roundoff * (std::abs(td) + std::abs(h.point[i])));
-    }
-    h.point_err = e * (1 + 0x1p-50);
-  }
-  if (h.has & out::normal) h.normal = normal_to_world(T, h.normal);
-}
-
 // exact: the ray mapped by the exact M⁻¹ (rationals); the point rounded from the exact t
 // on the world ray; the normal (M⁻¹)ᵀ·n exactly, then normalised in MPFR.
 std::optional<exact::ExactHit> exact_transformed(const Object& o, const Ray& r, Query q, long* prim) {
@@ -274,65 +198,41 @@ exact::QuadNum exact_t(const Object& o, const Ray& r) {
 }  // namespace
 
 std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st, long* prim) {
+  if (tier == Tier::fast || tier == Tier::robust) return floating::intersect(o, r, q, tier, prim);
   if (prim) *prim = -1;
   if (!o.transform)
-    return std::visit([&](const auto& s) { return tier_hit(s, o.fast, r, q, tier, st, prim); }, o.shape);
+    return std::visit([&](const auto& s) { return tier_hit(s, r, q, tier, st, prim); }, o.shape);
   if (tier == Tier::certified) return certified_transformed(o, r, q, st, prim);
-  if (tier == Tier::exact) {
-    auto e = exact_transformed(o, r, q, prim);
-    if (!e) return std::nullopt;
-    return e->hit;
-  }
-  const Ray ro = to_object(*o.transform, r);
-  auto h = std::visit([&](const auto& s) { return tier_hit(s, o.fast, ro, q, tier, st, prim); }, o.shape);
-  if (h) to_world(*o.transform, r, q, *h);
-  return h;
+  auto e = exact_transformed(o, r, q, prim);
+  if (!e) return std::nullopt;
+  return e->hit;
 }
 
 Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  if (!o.transform)
-    return std::visit([&](const auto& s) { return tier_crossings(s, o.fast, r, q, tier, st); }, o.shape);
-  if (tier == Tier::exact || tier == Tier::certified) {
-    // mode all on a transformed object: certified asks exact (a filter for the mapped
-    // ray's event lists is not built yet), counted as a fallback
-    if (tier == Tier::certified && st) {
-      ++st->rays;
-      ++st->fallbacks;
-    }
-    return exact_crossings_transformed(o, r, q);
+  if (tier == Tier::fast || tier == Tier::robust) return floating::crossings(o, r, q, tier);
+  if (!o.transform) return std::visit([&](const auto& s) { return tier_crossings(s, r, q, tier, st); }, o.shape);
+  // mode all on a transformed object: certified asks exact (a filter for the mapped ray's
+  // event lists is not built yet), counted as a fallback
+  if (tier == Tier::certified && st) {
+    ++st->rays;
+    ++st->fallbacks;
   }
-  const Ray ro = to_object(*o.transform, r);
-  Crossings x = std::visit([&](const auto& s) { return tier_crossings(s, o.fast, ro, q, tier, st); }, o.shape);
-  for (Event& e : x.events) to_world(*o.transform, r, q, e.hit);
-  return x;
+  return exact_crossings_transformed(o, r, q);
 }
 
 std::optional<SceneHit> trace_first(const Scene& s, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  std::optional<SceneHit> best;
-  const bool exact_ties = tier == Tier::certified || tier == Tier::exact;
-  for (std::size_t i = 0; i < s.objects.size(); ++i) {
-    long prim = -1;
-    auto h = intersect(s.objects[i], r, q, tier, st, &prim);
-    if (!h) continue;
-    if (q.mode == Mode::any) return SceneHit{i, prim, *h};
-    bool better = !best || h->t < best->hit.t;
-    if (best && h->t == best->hit.t && exact_ties)
-      better = exact::compare(exact_t(s.objects[i], r), exact_t(s.objects[best->object], r)) < 0;
-    if (better) best = SceneHit{i, prim, *h};
-  }
-  return best;
+  if (tier == Tier::fast || tier == Tier::robust) return floating::trace_first(s, r, q, tier);
+  // equal rounded t's: the exact t's decide
+  return first_of(
+      s, q, [&](std::size_t i, long* prim) { return intersect(s.objects[i], r, q, tier, st, prim); },
+      [&](std::size_t i, std::size_t j) {
+        return exact::compare(exact_t(s.objects[i], r), exact_t(s.objects[j], r)) < 0;
+      });
 }
 
 SceneEvents trace_all(const Scene& s, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  SceneEvents out;
-  for (std::size_t i = 0; i < s.objects.size(); ++i) {
-    const Crossings x = crossings(s.objects[i], r, q, tier, st);
-    if (x.solid) out.inside_at_tmin.emplace_back(i, x.inside_at_tmin);
-    for (const Event& e : x.events) out.events.push_back({i, e.prim, e.hit, event_kind_name(e.kind)});
-  }
-  std::stable_sort(out.events.begin(), out.events.end(),
-                   [](const SceneEvent& a, const SceneEvent& b) { return a.hit.t < b.hit.t; });
-  return out;
+  if (tier == Tier::fast || tier == Tier::robust) return floating::trace_all(s, r, q, tier);
+  return events_of(s, [&](std::size_t i) { return crossings(s.objects[i], r, q, tier, st); });
 }
 
 }  // namespace raycert

@@ -1,4 +1,5 @@
-// One entry point for every tier and shape, and the scene-level queries.
+// One entry point for every tier and shape, and the scene-level queries (fast and robust
+// are raycert::floating's, src/raycert/scene/trace.h; certified and exact are here).
 // first: the nearest hit at or after tmin; ties at the same exact t go to the lower
 // object index, then the lower prim (certified and exact compare the exact t's when the
 // rounded ones tie). any: the first object found that is hit. all: every crossing of
@@ -10,6 +11,7 @@
 
 #include "raycert/exact/certified.h"
 #include "raycert/scene/shape.h"
+#include "raycert/scene/trace.h"
 
 namespace raycert {
 
@@ -18,26 +20,8 @@ namespace raycert {
                                            certified::Stats* st = nullptr, long* prim = nullptr);
 [[nodiscard]] Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st = nullptr);
 
-struct SceneHit {
-  std::size_t object = 0;
-  long prim = -1;
-  Hit hit;
-};
-
 [[nodiscard]] std::optional<SceneHit> trace_first(const Scene& s, const Ray& r, Query q, Tier tier,
                                                   certified::Stats* st = nullptr);
-
-struct SceneEvent {
-  std::size_t object = 0;
-  long prim = -1;
-  Hit hit;
-  const char* kind = "cross";  // enter, leave, touch, cross
-};
-
-struct SceneEvents {
-  std::vector<SceneEvent> events;
-  std::vector<std::pair<std::size_t, bool>> inside_at_tmin;  // (object, inside) for each solid
-};
 
 [[nodiscard]] SceneEvents trace_all(const Scene& s, const Ray& r, Query q, Tier tier,
                                     certified::Stats* st = nullptr);

@@ -1,0 +1,75 @@
+// The per-shape dispatch every tier's object queries share (internal: src/raycert/scene/
+// trace.cpp and exact/raycert/exact/trace.cpp). Which entry points a shape has is read off
+// the tiers by requires-expressions, never from a list of types.
+#pragma once
+
+#include <algorithm>
+#include <optional>
+
+#include "raycert/intersect/parallelogram.h"
+#include "raycert/intersect/triangle.h"
+#include "raycert/scene/shape.h"
+
+namespace raycert::dispatch {
+
+// The fast tier's prepared data of shape S (FastData's alternative shape_index<S>).
+template <class S>
+const auto& fast_data(const FastData& fd) {
+  return std::get<shape_index<S>>(fd);
+}
+
+template <class S>
+std::optional<Hit> fast_hit(const FastData& fd, const Ray& r, Query q, long* prim) {
+  const auto& f = fast_data<S>(fd);
+  // a triangle and a parallelogram share their prepared data (PatchT) and differ in the test
+  if constexpr (std::is_same_v<S, Triangle>) return fast::intersect_triangle(f, r, q);
+  else if constexpr (std::is_same_v<S, Parallelogram>) return fast::intersect_parallelogram(f, r, q);
+  else if constexpr (requires { fast::intersect(f, r, q, prim); }) return fast::intersect(f, r, q, prim);
+  else return fast::intersect(f, r, q);
+}
+
+template <class S>
+constexpr bool is_quadric = ShapeTraits<S>::family == ShapeFamily::quadratic_field;
+
+// Whether the tiers' entry points for S report the primitive (the face, plane or triangle).
+template <class S>
+constexpr bool with_prim = requires(const S& s, const Ray& r, Query q, long* prim) { robust::intersect(s, r, q, prim); };
+
+// Whether S has an event list of its own (mode all) in every tier.
+template <class S>
+constexpr bool has_crossings = requires(const S& s, const Ray& r, Query q) { robust::crossings(s, r, q); };
+
+template <class S>
+std::optional<Hit> robust_hit(const S& s, const Ray& r, Query q, long* prim) {
+  if constexpr (with_prim<S>) return robust::intersect(s, r, q, prim);
+  else return robust::intersect(s, r, q);
+}
+
+// fast mode all: the shape's own event list where it has one; a family of planes as each
+// plane's crossing in order; a polyhedron's clip interval as enter/leave.
+template <class S>
+Crossings fast_crossings(const S& s, const FastData& fd, const Ray& r, Query q) {
+  const auto& f = fast_data<S>(fd);
+  if constexpr (requires { fast::crossings(f, r, q); }) {
+    return fast::crossings(f, r, q);
+  } else if constexpr (std::is_same_v<S, ParallelPlanes>) {
+    Crossings x;
+    for (std::size_t i = 0; i < s.d.size(); ++i) {
+      fast::ParallelPlanesT<double> single{f.n, f.unit_normal, {f.d[i]}};
+      if (auto h = fast::intersect(single, r, q)) x.events.push_back({*h, EventKind::cross, long(i)});
+    }
+    std::stable_sort(x.events.begin(), x.events.end(), [](const Event& a, const Event& b) { return a.hit.t < b.hit.t; });
+    return x;
+  } else {
+    return fast::solid_crossings(fast::clip(f, r), f.unit_normal, r, q);
+  }
+}
+
+// A surface with one crossing at most: its first hit as one event.
+inline Crossings one_crossing(const std::optional<Hit>& h) {
+  Crossings x;
+  if (h) x.events.push_back({*h, h->degenerate ? EventKind::touch : EventKind::cross, -1});
+  return x;
+}
+
+}  // namespace raycert::dispatch

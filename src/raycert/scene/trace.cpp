@@ -1,0 +1,82 @@
+#include "raycert/scene/trace.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "raycert/core/error.h"
+#include "raycert/core/fp_constants.h"
+#include "raycert/intersect/parallelogram.h"
+#include "raycert/intersect/triangle.h"
+#include "raycert/scene/dispatch_impl.h"
+
+namespace raycert::floating {
+namespace {
+
+void require_floating(Tier tier) {
+  if (tier != Tier::fast && tier != Tier::robust)
+    throw InputError("tier", std::string(tier_name(tier)) + " needs the exact library (raycert::exact, raycert/exact/trace.h)");
+}
+
+template <class S>
+std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, long* prim) {
+  if (tier == Tier::fast) return dispatch::fast_hit<S>(fd, r, q, prim);
+  return dispatch::robust_hit(s, r, q, prim);
+}
+
+template <class S>
+Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier) {
+  if constexpr (dispatch::has_crossings<S>) {
+    if (tier == Tier::fast) return dispatch::fast_crossings(s, fd, r, q);
+    return robust::crossings(s, r, q);
+  } else {
+    return dispatch::one_crossing(tier_hit(s, fd, r, Query{Mode::first, q.outputs | out::t}, tier, nullptr));
+  }
+}
+
+// the point on the world ray at t (with robust's bound), the normal by (M⁻¹)ᵀ
+void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
+  if (q.wants(out::point) && (h.has & out::point)) {
+    double e = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double td = h.t * r.dir[i];
+      h.point[i] = r.origin[i] + td;
+      e = std::max(e, std::abs(r.dir[i]) * h.t_err + fp::unit_roundoff * (std::abs(td) + std::abs(h.point[i])));
+    }
+    h.point_err = e * (1 + 0x1p-50);
+  }
+  if (h.has & out::normal) h.normal = normal_to_world(T, h.normal);
+}
+
+}  // namespace
+
+std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, long* prim) {
+  require_floating(tier);
+  if (prim) *prim = -1;
+  const Ray ro = o.transform ? to_object(*o.transform, r) : r;
+  auto h = std::visit([&](const auto& s) { return tier_hit(s, o.fast, ro, q, tier, prim); }, o.shape);
+  if (h && o.transform) to_world(*o.transform, r, q, *h);
+  return h;
+}
+
+Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier) {
+  require_floating(tier);
+  const Ray ro = o.transform ? to_object(*o.transform, r) : r;
+  Crossings x = std::visit([&](const auto& s) { return tier_crossings(s, o.fast, ro, q, tier); }, o.shape);
+  if (o.transform)
+    for (Event& e : x.events) to_world(*o.transform, r, q, e.hit);
+  return x;
+}
+
+std::optional<SceneHit> trace_first(const Scene& s, const Ray& r, Query q, Tier tier) {
+  require_floating(tier);
+  return first_of(
+      s, q, [&](std::size_t i, long* prim) { return intersect(s.objects[i], r, q, tier, prim); },
+      [](std::size_t, std::size_t) { return false; });  // equal t: the lower index keeps it
+}
+
+SceneEvents trace_all(const Scene& s, const Ray& r, Query q, Tier tier) {
+  require_floating(tier);
+  return events_of(s, [&](std::size_t i) { return crossings(s.objects[i], r, q, tier); });
+}
+
+}  // namespace raycert::floating

@@ -2,6 +2,7 @@
 
 #include "raycert/exact/exact.h"
 #include "raycert/exact/quadric_exact.h"
+#include "raycert/shapes/registry.h"
 
 namespace raycert::certified {
 namespace {
@@ -30,31 +31,25 @@ std::optional<Hit> run_prim(const S& s, const Ray& r, Query q, Stats* st, long* 
   return e->hit;
 }
 
+// mode all: the event filter, or exact's events when one is undecided (counted)
 template <class S>
 Crossings run_crossings(const S& s, const Ray& r, Query q, Stats* st) {
   if (st) ++st->rays;
   FilteredCrossings f = filter_crossings(s, r, q);
   if (f.decided) return f.crossings;
   if (st) ++st->fallbacks;
-  return exact::crossings(s, r, q);
-}
-
-template <class S>
-Crossings run_quadric_crossings(const S& s, const Ray& r, Query q, Stats* st) {
-  if (st) ++st->rays;
-  if (auto x = crossings_filter(s, r, q)) return *x;
-  if (st) ++st->fallbacks;
-  return exact::crossings(s, exact::exact_ray(r), q);
+  if constexpr (ShapeTraits<S>::family == ShapeFamily::quadratic_field) return exact::crossings(s, exact::exact_ray(r), q);
+  else return exact::crossings(s, r, q);
 }
 
 }  // namespace
 
 std::optional<Hit> intersect(const Cylinder& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Cone& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
-Crossings crossings(const Cylinder& s, const Ray& r, Query q, Stats* st) { return run_quadric_crossings(s, r, q, st); }
-Crossings crossings(const Cone& s, const Ray& r, Query q, Stats* st) { return run_quadric_crossings(s, r, q, st); }
-Crossings crossings(const Sphere& s, const Ray& r, Query q, Stats* st) { return run_quadric_crossings(s, r, q, st); }
-Crossings crossings(const Quadric& s, const Ray& r, Query q, Stats* st) { return run_quadric_crossings(s, r, q, st); }
+Crossings crossings(const Cylinder& s, const Ray& r, Query q, Stats* st) { return run_crossings(s, r, q, st); }
+Crossings crossings(const Cone& s, const Ray& r, Query q, Stats* st) { return run_crossings(s, r, q, st); }
+Crossings crossings(const Sphere& s, const Ray& r, Query q, Stats* st) { return run_crossings(s, r, q, st); }
+Crossings crossings(const Quadric& s, const Ray& r, Query q, Stats* st) { return run_crossings(s, r, q, st); }
 std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }
 std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q, Stats* st) { return run(s, r, q, st); }

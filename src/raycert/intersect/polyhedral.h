@@ -232,10 +232,6 @@ namespace robust {
 }  // namespace robust
 
 namespace certified {
-struct FilteredCrossings {
-  bool decided = false;
-  Crossings crossings;
-};
 [[nodiscard]] Filtered filter(const ParallelPlanes& s, const Ray& r, Query q, long* prim = nullptr);
 [[nodiscard]] Filtered filter(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim = nullptr);
 // On a transformed object's mapped ray.

@@ -625,18 +625,24 @@ Filtered filter(const Cylinder& s, const Ray& r, Query q) { return capped_filter
 Filtered filter(const Cone& s, const Ray& r, Query q) { return capped_filter(s, r, q); }
 Filtered filter(const Cylinder& s, const BRay& r, Query q) { return capped_filter(s, r, q); }
 Filtered filter(const Cone& s, const BRay& r, Query q) { return capped_filter(s, r, q); }
-std::optional<Crossings> crossings_filter(const Cylinder& s, const Ray& r, Query q) {
-  return capped_crossings_filter(s, r, q);
+// the one result type of every event filter
+FilteredCrossings decided(std::optional<Crossings> x) {
+  if (!x) return {};
+  return {true, std::move(*x)};
 }
-std::optional<Crossings> crossings_filter(const Cone& s, const Ray& r, Query q) { return capped_crossings_filter(s, r, q); }
+
+FilteredCrossings filter_crossings(const Cylinder& s, const Ray& r, Query q) {
+  return decided(capped_crossings_filter(s, r, q));
+}
+FilteredCrossings filter_crossings(const Cone& s, const Ray& r, Query q) { return decided(capped_crossings_filter(s, r, q)); }
 
 
 Filtered filter(const Sphere& s, const Ray& r, Query q) { return first_filter(s, r, q); }
 Filtered filter(const Sphere& s, const BRay& r, Query q) { return first_filter(s, r, q); }
 Filtered filter(const Quadric& s, const Ray& r, Query q) { return first_filter(s, r, q); }
 Filtered filter(const Quadric& s, const BRay& r, Query q) { return first_filter(s, r, q); }
-std::optional<Crossings> crossings_filter(const Sphere& s, const Ray& r, Query q) { return all_filter(s, r, q); }
-std::optional<Crossings> crossings_filter(const Quadric& s, const Ray& r, Query q) { return all_filter(s, r, q); }
+FilteredCrossings filter_crossings(const Sphere& s, const Ray& r, Query q) { return decided(all_filter(s, r, q)); }
+FilteredCrossings filter_crossings(const Quadric& s, const Ray& r, Query q) { return decided(all_filter(s, r, q)); }
 
 }  // namespace certified
 

@@ -577,11 +577,11 @@ namespace certified {
 [[nodiscard]] Filtered filter(const Cone& s, const Ray& r, Query q);
 [[nodiscard]] Filtered filter(const Cylinder& s, const BRay& r, Query q);
 [[nodiscard]] Filtered filter(const Cone& s, const BRay& r, Query q);
-// Mode all: every event decided, or empty optional (the caller asks exact).
-[[nodiscard]] std::optional<Crossings> crossings_filter(const Cylinder& s, const Ray& r, Query q);
-[[nodiscard]] std::optional<Crossings> crossings_filter(const Sphere& s, const Ray& r, Query q);
-[[nodiscard]] std::optional<Crossings> crossings_filter(const Quadric& s, const Ray& r, Query q);
-[[nodiscard]] std::optional<Crossings> crossings_filter(const Cone& s, const Ray& r, Query q);
+// Mode all: every event decided, or undecided (the caller asks exact).
+[[nodiscard]] FilteredCrossings filter_crossings(const Cylinder& s, const Ray& r, Query q);
+[[nodiscard]] FilteredCrossings filter_crossings(const Sphere& s, const Ray& r, Query q);
+[[nodiscard]] FilteredCrossings filter_crossings(const Quadric& s, const Ray& r, Query q);
+[[nodiscard]] FilteredCrossings filter_crossings(const Cone& s, const Ray& r, Query q);
 }  // namespace certified
 
 }  // namespace raycert

@@ -35,6 +35,13 @@ struct Filtered {
   Bounded t{{0, 0}, std::numeric_limits<double>::infinity()};
 };
 
+// Mode all: every event decided (crossings final), or not (the caller asks the exact tier).
+// Every shape with an event list of its own answers its filter_crossings with this.
+struct FilteredCrossings {
+  bool decided = false;
+  Crossings crossings;
+};
+
 // The double nearest the exact value x, when the bound decides it: x ∈ [b − err, b + err]
 // must lie strictly inside the rounding interval of b.v.hi. Returns false if undecided.
 [[nodiscard]] inline bool decide_rounding(const Bounded& b, double& out) {

@@ -12,9 +12,12 @@
 namespace raycert::floating {
 namespace {
 
-void require_floating(Tier tier) {
-  if (tier != Tier::fast && tier != Tier::robust)
-    throw InputError("tier", std::string(tier_name(tier)) + " needs the exact library (raycert::exact, raycert/exact/trace.h)");
+[[gnu::cold, gnu::noinline]] void refuse_tier(Tier tier) {
+  throw InputError("tier", std::string(tier_name(tier)) + " needs the exact library (raycert::exact, raycert/exact/trace.h)");
+}
+inline void require_floating(Tier tier) {
+  if (tier != Tier::fast && tier != Tier::robust) [[unlikely]]
+    refuse_tier(tier);
 }
 
 template <class S>
@@ -52,18 +55,20 @@ void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
 std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, long* prim) {
   require_floating(tier);
   if (prim) *prim = -1;
-  const Ray ro = o.transform ? to_object(*o.transform, r) : r;
+  // untransformed: straight to the shape (the hot path copies nothing)
+  if (!o.transform) return std::visit([&](const auto& s) { return tier_hit(s, o.fast, r, q, tier, prim); }, o.shape);
+  const Ray ro = to_object(*o.transform, r);
   auto h = std::visit([&](const auto& s) { return tier_hit(s, o.fast, ro, q, tier, prim); }, o.shape);
-  if (h && o.transform) to_world(*o.transform, r, q, *h);
+  if (h) to_world(*o.transform, r, q, *h);
   return h;
 }
 
 Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier) {
   require_floating(tier);
-  const Ray ro = o.transform ? to_object(*o.transform, r) : r;
+  if (!o.transform) return std::visit([&](const auto& s) { return tier_crossings(s, o.fast, r, q, tier); }, o.shape);
+  const Ray ro = to_object(*o.transform, r);
   Crossings x = std::visit([&](const auto& s) { return tier_crossings(s, o.fast, ro, q, tier); }, o.shape);
-  if (o.transform)
-    for (Event& e : x.events) to_world(*o.transform, r, q, e.hit);
+  for (Event& e : x.events) to_world(*o.transform, r, q, e.hit);
   return x;
 }
 

@@ -3,6 +3,8 @@
 // are written in terms of unit_roundoff.)
 #pragma once
 
+#include <cmath>
+
 namespace raycert::fp {
 
 // 2^e for an integer e, exactly (constexpr: the constants below are computed, not typed).
@@ -27,8 +29,8 @@ inline constexpr double unit_roundoff = pow2(-53);
 // trusted and the shape is refused (docs/guarantees.md, "Shapes the constructors refuse").
 inline constexpr double two_product_min = pow2(-960);
 inline constexpr double two_product_max = pow2(1000);
-[[nodiscard]] constexpr bool two_product_exact(double p) {
-  const double a = p < 0 ? -p : p;
+[[nodiscard]] inline bool two_product_exact(double p) {
+  const double a = std::abs(p);
   return a >= two_product_min && a <= two_product_max;
 }
 // Bounded's shortcuts (dd.h): a product or quotient of exact doubles that is itself exact
@@ -49,8 +51,8 @@ inline constexpr double certified_max = pow2(certified_headroom / Degree);
 template <int Degree>
 inline constexpr double certified_min = pow2(-certified_headroom / Degree);
 template <int Degree>
-[[nodiscard]] constexpr bool in_certified_range(double x) {
-  const double a = x < 0 ? -x : x;
+[[nodiscard]] inline bool in_certified_range(double x) {
+  const double a = std::abs(x);
   return a == 0 || (a >= certified_min<Degree> && a <= certified_max<Degree>);
 }
 static_assert(certified_max<3> == 0x1p250 && certified_min<3> == 0x1p-250);

@@ -437,5 +437,45 @@ TEST(MeshObj, ErrorsGiveTheLine) {
   EXPECT_EQ(error_of([] { (void)read_obj("/nonexistent/raycert.obj"); }), "/nonexistent/raycert.obj: cannot open file");
 }
 
+TEST(MeshObj, AnUnknownStatementIsAnErrorNamingTheLine) {
+  const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";  // lines 1–4
+  const std::pair<std::string, std::string> cases[] = {
+      // a typo of f would drop the triangle
+      {head + "f 1 2 3\nF 2 4 3\n", "t.obj:6: unknown statement 'F'"},
+      {head + "# a comment\n  fo 1 2 3\n", "t.obj:6: unknown statement 'fo'"},
+      {head + "V 1 2 3\nf 1 2 3\n", "t.obj:5: unknown statement 'V'"},
+      {head + "f 1 2 3\nvx 1 2 3\n", "t.obj:6: unknown statement 'vx'"},
+      {head + "f 1 2 3\n\t\r\nface 1 2 3\n", "t.obj:7: unknown statement 'face'"},
+      {head + std::string(40, 'q') + "\n", "t.obj:5: unknown statement '" + std::string(32, 'q') + "...'"},
+      // a free-form surface would be lost too
+      {head + "f 1 2 3\nsurf 0 1 0 1 1 2 3 4\n",
+       "t.obj:6: free-form surface statement 'surf' is not supported (only polygonal faces 'f')"},
+      {head + "bzp 1 2 3 4\n", "t.obj:5: free-form surface statement 'bzp' is not supported (only polygonal faces 'f')"},
+  };
+  for (const auto& [text, want] : cases) {
+    std::istringstream in(text);
+    EXPECT_EQ(error_of([&] { (void)parse_obj(in, "t.obj"); }), want) << text;
+  }
+}
+
+TEST(MeshObj, EachIgnorableStatementIsIgnored) {
+  // The OBJ specification's statements without a polygonal surface (mesh.h), each with
+  // arguments of its usual form, before and after the face: the mesh is the one face.
+  const char* const statements[] = {
+      "vt 0.5 0.5", "vn 0 0 1", "vp 0.2 0.3", "cstype bspline", "deg 3", "bmat u 1 0 0 1", "step 1",
+      "p 1", "l 1 2 3", "curv 0 1 1 2", "curv2 1 2", "parm u 0 1", "trim 0 1 1", "hole 0 1 1",
+      "scrv 0 1 1", "sp 1", "end", "con 1 0 1 1 2 0 1 1", "g a b", "s 1", "s off", "mg 1 0.5",
+      "o name", "bevel on", "c_interp off", "d_interp off", "lod 3", "maplib a.map", "usemap off",
+      "usemtl red", "mtllib a.mtl", "shadow_obj s.obj", "trace_obj t.obj", "ctech cparm 1", "stech cparma 1 1"};
+  for (const char* st : statements) {
+    const std::string text = "v 0 0 0\nv 1 0 0\n" + std::string(st) + "\nv 0 1 0\nf 1 2 3\n" + st + "\n";
+    std::istringstream in(text);
+    Mesh m;
+    ASSERT_NO_THROW(m = parse_obj(in, "t.obj")) << st;
+    EXPECT_EQ(m.vertices, (std::vector<Vec3d>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}})) << st;
+    EXPECT_EQ(m.indices, (std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}})) << st;
+  }
+}
+
 }  // namespace
 }  // namespace raycert

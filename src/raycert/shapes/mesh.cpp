@@ -1,9 +1,11 @@
 #include "raycert/shapes/mesh.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "raycert/core/error.h"
@@ -51,6 +53,25 @@ bool parse_double(const std::string& s, double& out) {
   out = std::strtod(s.c_str(), &end);  // accepts hexfloat, inf, nan; overflow gives ±inf
   return end == s.c_str() + s.size();
 }
+
+// The statements of the OBJ specification without a polygonal surface (mesh.h).
+bool ignored_statement(const std::string& k) {
+  static const char* const ignored[] = {
+      "vt", "vn", "vp", "cstype", "deg", "bmat", "step",         // vertex data
+      "p", "l", "curv", "curv2",                                // points and curves
+      "parm", "trim", "hole", "scrv", "sp", "end",              // free-form body
+      "con",                                                    // connectivity
+      "g", "s", "mg", "o",                                      // grouping
+      "bevel", "c_interp", "d_interp", "lod", "maplib", "usemap",  // render attributes
+      "usemtl", "mtllib", "shadow_obj", "trace_obj", "ctech", "stech"};
+  return std::find(std::begin(ignored), std::end(ignored), k) != std::end(ignored);
+}
+
+// Free-form surfaces of the specification (and its superseded patch statements).
+bool freeform_surface(const std::string& k) { return k == "surf" || k == "bsp" || k == "bzp" || k == "cdc" || k == "cdp"; }
+
+// A keyword as it appears in a message: at most 32 bytes of it.
+std::string shown_keyword(const std::string& k) { return k.size() <= 32 ? k : k.substr(0, 32) + "..."; }
 
 bool parse_long(const std::string& s, long& out) {
   if (s.empty()) return false;
@@ -133,8 +154,11 @@ Mesh parse_obj(std::istream& in, const std::string& name) {
         indices.push_back({face[0], face[m], face[m + 1]});
         line_of.push_back(lineno);
       }
+    } else if (freeform_surface(tok)) {
+      fail(lineno, "free-form surface statement '" + tok + "' is not supported (only polygonal faces 'f')");
+    } else if (!ignored_statement(tok)) {
+      fail(lineno, "unknown statement '" + shown_keyword(tok) + "'");
     }
-    // vn, vt, o, g, s, usemtl, mtllib, l and anything else: ignored
   }
   if (in.bad()) throw InputError(name, "read error");
   if (indices.empty()) throw InputError(name, "no triangles");

@@ -5,8 +5,20 @@
 // edge is the same segment in both triangles, in every tier. The BVH is built once here.
 // Wavefront OBJ reader: `v x y z [w]` (extra values checked and ignored), `f` with
 // `i`, `i/j`, `i//k`, `i/j/k` and negative (relative) indices; a face of M > 3 vertices
-// becomes the fan (0, m, m+1); `#` comments; every other statement (vn vt o g s usemtl
-// mtllib l …) is ignored. A face may only refer to vertices defined before it.
+// becomes the fan (0, m, m+1); `#` comments. A face may only refer to vertices defined
+// before it. The other statements of the Wavefront OBJ specification (version 3.0,
+// Appendix B1) that carry no polygonal surface are ignored:
+//   vertex data    vt vn vp cstype deg bmat step
+//   elements       p l curv curv2 (points and curves: no area to hit)
+//   free-form body parm trim hole scrv sp end
+//   connectivity   con
+//   grouping       g s mg o
+//   render         bevel c_interp d_interp lod maplib usemap usemtl mtllib shadow_obj
+//                  trace_obj ctech stech
+// A free-form surface (`surf`, and the superseded patches `bsp bzp cdc cdp`) is an error
+// (its surface would be lost), and so is any other keyword: a typo such as `F 1 2 3`
+// must not drop a triangle silently (`name:LINE: unknown statement 'F'`). Keywords are
+// case-sensitive, as in the specification.
 #pragma once
 
 #include <array>
@@ -38,7 +50,8 @@ struct Mesh {
 [[nodiscard]] Aabb bounds(const Triangle& t);
 
 // Throws InputError `name:LINE: message` (malformed number, face with fewer than 3
-// vertices, index 0 or out of range, degenerate triangle) or `name: no triangles`.
+// vertices, index 0 or out of range, degenerate triangle, unknown or unsupported
+// statement) or `name: no triangles`.
 [[nodiscard]] Mesh parse_obj(std::istream& in, const std::string& name);
 [[nodiscard]] Mesh read_obj(const std::string& path);
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "../support/compare.h"
+#include "../support/random.h"
 #include "raycert/core/error.h"
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
@@ -116,15 +117,17 @@ TEST(MeshTiers, FirstHitTiesGoToTheLowerPrim) {
     ASSERT_TRUE(h);
     EXPECT_TRUE(prim >= 0 && prim < 4) << prim;
     EXPECT_FALSE(tiers.run(tier, beside, Query{Mode::any, 0}, &prim));
-    // all: every triangle hit, by t then prim
+    // all: through the shared diagonals the ray crosses each square once. fast and robust
+    // report every triangle hit, by t then prim (two per diagonal); certified and exact
+    // one event per exact t, the lower prim's
     const Crossings x = tiers.all(tier, diagonal, Query{Mode::all, out::t});
-    ASSERT_EQ(x.events.size(), 4u);
-    const long want_prim[] = {2, 3, 0, 1};
-    const double want_t[] = {2, 2, 4, 4};
-    for (int k = 0; k < 4; ++k) {
-      EXPECT_EQ(x.events[std::size_t(k)].prim, want_prim[k]);
-      EXPECT_EQ(x.events[std::size_t(k)].hit.t, want_t[k]);
-      EXPECT_EQ(x.events[std::size_t(k)].kind, EventKind::cross);
+    const std::vector<long> want_prim = tier < 2 ? std::vector<long>{2, 3, 0, 1} : std::vector<long>{2, 0};
+    const std::vector<double> want_t = tier < 2 ? std::vector<double>{2, 2, 4, 4} : std::vector<double>{2, 4};
+    ASSERT_EQ(x.events.size(), want_prim.size());
+    for (std::size_t k = 0; k < want_prim.size(); ++k) {
+      EXPECT_EQ(x.events[k].prim, want_prim[k]);
+      EXPECT_EQ(x.events[k].hit.t, want_t[k]);
+      EXPECT_EQ(x.events[k].kind, EventKind::cross);
     }
     EXPECT_FALSE(x.solid);
   }
@@ -347,18 +350,245 @@ TEST(MeshBvh, CrossingsAgreeWithBruteForce) {
                      [](const Event& a, const Event& b) { return a.hit.t < b.hit.t; });
     std::string why;
     EXPECT_TRUE(same_events(robust::crossings(m, r, Query{Mode::all, out::t}), want, why)) << why;
-    // certified: the exact crossings of the triangles, by exact t then prim
+    // certified and exact: one event per distinct exact t of the triangles' exact hits,
+    // the lowest prim's; a lone hit inside a triangle is a cross (the kind of an edge,
+    // vertex or in-plane contact is the rule's, tested in MeshAll.*)
     std::vector<std::pair<exact::ExactHit, long>> ex;
     for (std::size_t k = 0; k < m.triangles.size(); ++k)
       if (auto e = exact::intersect_exact(m.triangles[k], r, t_only)) ex.push_back({*e, long(k)});
     std::stable_sort(ex.begin(), ex.end(), [](const auto& a, const auto& b) { return a.first.t < b.first.t; });
     Crossings want_exact;
-    for (const auto& [e, k] : ex)
-      want_exact.events.push_back({e.hit, e.hit.degenerate ? EventKind::touch : EventKind::cross, k});
-    EXPECT_TRUE(same_events(certified::crossings(m, r, Query{Mode::all, out::t}), want_exact, why)) << why;
+    std::vector<bool> lone_inside;
+    for (std::size_t i = 0; i < ex.size(); ++i) {
+      if (i > 0 && ex[i].first.t == ex[i - 1].first.t) {
+        lone_inside.back() = false;
+        continue;
+      }
+      want_exact.events.push_back({ex[i].first.hit, EventKind::cross, ex[i].second});
+      lone_inside.push_back(!ex[i].first.hit.boundary);
+    }
+    for (const Crossings& got : {certified::crossings(m, r, Query{Mode::all, out::t}),
+                                 exact::crossings(m, r, Query{Mode::all, out::t})}) {
+      Crossings want_here = want_exact;
+      for (std::size_t k = 0; k < want_here.events.size() && k < got.events.size(); ++k)
+        if (!lone_inside[k]) want_here.events[k].kind = got.events[k].kind;
+      EXPECT_TRUE(same_events(got, want_here, why)) << why;
+    }
     many += want.events.size() > 1 ? 1 : 0;
   }
   EXPECT_GT(many, 20);
+}
+
+// ---------------------------------------------------------------------------------
+// Mode all through shared edges and vertices (certified and exact): one event per exact
+// t, `cross` when the ray passes through the surface there, `touch` where it grazes.
+// Every coordinate below is a small dyadic, so rays hit edges and vertices exactly and
+// the independent inside tests are exact in double.
+
+// The octahedron |x| + |y| + |z| ≤ 1: 6 vertices, 8 faces, 12 shared edges.
+Mesh octahedron() {
+  std::vector<Vec3d> v{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<std::array<std::uint32_t, 3>> f;
+  for (std::uint32_t x : {0u, 1u})
+    for (std::uint32_t y : {2u, 3u})
+      for (std::uint32_t z : {4u, 5u}) f.push_back({x, y, z});
+  return make_mesh(std::move(v), std::move(f), "octahedron");
+}
+// The tetrahedron x, y, z ≥ 0, x + y + z ≤ 1.
+Mesh tetrahedron() {
+  return make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}},
+                   "tetrahedron");
+}
+
+// Which side of a convex solid a point is on, by its half-spaces: −1 inside, 0 on the
+// surface, +1 outside.
+int octahedron_side(const Vec3d& p) {
+  const double s = std::abs(p.x) + std::abs(p.y) + std::abs(p.z);  // exact on these dyadics
+  return s < 1 ? -1 : (s > 1 ? 1 : 0);
+}
+int tetrahedron_side(const Vec3d& p) {
+  const double m = std::max({-p.x, -p.y, -p.z, p.x + p.y + p.z - 1});
+  return m < 0 ? -1 : (m > 0 ? 1 : 0);
+}
+
+// Points of the mesh's surface to aim at: every vertex, points along every edge
+// (eighths) and a point inside every face.
+std::vector<Vec3d> targets_on(const Mesh& m) {
+  std::vector<Vec3d> t(m.vertices.begin(), m.vertices.end());
+  for (const auto& ix : m.indices)
+    for (int e = 0; e < 3; ++e) {
+      const Vec3d a = m.vertices[ix[std::size_t(e)]], b = m.vertices[ix[std::size_t((e + 1) % 3)]];
+      for (int j = 1; j < 8; ++j) t.push_back(a + (double(j) / 8) * (b - a));
+      t.push_back(0.25 * m.vertices[ix[0]] + 0.25 * m.vertices[ix[1]] + 0.5 * m.vertices[ix[2]]);
+    }
+  return t;
+}
+
+long count_kind(const Crossings& x, EventKind k) {
+  return std::count_if(x.events.begin(), x.events.end(), [&](const Event& e) { return e.kind == k; });
+}
+
+TEST(MeshAll, CrossingParityIsTheInsideChangeThroughSharedEdgesAndVertices) {
+  struct Solid {
+    const char* name;
+    Mesh mesh;
+    int (*side)(const Vec3d&);
+    Vec3d centre;  // every point within 1/16 of it (max norm) is inside
+  };
+  const Solid solids[] = {{"octahedron", octahedron(), octahedron_side, {0, 0, 0}},
+                          {"tetrahedron", tetrahedron(), tetrahedron_side, {0.25, 0.25, 0.25}}};
+  const Query all{Mode::all, out::t};
+  for (const Solid& s : solids) {
+    SCOPED_TRACE(s.name);
+    const std::vector<Vec3d> targets = targets_on(s.mesh);
+    test::Rng rng(41);
+    long from_inside = 0, grazing = 0, through_edges = 0;
+    for (int i = 0; i < 4000; ++i) {
+      // every other origin near the centre (inside), else anywhere in [−1.5, 1.5]³
+      const int k = i % 2 ? 12 : 1, den = i % 2 ? 8 : 16;
+      const Vec3d o = (i % 2 ? Vec3d{0, 0, 0} : s.centre) +
+                      Vec3d{double(rng.integer(-k, k)) / den, double(rng.integer(-k, k)) / den,
+                            double(rng.integer(-k, k)) / den};
+      const Vec3d target = targets[std::size_t(rng.integer(0, int(targets.size()) - 1))];
+      const int o_side = s.side(o);
+      if (o_side == 0 || target == o) continue;
+      // to infinity (outside), or stopping at 1/2 or 3/2 (exact dyadic end points)
+      const double tmax = i % 3 == 0 ? inf : (i % 3 == 1 ? 0.5 : 1.5);
+      const Ray r{o, target - o, 0, tmax};
+      const int end_side = std::isinf(tmax) ? 1 : s.side(o + tmax * r.dir);
+      if (end_side == 0) continue;
+      const Crossings ex = exact::crossings(s.mesh, r, all);
+      const Crossings ce = certified::crossings(s.mesh, r, all);
+      std::string why;
+      EXPECT_TRUE(same_events(ce, ex, why)) << why << " " << test::describe(r);
+      const long crosses = count_kind(ex, EventKind::cross);
+      EXPECT_EQ(crosses % 2 == 1, o_side != end_side) << test::describe(r);
+      for (std::size_t k = 1; k < ex.events.size(); ++k)
+        EXPECT_LT(ex.events[k - 1].hit.t, ex.events[k].hit.t) << "one event per t: " << test::describe(r);
+      if (std::isinf(tmax)) {
+        // convex: from inside one crossing; from outside in and out again, or a graze
+        if (o_side < 0) {
+          ++from_inside;
+          EXPECT_EQ(ex.events.size(), 1u) << test::describe(r);
+        } else {
+          EXPECT_TRUE(crosses == 0 || crosses == 2) << crosses << " " << test::describe(r);
+          EXPECT_GE(ex.events.size(), 1u) << test::describe(r);  // it passes through the target
+          if (crosses == 0) ++grazing;
+        }
+      }
+      through_edges += std::any_of(ex.events.begin(), ex.events.end(), [](const Event& e) { return e.hit.boundary; });
+    }
+    // not vacuous: many rays from inside, some that only graze, most through edges
+    EXPECT_GT(from_inside, 100);
+    EXPECT_GT(grazing, 20);
+    EXPECT_GT(through_edges, 1000);
+  }
+}
+
+TEST(MeshAll, AClosedNonConvexMeshIsLeftAnOddNumberOfTimes) {
+  // bumpy_mesh(16) bounds a solid containing [−15, 15]³; rays_to_mesh aims from inside
+  // [−14, 14]³ at vertices, edge points and face points: to infinity, an odd count
+  const Mesh m = sets::bumpy_mesh(16);
+  const Query all{Mode::all, out::t};
+  long several = 0;
+  certified::Stats st;
+  for (const Ray& r : sets::rays_to_mesh(m, 14, 911, 1500)) {
+    const Crossings ex = exact::crossings(m, r, all);
+    const Crossings ce = certified::crossings(m, r, all, &st);
+    std::string why;
+    EXPECT_TRUE(same_events(ce, ex, why)) << why << " " << test::describe(r);
+    EXPECT_EQ(count_kind(ex, EventKind::cross) % 2, 1) << test::describe(r);
+    several += ex.events.size() > 1 ? 1 : 0;
+  }
+  EXPECT_GT(several, 50);  // non-convex: rays that leave, come back and leave again
+  RecordProperty("certified_fallbacks", std::to_string(st.fallbacks));
+}
+
+TEST(MeshAll, AGrazedRidgeOrApexIsOneTouch) {
+  // Each ray meets the closed solid in one point (checked by its half-spaces at t ± 1/8
+  // and ± 1/2, outside), an edge or a vertex shared by several faces: one touch.
+  struct Case {
+    const char* what;
+    Mesh mesh;
+    int (*side)(const Vec3d&);
+    Ray r;
+    double t;
+  };
+  const Case cases[] = {
+      {"octahedron ridge (1,0,0)-(0,1,0), across", octahedron(), octahedron_side, {{0.5, 0.5, -5}, {0, 0, 1}}, 5},
+      {"octahedron ridge (1,0,0)-(0,0,1), across", octahedron(), octahedron_side, {{0.5, -4, 0.5}, {0, 1, 0}}, 4},
+      {"octahedron ridge (1,0,0)-(0,1,0), skew", octahedron(), octahedron_side, {{-1.75, 2.75, -2}, {1, -1, 1}}, 2},
+      {"octahedron apex (0,0,1)", octahedron(), octahedron_side, {{-3, -3, 1}, {1, 1, 0}}, 3},
+      {"octahedron vertex (1,0,0)", octahedron(), octahedron_side, {{1, -2, -2}, {0, 1, 1}}, 2},
+      {"tetrahedron ridge (1,0,0)-(0,0,1)", tetrahedron(), tetrahedron_side, {{-1.5, -2, 0.5}, {1, 1, 0}}, 2},
+      {"tetrahedron vertex (0,0,0)", tetrahedron(), tetrahedron_side, {{1, -1, 0.5}, {-2, 2, -1}}, 0.5},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    ASSERT_EQ(c.side(c.r.origin + c.t * c.r.dir), 0);  // the contact is on the surface
+    for (double dt : {-0.5, -0.125, 0.125, 0.5}) ASSERT_EQ(c.side(c.r.origin + (c.t + dt) * c.r.dir), 1);
+    for (const Crossings& x : {exact::crossings(c.mesh, c.r, Query{Mode::all, out::t}),
+                               certified::crossings(c.mesh, c.r, Query{Mode::all, out::t})}) {
+      ASSERT_EQ(x.events.size(), 1u);
+      EXPECT_EQ(x.events[0].kind, EventKind::touch);
+      EXPECT_EQ(x.events[0].hit.t, c.t);
+      EXPECT_TRUE(x.events[0].hit.boundary);
+    }
+  }
+}
+
+// det(a, b, c) = a · (b × c), exact on the small dyadics of the tests.
+double det3(const Vec3d& a, const Vec3d& b, const Vec3d& c) { return dot(a, cross(b, c)); }
+
+TEST(MeshAll, AnOpenFoldIsCrossedOrGrazedByTheOrientationRule) {
+  // Two triangles folded along the edge a = (0,0,0) – b = (2,0,0), wings c1 = (1,1,1) and
+  // c2 = (1,−1,1): a V open towards +z. Welded (shared indices) and unwelded (each
+  // triangle its own copies of a and b): the rule is geometric, so both agree.
+  const Vec3d a{0, 0, 0}, b{2, 0, 0}, c1{1, 1, 1}, c2{1, -1, 1};
+  const Mesh welded = make_mesh({a, b, c1, c2}, {{0, 1, 2}, {1, 0, 3}}, "fold");
+  const Mesh unwelded = make_mesh({a, b, c1, b, a, c2}, {{0, 1, 2}, {3, 4, 5}}, "fold");
+  const Query all{Mode::all, out::t};
+  test::Rng rng(43);
+  long crossed = 0, grazed = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3d o{double(rng.integer(-16, 16)) / 8, double(rng.integer(-16, 16)) / 8, double(rng.integer(-16, 16)) / 8};
+    const Vec3d x = (double(rng.integer(1, 7)) / 4) * Vec3d{1, 0, 0};  // inside the shared edge
+    const Vec3d d = x - o;
+    // the independent rule: c1 and c2 on opposite sides of the plane through the edge
+    // and d cross, on the same side graze; 0 puts d in a wing's plane (skipped)
+    const double s1 = det3(b - a, c1 - a, d), s2 = det3(b - a, c2 - a, d);
+    if (s1 == 0 || s2 == 0) continue;
+    const EventKind want = (s1 > 0) != (s2 > 0) ? EventKind::cross : EventKind::touch;
+    (want == EventKind::cross ? crossed : grazed) += 1;
+    const Ray r{o, d};
+    for (const Mesh* m : {&welded, &unwelded}) {
+      const Crossings ex = exact::crossings(*m, r, all), ce = certified::crossings(*m, r, all);
+      std::string why;
+      EXPECT_TRUE(same_events(ce, ex, why)) << why << " " << test::describe(r);
+      // the line meets each wing's plane once, at x: one event at t = 1
+      ASSERT_EQ(ex.events.size(), 1u) << test::describe(r);
+      EXPECT_EQ(ex.events[0].hit.t, 1);
+      EXPECT_EQ(ex.events[0].kind, want) << test::describe(r);
+      EXPECT_EQ(ex.events[0].prim, 0);
+    }
+  }
+  EXPECT_GT(crossed, 500);
+  EXPECT_GT(grazed, 500);
+  // through the fold's vertices and boundary edges (no independent rule): certified is exact
+  for (int i = 0; i < 1000; ++i) {
+    const Vec3d o{double(rng.integer(-16, 16)) / 8, double(rng.integer(-16, 16)) / 8, double(rng.integer(-16, 16)) / 8};
+    const Vec3d ends[] = {a, b, c1, c2};
+    const Vec3d p = ends[rng.integer(0, 3)], q = ends[rng.integer(0, 3)];
+    const Vec3d target = p + (double(rng.integer(0, 4)) / 4) * (q - p);
+    if (target == o) continue;
+    const Ray r{o, target - o};
+    for (const Mesh* m : {&welded, &unwelded}) {
+      const Crossings ex = exact::crossings(*m, r, all);
+      std::string why;
+      EXPECT_TRUE(same_events(certified::crossings(*m, r, all), ex, why)) << why << " " << test::describe(r);
+      EXPECT_LE(ex.events.size(), 2u) << test::describe(r);  // at most one contact per plane
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------

@@ -229,10 +229,11 @@ void expect_same_events(const Crossings& a, const Crossings& b, const Ray& r) {
 void expect_culling_is_conservative(const Mesh& m, const exact::ExactRay& er) {
   const Query t_only{Mode::first, out::t};
   std::optional<mpq_class> best;
-  long best_prim = -1, hits = 0;
+  long best_prim = -1;
+  std::vector<mpq_class> hit_ts;  // the exact t of every triangle hit
   for (std::size_t k = 0; k < m.triangles.size(); ++k)
     if (auto e = exact::intersect_exact(m.triangles[k], er, t_only)) {
-      ++hits;
+      hit_ts.push_back(e->t);
       if (!best || e->t < *best) {
         best = e->t;
         best_prim = long(k);
@@ -247,9 +248,11 @@ void expect_culling_is_conservative(const Mesh& m, const exact::ExactRay& er) {
   }
   std::vector<mpq_class> ts;
   const Crossings x = exact::crossings(m, er, Query{Mode::all, out::t}, &ts);
-  EXPECT_EQ(long(x.events.size()), hits);
+  // one event per distinct exact t (triangles sharing an edge or vertex hit there give one)
+  std::sort(hit_ts.begin(), hit_ts.end());
+  hit_ts.erase(std::unique(hit_ts.begin(), hit_ts.end()), hit_ts.end());
   ASSERT_EQ(ts.size(), x.events.size());
-  EXPECT_TRUE(std::is_sorted(ts.begin(), ts.end()));
+  EXPECT_EQ(ts, hit_ts);
 }
 
 TEST(Transform, ExactMeshMatchesItsWorldSpaceTwin) {

@@ -51,9 +51,11 @@ struct Stats {
 // Triangle mesh (exact/raycert/exact/mesh_certified.cpp): certified::intersect per
 // triangle through the BVH with the conservative slab test. first: the least exact t,
 // ties at the same exact t to the lower prim (rounded t's that tie are compared
-// exactly). all: one event per triangle hit (`cross`, or `touch` for a ray lying in it),
-// sorted by exact t then prim. Stats count triangle tests and their exact fallbacks
-// (an exact comparison of tied t's counts as a fallback too).
+// exactly). all: one event per distinct exact t, the lowest prim's hit, `cross` or
+// `touch` by the exact rule of mesh_certified.cpp (a ray through a shared edge or vertex
+// crosses once, or touches where it grazes), event for event exact's. Stats count rays;
+// a ray falls back when a triangle test, a comparison of tied t's or the edge/vertex
+// rule needed the exact tier.
 [[nodiscard]] std::optional<Hit> intersect(const Mesh& s, const Ray& r, Query q, Stats* st = nullptr,
                                            long* prim = nullptr);
 [[nodiscard]] Crossings crossings(const Mesh& s, const Ray& r, Query q, Stats* st = nullptr);

@@ -100,8 +100,11 @@ struct ExactInverse {
 
 // Triangle mesh: intersect_exact(Triangle) per triangle through the BVH with the
 // conservative slab test; the least exact t, ties to the lower prim; `prim` receives the
-// triangle. Mode all: one event per triangle hit (`cross`, or `touch` for a ray lying in
-// it), sorted by exact t then prim. (exact/raycert/exact/mesh_certified.cpp, no CGAL.)
+// triangle. Mode all: one event per distinct exact t at which the ray meets the mesh,
+// sorted by t, carrying the lowest prim's hit: `cross` when a symbolically perturbed
+// copy of the ray crosses an odd number of the triangles there, else `touch` (a ray
+// through an edge or vertex shared by triangles crosses once or grazes; derivation in
+// exact/raycert/exact/mesh_certified.cpp and docs/guarantees.md). (No CGAL.)
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim = nullptr);
 [[nodiscard]] Crossings crossings(const Mesh& s, const Ray& r, Query q);
 // The same on a rational ray (a transformed mesh): the BVH culled by the interval slab

@@ -12,8 +12,10 @@
 // and direction in doubles (each rational rounded outwards by comparing it with its
 // truncation) and uses the interval slab test of bvh.h, so culling stays conservative.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
@@ -132,7 +134,99 @@ std::optional<Candidate> first_hit(const Mesh& m, const R& r, Query q, certified
   return best;
 }
 
-// Every triangle hit, sorted by exact t then prim; `ts`, when given, receives the exact t's.
+// ---------------------------------------------------------------------------------
+// Mode all: one event per distinct exact t, decided by a symbolic perturbation.
+//
+// The triangles a ray meets at one exact t all contain the point X = P0 + t·p1. When X
+// lies inside a single triangle the ray crosses the surface there. When it lies on an
+// edge or a vertex (shared or not), or the ray lies in a triangle's plane, counting one
+// crossing per triangle is wrong: through an edge shared by two triangles it gives two
+// crossings where the ray crosses once (or, grazing a ridge, not at all).
+//
+// Rule. Move the ray's origin to P0 + δ, δ = (ε, ε², ε³) for an infinitesimal ε > 0
+// (Edelsbrunner–Mücke, "Simulation of Simplicity", ACM TOG 9(1), 1990): the perturbed
+// line, parallel to the ray, meets no edge, no vertex and no plane that contains p1.
+// Let k be the number of triangles of the group whose interior the perturbed line
+// crosses (tmin and tmax are not re-checked: X is in range, and for small ε the
+// perturbed hits lie near X). The group gives ONE event: `cross` if k is odd, `touch`
+// if k is even (0 included). Its hit and prim are the lowest prim's.
+//
+// Why. For ε small enough the perturbed line meets, near X, exactly the triangles of
+// the group it crosses and no other triangle (those are at a positive distance from X),
+// and it crosses each transversally. For a closed mesh (the boundary of a solid) a
+// generic line changes from outside to inside at each transversal crossing, so the
+// points P(t − η) and P(t + η) (0 < η, small, off the surface; for ε ≪ η the perturbed
+// line's points near them are on the same sides) are on different sides iff k is odd.
+// The unperturbed ray is therefore counted as the generic nearby ray is: the parity of
+// the `cross` events over [tmin, tmax] is the change of inside/outside between P(tmin)
+// and P(tmax), for rays through shared edges and vertices too. Through an edge shared
+// by two triangles this is the orientation rule: the two opposite vertices c1, c2 on
+// different sides of the plane through the edge and p1 (det(b − a, c_i − a, p1) of
+// opposite signs) give k = 1; on the same side (a ridge grazed) k = 0 or 2. At a vertex
+// k is the number of fan triangles whose projection along p1 holds the perturbed point.
+// A triangle whose plane contains p1 (det = 0: the ray is parallel to it or lies in it)
+// is never crossed by the perturbed line and adds 0; a ray lying in the surface is so
+// counted, consistently, at the edges where it enters and leaves the coplanar triangles.
+// The rule is geometric: it needs no shared indices, so an unwelded mesh (coincident
+// vertices) and T-junctions get it too; interior hits of self-intersecting triangles at
+// the same point add up by parity (the even-odd rule).
+//
+// Computation. With s = P0 − V0, e1 = V1 − V0, e2 = V2 − V0 (Möller–Trumbore),
+// det = e1·(p1 × e2) does not depend on P0; the numerators are affine in P0:
+//   Nu = s·(p1 × e2),  gradient gu = p1 × e2,
+//   Nv = p1·(s × e1) = s·(e1 × p1),  gradient gv = e1 × p1,
+//   Nw = det − Nu − Nv,  gradient −gu − gv.
+// At P0 + δ, N + ε·g_x + ε²·g_y + ε³·g_z has the sign of N if N ≠ 0, else of the first
+// non-zero g_i; g = p1 × (an edge) is not 0 when det ≠ 0 (an edge parallel to p1 would
+// put p1 in the plane). The perturbed line crosses the triangle iff the three perturbed
+// signs times sign(det) are positive. Every sign is exact (rationals), so two triangles
+// sharing an edge evaluate the same affine function up to a constant factor, and the
+// perturbed point lies on one side of it for both: each edge belongs to exactly one side.
+namespace {
+
+using QV = std::array<mpq_class, 3>;
+QV q_sub(const QV& a, const QV& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+QV q_cross(const QV& a, const QV& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+mpq_class q_dot(const QV& a, const QV& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+QV q_vec(const Vec3d& v) { return {mpq_class(v.x), mpq_class(v.y), mpq_class(v.z)}; }
+
+// The sign of N + ε·g_x + ε²·g_y + ε³·g_z for an infinitesimal ε > 0.
+int perturbed_sign(const mpq_class& n, const QV& g) {
+  if (const int s = sgn(n)) return s;
+  for (const mpq_class& gi : g)
+    if (const int s = sgn(gi)) return s;
+  return 0;
+}
+
+// Whether the line P0 + δ + t·p1 crosses the interior of triangle k (see above).
+bool perturbed_line_crosses(const Mesh& m, std::uint32_t k, const exact::ExactRay& r) {
+  const auto& ix = m.indices[k];
+  const QV v0 = q_vec(m.vertices[ix[0]]);
+  const QV e1 = q_sub(q_vec(m.vertices[ix[1]]), v0), e2 = q_sub(q_vec(m.vertices[ix[2]]), v0);
+  const QV s = q_sub(r.origin, v0);
+  const QV gu = q_cross(r.dir, e2);
+  const mpq_class det = q_dot(e1, gu);
+  const int sigma = sgn(det);
+  if (sigma == 0) return false;  // p1 in the triangle's plane: the perturbed line misses it
+  const QV gv = q_cross(e1, r.dir);
+  const mpq_class nu = q_dot(s, gu), nv = q_dot(s, gv);
+  const QV gw{-gu[0] - gv[0], -gu[1] - gv[1], -gu[2] - gv[2]};
+  return perturbed_sign(nu, gu) == sigma && perturbed_sign(nv, gv) == sigma &&
+         perturbed_sign(det - nu - nv, gw) == sigma;
+}
+
+const exact::ExactRay& as_exact_ray(const exact::ExactRay& r, std::optional<exact::ExactRay>&) { return r; }
+const exact::ExactRay& as_exact_ray(const Ray& r, std::optional<exact::ExactRay>& cache) {
+  if (!cache) cache = exact::exact_ray(r);
+  return *cache;
+}
+
+}  // namespace
+
+// Every triangle hit, grouped by exact t (ties ordered by prim), one event per group
+// (the rule above); `ts`, when given, receives the exact t's.
 template <class R, class Test>
 Crossings all_hits(const Mesh& m, const R& r, Query q, certified::Stats* st, Test&& test,
                    std::vector<mpq_class>* ts = nullptr) {
@@ -160,9 +254,22 @@ Crossings all_hits(const Mesh& m, const R& r, Query q, certified::Stats* st, Tes
     i = j;
   }
   Crossings x;
-  for (Candidate& c : cs) {
-    x.events.push_back({c.hit, c.hit.degenerate ? EventKind::touch : EventKind::cross, long(c.prim)});
-    if (ts) ts->push_back(exact_t(m, r, c, st));
+  std::optional<exact::ExactRay> er;
+  for (std::size_t i = 0; i < cs.size();) {
+    // the group of equal exact t (equal rounded t's have their exact t's by now)
+    std::size_t j = i + 1;
+    while (j < cs.size() && !(cs[i].hit.t < cs[j].hit.t) && *cs[i].t == *cs[j].t) ++j;
+    EventKind kind = EventKind::cross;  // one triangle, X inside it: k = 1
+    if (j - i > 1 || cs[i].hit.boundary) {
+      if (st) ++st->fallbacks;  // the rule is exact work
+      const exact::ExactRay& q_ray = as_exact_ray(r, er);
+      long k = 0;
+      for (std::size_t g = i; g < j; ++g) k += perturbed_line_crosses(m, cs[g].prim, q_ray) ? 1 : 0;
+      kind = k % 2 == 1 ? EventKind::cross : EventKind::touch;
+    }
+    x.events.push_back({cs[i].hit, kind, long(cs[i].prim)});
+    if (ts) ts->push_back(exact_t(m, r, cs[i], st));
+    i = j;
   }
   return x;
 }

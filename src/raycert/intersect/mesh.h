@@ -1,8 +1,11 @@
 // Triangle mesh (src/raycert/shapes/mesh.h) through its BVH, in the fast and robust tiers.
 // first: the hit of least t, ties to the lower prim (the triangle index); any: the first
-// triangle found that is hit; all (crossings): one `cross` event per triangle hit, sorted
-// by t then prim (a surface: no inside). Traversal is near first and shrinks the
-// interval to the best hit so far.
+// triangle found that is hit; all (crossings): in fast and robust one `cross` event per
+// triangle hit, sorted by t then prim (a surface: no inside) — so a ray through a shared
+// edge or vertex may give several crossings where it crosses once or grazes (certified
+// and exact give one event per contact, decided exactly: mesh_certified.cpp,
+// docs/guarantees.md). Traversal is near first and shrinks the interval to the best hit
+// so far.
 // fast: the plain slab test and fast::intersect_triangle on prepared patches, generic in
 //   the scalar T; no promise (a ray through a shared edge may slip between the two
 //   triangles, or between two boxes).

@@ -82,8 +82,8 @@ certified::Filtered certified_patch(const PlanarPatch& s, const R& r, Query q) {
   const BV qv = bcross(sv, e1);
   const B nv = bdot(d, qv);
   c.nonneg(nv, o);
-  if (IsTriangle) c.nonneg(det - nu - nv, o);
-  else c.nonneg(det - nv, o);
+  const B nw = IsTriangle ? det - nu - nv : det - nv;
+  c.nonneg(nw, o);
   if (c.failed) return {Verdict::miss, {}};
   const B t = bdot(e2, qv) / det;
   check_range(t, r, c);
@@ -91,6 +91,10 @@ certified::Filtered certified_patch(const PlanarPatch& s, const R& r, Query q) {
   if (c.undecided) return f;
   if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
   Hit& h = f.hit;
+  // A decided hit has each barycentric numerator decided non-negative: an exact zero
+  // (on that edge) or a sign the bound decides (strictly inside it), so this is exact.
+  h.boundary = nu.is_exact_zero() || nv.is_exact_zero() || nw.is_exact_zero() ||
+               (!IsTriangle && (det - nu).is_exact_zero());
   // a patch in an axis-aligned plane (its edges have a zero coordinate in common)
   int fixed = -1;
   if constexpr (std::is_same_v<R, Ray>)

@@ -697,9 +697,9 @@ class SceneReader {
         std::filesystem::path f(obj->value.text);
         if (f.is_relative()) f = std::filesystem::path(file_).parent_path() / f;
         try {
-          Mesh m = read_obj(f.string());
-          if (check_) check_(Shape(m), path);
-          return make_object(id, std::move(m));
+          Shape sh(read_obj(f.string()));  // moved, never copied: a large mesh is most of the memory
+          if (check_) check_(sh, path);
+          return make_object(id, std::move(sh));
         } catch (const InputError& e) {
           fail(obj->value.pos, key_path(path, "obj"), e.what());
         }

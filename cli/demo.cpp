@@ -150,7 +150,7 @@ int run_demo(const DemoOptions& opt) {
     sets::ObjectSet m;
     m.objects.push_back(make_object("mesh", sets::cube_mesh(mesh_cells)));
     for (const Ray& r : sets::rays_from_inside(mesh_cells, opt.seed, opt.rays_per_set)) m.items.push_back({0, r});
-    const std::string name = "mesh" + std::to_string(std::get<Mesh>(m.objects[0].shape).triangles.size());
+    const std::string name = "mesh" + std::to_string(std::get<Mesh>(m.objects[0].shape).triangle_count());
     report(name.c_str(), "from-inside", m, &certified_disagreements);
   }
   // watertightness on a closed surface

@@ -204,15 +204,15 @@ TEST(Bvh, LeavesHoldEveryPrimitiveOnceInBoxesThatContainIt) {
     for (std::uint32_t k = n.index; k < n.index + n.count; ++k) {
       const std::uint32_t p = bvh.prims[k];
       seen.insert(p);
-      const Aabb tb = bounds(m.triangles[p]);
+      const Aabb tb = bounds(m.corner(p, 0), m.corner(p, 1), m.corner(p, 2));
       for (int a = 0; a < 3; ++a) {
         ASSERT_LE(n.box.lo[a], tb.lo[a]);
         ASSERT_LE(tb.hi[a], n.box.hi[a]);
       }
     }
   }
-  ASSERT_EQ(seen.size(), m.triangles.size());
-  for (std::uint32_t p = 0; p < m.triangles.size(); ++p) EXPECT_EQ(seen.count(p), 1u) << p;
+  ASSERT_EQ(seen.size(), m.triangle_count());
+  for (std::uint32_t p = 0; p < m.triangle_count(); ++p) EXPECT_EQ(seen.count(p), 1u) << p;
   EXPECT_EQ(long(bvh.nodes.size()), 2 * leaves - 1);
 }
 

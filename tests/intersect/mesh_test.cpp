@@ -2,7 +2,9 @@
 // meshes that no ray escapes, certified equal to exact, and BVH against brute force.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,9 +16,19 @@
 #include "raycert/exact/exact.h"
 #include "raycert/fuzz/mesh_sets.h"
 #include "raycert/intersect/mesh.h"
+#include "raycert/scene/scene_io.h"
+#include "raycert/scene/shape.h"
 
 namespace raycert {
 namespace {
+
+// Triangle k of a mesh, built and checked independently by make_triangle from its corners.
+Triangle triangle_of(const Mesh& m, std::size_t k) { return make_triangle(m.corner(k, 0), m.corner(k, 1), m.corner(k, 2)); }
+std::vector<Triangle> triangles_of(const Mesh& m) {
+  std::vector<Triangle> t;
+  for (std::size_t k = 0; k < m.triangle_count(); ++k) t.push_back(triangle_of(m, k));
+  return t;
+}
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -141,8 +153,8 @@ TEST(MeshTiers, CertifiedBreaksRoundedTiesByTheExactT) {
   const std::vector<Vec3d> v{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, 0}, {4, 0, -0x1p-58}, {0, 4, 0}};
   const Mesh m = make_mesh(v, {{3, 4, 5}, {0, 1, 2}});  // prim 0 is the tilted one
   const Ray r{{1, 1, 1}, {0, 0, -3}};
-  const auto ex0 = exact::intersect_exact(m.triangles[0], r, t_only);
-  const auto ex1 = exact::intersect_exact(m.triangles[1], r, t_only);
+  const auto ex0 = exact::intersect_exact(triangle_of(m, 0), r, t_only);
+  const auto ex1 = exact::intersect_exact(triangle_of(m, 1), r, t_only);
   ASSERT_TRUE(ex0 && ex1);
   ASSERT_EQ(ex0->hit.t, ex1->hit.t);  // the rounded t's tie
   ASSERT_LT(ex1->t, ex0->t);          // prim 1 is nearer exactly
@@ -199,7 +211,7 @@ const std::vector<ClosedCase>& closed_cases() {
 TEST(MeshClosed, RobustAndCertifiedNeverEscape) {
   for (const ClosedCase& c : closed_cases()) {
     SCOPED_TRACE(c.name);
-    ASSERT_GE(c.mesh.triangles.size(), 10000u);
+    ASSERT_GE(c.mesh.triangle_count(), 10000u);
     ASSERT_GE(c.rays.size(), 100000u);
     const auto f = fast::prepare<double>(c.mesh);
     long robust_escapes = 0, robust_in_plane = 0, certified_escapes = 0, fast_escapes = 0;
@@ -273,41 +285,53 @@ TEST(MeshClosed, CertifiedEqualsExactBitForBit) {
 template <class HitOf>
 std::optional<std::pair<Hit, long>> brute_first(const Mesh& m, HitOf&& hit_of) {
   std::optional<std::pair<Hit, long>> best;
-  for (std::size_t k = 0; k < m.triangles.size(); ++k)
+  for (std::size_t k = 0; k < m.triangle_count(); ++k)
     if (auto h = hit_of(k))
       if (!best || h->t < best->first.t) best = {{*h, long(k)}};  // k ascending: ties keep the lower
   return best;
 }
 
 // Exact brute force: least exact t, ties to the lower prim.
-std::optional<std::pair<exact::ExactHit, long>> brute_exact(const Mesh& m, const Ray& r, Query q) {
+std::optional<std::pair<exact::ExactHit, long>> brute_exact(const std::vector<Triangle>& tris, const Ray& r, Query q) {
   std::optional<std::pair<exact::ExactHit, long>> best;
-  for (std::size_t k = 0; k < m.triangles.size(); ++k)
-    if (auto e = exact::intersect_exact(m.triangles[k], r, q))
+  for (std::size_t k = 0; k < tris.size(); ++k)
+    if (auto e = exact::intersect_exact(tris[k], r, q))
       if (!best || e->t < best->first.t) best = {{*e, long(k)}};
   return best;
 }
 
+// The mesh keeps no Triangle: its fast and robust answers (t and, every other ray, the
+// point, normal and [u,v]) are bit for bit those of the Triangles make_triangle builds.
 TEST(MeshBvh, FastAndRobustAgreeWithBruteForce) {
   const Mesh m = sets::random_mesh(903, 3000);
   const auto f = fast::prepare<double>(m);
+  const std::vector<Triangle> tris = triangles_of(m);
   std::vector<fast::PatchT<double>> patches;
-  for (const Triangle& t : m.triangles) patches.push_back(fast::prepare<double>(t));
-  long hits = 0;
+  for (const Triangle& t : tris) patches.push_back(fast::prepare<double>(t));
+  const Query full{Mode::first, out::t | out::point | out::normal | out::uv};
+  long hits = 0, i = 0;
   for (const Ray& r : sets::random_rays(904, 3000)) {
-    long pf = -1, pr = -1;
-    const auto bf = brute_first(m, [&](std::size_t k) { return fast::intersect_triangle(patches[k], r, t_only); });
-    const auto hf = fast::intersect(f, r, t_only, &pf);
+    const Query q = i++ % 2 ? full : t_only;
+    long pf = -1, pr = -1, pv = -1;
+    const auto bf = brute_first(m, [&](std::size_t k) { return fast::intersect_triangle(patches[k], r, q); });
+    const auto hf = fast::intersect(f, r, q, &pf);
     ASSERT_EQ(bool(bf), bool(hf)) << test::describe(r);
     if (bf) {
-      EXPECT_TRUE(test::same_bits(bf->first.t, hf->t)) << test::describe(r);
+      EXPECT_TRUE(test::same_hit(bf->first, hf, q.outputs)) << test::describe(r);
+      EXPECT_EQ(bf->first.normal, hf->normal);
       EXPECT_EQ(bf->second, pf);
+      // the mesh's own arrays in place (what a scene object uses): the same
+      const auto hv = fast::intersect(m, r, q, &pv);
+      EXPECT_TRUE(test::same_hit(hf, hv, q.outputs)) << test::describe(r);
+      EXPECT_EQ(pv, pf);
     }
-    const auto br = brute_first(m, [&](std::size_t k) { return robust::intersect(m.triangles[k], r, t_only); });
-    const auto hr = robust::intersect(m, r, t_only, &pr);
+    const auto br = brute_first(m, [&](std::size_t k) { return robust::intersect(tris[k], r, q); });
+    const auto hr = robust::intersect(m, r, q, &pr);
     ASSERT_EQ(bool(br), bool(hr)) << test::describe(r);
     if (br) {
-      EXPECT_TRUE(test::same_bits(br->first.t, hr->t)) << test::describe(r);
+      EXPECT_TRUE(test::same_hit(br->first, hr, q.outputs)) << test::describe(r);
+      EXPECT_TRUE(test::same_bits(br->first.t_err, hr->t_err)) << test::describe(r);
+      EXPECT_EQ(br->first.normal, hr->normal);
       EXPECT_EQ(br->second, pr);
     }
     EXPECT_EQ(bool(br), bool(robust::intersect(m, r, Query{Mode::any, 0})));
@@ -318,10 +342,11 @@ TEST(MeshBvh, FastAndRobustAgreeWithBruteForce) {
 
 TEST(MeshBvh, CertifiedAndExactAgreeWithExactBruteForce) {
   const Mesh m = sets::random_mesh(907, 600);
+  const std::vector<Triangle> tris = triangles_of(m);
   long hits = 0;
   for (const Ray& r : sets::random_rays(908, 400)) {
     long pc = -1, pe = -1;
-    const auto be = brute_exact(m, r, t_only);
+    const auto be = brute_exact(tris, r, t_only);
     const auto hc = certified::intersect(m, r, t_only, nullptr, &pc);
     const auto he = exact::intersect_exact(m, r, t_only, &pe);
     ASSERT_EQ(bool(be), bool(hc)) << test::describe(r);
@@ -339,13 +364,14 @@ TEST(MeshBvh, CertifiedAndExactAgreeWithExactBruteForce) {
 
 TEST(MeshBvh, CrossingsAgreeWithBruteForce) {
   const Mesh m = sets::random_mesh(905, 800);
+  const std::vector<Triangle> tris = triangles_of(m);
   const auto rays = sets::random_rays(906, 200);
   long many = 0;
   for (const Ray& r : rays) {
     // robust: every triangle's hit, sorted by t then prim
     Crossings want;
-    for (std::size_t k = 0; k < m.triangles.size(); ++k)
-      if (auto h = robust::intersect(m.triangles[k], r, t_only)) want.events.push_back({*h, EventKind::cross, long(k)});
+    for (std::size_t k = 0; k < m.triangle_count(); ++k)
+      if (auto h = robust::intersect(tris[k], r, t_only)) want.events.push_back({*h, EventKind::cross, long(k)});
     std::stable_sort(want.events.begin(), want.events.end(),
                      [](const Event& a, const Event& b) { return a.hit.t < b.hit.t; });
     std::string why;
@@ -354,8 +380,8 @@ TEST(MeshBvh, CrossingsAgreeWithBruteForce) {
     // the lowest prim's; a lone hit inside a triangle is a cross (the kind of an edge,
     // vertex or in-plane contact is the rule's, tested in MeshAll.*)
     std::vector<std::pair<exact::ExactHit, long>> ex;
-    for (std::size_t k = 0; k < m.triangles.size(); ++k)
-      if (auto e = exact::intersect_exact(m.triangles[k], r, t_only)) ex.push_back({*e, long(k)});
+    for (std::size_t k = 0; k < m.triangle_count(); ++k)
+      if (auto e = exact::intersect_exact(tris[k], r, t_only)) ex.push_back({*e, long(k)});
     std::stable_sort(ex.begin(), ex.end(), [](const auto& a, const auto& b) { return a.first.t < b.first.t; });
     Crossings want_exact;
     std::vector<bool> lone_inside;
@@ -592,6 +618,147 @@ TEST(MeshAll, AnOpenFoldIsCrossedOrGrazedByTheOrientationRule) {
 }
 
 // ---------------------------------------------------------------------------------
+// Storage: no Triangle per triangle, no copy of the mesh in the object layer, and the
+// data derived on demand equal to what make_triangle stores.
+
+std::string temp_path(const std::string& file);
+
+bool same_vec(const Vec3d& a, const Vec3d& b) {
+  return test::same_bits(a.x, b.x) && test::same_bits(a.y, b.y) && test::same_bits(a.z, b.z);
+}
+
+TEST(MeshStorage, TrustedTriangleIsMakeTriangleBitForBit) {
+  // random corners over many magnitudes, and corners whose normal has exact zeros or
+  // nearly cancelling components (where the exact sign is needed)
+  test::Rng rng(61);
+  std::vector<std::array<Vec3d, 3>> cases;
+  for (int i = 0; i < 20000; ++i) {
+    auto p = [&] { return Vec3d{rng.log_uniform(-6, 6), rng.log_uniform(-6, 6), rng.log_uniform(-6, 6)}; };
+    cases.push_back({p(), p(), p()});
+  }
+  cases.push_back({Vec3d{0, 0, 3}, Vec3d{2, 0, 3}, Vec3d{0, 2, 3}});                       // axis-aligned
+  cases.push_back({Vec3d{0.1, 0.2, 0.3}, Vec3d{0.4, 0.5, 0.3}, Vec3d{0.7, 0.1, 0.3}});     // z = 0.3, inexact edges
+  cases.push_back({Vec3d{1, 1, 1}, Vec3d{1 + 0x1p-52, 1, 1 + 0x1p-52}, Vec3d{1, 1 + 0x1p-52, 1}});  // tiny edges
+  cases.push_back({Vec3d{0, 0, 0}, Vec3d{1, 1 + 0x1p-52, 0}, Vec3d{2, 2, 0x1p-60}});       // nearly collinear
+  long checked = 0;
+  for (const auto& c : cases) {
+    Triangle want;
+    try {
+      want = make_triangle(c[0], c[1], c[2]);
+    } catch (const InputError&) {
+      continue;  // refused: a mesh never holds it
+    }
+    ++checked;
+    const Triangle got = trusted_triangle(c[0], c[1], c[2]);
+    const PatchNormal pn = trusted_normal(c[0], c[1], c[2]);
+    for (const auto& [a, b] : {std::pair{want.v0, got.v0}, {want.v1, got.v1}, {want.v2, got.v2}, {want.e1, got.e1},
+                               {want.e2, got.e2}, {want.n, got.n}, {want.n_lo, got.n_lo}, {want.n_err, got.n_err},
+                               {want.unit_normal, got.unit_normal}, {want.n, pn.n}, {want.n_lo, pn.n_lo},
+                               {want.n_err, pn.n_err}, {want.unit_normal, unit_normal_of(want.n)}})
+      ASSERT_TRUE(same_vec(a, b)) << checked;
+    ASSERT_TRUE(test::same_bits(want.d, got.d));
+    ASSERT_EQ(want.proj_x, got.proj_x);
+    ASSERT_EQ(want.proj_y, got.proj_y);
+    ASSERT_EQ(want.solve_v_on_x, got.solve_v_on_x);
+  }
+  EXPECT_GT(checked, 19000);
+}
+
+TEST(MeshStorage, FacesHoldEachTrianglesPlaneInLeafOrder) {
+  const Mesh m = sets::bumpy_mesh(8);
+  ASSERT_EQ(m.faces.size(), m.triangle_count());
+  ASSERT_EQ(m.bvh.prims.size(), m.triangle_count());
+  for (std::size_t k = 0; k < m.faces.size(); ++k) {
+    const std::uint32_t p = m.bvh.prims[k];
+    const Triangle t = triangle_of(m, p);
+    const MeshFace& f = m.faces[k];
+    ASSERT_TRUE(same_vec(f.n, t.n)) << k;
+    ASSERT_TRUE(test::same_bits(f.d, t.d)) << k;
+    ASSERT_EQ(f.proj_x(), t.proj_x);
+    ASSERT_EQ(f.proj_y(), t.proj_y);
+    ASSERT_EQ(f.solve_v_on_x(), t.solve_v_on_x);
+    ASSERT_TRUE(same_vec(detail::face_corner(m, std::uint32_t(k), 2), t.v2));
+    const Triangle u = m.triangle(p);
+    ASSERT_TRUE(same_vec(u.n_lo, t.n_lo) && same_vec(u.v1, t.v1)) << k;
+  }
+}
+
+TEST(MeshStorage, PerTriangleBytesAndNoCopyInTheObject) {
+  // what a triangle costs: a 40-byte face, a third of the 12-byte index triples... (the
+  // layout of shapes/mesh.h); a Triangle is 240 bytes
+  static_assert(sizeof(MeshFace) == 40);
+  static_assert(sizeof(BvhNode) == 56);
+  const Mesh m = sets::bumpy_mesh(45);  // 97200 triangles, 48602 vertices
+  const double n = double(m.triangle_count());
+  const double bytes = double(m.vertices.size() * sizeof(Vec3d) + m.indices.size() * sizeof(m.indices[0]) +
+                              m.bvh.nodes.size() * sizeof(BvhNode) + m.bvh.prims.size() * 4 +
+                              m.faces.size() * sizeof(MeshFace));
+  RecordProperty("bytes_per_triangle", std::to_string(bytes / n));
+  EXPECT_LT(bytes / n, 130);
+  EXPECT_LT(double(m.bvh.nodes.size()), 1.2 * n);
+  // an object takes the mesh by move, and its fast data is not a second copy
+  Mesh moved = m;
+  const Vec3d* vertices = moved.vertices.data();
+  const MeshFace* faces = moved.faces.data();
+  const BvhNode* nodes = moved.bvh.nodes.data();
+  const Object o = make_object("m", std::move(moved));
+  const Mesh& held = std::get<Mesh>(o.shape);
+  EXPECT_EQ(held.vertices.data(), vertices);
+  EXPECT_EQ(held.faces.data(), faces);
+  EXPECT_EQ(held.bvh.nodes.data(), nodes);
+  EXPECT_TRUE(std::holds_alternative<fast::MeshInPlace>(o.fast));
+}
+
+// The resident memory of a process (kB): now, and its peak.
+long status_kb(const char* key) {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind(key, 0) == 0) return std::stol(line.substr(std::strlen(key)));
+  return -1;
+}
+
+TEST(MeshStorage, AnObjSceneCostsAFewTimesItsFileSize) {
+  // A 199200-triangle bumpy sphere written as an OBJ (about 10 MB), read through the scene
+  // reader as the command does: the peak resident memory grows by far less than the
+  // 650 bytes per triangle a copy of Triangle structs, a second mesh in the reader and the
+  // fast tier's duplicate cost before.
+  const std::string obj = temp_path("big.obj"), scene = temp_path("big.json");
+  const int lat = 200, lon = 500;
+  {
+    std::ofstream o(obj);
+    o << "v 0 0 1\n";
+    for (int i = 1; i < lat; ++i)
+      for (int j = 0; j < lon; ++j) {
+        const double th = 3.141592653589793 * i / lat, ph = 2 * 3.141592653589793 * j / lon;
+        const double rr = 1 + 0.05 * std::sin(7 * th) * std::cos(5 * ph);
+        o << "v " << rr * std::sin(th) * std::cos(ph) << ' ' << rr * std::sin(th) * std::sin(ph) << ' '
+          << rr * std::cos(th) << '\n';
+      }
+    o << "v 0 0 -1\n";
+    auto ring = [&](int i, int j) { return 2 + (i - 1) * lon + j % lon; };
+    for (int j = 0; j < lon; ++j) o << "f 1 " << ring(1, j) << ' ' << ring(1, j + 1) << '\n';
+    for (int i = 1; i < lat - 1; ++i)
+      for (int j = 0; j < lon; ++j)
+        o << "f " << ring(i, j) << ' ' << ring(i + 1, j) << ' ' << ring(i + 1, j + 1) << ' ' << ring(i, j + 1) << '\n';
+    for (int j = 0; j < lon; ++j) o << "f " << 2 + (lat - 1) * lon << ' ' << ring(lat - 1, j + 1) << ' ' << ring(lat - 1, j) << '\n';
+    std::ofstream(scene) << R"({"raycert_scene": 1, "objects": [{"id": "b", "type": "mesh", "obj": "big.obj"}]})";
+  }
+  const double file_kb = double(std::filesystem::file_size(obj)) / 1024;
+  const long before = status_kb("VmRSS:");
+  std::ifstream in(scene);
+  const Scene s = read_scene(in, scene);
+  const long peak = status_kb("VmHWM:");
+  const double n = double(std::get<Mesh>(s.objects[0].shape).triangle_count());
+  ASSERT_EQ(n, 2.0 * lon * (lat - 1));
+  const double per_triangle = double(peak - before) * 1024 / n;
+  RecordProperty("peak_bytes_per_triangle", std::to_string(per_triangle));
+  RecordProperty("peak_over_file_size", std::to_string(double(peak - before) / file_kb));
+  EXPECT_LT(per_triangle, 160);
+  std::filesystem::remove_all(std::filesystem::path(obj).parent_path());
+}
+
+// ---------------------------------------------------------------------------------
 // Wavefront OBJ.
 std::string temp_path(const std::string& file) {
   const auto dir = std::filesystem::temp_directory_path() / ("raycert_mesh_test_" + std::to_string(::getpid()));
@@ -627,8 +794,8 @@ TEST(MeshObj, ReadsEveryFaceFormAndRoundTrips) {
   const std::vector<std::array<std::uint32_t, 3>> want_i{{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}, {0, 1, 4}, {0, 4, 3}};
   EXPECT_EQ(m.vertices, want_v);
   EXPECT_EQ(m.indices, want_i);
-  ASSERT_EQ(m.triangles.size(), 6u);
-  EXPECT_EQ(m.triangles[4].v2, (Vec3d{5, 5, 5}));
+  ASSERT_EQ(m.triangle_count(), 6u);
+  EXPECT_EQ(triangle_of(m, 4).v2, (Vec3d{5, 5, 5}));
   // write it back with round-trip hexfloats and read it again: the same mesh
   const std::string out = temp_path("out.obj");
   {

@@ -21,6 +21,9 @@
 namespace raycert {
 namespace {
 
+// Triangle k of a mesh, built and checked independently by make_triangle from its corners.
+Triangle triangle_of(const Mesh& m, std::size_t k) { return make_triangle(m.corner(k, 0), m.corner(k, 1), m.corner(k, 2)); }
+
 using test::same_bits;
 
 struct Affine {
@@ -231,8 +234,8 @@ void expect_culling_is_conservative(const Mesh& m, const exact::ExactRay& er) {
   std::optional<mpq_class> best;
   long best_prim = -1;
   std::vector<mpq_class> hit_ts;  // the exact t of every triangle hit
-  for (std::size_t k = 0; k < m.triangles.size(); ++k)
-    if (auto e = exact::intersect_exact(m.triangles[k], er, t_only)) {
+  for (std::size_t k = 0; k < m.triangle_count(); ++k)
+    if (auto e = exact::intersect_exact(triangle_of(m, k), er, t_only)) {
       hit_ts.push_back(e->t);
       if (!best || e->t < *best) {
         best = e->t;
@@ -429,8 +432,8 @@ TEST(Transform, TransformedMeshTiedRoundedTsGoToTheExactFirst) {
     const Mesh mesh = make_mesh(v, {{0, 1, 2}, {3, 4, 5}});
     // both triangles are decided hits with the same rounded t: the filter must not choose
     const certified::BRay br = to_object_bounded(T, r);
-    for (const Triangle& tri : mesh.triangles)
-      ASSERT_EQ(certified::filter(tri, br, Query{Mode::first, out::t}).verdict, certified::Verdict::hit);
+    for (std::size_t k = 0; k < mesh.triangle_count(); ++k)
+      ASSERT_EQ(certified::filter(triangle_of(mesh, k), br, Query{Mode::first, out::t}).verdict, certified::Verdict::hit);
     EXPECT_EQ(certified::filter(mesh, br, Query{Mode::first, out::t}).verdict, certified::Verdict::undecided);
     EXPECT_EQ(certified::filter(mesh, br, Query{Mode::any, 0}).verdict, certified::Verdict::hit);
     const Object o = make_object("m", mesh, T);

@@ -208,8 +208,8 @@ TEST(scene_io_json, PolygonsAndMeshesInlineAndFromObj) {
   const Scene s = read_scene(in, (dir / "scene.json").string());
   ASSERT_EQ(s.objects.size(), 3u);
   EXPECT_EQ(std::get<Polygon>(s.objects[0].shape).vertices.size(), 6u);
-  EXPECT_EQ(std::get<Mesh>(s.objects[1].shape).triangles.size(), 4u);
-  EXPECT_EQ(std::get<Mesh>(s.objects[2].shape).triangles.size(), 2u) << "a quad face is fanned";
+  EXPECT_EQ(std::get<Mesh>(s.objects[1].shape).triangle_count(), 4u);
+  EXPECT_EQ(std::get<Mesh>(s.objects[2].shape).triangle_count(), 2u) << "a quad face is fanned";
   EXPECT_EQ(std::string(shape_type_name(s.objects[2].shape)), "mesh");
 
   // an OBJ error gives the scene position and the OBJ line
@@ -246,7 +246,7 @@ TEST(scene_io_json, PolygonAndMeshErrorsAreLocated) {
       "triangles": [[0, 1, 2]], "transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]})");
   const Scene ms = parse(moved);  // a transform on a mesh is accepted
   ASSERT_TRUE(ms.objects[0].transform);
-  EXPECT_EQ(std::get<Mesh>(ms.objects[0].shape).triangles.size(), 1u);
+  EXPECT_EQ(std::get<Mesh>(ms.objects[0].shape).triangle_count(), 1u);
 }
 
 TEST(scene_io_json, QuadricsSphereAndRevolutionQuadric) {

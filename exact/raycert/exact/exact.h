@@ -116,6 +116,13 @@ struct ExactInverse {
 [[nodiscard]] Crossings crossings(const Mesh& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts = nullptr);
 // A triangle's exact (not unit) normal (V1 − V0) × (V2 − V0), the one normal_exact holds.
 [[nodiscard]] std::array<mpq_class, 3> exact_normal(const Triangle& t);
+[[nodiscard]] std::array<mpq_class, 3> exact_normal(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2);
+// intersect_exact(Triangle) on a triangle given by its corners (it reads nothing else):
+// a mesh keeps its triangles so.
+[[nodiscard]] std::optional<ExactHit> intersect_exact_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2,
+                                                               const Ray& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2,
+                                                               const ExactRay& r, Query q);
 
 // Throws InputError naming `field` when the half-spaces have no common point (an exact
 // linear program, CGAL's QP solver on rationals).

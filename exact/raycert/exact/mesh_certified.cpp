@@ -61,15 +61,23 @@ void walk(const Mesh& m, const exact::ExactRay& r, const double& tmax, F&& f) {
 
 struct Candidate {
   Hit hit;
-  std::uint32_t prim = 0;
+  std::uint32_t prim = 0;      // the triangle
+  std::uint32_t face = 0;      // its face: mesh.faces[face], mesh.bvh.prims[face] == prim
   std::optional<mpq_class> t;  // the exact t, once it is known
 };
+
+const Vec3d& corner(const Mesh& m, std::uint32_t face, int j) { return detail::face_corner(m, face, j); }
+
+template <class R>
+std::optional<exact::ExactHit> exact_face(const Mesh& m, std::uint32_t f, const R& r, Query q) {
+  return exact::intersect_exact_triangle(corner(m, f, 0), corner(m, f, 1), corner(m, f, 2), r, q);
+}
 
 template <class R>
 const mpq_class& exact_t(const Mesh& m, const R& r, Candidate& c, certified::Stats* st) {
   if (!c.t) {
     if (st) ++st->fallbacks;
-    c.t = exact::intersect_exact(m.triangles[c.prim], r, t_only)->t;  // known to be hit
+    c.t = exact_face(m, c.face, r, t_only)->t;  // known to be hit
   }
   return *c.t;
 }
@@ -86,23 +94,25 @@ bool before(const Mesh& m, const R& r, Candidate& a, Candidate& b, certified::St
 
 // What certified::intersect(Triangle) does (filter, then the exact fallback), keeping
 // the exact t when the fallback ran.
+// (On face k: the triangle m.bvh.prims[k].)
 std::optional<Candidate> certified_triangle(const Mesh& m, std::uint32_t k, const Ray& r, Query q,
                                             certified::Stats* st) {
   if (st) ++st->rays;
-  const certified::Filtered f = certified::filter(m.triangles[k], r, q);
-  if (f.verdict == certified::Verdict::hit) return Candidate{f.hit, k, std::nullopt};
+  const certified::Filtered f =
+      certified::filter_triangle(corner(m, k, 0), corner(m, k, 1), corner(m, k, 2), m.faces[k].n, r, q);
+  if (f.verdict == certified::Verdict::hit) return Candidate{f.hit, m.bvh.prims[k], k, std::nullopt};
   if (f.verdict == certified::Verdict::miss) return std::nullopt;
   if (st) ++st->fallbacks;
-  auto e = exact::intersect_exact(m.triangles[k], r, q);
+  auto e = exact_face(m, k, r, q);
   if (!e) return std::nullopt;
-  return Candidate{e->hit, k, std::move(e->t)};
+  return Candidate{e->hit, m.bvh.prims[k], k, std::move(e->t)};
 }
 
 template <class R>
 std::optional<Candidate> exact_triangle(const Mesh& m, std::uint32_t k, const R& r, Query q, certified::Stats*) {
-  auto e = exact::intersect_exact(m.triangles[k], r, q);
+  auto e = exact_face(m, k, r, q);
   if (!e) return std::nullopt;
-  return Candidate{e->hit, k, std::move(e->t)};
+  return Candidate{e->hit, m.bvh.prims[k], k, std::move(e->t)};
 }
 
 // The first hit through the BVH with `test` per triangle (certified_triangle or
@@ -128,7 +138,7 @@ std::optional<Candidate> first_hit(const Mesh& m, const R& r, Query q, certified
     return true;
   });
   if (best && (q.outputs & ~out::t) != 0) {
-    auto full = test(m, best->prim, r, q, st);
+    auto full = test(m, best->face, r, q, st);
     best->hit = full->hit;  // the same triangle, hit in every query
   }
   return best;
@@ -200,11 +210,10 @@ int perturbed_sign(const mpq_class& n, const QV& g) {
   return 0;
 }
 
-// Whether the line P0 + δ + t·p1 crosses the interior of triangle k (see above).
+// Whether the line P0 + δ + t·p1 crosses the interior of the triangle of face k (see above).
 bool perturbed_line_crosses(const Mesh& m, std::uint32_t k, const exact::ExactRay& r) {
-  const auto& ix = m.indices[k];
-  const QV v0 = q_vec(m.vertices[ix[0]]);
-  const QV e1 = q_sub(q_vec(m.vertices[ix[1]]), v0), e2 = q_sub(q_vec(m.vertices[ix[2]]), v0);
+  const QV v0 = q_vec(corner(m, k, 0));
+  const QV e1 = q_sub(q_vec(corner(m, k, 1)), v0), e2 = q_sub(q_vec(corner(m, k, 2)), v0);
   const QV s = q_sub(r.origin, v0);
   const QV gu = q_cross(r.dir, e2);
   const mpq_class det = q_dot(e1, gu);
@@ -264,7 +273,7 @@ Crossings all_hits(const Mesh& m, const R& r, Query q, certified::Stats* st, Tes
       if (st) ++st->fallbacks;  // the rule is exact work
       const exact::ExactRay& q_ray = as_exact_ray(r, er);
       long k = 0;
-      for (std::size_t g = i; g < j; ++g) k += perturbed_line_crosses(m, cs[g].prim, q_ray) ? 1 : 0;
+      for (std::size_t g = i; g < j; ++g) k += perturbed_line_crosses(m, cs[g].face, q_ray) ? 1 : 0;
       kind = k % 2 == 1 ? EventKind::cross : EventKind::touch;
     }
     x.events.push_back({cs[i].hit, kind, long(cs[i].prim)});
@@ -279,7 +288,7 @@ std::optional<exact::ExactHit> exact_hit(const Mesh& s, std::optional<Candidate>
   if (!c) return std::nullopt;
   if (prim) *prim = long(c->prim);
   exact::ExactHit e{c->hit, std::move(*c->t), {}};  // exact_triangle always keeps the exact t
-  if (q.wants(out::normal)) e.normal_exact = exact::exact_normal(s.triangles[c->prim]);
+  if (q.wants(out::normal)) e.normal_exact = exact::exact_normal(corner(s, c->face, 0), corner(s, c->face, 1), corner(s, c->face, 2));
   return e;
 }
 
@@ -321,11 +330,12 @@ Crossings crossings(const Mesh& s, const Ray& r, Query q, Stats* st) {
 
 namespace exact {
 
-std::array<mpq_class, 3> exact_normal(const Triangle& t) {
+std::array<mpq_class, 3> exact_normal(const Triangle& t) { return exact_normal(t.v0, t.v1, t.v2); }
+std::array<mpq_class, 3> exact_normal(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2) {
   std::array<mpq_class, 3> e1, e2, n;
   for (std::size_t i = 0; i < 3; ++i) {
-    e1[i] = mpq_class(t.v1[int(i)]) - mpq_class(t.v0[int(i)]);
-    e2[i] = mpq_class(t.v2[int(i)]) - mpq_class(t.v0[int(i)]);
+    e1[i] = mpq_class(v1[int(i)]) - mpq_class(v0[int(i)]);
+    e2[i] = mpq_class(v2[int(i)]) - mpq_class(v0[int(i)]);
   }
   for (std::size_t i = 0; i < 3; ++i) n[i] = e1[(i + 1) % 3] * e2[(i + 2) % 3] - e1[(i + 2) % 3] * e2[(i + 1) % 3];
   return n;

@@ -75,11 +75,12 @@ void fill(const QRay& r, Query q, const Q& t, ExactHit& e) {
 }
 
 
+// A triangle V0, a = V1, b = V2, or a parallelogram V0, a = U, b = V.
 template <bool IsTriangle>
-std::optional<ExactHit> patch(const PlanarPatch& s, const QRay& r, Query q) {
-  const P3 v0 = pt(s.v0);
-  const V3 e1 = IsTriangle ? pt(s.v1) - v0 : vec(s.e1);
-  const V3 e2 = IsTriangle ? pt(s.v2) - v0 : vec(s.e2);
+std::optional<ExactHit> patch(const Vec3d& s_v0, const Vec3d& a, const Vec3d& b, const QRay& r, Query q) {
+  const P3 v0 = pt(s_v0);
+  const V3 e1 = IsTriangle ? pt(a) - v0 : vec(a);
+  const V3 e2 = IsTriangle ? pt(b) - v0 : vec(b);
   const V3 d = vec(r.d);
   const V3 sv = pt(r.o) - v0;
   const V3 p = CGAL::cross_product(d, e2);
@@ -167,19 +168,27 @@ std::optional<ExactHit> plane(const Plane& s, const QRay& r, Query q) {
 
 std::optional<ExactHit> intersect_exact(const Plane& s, const Ray& r, Query q) { return plane(s, detail::qray(r), q); }
 std::optional<ExactHit> intersect_exact(const Triangle& s, const Ray& r, Query q) {
-  return patch<true>(s, detail::qray(r), q);
+  return patch<true>(s.v0, s.v1, s.v2, detail::qray(r), q);
 }
 std::optional<ExactHit> intersect_exact(const Parallelogram& s, const Ray& r, Query q) {
-  return patch<false>(s, detail::qray(r), q);
+  return patch<false>(s.v0, s.e1, s.e2, detail::qray(r), q);
+}
+std::optional<ExactHit> intersect_exact_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r,
+                                                 Query q) {
+  return patch<true>(v0, v1, v2, detail::qray(r), q);
+}
+std::optional<ExactHit> intersect_exact_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2,
+                                                 const ExactRay& r, Query q) {
+  return patch<true>(v0, v1, v2, detail::qray(r), q);
 }
 std::optional<ExactHit> intersect_exact(const Plane& s, const ExactRay& r, Query q) {
   return plane(s, detail::qray(r), q);
 }
 std::optional<ExactHit> intersect_exact(const Triangle& s, const ExactRay& r, Query q) {
-  return patch<true>(s, detail::qray(r), q);
+  return patch<true>(s.v0, s.v1, s.v2, detail::qray(r), q);
 }
 std::optional<ExactHit> intersect_exact(const Parallelogram& s, const ExactRay& r, Query q) {
-  return patch<false>(s, detail::qray(r), q);
+  return patch<false>(s.v0, s.e1, s.e2, detail::qray(r), q);
 }
 
 bool cgal_ray_meets_triangle(const Triangle& s, const Ray& r) {

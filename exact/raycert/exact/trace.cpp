@@ -23,6 +23,7 @@ std::optional<Hit> fast_hit(const S& s, const FastData& fd, const Ray& r, Query 
   else if constexpr (std::is_same_v<S, Sphere>) return fast::intersect(std::get<fast::SphereT<double>>(fd), r, q);
   else if constexpr (std::is_same_v<S, Cylinder>) return fast::intersect(std::get<fast::CylinderT<double>>(fd), r, q);
   else if constexpr (std::is_same_v<S, Cone>) return fast::intersect(std::get<fast::ConeT<double>>(fd), r, q);
+  else if constexpr (std::is_same_v<S, Mesh>) return fast::intersect(s, r, q, prim);  // in place (fast::MeshInPlace)
   else return fast::intersect(std::get<decltype(fast::prepare<double>(s))>(fd), r, q, prim);
 }
 
@@ -69,7 +70,7 @@ Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, 
     return {};
   } else if constexpr (std::is_same_v<S, Mesh>) {
     switch (tier) {
-      case Tier::fast: return fast::crossings(std::get<fast::MeshT<double>>(fd), r, q);
+      case Tier::fast: return fast::crossings(s, r, q);  // in place (fast::MeshInPlace)
       case Tier::robust: return robust::crossings(s, r, q);
       case Tier::certified: return certified::crossings(s, r, q, st);
       case Tier::exact: return exact::crossings(s, r, q);
@@ -209,7 +210,10 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
 
 // The exact normal of face/plane `prim` of a polyhedral shape, or of triangle `prim` of a mesh.
 std::array<mpq_class, 3> face_normal(const Shape& sh, long prim) {
-  if (const auto* m = std::get_if<Mesh>(&sh)) return exact::exact_normal(m->triangles[std::size_t(prim)]);
+  if (const auto* m = std::get_if<Mesh>(&sh)) {
+    const auto k = std::size_t(prim);
+    return exact::exact_normal(m->corner(k, 0), m->corner(k, 1), m->corner(k, 2));
+  }
   Vec3d n{0, 0, 1};
   if (const auto* p = std::get_if<ParallelPlanes>(&sh)) n = p->normal;
   else if (const auto* c = std::get_if<ConvexPolyhedron>(&sh)) n = c->planes[std::size_t(prim)].n;

@@ -78,8 +78,8 @@ std::vector<Ray> rays_to_mesh(const Mesh& mesh, double inner, std::uint64_t seed
   out.reserve(std::size_t(n));
   for (long i = 0; i < n; ++i) {
     const Vec3d o{double(rng.integer(-k, k)) / 8, double(rng.integer(-k, k)) / 8, double(rng.integer(-k, k)) / 8};
-    const Triangle& t = mesh.triangles[std::size_t(rng.integer(0L, long(mesh.triangles.size()) - 1))];
-    const Vec3d vs[3] = {t.v0, t.v1, t.v2};
+    const auto t = std::size_t(rng.integer(0L, long(mesh.triangle_count()) - 1));
+    const Vec3d vs[3] = {mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)};
     Vec3d target;
     switch (i % 3) {
       case 0: target = vs[rng.integer(0L, 2L)]; break;
@@ -90,7 +90,7 @@ std::vector<Ray> rays_to_mesh(const Mesh& mesh, double inner, std::uint64_t seed
       }
       default: {
         const double a = double(rng.integer(1L, 7L)) / 16, b = double(rng.integer(1L, 7L)) / 16;
-        target = t.v0 + a * (t.v1 - t.v0) + b * (t.v2 - t.v0);
+        target = vs[0] + a * (vs[1] - vs[0]) + b * (vs[2] - vs[0]);
       }
     }
     out.push_back(Ray{o, target - o});

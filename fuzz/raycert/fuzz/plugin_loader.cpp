@@ -59,7 +59,7 @@ class Plugin {
           } else if constexpr (std::is_same_v<S, Box>) type = RAYCERT_BOX, v(sh.min), v(sh.max);
           else if constexpr (std::is_same_v<S, Mesh>) {
             type = RAYCERT_MESH;
-            for (const Triangle& t : sh.triangles) v(t.v0), v(t.v1), v(t.v2);
+            for (std::size_t k = 0; k < sh.triangle_count(); ++k) v(sh.corner(k, 0)), v(sh.corner(k, 1)), v(sh.corner(k, 2));
           } else if constexpr (std::is_same_v<S, Quadric>) {
             type = RAYCERT_QUADRIC;
             for (int i = 0; i < 16; ++i) out.params.push_back(sh.at(i / 4, i % 4));

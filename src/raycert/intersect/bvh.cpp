@@ -114,7 +114,10 @@ Bvh build_bvh(const std::vector<Aabb>& boxes) {
   for (const Aabb& b : boxes)
     for (int i = 0; i < 3; ++i)
       if (!(std::abs(b.lo[i]) <= slab_range && std::abs(b.hi[i]) <= slab_range)) bvh.boxes_in_slab_range = false;
-  bvh.nodes.reserve(2 * boxes.size() / bvh_leaf_size + 1);
+  // At most 2n − 1 nodes: reserved at once and filled in place, so that neither a
+  // vector's doubling nor a final copy of the array adds to the peak (the pages of the
+  // reserve that are never written are never resident).
+  bvh.nodes.reserve(2 * boxes.size() - 1);
   // depth first with an explicit stack: the first child is popped right after its parent
   std::vector<Task> todo{{0, std::uint32_t(boxes.size()), UINT32_MAX, 0}};
   while (!todo.empty()) {

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "raycert/core/ray.h"
@@ -24,17 +25,22 @@
 
 namespace raycert {
 
-struct Aabb {
-  Vec3d lo, hi;
+template <class T>
+struct AabbT {
+  Vec3<T> lo, hi;
 };
+using Aabb = AabbT<double>;
 
 inline constexpr std::uint32_t bvh_leaf_size = 4;
 
-struct BvhNode {
-  Aabb box;
+// 56 bytes in double. T: the fast tier's copy in another scalar (intersect/mesh.h).
+template <class T>
+struct BvhNodeT {
+  AabbT<T> box;
   std::uint32_t index = 0;  // leaf: first entry in Bvh::prims; interior: the second child
   std::uint32_t count = 0;  // leaf: number of primitives (1 … bvh_leaf_size); interior: 0
 };
+using BvhNode = BvhNodeT<double>;
 
 struct Bvh {
   std::vector<BvhNode> nodes;         // nodes[0] is the root
@@ -43,6 +49,9 @@ struct Bvh {
 };
 
 // Builds over the primitives' boxes (primitive k has boxes[k]); needs at least one box.
+// `nodes` is reserved for the 2n − 1 nodes a tree may have and filled in place (a mesh of
+// 10^6 triangles has about 1.03·10^6): the unused capacity is never written, so it is
+// address space, not resident memory, and no copy of the array is ever made.
 [[nodiscard]] Bvh build_bvh(const std::vector<Aabb>& boxes);
 
 // ---------------------------------------------------------------------------------
@@ -241,7 +250,7 @@ template <class T>
 // its entry); `live(tnear)` whether a deferred node is still worth visiting (the caller
 // shrinks its tmax as hits come in); `leaf(node)` visits a leaf and returns true to stop.
 template <class Node, class Scalar, class Test, class Live, class Leaf>
-void traverse_near_first(const std::vector<Node>& nodes, Test&& test, Live&& live, Leaf&& leaf) {
+void traverse_near_first(std::span<const Node> nodes, Test&& test, Live&& live, Leaf&& leaf) {
   struct Entry {
     std::uint32_t node;
     Scalar tnear;

@@ -33,23 +33,30 @@ template <class T>
   return {Vec3<T>(r.origin), Vec3<T>(r.dir), T(r.tmin), T(r.tmax)};
 }
 
-template <bool IsTriangle, class T>
-[[nodiscard]] std::optional<HitT<T>> intersect_patch(const PatchT<T>& s, const RayT<T>& r, Query q) {
-  // Ray–plane: a ray parallel to the plane is rejected after 2± 3*.
-  const T den = dot(s.n, r.dir);
+// Ray–plane t for n·X + d = 0: nothing for a parallel ray (after 2± 3*) or a t
+// outside [tmin, tmax].
+template <class T>
+[[nodiscard]] std::optional<T> plane_t(const Vec3<T>& n, const T& d, const RayT<T>& r) {
+  const T den = dot(n, r.dir);
   if (den == T(0)) return std::nullopt;
-  const T t = -(dot(s.n, r.origin) + s.d) / den;
+  const T t = -(dot(n, r.origin) + d) / den;
   if (!in_range(t, r.tmin, r.tmax)) return std::nullopt;
-  // The point, then [u,v] on the projection (seed §2).
-  const Vec3<T> p = r.origin + t * r.dir;
-  const T dx = p[s.px] - s.v0[s.px];
-  const T dy = p[s.py] - s.v0[s.py];
-  const T det = s.e1[s.px] * s.e2[s.py] - s.e2[s.px] * s.e1[s.py];
-  const T u = (dx * s.e2[s.py] - dy * s.e2[s.px]) / det;
+  return t;
+}
+
+// The rest at the plane's t, on the projection (px, py) (seed §2): the 2×2 system for
+// [u,v] from the projected offset of the point (dx, dy) and of the edges, then the bounds
+// on u, v. `point()` and `unit_normal()` give the point and the normal when asked for.
+template <bool IsTriangle, class T, class Point, class UnitNormal>
+[[nodiscard]] std::optional<HitT<T>> patch_at(const T& t, const T& dx, const T& dy, const T& e1x, const T& e1y,
+                                              const T& e2x, const T& e2y, bool v_on_x, Point&& point,
+                                              UnitNormal&& unit_normal, Query q) {
+  const T det = e1x * e2y - e2x * e1y;
+  const T u = (dx * e2y - dy * e2x) / det;
   if (u < T(0)) return std::nullopt;
   if constexpr (!IsTriangle)
     if (u > T(1)) return std::nullopt;
-  const T v = s.v_on_x ? (dx - u * s.e1[s.px]) / s.e2[s.px] : (dy - u * s.e1[s.py]) / s.e2[s.py];
+  const T v = v_on_x ? (dx - u * e1x) / e2x : (dy - u * e1y) / e2y;
   if (v < T(0)) return std::nullopt;
   if constexpr (IsTriangle) {
     if (u + v > T(1)) return std::nullopt;
@@ -59,10 +66,21 @@ template <bool IsTriangle, class T>
   HitT<T> h;
   h.t = t;
   h.has = out::t;
-  if (q.wants(out::point)) { h.point = p; h.has |= out::point; }
-  if (q.wants(out::normal)) { h.normal = s.unit_normal; h.has |= out::normal; }
+  if (q.wants(out::point)) { h.point = point(); h.has |= out::point; }
+  if (q.wants(out::normal)) { h.normal = unit_normal(); h.has |= out::normal; }
   if (q.wants(out::uv)) { h.u = u; h.v = v; h.has |= out::uv; }
   return h;
+}
+
+template <bool IsTriangle, class T>
+[[nodiscard]] std::optional<HitT<T>> intersect_patch(const PatchT<T>& s, const RayT<T>& r, Query q) {
+  const std::optional<T> t = plane_t(s.n, s.d, r);
+  if (!t) return std::nullopt;
+  // The point, then [u,v] on the projection (seed §2).
+  const Vec3<T> p = r.origin + *t * r.dir;
+  const int px = s.px, py = s.py;
+  return patch_at<IsTriangle>(*t, p[px] - s.v0[px], p[py] - s.v0[py], s.e1[px], s.e1[py], s.e2[px], s.e2[py],
+                              s.v_on_x, [&] { return p; }, [&] { return s.unit_normal; }, q);
 }
 
 }  // namespace raycert::fast

@@ -5,16 +5,31 @@
 #include <limits>
 
 #include "raycert/intersect/certified_detail.h"
+#include "raycert/intersect/robust_detail.h"
 
 namespace raycert::robust {
+
+namespace {
+// robust::intersect(Triangle) on face k: the classification on the corners, then the
+// triangle's data for t (bit for bit what make_triangle stores: the double-double normal
+// alone unless the normal or [u,v] is asked for).
+std::optional<Hit> face_hit(const Mesh& m, std::uint32_t k, const Ray& r, const detail::Shear& sh, Query q) {
+  const Vec3d &v0 = detail::face_corner(m, k, 0), &v1 = detail::face_corner(m, k, 1), &v2 = detail::face_corner(m, k, 2);
+  if (!classify(v0, v1, v2, r, sh)) return std::nullopt;
+  if (q.wants(out::normal) || q.wants(out::uv)) return finish(trusted_triangle(v0, v1, v2), r, q);
+  return finish(v0, trusted_normal(v0, v1, v2), r, q);
+}
+}  // namespace
 
 std::optional<Hit> intersect(const Mesh& m, const Ray& r, Query q, long* prim) {
   std::optional<Hit> best;
   std::uint32_t best_prim = 0;
   double tmax = r.tmax;
-  detail::walk_conservative(m, r, tmax, [&](std::uint32_t k) {
-    auto h = intersect(m.triangles[k], r, q);
+  const detail::Shear sh(r.dir);
+  detail::walk_conservative(m, r, tmax, [&](std::uint32_t f) {
+    auto h = face_hit(m, f, r, sh, q);
     if (!h) return true;
+    const std::uint32_t k = m.bvh.prims[f];
     if (!best || h->t < best->t || (h->t == best->t && k < best_prim)) {
       best = h;
       best_prim = k;
@@ -30,8 +45,9 @@ std::optional<Hit> intersect(const Mesh& m, const Ray& r, Query q, long* prim) {
 
 Crossings crossings(const Mesh& m, const Ray& r, Query q) {
   Crossings x;
-  detail::walk_conservative(m, r, r.tmax, [&](std::uint32_t k) {
-    if (auto h = intersect(m.triangles[k], r, q)) x.events.push_back({*h, EventKind::cross, long(k)});
+  const detail::Shear sh(r.dir);
+  detail::walk_conservative(m, r, r.tmax, [&](std::uint32_t f) {
+    if (auto h = face_hit(m, f, r, sh, q)) x.events.push_back({*h, EventKind::cross, long(m.bvh.prims[f])});
     return true;
   });
   std::sort(x.events.begin(), x.events.end(), [](const Event& a, const Event& b) {
@@ -59,6 +75,12 @@ void enclose(const Bounded& x, double& lo, double& hi) {
   hi = std::nextafter(x.v.hi + w, inf);
 }
 
+// certified::filter(Triangle) on face k.
+Filtered face_filter(const Mesh& m, std::uint32_t k, const BRay& r, Query q) {
+  return filter_triangle(detail::face_corner(m, k, 0), detail::face_corner(m, k, 1), detail::face_corner(m, k, 2),
+                         m.faces[k].n, r, q);
+}
+
 }  // namespace
 
 Filtered filter(const Mesh& m, const BRay& r, Query q, long* prim) {
@@ -76,12 +98,12 @@ Filtered filter(const Mesh& m, const BRay& r, Query q, long* prim) {
     Filtered found;
     long found_prim = -1;
     bool open = false;
-    detail::walk_interval(m, sr, r.tmin, r.tmax, [&](std::uint32_t k) {
-      const Filtered c = filter(m.triangles[k], r, q);
+    detail::walk_interval(m, sr, r.tmin, r.tmax, [&](std::uint32_t f) {
+      const Filtered c = face_filter(m, f, r, q);
       if (c.verdict == Verdict::undecided) open = true;
       if (c.verdict != Verdict::hit) return true;
       found = c;
-      found_prim = long(k);
+      found_prim = long(m.bvh.prims[f]);
       return false;
     });
     if (found.verdict == Verdict::hit) {
@@ -94,12 +116,12 @@ Filtered filter(const Mesh& m, const BRay& r, Query q, long* prim) {
   // first: every triangle for t alone, the winner again for the other outputs
   const Query t_only{Mode::first, out::t};
   Filtered best;
-  std::uint32_t best_k = 0;
+  std::uint32_t best_k = 0;         // the best hit's face
   bool tie = false;                 // another hit rounds to the best t: the order is unknown
-  std::vector<std::uint32_t> open;  // triangles the filter left undecided
+  std::vector<std::uint32_t> open;  // faces the filter left undecided
   double tmax = r.tmax;
   detail::walk_interval(m, sr, r.tmin, tmax, [&](std::uint32_t k) {
-    const Filtered c = filter(m.triangles[k], r, t_only);
+    const Filtered c = face_filter(m, k, r, t_only);
     if (c.verdict == Verdict::undecided) open.push_back(k);
     if (c.verdict != Verdict::hit) return true;
     if (best.verdict != Verdict::hit || c.hit.t < best.hit.t) {
@@ -120,16 +142,17 @@ Filtered filter(const Mesh& m, const BRay& r, Query q, long* prim) {
   // an open triangle matters unless its own box shows it cannot be hit at or before the best
   for (std::uint32_t k : open) {
     double tn;
-    if (slab_interval(bounds(m.triangles[k]), sr, r.tmin, tmax, tn)) return undecided;
+    const Aabb box = bounds(detail::face_corner(m, k, 0), detail::face_corner(m, k, 1), detail::face_corner(m, k, 2));
+    if (slab_interval(box, sr, r.tmin, tmax, tn)) return undecided;
   }
   if (best.verdict != Verdict::hit) return {Verdict::miss, {}};
   if ((q.outputs & ~out::t) != 0) {
     const Bounded t = best.t;
-    best = filter(m.triangles[best_k], r, Query{Mode::first, q.outputs | out::t});
+    best = face_filter(m, best_k, r, Query{Mode::first, q.outputs | out::t});
     if (best.verdict != Verdict::hit) return undecided;  // an output the bound cannot round
     best.t = t;
   }
-  if (prim) *prim = long(best_k);
+  if (prim) *prim = long(m.bvh.prims[best_k]);
   return best;
 }
 

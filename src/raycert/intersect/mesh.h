@@ -6,10 +6,13 @@
 // and exact give one event per contact, decided exactly: mesh_certified.cpp,
 // docs/guarantees.md). Traversal is near first and shrinks the interval to the best hit
 // so far.
-// fast: the plain slab test and fast::intersect_triangle on prepared patches, generic in
-//   the scalar T; no promise (a ray through a shared edge may slip between the two
-//   triangles, or between two boxes).
-// robust: the conservative slab test (bvh.h) and robust::intersect(Triangle): the
+// fast: the plain slab test and the seed's triangle test on the faces (intersect_face:
+//   the plane from the face, the corners by index), generic in the scalar T; in double
+//   on the mesh's own arrays, no copy; no promise (a ray through a shared edge may slip
+//   between the two triangles, or between two boxes).
+// robust: the conservative slab test (bvh.h) and robust::intersect(Triangle) in two
+//   halves (triangle.h: the classification on the corners, then t from the triangle's
+//   double-double normal, derived only for a triangle that passes): the
 //   watertight test decides every shared edge and vertex with the same exact signs from
 //   both sides, and no box that holds a hit is culled, so a ray through a closed mesh never
 //   escapes — except a ray lying in the plane of a triangle it meets: robust takes that
@@ -23,8 +26,10 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "raycert/core/query.h"
@@ -37,48 +42,91 @@ namespace raycert {
 
 namespace fast {
 
+// What the fast walk reads: the BVH nodes, the faces in leaf order (faces[k] is triangle
+// prim[k], its corners vertices[indices[prim[k]]]). A Mesh's own arrays in double
+// (view(mesh): no copy), or a MeshT<T> prepared in another scalar.
 template <class T>
-struct MeshNodeT {
-  Vec3<T> lo, hi;
-  std::uint32_t index = 0, count = 0;  // as BvhNode
+struct MeshView {
+  std::span<const BvhNodeT<T>> nodes;
+  const MeshFaceT<T>* faces = nullptr;
+  const std::uint32_t* prim = nullptr;
+  const std::array<std::uint32_t, 3>* indices = nullptr;
+  const Vec3<T>* vertices = nullptr;
 };
 
-// The fast tier's copy of the mesh: boxes in T and the triangles' patches in BVH leaf
-// order (patches[k] is triangle prim[k]), so a leaf's triangles are contiguous.
+// The fast tier's copy of the mesh in the scalar T (the mesh's arrays converted: boxes,
+// each face's n and d, the vertices).
 template <class T>
 struct MeshT {
-  std::vector<MeshNodeT<T>> nodes;
-  std::vector<PatchT<T>> patches;
+  std::vector<BvhNodeT<T>> nodes;
+  std::vector<MeshFaceT<T>> faces;
   std::vector<std::uint32_t> prim;
+  std::vector<std::array<std::uint32_t, 3>> indices;
+  std::vector<Vec3<T>> vertices;
 };
+
+[[nodiscard]] inline MeshView<double> view(const Mesh& m) {
+  return {m.bvh.nodes, m.faces.data(), m.bvh.prims.data(), m.indices.data(), m.vertices.data()};
+}
+template <class T>
+[[nodiscard]] MeshView<T> view(const MeshT<T>& s) {
+  return {s.nodes, s.faces.data(), s.prim.data(), s.indices.data(), s.vertices.data()};
+}
 
 template <class T>
 [[nodiscard]] MeshT<T> prepare(const Mesh& m) {
   MeshT<T> s;
   s.nodes.reserve(m.bvh.nodes.size());
-  for (const BvhNode& n : m.bvh.nodes) s.nodes.push_back({Vec3<T>(n.box.lo), Vec3<T>(n.box.hi), n.index, n.count});
+  for (const BvhNode& n : m.bvh.nodes)
+    s.nodes.push_back({{Vec3<T>(n.box.lo), Vec3<T>(n.box.hi)}, n.index, n.count});
+  s.faces.reserve(m.faces.size());
+  for (const MeshFace& f : m.faces) s.faces.push_back({Vec3<T>(f.n), T(f.d), f.proj});
   s.prim = m.bvh.prims;
-  s.patches.reserve(s.prim.size());
-  for (std::uint32_t p : s.prim) s.patches.push_back(prepare<T>(m.triangles[p]));
+  s.indices = m.indices;
+  s.vertices.reserve(m.vertices.size());
+  for (const Vec3d& v : m.vertices) s.vertices.push_back(Vec3<T>(v));
   return s;
 }
 
+// The seed's triangle test (fast_planar.h) on face k: the plane from the face, the
+// corners only for a t in range. In double this is intersect_triangle on the triangle's
+// PatchT bit for bit (e1 = V1 − V0 rounded, as PlanarPatch stores it); in another scalar
+// the edges are taken in T from the corners converted to T.
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect_face(const MeshView<T>& s, std::uint32_t k, const RayT<T>& r,
+                                                    Query q) {
+  const MeshFaceT<T>& f = s.faces[k];
+  const std::optional<T> t = plane_t(f.n, f.d, r);
+  if (!t) return std::nullopt;
+  // the projected point and edges: the components PatchT's test reads, computed alike
+  const std::array<std::uint32_t, 3>& ix = s.indices[s.prim[k]];
+  const Vec3<T>&v0 = s.vertices[ix[0]], &v1 = s.vertices[ix[1]], &v2 = s.vertices[ix[2]];
+  const int px = f.proj_x(), py = f.proj_y();
+  const T dx = (r.origin[px] + *t * r.dir[px]) - v0[px], dy = (r.origin[py] + *t * r.dir[py]) - v0[py];
+  return patch_at<true>(
+      *t, dx, dy, v1[px] - v0[px], v1[py] - v0[py], v2[px] - v0[px], v2[py] - v0[py], f.solve_v_on_x(),
+      [&] { return r.origin + *t * r.dir; },
+      [&] { return Vec3<T>(unit_normal_of(Vec3d(double(f.n.x), double(f.n.y), double(f.n.z)))); }, q);
+}
+
 // Visits every triangle whose box the plain slab test passes, near first;
-// `on_hit(k, h, stop)` receives patch k's hit, returns the new tmax and sets `stop` to
+// `on_hit(k, h, stop)` receives face k's hit, returns the new tmax and sets `stop` to
 // end the walk.
 template <class T, class OnHit>
-void walk(const MeshT<T>& s, const RayT<T>& r, Query q, OnHit&& on_hit) {
+void walk(const MeshView<T>& s, const RayT<T>& r, Query q, OnHit&& on_hit) {
   Vec3<T> inv;
   for (int i = 0; i < 3; ++i) inv[i] = T(1) / r.dir[i];
   RayT<T> cur = r;
   bool stop = false;
-  traverse_near_first<MeshNodeT<T>, T>(
+  traverse_near_first<BvhNodeT<T>, T>(
       s.nodes,
-      [&](const MeshNodeT<T>& n, T& tn) { return slab_plain(n.lo, n.hi, r.origin, inv, r.tmin, cur.tmax, tn); },
+      [&](const BvhNodeT<T>& n, T& tn) {
+        return slab_plain(n.box.lo, n.box.hi, r.origin, inv, r.tmin, cur.tmax, tn);
+      },
       [&](const T& tn) { return !(cur.tmax < tn); },
-      [&](const MeshNodeT<T>& n) {
+      [&](const BvhNodeT<T>& n) {
         for (std::uint32_t k = n.index; k < n.index + n.count; ++k)
-          if (auto h = intersect_triangle(s.patches[k], cur, q)) {
+          if (auto h = intersect_face(s, k, cur, q)) {
             cur.tmax = on_hit(k, *h, stop);
             if (stop) return true;
           }
@@ -87,7 +135,8 @@ void walk(const MeshT<T>& s, const RayT<T>& r, Query q, OnHit&& on_hit) {
 }
 
 template <class T>
-[[nodiscard]] std::optional<HitT<T>> intersect(const MeshT<T>& s, const RayT<T>& r, Query q, long* prim = nullptr) {
+[[nodiscard]] std::optional<HitT<T>> intersect(const MeshView<T>& s, const RayT<T>& r, Query q,
+                                               long* prim = nullptr) {
   std::optional<HitT<T>> best;
   std::uint32_t best_prim = 0;
   walk(s, r, q, [&](std::uint32_t k, const HitT<T>& h, bool& stop) {
@@ -103,7 +152,7 @@ template <class T>
 }
 
 template <class T>
-[[nodiscard]] Crossings crossings(const MeshT<T>& s, const RayT<T>& r, Query q) {
+[[nodiscard]] Crossings crossings(const MeshView<T>& s, const RayT<T>& r, Query q) {
   Crossings x;
   walk(s, r, q, [&](std::uint32_t k, const HitT<T>& h, bool&) {
     Event e;
@@ -122,6 +171,23 @@ template <class T>
   });
   return x;
 }
+
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect(const MeshT<T>& s, const RayT<T>& r, Query q, long* prim = nullptr) {
+  return intersect(view(s), r, q, prim);
+}
+template <class T>
+[[nodiscard]] Crossings crossings(const MeshT<T>& s, const RayT<T>& r, Query q) {
+  return crossings(view(s), r, q);
+}
+// In double on the mesh's own arrays (what a scene object uses: no copy).
+[[nodiscard]] inline std::optional<Hit> intersect(const Mesh& m, const Ray& r, Query q, long* prim = nullptr) {
+  return intersect(view(m), r, q, prim);
+}
+[[nodiscard]] inline Crossings crossings(const Mesh& m, const Ray& r, Query q) { return crossings(view(m), r, q); }
+
+// A scene object's fast data for a mesh: nothing, the fast tier reads the mesh in place.
+struct MeshInPlace {};
 
 }  // namespace fast
 
@@ -145,8 +211,9 @@ namespace certified {
 
 namespace detail {
 // Near-first walk of the mesh's BVH with the conservative slab test (the robust,
-// certified and exact tiers). `on_triangle(k)` is called for each triangle k of a passed
-// leaf and returns false to stop; the caller may lower `tmax` between calls.
+// certified and exact tiers). `on_triangle(k)` is called for each face k (leaf order:
+// mesh.faces[k], triangle mesh.bvh.prims[k]) of a passed leaf and returns false to stop;
+// the caller may lower `tmax` between calls.
 template <class OnTriangle>
 void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriangle&& on_triangle) {
   const SlabRay sr = slab_ray(r, m.bvh.boxes_in_slab_range);
@@ -155,7 +222,7 @@ void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriang
       [&](double tn) { return tn <= tmax; },
       [&](const BvhNode& n) {
         for (std::uint32_t k = n.index; k < n.index + n.count; ++k)
-          if (!on_triangle(m.bvh.prims[k])) return true;
+          if (!on_triangle(k)) return true;
         return false;
       });
 }
@@ -171,9 +238,14 @@ void walk_interval(const Mesh& m, const IntervalSlabRay& sr, double tmin, const 
       [&](double tn) { return tn <= tmax; },
       [&](const BvhNode& n) {
         for (std::uint32_t k = n.index; k < n.index + n.count; ++k)
-          if (!on_triangle(m.bvh.prims[k])) return true;
+          if (!on_triangle(k)) return true;
         return false;
       });
+}
+
+// Corner j of face k.
+[[nodiscard]] inline const Vec3d& face_corner(const Mesh& m, std::uint32_t k, int j) {
+  return m.corner(m.bvh.prims[k], j);
 }
 }  // namespace detail
 

@@ -21,10 +21,21 @@ namespace {
 // factors are rounded differences (1 rounding each); the computation adds at most 5
 // roundings per monomial, so |exact − computed| ≤ γ_7·Σ|monomials| evaluated on the
 // exact factors; on the computed factors (each within u) γ_10 covers it.
+// What the certified patch test reads: the origin corner v0, then the other two corners
+// (triangle) or the edges (parallelogram), and the stored normal for the unit normal.
+struct PatchData {
+  const Vec3d& v0;
+  const Vec3d& a;  // V1 or U
+  const Vec3d& b;  // V2 or V
+  const Vec3d& n;
+};
+PatchData data_of(const Triangle& s) { return {s.v0, s.v1, s.v2, s.n}; }
+PatchData data_of(const Parallelogram& s) { return {s.v0, s.e1, s.e2, s.n}; }
+
 template <bool IsTriangle>
-bool stage1_miss(const PlanarPatch& s, const Ray& r) {
-  const Vec3d e1 = IsTriangle ? s.v1 - s.v0 : s.e1;
-  const Vec3d e2 = IsTriangle ? s.v2 - s.v0 : s.e2;
+bool stage1_miss(const PatchData& s, const Ray& r) {
+  const Vec3d e1 = IsTriangle ? s.a - s.v0 : s.a;
+  const Vec3d e2 = IsTriangle ? s.b - s.v0 : s.b;
   const Vec3d& d = r.dir;
   const Vec3d sv = r.origin - s.v0;
   const Vec3d p = cross(d, e2);
@@ -54,16 +65,19 @@ bool stage1_miss(const PlanarPatch& s, const Ray& r) {
 }
 
 template <bool IsTriangle, class R>
-certified::Filtered certified_patch(const PlanarPatch& s, const R& r, Query q) {
+certified::Filtered certified_patch(const PatchData& s, const R& r, Query q) {
   using certified::Verdict;
   certified::Filtered f;
-  if (!ray_in_range(r) || !vec_in_range(s.v0) || !vec_in_range(s.e1) || !vec_in_range(s.e2)) return f;
+  if (!ray_in_range(r) || !vec_in_range(s.v0)) return f;
+  // the rounded edges (a triangle's PlanarPatch::e1, e2) in range
+  if (IsTriangle ? !vec_in_range(s.a - s.v0) || !vec_in_range(s.b - s.v0) : !vec_in_range(s.a) || !vec_in_range(s.b))
+    return f;
   if constexpr (std::is_same_v<R, Ray>)
     if (stage1_miss<IsTriangle>(s, r)) return {Verdict::miss, {}};
   // Möller–Trumbore numerators: det = e1·(p1 × e2), Nu = s·(p1 × e2), Nv = p1·(s × e1),
   // Nt = e2·(s × e1) with s = P0 − V0; u = Nu/det, v = Nv/det, t = Nt/det.
-  const BV e1 = IsTriangle ? bv_diff(s.v1, s.v0) : bv(s.e1);
-  const BV e2 = IsTriangle ? bv_diff(s.v2, s.v0) : bv(s.e2);
+  const BV e1 = IsTriangle ? bv_diff(s.a, s.v0) : bv(s.a);
+  const BV e2 = IsTriangle ? bv_diff(s.b, s.v0) : bv(s.b);
   const BV& d = dir_of(r);
   const BV sv = origin_minus(r, s.v0);
   const BV p = bcross(d, e2);
@@ -101,7 +115,7 @@ certified::Filtered certified_patch(const PlanarPatch& s, const R& r, Query q) {
     for (int i = 0; i < 3 && fixed < 0; ++i)
       if (e1[i].is_exact_zero() && e2[i].is_exact_zero()) fixed = i;
   if (!round_outputs(t, r, q, h, fixed, fixed >= 0 ? s.v0[fixed] : 0.0)) return f;
-  if (q.wants(out::normal)) { h.normal = s.unit_normal; h.has |= out::normal; }
+  if (q.wants(out::normal)) { h.normal = unit_normal_of(s.n); h.has |= out::normal; }
   if (q.wants(out::uv)) {
     if (!certified::decide_rounding(nu / det, h.u) || !certified::decide_rounding(nv / det, h.v)) return f;
     h.has |= out::uv;
@@ -152,23 +166,44 @@ std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q) {
   return h;
 }
 
-std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q) {
-  const Shear sh(r.dir);
+bool classify(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r) {
+  return classify(v0, v1, v2, r, Shear(r.dir));
+}
+
+bool classify(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r, const Shear& sh) {
   double ax, ay, bx, by, cx, cy;
-  sh.point(s.v0 - r.origin, ax, ay);
-  sh.point(s.v1 - r.origin, bx, by);
-  sh.point(s.v2 - r.origin, cx, cy);
+  sh.point(v0 - r.origin, ax, ay);
+  sh.point(v1 - r.origin, bx, by);
+  sh.point(v2 - r.origin, cx, cy);
   // 2D edge functions of the origin against the sheared triangle
   const int su = sign_of_products<2>({cx, by, cy, bx}, {1, -1});
   const int sv = sign_of_products<2>({ax, cy, ay, cx}, {1, -1});
   const int sw = sign_of_products<2>({bx, ay, by, ax}, {1, -1});
-  if ((su < 0 || sv < 0 || sw < 0) && (su > 0 || sv > 0 || sw > 0)) return std::nullopt;
-  if (su == 0 && sv == 0 && sw == 0) return std::nullopt;  // ray in the plane
-  const TBound tb = patch_t(s, r);
+  if ((su < 0 || sv < 0 || sw < 0) && (su > 0 || sv > 0 || sw > 0)) return false;
+  return su != 0 || sv != 0 || sw != 0;  // all zero: the ray lies in the plane
+}
+
+std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q) {
+  if (!classify(s.v0, s.v1, s.v2, r)) return std::nullopt;
+  return finish(s, r, q);
+}
+
+std::optional<Hit> finish(const Vec3d& v0, const PatchNormal& pn, const Ray& r, Query q) {
+  const TBound tb = plane_through_t(v0, pn.n, pn.n_lo, pn.n_err, r);
   if (!robust_range(tb, r)) return std::nullopt;
   Hit h;
-  fill_robust(s, r, q, tb, h);
-  if (q.wants(out::uv)) patch_uv(s, h);
+  h.t = tb.t;
+  h.t_err = tb.err;
+  h.has = out::t;
+  if (q.wants(out::point) || q.wants(out::uv)) robust_point(r, tb, h);
+  return h;
+}
+
+std::optional<Hit> finish(const Triangle& s, const Ray& r, Query q) {
+  auto h = finish(s.v0, PatchNormal{s.n, s.n_lo, s.n_err}, r, q);  // fill_robust's t and point
+  if (!h) return h;
+  if (q.wants(out::normal)) { h->normal = s.unit_normal; h->has |= out::normal; }
+  if (q.wants(out::uv)) patch_uv(s, *h);
   return h;
 }
 
@@ -241,11 +276,18 @@ Filtered plane_filter(const Plane& s, const R& r, Query q) {
 }  // namespace
 
 Filtered filter(const Plane& s, const Ray& r, Query q) { return plane_filter(s, r, q); }
-Filtered filter(const Triangle& s, const Ray& r, Query q) { return certified_patch<true>(s, r, q); }
-Filtered filter(const Parallelogram& s, const Ray& r, Query q) { return certified_patch<false>(s, r, q); }
+Filtered filter(const Triangle& s, const Ray& r, Query q) { return certified_patch<true>(data_of(s), r, q); }
+Filtered filter(const Parallelogram& s, const Ray& r, Query q) { return certified_patch<false>(data_of(s), r, q); }
 Filtered filter(const Plane& s, const BRay& r, Query q) { return plane_filter(s, r, q); }
-Filtered filter(const Triangle& s, const BRay& r, Query q) { return certified_patch<true>(s, r, q); }
-Filtered filter(const Parallelogram& s, const BRay& r, Query q) { return certified_patch<false>(s, r, q); }
+Filtered filter(const Triangle& s, const BRay& r, Query q) { return certified_patch<true>(data_of(s), r, q); }
+Filtered filter(const Parallelogram& s, const BRay& r, Query q) { return certified_patch<false>(data_of(s), r, q); }
+Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Vec3d& n, const Ray& r, Query q) {
+  return certified_patch<true>(PatchData{v0, v1, v2, n}, r, q);
+}
+Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Vec3d& n, const BRay& r,
+                         Query q) {
+  return certified_patch<true>(PatchData{v0, v1, v2, n}, r, q);
+}
 
 }  // namespace certified
 }  // namespace raycert

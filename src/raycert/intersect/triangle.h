@@ -23,13 +23,33 @@ template <class T>
 }
 }  // namespace fast
 
+namespace detail {
+struct Shear;  // robust_detail.h
+}
+
 namespace robust {
 [[nodiscard]] std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q);
-}
+// The two halves of intersect(Triangle), for a mesh that keeps its triangles as corners:
+// the watertight classification reads the corners only; t and the outputs need the
+// triangle's precomputed normal, built (trusted_triangle) only for a triangle that passes.
+// intersect(s, r, q) is classify(s.v0, s.v1, s.v2, r) then finish(s, r, q). `sh`: the
+// ray's sheared frame, computed once per ray (it depends on the direction only).
+[[nodiscard]] bool classify(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r);
+[[nodiscard]] bool classify(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r, const detail::Shear& sh);
+[[nodiscard]] std::optional<Hit> finish(const Triangle& s, const Ray& r, Query q);
+// finish for outputs t and point only, from V0 and the double-double normal.
+[[nodiscard]] std::optional<Hit> finish(const Vec3d& v0, const PatchNormal& pn, const Ray& r, Query q);
+}  // namespace robust
 
 namespace certified {
 [[nodiscard]] Filtered filter(const Triangle& s, const Ray& r, Query q);
 [[nodiscard]] Filtered filter(const Triangle& s, const BRay& r, Query q);  // a transformed object
-}
+// The same on a triangle given by its corners and its stored normal n (Triangle::n, for
+// the unit normal): filter(s, …) is filter_triangle(s.v0, s.v1, s.v2, s.n, …).
+[[nodiscard]] Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Vec3d& n,
+                                       const Ray& r, Query q);
+[[nodiscard]] Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Vec3d& n,
+                                       const BRay& r, Query q);
+}  // namespace certified
 
 }  // namespace raycert

@@ -42,7 +42,12 @@ const char* shape_type_name(const Shape& s) {
 
 Object make_object(std::string id, Shape shape, std::optional<Transform> transform) {
   Object o{std::move(id), std::move(shape), {}, std::move(transform)};
-  std::visit([&](const auto& sh) { o.fast = fast::prepare<double>(sh); }, o.shape);
+  std::visit(
+      [&](const auto& sh) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(sh)>, Mesh>) o.fast = fast::MeshInPlace{};
+        else o.fast = fast::prepare<double>(sh);
+      },
+      o.shape);
   return o;
 }
 

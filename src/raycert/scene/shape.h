@@ -23,10 +23,11 @@ namespace raycert {
 using Shape =
     std::variant<Plane, Triangle, Parallelogram, ParallelPlanes, ConvexPolyhedron, Box, Polygon, Mesh, Quadric, Sphere, Cylinder, Cone>;
 
-// The fast tier's data for each shape, prepared once per object.
+// The fast tier's data for each shape, prepared once per object. A mesh has none: the
+// fast tier reads its arrays in place (a copy would double a large mesh's memory).
 using FastData = std::variant<fast::PlaneT<double>, fast::PatchT<double>, fast::ParallelPlanesT<double>,
                               fast::ConvexPolyhedronT<double>, fast::BoxT<double>, fast::PolygonT<double>,
-                              fast::MeshT<double>, fast::QuadricT<double>, fast::SphereT<double>,
+                              fast::MeshInPlace, fast::QuadricT<double>, fast::SphereT<double>,
                               fast::CylinderT<double>, fast::ConeT<double>>;
 
 enum class Tier { fast, robust, certified, exact };

@@ -20,30 +20,40 @@ std::string message_of(const InputError& e) {
   return w.size() > e.field().size() + 2 ? w.substr(e.field().size() + 2) : w;
 }
 
-// Triangles and BVH from validated vertices; `fail(k, message)` throws for triangle k.
-template <class Fail>
-Mesh build(std::vector<Vec3d> vertices, std::vector<std::array<std::uint32_t, 3>> indices, Fail&& fail) {
+// The BVH and the faces from vertices and triangles that have been checked (finite
+// vertices, indices in range, no collinear triangle).
+Mesh assemble(std::vector<Vec3d> vertices, std::vector<std::array<std::uint32_t, 3>> indices) {
   Mesh m;
-  m.triangles.reserve(indices.size());
-  std::vector<Aabb> boxes;
-  boxes.reserve(indices.size());
-  for (std::size_t k = 0; k < indices.size(); ++k) {
-    for (std::uint32_t i : indices[k])
-      if (i >= vertices.size())
-        fail(k, "vertex index " + std::to_string(i) + " out of range (" + std::to_string(vertices.size()) +
-                    " vertices)");
-    const auto& ix = indices[k];
-    try {
-      m.triangles.push_back(make_triangle(vertices[ix[0]], vertices[ix[1]], vertices[ix[2]], "t"));
-    } catch (const InputError& e) {
-      fail(k, message_of(e));
-    }
-    boxes.push_back(bounds(m.triangles.back()));
-  }
-  m.bvh = build_bvh(boxes);
   m.vertices = std::move(vertices);
   m.indices = std::move(indices);
+  m.vertices.shrink_to_fit();  // a reader's push_back leaves up to twice the size
+  m.indices.shrink_to_fit();
+  {
+    std::vector<Aabb> boxes;
+    boxes.reserve(m.indices.size());
+    for (std::size_t k = 0; k < m.indices.size(); ++k) boxes.push_back(bounds(m.corner(k, 0), m.corner(k, 1), m.corner(k, 2)));
+    m.bvh = build_bvh(boxes);
+  }  // the boxes are freed before the faces are made: they are not needed at the same time
+  m.faces.resize(m.indices.size());
+  for (std::size_t k = 0; k < m.faces.size(); ++k) {
+    const std::uint32_t p = m.bvh.prims[k];
+    const Triangle t = trusted_triangle(m.corner(p, 0), m.corner(p, 1), m.corner(p, 2));
+    MeshFace& f = m.faces[k];
+    f.n = t.n;
+    f.d = t.d;
+    f.proj = std::uint8_t(t.proj_x | t.proj_y << 2 | (t.solve_v_on_x ? 16 : 0));
+  }
   return m;
+}
+
+// The checks make_triangle makes: InputError from it, without its field prefix.
+template <class Fail>
+void check_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, Fail&& fail) {
+  try {
+    (void)make_triangle(v0, v1, v2, "t");
+  } catch (const InputError& e) {
+    fail(message_of(e));
+  }
 }
 
 bool parse_double(const std::string& s, double& out) {
@@ -83,15 +93,18 @@ bool parse_long(const std::string& s, long& out) {
 
 }  // namespace
 
-Aabb bounds(const Triangle& t) {
-  Aabb b{t.v0, t.v0};
-  for (const Vec3d& p : {t.v1, t.v2})
+Aabb bounds(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2) {
+  Aabb b{v0, v0};
+  for (const Vec3d* p : {&v1, &v2})
     for (int i = 0; i < 3; ++i) {
-      b.lo[i] = std::min(b.lo[i], p[i]);
-      b.hi[i] = std::max(b.hi[i], p[i]);
+      b.lo[i] = std::min(b.lo[i], (*p)[i]);
+      b.hi[i] = std::max(b.hi[i], (*p)[i]);
     }
   return b;
 }
+Aabb bounds(const Triangle& t) { return bounds(t.v0, t.v1, t.v2); }
+
+Triangle Mesh::triangle(std::size_t k) const { return trusted_triangle(corner(k, 0), corner(k, 1), corner(k, 2)); }
 
 Mesh make_mesh(std::vector<Vec3d> vertices, std::vector<std::array<std::uint32_t, 3>> indices,
                const std::string& field) {
@@ -99,15 +112,20 @@ Mesh make_mesh(std::vector<Vec3d> vertices, std::vector<std::array<std::uint32_t
     detail::require_finite(vertices[i], field + ".vertices[" + std::to_string(i) + "]");
   if (indices.empty()) throw InputError(field + ".triangles", "no triangles");
   if (indices.size() > UINT32_MAX) throw InputError(field + ".triangles", "more than 2^32 - 1 triangles");
-  return build(std::move(vertices), std::move(indices), [&](std::size_t k, const std::string& msg) {
-    throw InputError(field + ".triangles[" + std::to_string(k) + "]", msg);
-  });
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    auto fail = [&](const std::string& msg) { throw InputError(field + ".triangles[" + std::to_string(k) + "]", msg); };
+    for (std::uint32_t i : indices[k])
+      if (i >= vertices.size())
+        fail("vertex index " + std::to_string(i) + " out of range (" + std::to_string(vertices.size()) + " vertices)");
+    const auto& ix = indices[k];
+    check_triangle(vertices[ix[0]], vertices[ix[1]], vertices[ix[2]], fail);
+  }
+  return assemble(std::move(vertices), std::move(indices));
 }
 
 Mesh parse_obj(std::istream& in, const std::string& name) {
   std::vector<Vec3d> vertices;
   std::vector<std::array<std::uint32_t, 3>> indices;
-  std::vector<long> line_of;  // the line of each triangle's face
   std::string line, tok;
   long lineno = 0;
   auto fail = [&](long at, const std::string& msg) { throw InputError(name + ":" + std::to_string(at), msg); };
@@ -126,6 +144,7 @@ Mesh parse_obj(std::istream& in, const std::string& name) {
       if (xs.size() < 3) fail(lineno, "a vertex needs 3 coordinates, got " + std::to_string(xs.size()));
       for (int c = 0; c < 3; ++c)
         if (!std::isfinite(xs[std::size_t(c)])) fail(lineno, "vertex coordinate " + std::to_string(c) + " is not finite");
+      if (vertices.size() == UINT32_MAX) fail(lineno, "more than 2^32 - 1 vertices");
       vertices.push_back({xs[0], xs[1], xs[2]});
     } else if (tok == "f") {
       std::vector<std::uint32_t> face;
@@ -150,9 +169,10 @@ Mesh parse_obj(std::istream& in, const std::string& name) {
         face.push_back(std::uint32_t(v));
       }
       if (face.size() < 3) fail(lineno, "a face needs at least 3 vertices, got " + std::to_string(face.size()));
-      for (std::size_t m = 1; m + 1 < face.size(); ++m) {  // fan
+      for (std::size_t m = 1; m + 1 < face.size(); ++m) {  // fan, each triangle checked here (its line is known)
+        check_triangle(vertices[face[0]], vertices[face[m]], vertices[face[m + 1]],
+                       [&](const std::string& msg) { fail(lineno, msg); });
         indices.push_back({face[0], face[m], face[m + 1]});
-        line_of.push_back(lineno);
       }
     } else if (freeform_surface(tok)) {
       fail(lineno, "free-form surface statement '" + tok + "' is not supported (only polygonal faces 'f')");
@@ -162,9 +182,8 @@ Mesh parse_obj(std::istream& in, const std::string& name) {
   }
   if (in.bad()) throw InputError(name, "read error");
   if (indices.empty()) throw InputError(name, "no triangles");
-  return build(std::move(vertices), std::move(indices), [&](std::size_t k, const std::string& msg) {
-    fail(line_of[k], msg);
-  });
+  if (indices.size() > UINT32_MAX) throw InputError(name, "more than 2^32 - 1 triangles");
+  return assemble(std::move(vertices), std::move(indices));
 }
 
 Mesh read_obj(const std::string& path) {

@@ -1,8 +1,17 @@
 // Triangle mesh: the union of closed triangles T_k = (V[i_k0], V[i_k1], V[i_k2]), a
 // surface (DESIGN.md: a ray through a shared edge or vertex hits). Triangle k is prim k,
 // in the order given (for OBJ files: the file order, a polygon's fan triangles in turn).
-// Each triangle is built by make_triangle from the shared vertex doubles, so a shared
+// Each triangle is checked by make_triangle from the shared vertex doubles, so a shared
 // edge is the same segment in both triangles, in every tier. The BVH is built once here.
+//
+// Storage (what a large mesh costs): the vertices and the index triples once, the BVH
+// (56-byte nodes, about one per triangle, and a 4-byte index per triangle), and per
+// triangle one 40-byte MeshFace in BVH leaf order — about 126 bytes per triangle with
+// half as many vertices as triangles (test MeshStorage.*). No Triangle (240 bytes) is kept: the robust,
+// certified and exact tests read the corners, and the little they need besides (the
+// double-double normal, for robust's t) is derived for the triangles a ray hits,
+// bit for bit as make_triangle stores it (trusted_triangle). The fast tier in double reads
+// these arrays in place (intersect/mesh.h).
 // Wavefront OBJ reader: `v x y z [w]` (extra values checked and ignored), `f` with
 // `i`, `i/j`, `i//k`, `i/j/k` and negative (relative) indices; a face of M > 3 vertices
 // becomes the fan (0, m, m+1); `#` comments. A face may only refer to vertices defined
@@ -33,11 +42,32 @@
 
 namespace raycert {
 
+// Per triangle, in BVH leaf order (Mesh::faces[k] is triangle bvh.prims[k]): the plane
+// the fast tier tests first, 40 bytes in double; the corners are indices[bvh.prims[k]].
+// T: the fast tier's copy in another scalar.
+template <class T>
+struct MeshFaceT {
+  Vec3<T> n;              // Triangle::n: e1 × e2 of the exact edges, rounded
+  T d{};                  // Triangle::d = −n·V0 (the fast tier's plane)
+  std::uint8_t proj = 0;  // Triangle::proj_x in bits 0–1, proj_y in bits 2–3, solve_v_on_x in bit 4
+  [[nodiscard]] int proj_x() const { return proj & 3; }
+  [[nodiscard]] int proj_y() const { return (proj >> 2) & 3; }
+  [[nodiscard]] bool solve_v_on_x() const { return (proj & 16) != 0; }
+};
+using MeshFace = MeshFaceT<double>;
+
 struct Mesh {
   std::vector<Vec3d> vertices;
-  std::vector<std::array<std::uint32_t, 3>> indices;
-  std::vector<Triangle> triangles;  // triangles[k] from indices[k]
-  Bvh bvh;                          // over the triangles' exact boxes
+  std::vector<std::array<std::uint32_t, 3>> indices;  // triangle k, in the order given
+  Bvh bvh;                                            // over the triangles' exact boxes
+  std::vector<MeshFace> faces;                        // faces[k]: triangle bvh.prims[k]
+
+  [[nodiscard]] std::size_t triangle_count() const { return indices.size(); }
+  // Corner j (0, 1, 2) of triangle k: V0, V1, V2 of its Triangle.
+  [[nodiscard]] const Vec3d& corner(std::size_t k, int j) const { return vertices[indices[k][std::size_t(j)]]; }
+  // Triangle k as make_triangle builds it (it derives the double-double normal: for
+  // output and tests, not for inner loops).
+  [[nodiscard]] Triangle triangle(std::size_t k) const;
 };
 
 // Throws InputError naming the field: `mesh.vertices[3]: coordinate 1 is not finite`,
@@ -48,6 +78,7 @@ struct Mesh {
 
 // The exact bounds of a triangle (min/max of its vertex doubles).
 [[nodiscard]] Aabb bounds(const Triangle& t);
+[[nodiscard]] Aabb bounds(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2);
 
 // Throws InputError `name:LINE: message` (malformed number, face with fewer than 3
 // vertices, index 0 or out of range, degenerate triangle, unknown or unsupported

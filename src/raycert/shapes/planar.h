@@ -53,4 +53,19 @@ struct Parallelogram : PlanarPatch {};
 [[nodiscard]] Parallelogram make_parallelogram(const Vec3d& origin, const Vec3d& u, const Vec3d& v,
                                                const std::string& field = "parallelogram");
 
+// The triangle make_triangle builds from corners it has accepted before (a mesh keeps
+// its triangles as corners): the same data bit for bit, without the checks, and with the
+// normal's exact signs computed only where the double-double bound leaves them open.
+[[nodiscard]] Triangle trusted_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2);
+
+// Only the double-double normal of trusted_triangle (PlanarPatch::n, n_lo, n_err): what
+// robust needs for t.
+struct PatchNormal {
+  Vec3d n, n_lo, n_err;
+};
+[[nodiscard]] PatchNormal trusted_normal(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2);
+
+// The unit normal a patch stores for its normal n (PlanarPatch::unit_normal = of n).
+[[nodiscard]] Vec3d unit_normal_of(const Vec3d& n);
+
 }  // namespace raycert

@@ -17,6 +17,7 @@
 #include "raycert/fuzz/mesh_sets.h"
 #include "raycert/intersect/mesh.h"
 #include "raycert/scene/scene_io.h"
+#include "raycert/exact/trace.h"
 #include "raycert/scene/shape.h"
 
 namespace raycert {
@@ -305,6 +306,7 @@ std::optional<std::pair<exact::ExactHit, long>> brute_exact(const std::vector<Tr
 TEST(MeshBvh, FastAndRobustAgreeWithBruteForce) {
   const Mesh m = sets::random_mesh(903, 3000);
   const auto f = fast::prepare<double>(m);
+  const fast::MeshLazy lazy;
   const std::vector<Triangle> tris = triangles_of(m);
   std::vector<fast::PatchT<double>> patches;
   for (const Triangle& t : tris) patches.push_back(fast::prepare<double>(t));
@@ -320,8 +322,8 @@ TEST(MeshBvh, FastAndRobustAgreeWithBruteForce) {
       EXPECT_TRUE(test::same_hit(bf->first, hf, q.outputs)) << test::describe(r);
       EXPECT_EQ(bf->first.normal, hf->normal);
       EXPECT_EQ(bf->second, pf);
-      // the mesh's own arrays in place (what a scene object uses): the same
-      const auto hv = fast::intersect(m, r, q, &pv);
+      // a scene object's fast data (the mesh's nodes in place): the same
+      const auto hv = fast::intersect(lazy.view(m), r, q, &pv);
       EXPECT_TRUE(test::same_hit(hf, hv, q.outputs)) << test::describe(r);
       EXPECT_EQ(pv, pf);
     }
@@ -664,49 +666,56 @@ TEST(MeshStorage, TrustedTriangleIsMakeTriangleBitForBit) {
   EXPECT_GT(checked, 19000);
 }
 
-TEST(MeshStorage, FacesHoldEachTrianglesPlaneInLeafOrder) {
+TEST(MeshStorage, FastFacesHoldEachTrianglesPatchDataInLeafOrder) {
   const Mesh m = sets::bumpy_mesh(8);
-  ASSERT_EQ(m.faces.size(), m.triangle_count());
+  const std::vector<fast::FaceT<double>> faces = fast::faces_of<double>(m);
+  ASSERT_EQ(faces.size(), m.triangle_count());
   ASSERT_EQ(m.bvh.prims.size(), m.triangle_count());
-  for (std::size_t k = 0; k < m.faces.size(); ++k) {
+  for (std::size_t k = 0; k < faces.size(); ++k) {
     const std::uint32_t p = m.bvh.prims[k];
-    const Triangle t = triangle_of(m, p);
-    const MeshFace& f = m.faces[k];
+    const fast::PatchT<double> t = fast::prepare<double>(triangle_of(m, p));
+    const fast::FaceT<double>& f = faces[k];
     ASSERT_TRUE(same_vec(f.n, t.n)) << k;
     ASSERT_TRUE(test::same_bits(f.d, t.d)) << k;
-    ASSERT_EQ(f.proj_x(), t.proj_x);
-    ASSERT_EQ(f.proj_y(), t.proj_y);
-    ASSERT_EQ(f.solve_v_on_x(), t.solve_v_on_x);
-    ASSERT_TRUE(same_vec(detail::face_corner(m, std::uint32_t(k), 2), t.v2));
+    ASSERT_EQ(f.px(), t.px);
+    ASSERT_EQ(f.py(), t.py);
+    ASSERT_EQ(f.v_on_x(), t.v_on_x);
+    for (const auto& [a, b] : {std::pair{f.v0x, t.v0[t.px]}, {f.v0y, t.v0[t.py]}, {f.e1x, t.e1[t.px]},
+                               {f.e1y, t.e1[t.py]}, {f.e2x, t.e2[t.px]}, {f.e2y, t.e2[t.py]}})
+      ASSERT_TRUE(test::same_bits(a, b)) << k;
     const Triangle u = m.triangle(p);
-    ASSERT_TRUE(same_vec(u.n_lo, t.n_lo) && same_vec(u.v1, t.v1)) << k;
+    ASSERT_TRUE(same_vec(u.n_lo, triangle_of(m, p).n_lo) && same_vec(u.v1, m.corner(p, 1))) << k;
   }
 }
 
 TEST(MeshStorage, PerTriangleBytesAndNoCopyInTheObject) {
-  // what a triangle costs: a 40-byte face, a third of the 12-byte index triples... (the
-  // layout of shapes/mesh.h); a Triangle is 240 bytes
-  static_assert(sizeof(MeshFace) == 40);
+  // what a triangle costs (shapes/mesh.h): its index triple, half a vertex, about one
+  // 56-byte node and a 4-byte index; a Triangle alone was 240 bytes, a PatchT 144
   static_assert(sizeof(BvhNode) == 56);
+  static_assert(sizeof(fast::FaceT<double>) == 88);
   const Mesh m = sets::bumpy_mesh(45);  // 97200 triangles, 48602 vertices
   const double n = double(m.triangle_count());
-  const double bytes = double(m.vertices.size() * sizeof(Vec3d) + m.indices.size() * sizeof(m.indices[0]) +
-                              m.bvh.nodes.size() * sizeof(BvhNode) + m.bvh.prims.size() * 4 +
-                              m.faces.size() * sizeof(MeshFace));
+  const double bytes = double(m.vertices.capacity() * sizeof(Vec3d) + m.indices.capacity() * sizeof(m.indices[0]) +
+                              m.bvh.nodes.capacity() * sizeof(BvhNode) + m.bvh.prims.capacity() * 4);
   RecordProperty("bytes_per_triangle", std::to_string(bytes / n));
-  EXPECT_LT(bytes / n, 130);
-  EXPECT_LT(double(m.bvh.nodes.size()), 1.2 * n);
-  // an object takes the mesh by move, and its fast data is not a second copy
+  EXPECT_LT(bytes / n, 90);
+  // an object takes the mesh by move, and its fast data is built only when the fast tier
+  // asks, reading the mesh's nodes in place
   Mesh moved = m;
   const Vec3d* vertices = moved.vertices.data();
-  const MeshFace* faces = moved.faces.data();
   const BvhNode* nodes = moved.bvh.nodes.data();
   const Object o = make_object("m", std::move(moved));
   const Mesh& held = std::get<Mesh>(o.shape);
   EXPECT_EQ(held.vertices.data(), vertices);
-  EXPECT_EQ(held.faces.data(), faces);
   EXPECT_EQ(held.bvh.nodes.data(), nodes);
-  EXPECT_TRUE(std::holds_alternative<fast::MeshInPlace>(o.fast));
+  const auto& lazy = std::get<fast::MeshLazy>(o.fast);
+  EXPECT_FALSE(lazy.built());
+  (void)intersect(o, Ray{{0, 0, 0}, {1, 0.25, 0.125}}, t_only, Tier::certified);
+  EXPECT_FALSE(lazy.built());
+  const auto h = intersect(o, Ray{{0, 0, 0}, {1, 0.25, 0.125}}, t_only, Tier::fast);
+  EXPECT_TRUE(h.has_value());
+  EXPECT_TRUE(lazy.built());
+  EXPECT_EQ(lazy.view(held).nodes.data(), nodes);
 }
 
 // The resident memory of a process (kB): now, and its peak.
@@ -749,12 +758,16 @@ TEST(MeshStorage, AnObjSceneCostsAFewTimesItsFileSize) {
   std::ifstream in(scene);
   const Scene s = read_scene(in, scene);
   const long peak = status_kb("VmHWM:");
+  // and certified on it builds nothing more
+  certified::Stats st;
+  (void)trace_first(s, Ray{{0, 0, 0}, {1, 0.25, 0.125}}, t_only, Tier::certified, &st);
+  EXPECT_LE(status_kb("VmHWM:"), peak + 64);
   const double n = double(std::get<Mesh>(s.objects[0].shape).triangle_count());
   ASSERT_EQ(n, 2.0 * lon * (lat - 1));
   const double per_triangle = double(peak - before) * 1024 / n;
   RecordProperty("peak_bytes_per_triangle", std::to_string(per_triangle));
   RecordProperty("peak_over_file_size", std::to_string(double(peak - before) / file_kb));
-  EXPECT_LT(per_triangle, 160);
+  EXPECT_LT(per_triangle, 100);
   std::filesystem::remove_all(std::filesystem::path(obj).parent_path());
 }
 

@@ -99,7 +99,7 @@ std::optional<Candidate> certified_triangle(const Mesh& m, std::uint32_t k, cons
                                             certified::Stats* st) {
   if (st) ++st->rays;
   const certified::Filtered f =
-      certified::filter_triangle(corner(m, k, 0), corner(m, k, 1), corner(m, k, 2), m.faces[k].n, r, q);
+      certified::filter_triangle(corner(m, k, 0), corner(m, k, 1), corner(m, k, 2), r, q);
   if (f.verdict == certified::Verdict::hit) return Candidate{f.hit, m.bvh.prims[k], k, std::nullopt};
   if (f.verdict == certified::Verdict::miss) return std::nullopt;
   if (st) ++st->fallbacks;

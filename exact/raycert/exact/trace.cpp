@@ -23,7 +23,7 @@ std::optional<Hit> fast_hit(const S& s, const FastData& fd, const Ray& r, Query 
   else if constexpr (std::is_same_v<S, Sphere>) return fast::intersect(std::get<fast::SphereT<double>>(fd), r, q);
   else if constexpr (std::is_same_v<S, Cylinder>) return fast::intersect(std::get<fast::CylinderT<double>>(fd), r, q);
   else if constexpr (std::is_same_v<S, Cone>) return fast::intersect(std::get<fast::ConeT<double>>(fd), r, q);
-  else if constexpr (std::is_same_v<S, Mesh>) return fast::intersect(s, r, q, prim);  // in place (fast::MeshInPlace)
+  else if constexpr (std::is_same_v<S, Mesh>) return fast::intersect(std::get<fast::MeshLazy>(fd).view(s), r, q, prim);
   else return fast::intersect(std::get<decltype(fast::prepare<double>(s))>(fd), r, q, prim);
 }
 
@@ -70,7 +70,7 @@ Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, 
     return {};
   } else if constexpr (std::is_same_v<S, Mesh>) {
     switch (tier) {
-      case Tier::fast: return fast::crossings(s, r, q);  // in place (fast::MeshInPlace)
+      case Tier::fast: return fast::crossings(std::get<fast::MeshLazy>(fd).view(s), r, q);
       case Tier::robust: return robust::crossings(s, r, q);
       case Tier::certified: return certified::crossings(s, r, q, st);
       case Tier::exact: return exact::crossings(s, r, q);

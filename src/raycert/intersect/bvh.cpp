@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cassert>
+#include <functional>
 
 namespace raycert {
 namespace {
@@ -106,39 +107,79 @@ std::uint32_t split(std::vector<std::uint32_t>& prims, const std::vector<Aabb>& 
 
 }  // namespace
 
-Bvh build_bvh(const std::vector<Aabb>& boxes) {
+namespace {
+
+// The tree without its boxes: each node's (index, count) as in BvhNode, depth first.
+struct Link {
+  std::uint32_t index = 0, count = 0;
+};
+
+void build_links(const std::vector<Aabb>& boxes, Bvh& bvh, std::vector<Link>& links) {
   assert(!boxes.empty());
-  Bvh bvh;
   bvh.prims.resize(boxes.size());
   for (std::uint32_t k = 0; k < bvh.prims.size(); ++k) bvh.prims[k] = k;
   for (const Aabb& b : boxes)
     for (int i = 0; i < 3; ++i)
       if (!(std::abs(b.lo[i]) <= slab_range && std::abs(b.hi[i]) <= slab_range)) bvh.boxes_in_slab_range = false;
-  // At most 2n − 1 nodes: reserved at once and filled in place, so that neither a
-  // vector's doubling nor a final copy of the array adds to the peak (the pages of the
-  // reserve that are never written are never resident).
-  bvh.nodes.reserve(2 * boxes.size() - 1);
+  // at most 2n − 1 nodes, filled in place (pages of the reserve never written are never resident)
+  links.reserve(2 * boxes.size() - 1);
   // depth first with an explicit stack: the first child is popped right after its parent
   std::vector<Task> todo{{0, std::uint32_t(boxes.size()), UINT32_MAX, 0}};
   while (!todo.empty()) {
     const Task t = todo.back();
     todo.pop_back();
-    const auto self = std::uint32_t(bvh.nodes.size());
-    if (t.parent != UINT32_MAX) bvh.nodes[t.parent].index = self;
-    BvhNode node;
-    node.box = empty_box();
-    for (std::uint32_t k = t.begin; k < t.end; ++k) grow(node.box, boxes[bvh.prims[k]]);
-    const std::uint32_t mid = split(bvh.prims, boxes, t, node.box);
+    const auto self = std::uint32_t(links.size());
+    if (t.parent != UINT32_MAX) links[t.parent].index = self;
+    Aabb box = empty_box();
+    for (std::uint32_t k = t.begin; k < t.end; ++k) grow(box, boxes[bvh.prims[k]]);
+    const std::uint32_t mid = split(bvh.prims, boxes, t, box);
     if (mid == t.begin) {
-      node.index = t.begin;
-      node.count = t.end - t.begin;
-      bvh.nodes.push_back(node);
+      links.push_back({t.begin, t.end - t.begin});
       continue;
     }
-    bvh.nodes.push_back(node);
+    links.push_back({0, 0});
     todo.push_back({mid, t.end, self, t.depth + 1});  // second child, patched when popped
     todo.push_back({t.begin, mid, UINT32_MAX, t.depth + 1});
   }
+}
+
+// The nodes from the links, with their exact boxes: a leaf's from its primitives', an
+// interior node's from its children's (both follow it in depth-first order, so a
+// backward pass sees them first). The same boxes as grown during the build (min and max
+// are exact and do not depend on the order).
+template <class BoxOf>
+void add_boxes(const std::vector<Link>& links, Bvh& bvh, BoxOf&& box_of) {
+  bvh.nodes.resize(links.size());
+  for (std::size_t i = links.size(); i-- > 0;) {
+    BvhNode& n = bvh.nodes[i];
+    n.index = links[i].index;
+    n.count = links[i].count;
+    n.box = empty_box();
+    if (n.count > 0) {
+      for (std::uint32_t k = n.index; k < n.index + n.count; ++k) grow(n.box, box_of(bvh.prims[k]));
+    } else {
+      grow(n.box, bvh.nodes[i + 1].box);
+      grow(n.box, bvh.nodes[n.index].box);
+    }
+  }
+}
+
+}  // namespace
+
+Bvh build_bvh(const std::vector<Aabb>& boxes) {
+  Bvh bvh;
+  std::vector<Link> links;
+  build_links(boxes, bvh, links);
+  add_boxes(links, bvh, [&](std::uint32_t p) -> const Aabb& { return boxes[p]; });
+  return bvh;
+}
+
+Bvh build_bvh(std::vector<Aabb>&& boxes, const std::function<Aabb(std::uint32_t)>& box_of) {
+  Bvh bvh;
+  std::vector<Link> links;
+  build_links(boxes, bvh, links);
+  std::vector<Aabb>().swap(boxes);  // freed before the nodes are allocated
+  add_boxes(links, bvh, box_of);
   return bvh;
 }
 

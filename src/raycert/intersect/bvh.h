@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <span>
 #include <vector>
@@ -49,10 +50,13 @@ struct Bvh {
 };
 
 // Builds over the primitives' boxes (primitive k has boxes[k]); needs at least one box.
-// `nodes` is reserved for the 2n − 1 nodes a tree may have and filled in place (a mesh of
-// 10^6 triangles has about 1.03·10^6): the unused capacity is never written, so it is
-// address space, not resident memory, and no copy of the array is ever made.
+// The tree is built first as links (8 bytes a node) and the nodes with their boxes
+// allocated after, of the exact size (a mesh of 10^6 triangles has about 1.03·10^6 nodes).
 [[nodiscard]] Bvh build_bvh(const std::vector<Aabb>& boxes);
+// The same tree, for a large mesh: `boxes` is freed once the tree is known and before
+// the nodes are allocated, and `box_of(k)` gives primitive k's box again for the leaves
+// (so the boxes and the nodes are never resident together).
+[[nodiscard]] Bvh build_bvh(std::vector<Aabb>&& boxes, const std::function<Aabb(std::uint32_t)>& box_of);
 
 // ---------------------------------------------------------------------------------
 // The conservative slab test. Per axis with p1_i ≠ 0, computed t̂ = fl(fl(b − P0_i)·fl(1/p1_i))

@@ -77,8 +77,7 @@ void enclose(const Bounded& x, double& lo, double& hi) {
 
 // certified::filter(Triangle) on face k.
 Filtered face_filter(const Mesh& m, std::uint32_t k, const BRay& r, Query q) {
-  return filter_triangle(detail::face_corner(m, k, 0), detail::face_corner(m, k, 1), detail::face_corner(m, k, 2),
-                         m.faces[k].n, r, q);
+  return filter_triangle(detail::face_corner(m, k, 0), detail::face_corner(m, k, 1), detail::face_corner(m, k, 2), r, q);
 }
 
 }  // namespace

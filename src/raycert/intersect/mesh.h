@@ -6,10 +6,11 @@
 // and exact give one event per contact, decided exactly: mesh_certified.cpp,
 // docs/guarantees.md). Traversal is near first and shrinks the interval to the best hit
 // so far.
-// fast: the plain slab test and the seed's triangle test on the faces (intersect_face:
-//   the plane from the face, the corners by index), generic in the scalar T; in double
-//   on the mesh's own arrays, no copy; no promise (a ray through a shared edge may slip
-//   between the two triangles, or between two boxes).
+// fast: the plain slab test and the seed's triangle test on its own faces (FaceT:
+//   the plane and the projected corner data, in leaf order), generic in the scalar T; a
+//   scene object builds them on first use and reads the mesh's nodes in place (MeshLazy);
+//   no promise (a ray through a shared edge may slip between the two triangles, or
+//   between two boxes).
 // robust: the conservative slab test (bvh.h) and robust::intersect(Triangle) in two
 //   halves (triangle.h: the classification on the corners, then t from the triangle's
 //   double-double normal, derived only for a triangle that passes): the
@@ -28,6 +29,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <vector>
@@ -42,35 +45,58 @@ namespace raycert {
 
 namespace fast {
 
-// What the fast walk reads: the BVH nodes, the faces in leaf order (faces[k] is triangle
-// prim[k], its corners vertices[indices[prim[k]]]). A Mesh's own arrays in double
-// (view(mesh): no copy), or a MeshT<T> prepared in another scalar.
+// The fast tier's face of a triangle, in BVH leaf order: what the seed's test reads from
+// PatchT — the plane (n, d), then V0 and the edges on the projection (px, py) — and
+// nothing else (the point is P0 + t·p1, the normal the unit n): 88 bytes in double,
+// where a PatchT is 144 and the corners by index would cost a cache miss each.
+template <class T>
+struct FaceT {
+  Vec3<T> n;               // PlanarPatch::n
+  T d{};                   // PlanarPatch::d
+  T v0x{}, v0y{};          // V0[px], V0[py]
+  T e1x{}, e1y{};          // PlanarPatch::e1[px], e1[py]
+  T e2x{}, e2y{};          // PlanarPatch::e2[px], e2[py]
+  std::uint8_t proj = 0;   // px in bits 0–1, py in bits 2–3, solve_v_on_x in bit 4
+  [[nodiscard]] int px() const { return proj & 3; }
+  [[nodiscard]] int py() const { return (proj >> 2) & 3; }
+  [[nodiscard]] bool v_on_x() const { return (proj & 16) != 0; }
+};
+
+// The faces of a mesh in leaf order (faces[k]: triangle m.bvh.prims[k]), from the
+// triangles make_triangle builds (trusted_triangle), each value converted to T.
+template <class T>
+[[nodiscard]] std::vector<FaceT<T>> faces_of(const Mesh& m) {
+  std::vector<FaceT<T>> f(m.bvh.prims.size());
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const std::uint32_t p = m.bvh.prims[k];
+    const Triangle t = trusted_triangle(m.corner(p, 0), m.corner(p, 1), m.corner(p, 2));
+    const int px = t.proj_x, py = t.proj_y;
+    f[k] = {Vec3<T>(t.n), T(t.d), T(t.v0[px]), T(t.v0[py]), T(t.e1[px]), T(t.e1[py]), T(t.e2[px]), T(t.e2[py]),
+            std::uint8_t(px | py << 2 | (t.solve_v_on_x ? 16 : 0))};
+  }
+  return f;
+}
+
+// What the fast walk reads: the nodes, the faces and the triangle of each face.
 template <class T>
 struct MeshView {
   std::span<const BvhNodeT<T>> nodes;
-  const MeshFaceT<T>* faces = nullptr;
+  const FaceT<T>* faces = nullptr;
   const std::uint32_t* prim = nullptr;
-  const std::array<std::uint32_t, 3>* indices = nullptr;
-  const Vec3<T>* vertices = nullptr;
 };
 
-// The fast tier's copy of the mesh in the scalar T (the mesh's arrays converted: boxes,
-// each face's n and d, the vertices).
+// The fast tier's mesh in the scalar T: the BVH's boxes converted, the faces, the
+// triangle of each face.
 template <class T>
 struct MeshT {
   std::vector<BvhNodeT<T>> nodes;
-  std::vector<MeshFaceT<T>> faces;
+  std::vector<FaceT<T>> faces;
   std::vector<std::uint32_t> prim;
-  std::vector<std::array<std::uint32_t, 3>> indices;
-  std::vector<Vec3<T>> vertices;
 };
 
-[[nodiscard]] inline MeshView<double> view(const Mesh& m) {
-  return {m.bvh.nodes, m.faces.data(), m.bvh.prims.data(), m.indices.data(), m.vertices.data()};
-}
 template <class T>
 [[nodiscard]] MeshView<T> view(const MeshT<T>& s) {
-  return {s.nodes, s.faces.data(), s.prim.data(), s.indices.data(), s.vertices.data()};
+  return {s.nodes, s.faces.data(), s.prim.data()};
 }
 
 template <class T>
@@ -79,33 +105,52 @@ template <class T>
   s.nodes.reserve(m.bvh.nodes.size());
   for (const BvhNode& n : m.bvh.nodes)
     s.nodes.push_back({{Vec3<T>(n.box.lo), Vec3<T>(n.box.hi)}, n.index, n.count});
-  s.faces.reserve(m.faces.size());
-  for (const MeshFace& f : m.faces) s.faces.push_back({Vec3<T>(f.n), T(f.d), f.proj});
+  s.faces = faces_of<T>(m);
   s.prim = m.bvh.prims;
-  s.indices = m.indices;
-  s.vertices.reserve(m.vertices.size());
-  for (const Vec3d& v : m.vertices) s.vertices.push_back(Vec3<T>(v));
   return s;
 }
 
-// The seed's triangle test (fast_planar.h) on face k: the plane from the face, the
-// corners only for a t in range. In double this is intersect_triangle on the triangle's
-// PatchT bit for bit (e1 = V1 − V0 rounded, as PlanarPatch stores it); in another scalar
-// the edges are taken in T from the corners converted to T.
+// A scene object's fast data for a mesh: in double the mesh's own nodes and prims, and
+// the faces, built the first time the fast tier asks (once, thread-safe), so that a run
+// of the other tiers does not hold them. A copy builds its own.
+class MeshLazy {
+ public:
+  MeshLazy() : s_(std::make_unique<State>()) {}
+  MeshLazy(const MeshLazy&) : MeshLazy() {}
+  MeshLazy& operator=(const MeshLazy&) {
+    s_ = std::make_unique<State>();
+    return *this;
+  }
+  MeshLazy(MeshLazy&&) noexcept = default;
+  MeshLazy& operator=(MeshLazy&&) noexcept = default;
+  ~MeshLazy() = default;
+  // `m`: the mesh this data belongs to (the object's shape)
+  [[nodiscard]] MeshView<double> view(const Mesh& m) const {
+    std::call_once(s_->once, [&] { s_->faces = faces_of<double>(m); });
+    return {m.bvh.nodes, s_->faces.data(), m.bvh.prims.data()};
+  }
+  [[nodiscard]] bool built() const { return !s_->faces.empty(); }
+
+ private:
+  struct State {
+    std::once_flag once;
+    std::vector<FaceT<double>> faces;
+  };
+  std::unique_ptr<State> s_;
+};
+
+// The seed's triangle test (fast_planar.h) on face k: bit for bit intersect_triangle on
+// the triangle's PatchT (the same operations on the same values).
 template <class T>
 [[nodiscard]] std::optional<HitT<T>> intersect_face(const MeshView<T>& s, std::uint32_t k, const RayT<T>& r,
                                                     Query q) {
-  const MeshFaceT<T>& f = s.faces[k];
+  const FaceT<T>& f = s.faces[k];
   const std::optional<T> t = plane_t(f.n, f.d, r);
   if (!t) return std::nullopt;
-  // the projected point and edges: the components PatchT's test reads, computed alike
-  const std::array<std::uint32_t, 3>& ix = s.indices[s.prim[k]];
-  const Vec3<T>&v0 = s.vertices[ix[0]], &v1 = s.vertices[ix[1]], &v2 = s.vertices[ix[2]];
-  const int px = f.proj_x(), py = f.proj_y();
-  const T dx = (r.origin[px] + *t * r.dir[px]) - v0[px], dy = (r.origin[py] + *t * r.dir[py]) - v0[py];
+  const int px = f.px(), py = f.py();
+  const T dx = (r.origin[px] + *t * r.dir[px]) - f.v0x, dy = (r.origin[py] + *t * r.dir[py]) - f.v0y;
   return patch_at<true>(
-      *t, dx, dy, v1[px] - v0[px], v1[py] - v0[py], v2[px] - v0[px], v2[py] - v0[py], f.solve_v_on_x(),
-      [&] { return r.origin + *t * r.dir; },
+      *t, dx, dy, f.e1x, f.e1y, f.e2x, f.e2y, f.v_on_x(), [&] { return r.origin + *t * r.dir; },
       [&] { return Vec3<T>(unit_normal_of(Vec3d(double(f.n.x), double(f.n.y), double(f.n.z)))); }, q);
 }
 
@@ -180,14 +225,6 @@ template <class T>
 [[nodiscard]] Crossings crossings(const MeshT<T>& s, const RayT<T>& r, Query q) {
   return crossings(view(s), r, q);
 }
-// In double on the mesh's own arrays (what a scene object uses: no copy).
-[[nodiscard]] inline std::optional<Hit> intersect(const Mesh& m, const Ray& r, Query q, long* prim = nullptr) {
-  return intersect(view(m), r, q, prim);
-}
-[[nodiscard]] inline Crossings crossings(const Mesh& m, const Ray& r, Query q) { return crossings(view(m), r, q); }
-
-// A scene object's fast data for a mesh: nothing, the fast tier reads the mesh in place.
-struct MeshInPlace {};
 
 }  // namespace fast
 

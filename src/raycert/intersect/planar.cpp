@@ -25,12 +25,12 @@ namespace {
 // (triangle) or the edges (parallelogram), and the stored normal for the unit normal.
 struct PatchData {
   const Vec3d& v0;
-  const Vec3d& a;  // V1 or U
-  const Vec3d& b;  // V2 or V
-  const Vec3d& n;
+  const Vec3d& a;        // V1 or U
+  const Vec3d& b;        // V2 or V
+  const Vec3d* n;        // PlanarPatch::n; null: a triangle's, derived when it is needed
 };
-PatchData data_of(const Triangle& s) { return {s.v0, s.v1, s.v2, s.n}; }
-PatchData data_of(const Parallelogram& s) { return {s.v0, s.e1, s.e2, s.n}; }
+PatchData data_of(const Triangle& s) { return {s.v0, s.v1, s.v2, &s.n}; }
+PatchData data_of(const Parallelogram& s) { return {s.v0, s.e1, s.e2, &s.n}; }
 
 template <bool IsTriangle>
 bool stage1_miss(const PatchData& s, const Ray& r) {
@@ -115,7 +115,10 @@ certified::Filtered certified_patch(const PatchData& s, const R& r, Query q) {
     for (int i = 0; i < 3 && fixed < 0; ++i)
       if (e1[i].is_exact_zero() && e2[i].is_exact_zero()) fixed = i;
   if (!round_outputs(t, r, q, h, fixed, fixed >= 0 ? s.v0[fixed] : 0.0)) return f;
-  if (q.wants(out::normal)) { h.normal = unit_normal_of(s.n); h.has |= out::normal; }
+  if (q.wants(out::normal)) {
+    h.normal = unit_normal_of(s.n ? *s.n : trusted_normal(s.v0, s.a, s.b).n);
+    h.has |= out::normal;
+  }
   if (q.wants(out::uv)) {
     if (!certified::decide_rounding(nu / det, h.u) || !certified::decide_rounding(nv / det, h.v)) return f;
     h.has |= out::uv;
@@ -281,12 +284,11 @@ Filtered filter(const Parallelogram& s, const Ray& r, Query q) { return certifie
 Filtered filter(const Plane& s, const BRay& r, Query q) { return plane_filter(s, r, q); }
 Filtered filter(const Triangle& s, const BRay& r, Query q) { return certified_patch<true>(data_of(s), r, q); }
 Filtered filter(const Parallelogram& s, const BRay& r, Query q) { return certified_patch<false>(data_of(s), r, q); }
-Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Vec3d& n, const Ray& r, Query q) {
-  return certified_patch<true>(PatchData{v0, v1, v2, n}, r, q);
+Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r, Query q) {
+  return certified_patch<true>(PatchData{v0, v1, v2, nullptr}, r, q);
 }
-Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Vec3d& n, const BRay& r,
-                         Query q) {
-  return certified_patch<true>(PatchData{v0, v1, v2, n}, r, q);
+Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const BRay& r, Query q) {
+  return certified_patch<true>(PatchData{v0, v1, v2, nullptr}, r, q);
 }
 
 }  // namespace certified

@@ -44,12 +44,10 @@ namespace robust {
 namespace certified {
 [[nodiscard]] Filtered filter(const Triangle& s, const Ray& r, Query q);
 [[nodiscard]] Filtered filter(const Triangle& s, const BRay& r, Query q);  // a transformed object
-// The same on a triangle given by its corners and its stored normal n (Triangle::n, for
-// the unit normal): filter(s, …) is filter_triangle(s.v0, s.v1, s.v2, s.n, …).
-[[nodiscard]] Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Vec3d& n,
-                                       const Ray& r, Query q);
-[[nodiscard]] Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Vec3d& n,
-                                       const BRay& r, Query q);
+// The same on a triangle given by its corners (a mesh's): the same answer, the unit
+// normal (when asked for) from the triangle's normal derived then (trusted_normal).
+[[nodiscard]] Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r, Query q);
+[[nodiscard]] Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const BRay& r, Query q);
 }  // namespace certified
 
 }  // namespace raycert

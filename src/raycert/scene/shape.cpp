@@ -44,7 +44,7 @@ Object make_object(std::string id, Shape shape, std::optional<Transform> transfo
   Object o{std::move(id), std::move(shape), {}, std::move(transform)};
   std::visit(
       [&](const auto& sh) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(sh)>, Mesh>) o.fast = fast::MeshInPlace{};
+        if constexpr (std::is_same_v<std::decay_t<decltype(sh)>, Mesh>) o.fast = fast::MeshLazy{};
         else o.fast = fast::prepare<double>(sh);
       },
       o.shape);

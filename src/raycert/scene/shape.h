@@ -23,11 +23,11 @@ namespace raycert {
 using Shape =
     std::variant<Plane, Triangle, Parallelogram, ParallelPlanes, ConvexPolyhedron, Box, Polygon, Mesh, Quadric, Sphere, Cylinder, Cone>;
 
-// The fast tier's data for each shape, prepared once per object. A mesh has none: the
-// fast tier reads its arrays in place (a copy would double a large mesh's memory).
+// The fast tier's data for each shape, prepared once per object; a mesh's is built when
+// the fast tier first uses it, and reads the mesh's BVH in place (fast::MeshLazy).
 using FastData = std::variant<fast::PlaneT<double>, fast::PatchT<double>, fast::ParallelPlanesT<double>,
                               fast::ConvexPolyhedronT<double>, fast::BoxT<double>, fast::PolygonT<double>,
-                              fast::MeshInPlace, fast::QuadricT<double>, fast::SphereT<double>,
+                              fast::MeshLazy, fast::QuadricT<double>, fast::SphereT<double>,
                               fast::CylinderT<double>, fast::ConeT<double>>;
 
 enum class Tier { fast, robust, certified, exact };

@@ -20,29 +20,19 @@ std::string message_of(const InputError& e) {
   return w.size() > e.field().size() + 2 ? w.substr(e.field().size() + 2) : w;
 }
 
-// The BVH and the faces from vertices and triangles that have been checked (finite
-// vertices, indices in range, no collinear triangle).
+// The BVH from vertices and triangles that have been checked (finite vertices, indices
+// in range, no collinear triangle).
 Mesh assemble(std::vector<Vec3d> vertices, std::vector<std::array<std::uint32_t, 3>> indices) {
   Mesh m;
   m.vertices = std::move(vertices);
   m.indices = std::move(indices);
   m.vertices.shrink_to_fit();  // a reader's push_back leaves up to twice the size
   m.indices.shrink_to_fit();
-  {
-    std::vector<Aabb> boxes;
-    boxes.reserve(m.indices.size());
-    for (std::size_t k = 0; k < m.indices.size(); ++k) boxes.push_back(bounds(m.corner(k, 0), m.corner(k, 1), m.corner(k, 2)));
-    m.bvh = build_bvh(boxes);
-  }  // the boxes are freed before the faces are made: they are not needed at the same time
-  m.faces.resize(m.indices.size());
-  for (std::size_t k = 0; k < m.faces.size(); ++k) {
-    const std::uint32_t p = m.bvh.prims[k];
-    const Triangle t = trusted_triangle(m.corner(p, 0), m.corner(p, 1), m.corner(p, 2));
-    MeshFace& f = m.faces[k];
-    f.n = t.n;
-    f.d = t.d;
-    f.proj = std::uint8_t(t.proj_x | t.proj_y << 2 | (t.solve_v_on_x ? 16 : 0));
-  }
+  std::vector<Aabb> boxes;
+  boxes.reserve(m.indices.size());
+  for (std::size_t k = 0; k < m.indices.size(); ++k) boxes.push_back(bounds(m.corner(k, 0), m.corner(k, 1), m.corner(k, 2)));
+  // the boxes are freed before the nodes are allocated: they are never resident together
+  m.bvh = build_bvh(std::move(boxes), [&](std::uint32_t k) { return bounds(m.corner(k, 0), m.corner(k, 1), m.corner(k, 2)); });
   return m;
 }
 

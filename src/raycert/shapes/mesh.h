@@ -4,14 +4,14 @@
 // Each triangle is checked by make_triangle from the shared vertex doubles, so a shared
 // edge is the same segment in both triangles, in every tier. The BVH is built once here.
 //
-// Storage (what a large mesh costs): the vertices and the index triples once, the BVH
-// (56-byte nodes, about one per triangle, and a 4-byte index per triangle), and per
-// triangle one 40-byte MeshFace in BVH leaf order — about 126 bytes per triangle with
-// half as many vertices as triangles (test MeshStorage.*). No Triangle (240 bytes) is kept: the robust,
-// certified and exact tests read the corners, and the little they need besides (the
-// double-double normal, for robust's t) is derived for the triangles a ray hits,
-// bit for bit as make_triangle stores it (trusted_triangle). The fast tier in double reads
-// these arrays in place (intersect/mesh.h).
+// Storage (what a large mesh costs): the vertices and the index triples once, and the BVH
+// (56-byte nodes, about one per triangle, and a 4-byte index per triangle) — about 86
+// bytes per triangle with half as many vertices as triangles, and no more at the peak of
+// building it (test MeshStorage.*). No Triangle (240 bytes) is kept: the robust, certified
+// and exact tests read the corners, and the little they need besides (the double-double
+// normal, for robust's t) is derived for the triangles a ray hits, bit for bit as
+// make_triangle stores it (trusted_triangle). The fast tier keeps its own 88-byte faces,
+// built when it is first used (intersect/mesh.h).
 // Wavefront OBJ reader: `v x y z [w]` (extra values checked and ignored), `f` with
 // `i`, `i/j`, `i//k`, `i/j/k` and negative (relative) indices; a face of M > 3 vertices
 // becomes the fan (0, m, m+1); `#` comments. A face may only refer to vertices defined
@@ -42,25 +42,10 @@
 
 namespace raycert {
 
-// Per triangle, in BVH leaf order (Mesh::faces[k] is triangle bvh.prims[k]): the plane
-// the fast tier tests first, 40 bytes in double; the corners are indices[bvh.prims[k]].
-// T: the fast tier's copy in another scalar.
-template <class T>
-struct MeshFaceT {
-  Vec3<T> n;              // Triangle::n: e1 × e2 of the exact edges, rounded
-  T d{};                  // Triangle::d = −n·V0 (the fast tier's plane)
-  std::uint8_t proj = 0;  // Triangle::proj_x in bits 0–1, proj_y in bits 2–3, solve_v_on_x in bit 4
-  [[nodiscard]] int proj_x() const { return proj & 3; }
-  [[nodiscard]] int proj_y() const { return (proj >> 2) & 3; }
-  [[nodiscard]] bool solve_v_on_x() const { return (proj & 16) != 0; }
-};
-using MeshFace = MeshFaceT<double>;
-
 struct Mesh {
   std::vector<Vec3d> vertices;
   std::vector<std::array<std::uint32_t, 3>> indices;  // triangle k, in the order given
   Bvh bvh;                                            // over the triangles' exact boxes
-  std::vector<MeshFace> faces;                        // faces[k]: triangle bvh.prims[k]
 
   [[nodiscard]] std::size_t triangle_count() const { return indices.size(); }
   // Corner j (0, 1, 2) of triangle k: V0, V1, V2 of its Triangle.

@@ -21,6 +21,9 @@
 namespace raycert {
 namespace {
 
+// Triangle k of a mesh, built and checked independently by make_triangle from its corners.
+Triangle triangle_of(const Mesh& m, std::size_t k) { return make_triangle(m.corner(k, 0), m.corner(k, 1), m.corner(k, 2)); }
+
 using test::same_bits;
 
 struct Affine {
@@ -229,10 +232,11 @@ void expect_same_events(const Crossings& a, const Crossings& b, const Ray& r) {
 void expect_culling_is_conservative(const Mesh& m, const exact::ExactRay& er) {
   const Query t_only{Mode::first, out::t};
   std::optional<mpq_class> best;
-  long best_prim = -1, hits = 0;
-  for (std::size_t k = 0; k < m.triangles.size(); ++k)
-    if (auto e = exact::intersect_exact(m.triangles[k], er, t_only)) {
-      ++hits;
+  long best_prim = -1;
+  std::vector<mpq_class> hit_ts;  // the exact t of every triangle hit
+  for (std::size_t k = 0; k < m.triangle_count(); ++k)
+    if (auto e = exact::intersect_exact(triangle_of(m, k), er, t_only)) {
+      hit_ts.push_back(e->t);
       if (!best || e->t < *best) {
         best = e->t;
         best_prim = long(k);
@@ -247,9 +251,11 @@ void expect_culling_is_conservative(const Mesh& m, const exact::ExactRay& er) {
   }
   std::vector<mpq_class> ts;
   const Crossings x = exact::crossings(m, er, Query{Mode::all, out::t}, &ts);
-  EXPECT_EQ(long(x.events.size()), hits);
+  // one event per distinct exact t (triangles sharing an edge or vertex hit there give one)
+  std::sort(hit_ts.begin(), hit_ts.end());
+  hit_ts.erase(std::unique(hit_ts.begin(), hit_ts.end()), hit_ts.end());
   ASSERT_EQ(ts.size(), x.events.size());
-  EXPECT_TRUE(std::is_sorted(ts.begin(), ts.end()));
+  EXPECT_EQ(ts, hit_ts);
 }
 
 TEST(Transform, ExactMeshMatchesItsWorldSpaceTwin) {
@@ -426,8 +432,8 @@ TEST(Transform, TransformedMeshTiedRoundedTsGoToTheExactFirst) {
     const Mesh mesh = make_mesh(v, {{0, 1, 2}, {3, 4, 5}});
     // both triangles are decided hits with the same rounded t: the filter must not choose
     const certified::BRay br = to_object_bounded(T, r);
-    for (const Triangle& tri : mesh.triangles)
-      ASSERT_EQ(certified::filter(tri, br, Query{Mode::first, out::t}).verdict, certified::Verdict::hit);
+    for (std::size_t k = 0; k < mesh.triangle_count(); ++k)
+      ASSERT_EQ(certified::filter(triangle_of(mesh, k), br, Query{Mode::first, out::t}).verdict, certified::Verdict::hit);
     EXPECT_EQ(certified::filter(mesh, br, Query{Mode::first, out::t}).verdict, certified::Verdict::undecided);
     EXPECT_EQ(certified::filter(mesh, br, Query{Mode::any, 0}).verdict, certified::Verdict::hit);
     const Object o = make_object("m", mesh, T);

@@ -39,6 +39,11 @@ struct ExactRay {
   std::array<mpq_class, 3> origin, dir;
   mpq_class tmin;
   std::optional<mpq_class> tmax;
+  // The world's axes e_1, e_2, e_3 in this ray's space (A⁻¹e_i for a ray mapped by M⁻¹),
+  // so that a symbolic perturbation of the origin along the world axes (a mesh's shared
+  // edges in mode all) is the same on a transformed object and on its world-space twin.
+  // Empty: this space's own axes (a world ray).
+  std::optional<std::array<std::array<mpq_class, 3>, 3>> world_axes;
 };
 [[nodiscard]] ExactRay exact_ray(const Ray& r);
 
@@ -100,8 +105,11 @@ struct ExactInverse {
 
 // Triangle mesh: intersect_exact(Triangle) per triangle through the BVH with the
 // conservative slab test; the least exact t, ties to the lower prim; `prim` receives the
-// triangle. Mode all: one event per triangle hit (`cross`, or `touch` for a ray lying in
-// it), sorted by exact t then prim. (exact/raycert/exact/mesh_certified.cpp, no CGAL.)
+// triangle. Mode all: one event per distinct exact t at which the ray meets the mesh,
+// sorted by t, carrying the lowest prim's hit: `cross` when a symbolically perturbed
+// copy of the ray crosses an odd number of the triangles there, else `touch` (a ray
+// through an edge or vertex shared by triangles crosses once or grazes; derivation in
+// exact/raycert/exact/mesh_certified.cpp and docs/guarantees.md). (No CGAL.)
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim = nullptr);
 [[nodiscard]] Crossings crossings(const Mesh& s, const Ray& r, Query q);
 // The same on a rational ray (a transformed mesh): the BVH culled by the interval slab
@@ -113,6 +121,13 @@ struct ExactInverse {
 [[nodiscard]] Crossings crossings(const Mesh& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts = nullptr);
 // A triangle's exact (not unit) normal (V1 − V0) × (V2 − V0), the one normal_exact holds.
 [[nodiscard]] std::array<mpq_class, 3> exact_normal(const Triangle& t);
+[[nodiscard]] std::array<mpq_class, 3> exact_normal(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2);
+// intersect_exact(Triangle) on a triangle given by its corners (it reads nothing else):
+// a mesh keeps its triangles so.
+[[nodiscard]] std::optional<ExactHit> intersect_exact_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2,
+                                                               const Ray& r, Query q);
+[[nodiscard]] std::optional<ExactHit> intersect_exact_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2,
+                                                               const ExactRay& r, Query q);
 
 // Throws InputError naming `field` when the half-spaces have no common point (an exact
 // linear program, CGAL's QP solver on rationals).

@@ -127,7 +127,10 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
 
 // The exact normal of face/plane `prim` of a polyhedral shape, or of triangle `prim` of a mesh.
 std::array<mpq_class, 3> face_normal(const Shape& sh, long prim) {
-  if (const auto* m = std::get_if<Mesh>(&sh)) return exact::exact_normal(m->triangles[std::size_t(prim)]);
+  if (const auto* m = std::get_if<Mesh>(&sh)) {
+    const auto k = std::size_t(prim);
+    return exact::exact_normal(m->corner(k, 0), m->corner(k, 1), m->corner(k, 2));
+  }
   Vec3d n{0, 0, 1};
   if (const auto* p = std::get_if<ParallelPlanes>(&sh)) n = p->normal;
   else if (const auto* c = std::get_if<ConvexPolyhedron>(&sh)) n = c->planes[std::size_t(prim)].n;

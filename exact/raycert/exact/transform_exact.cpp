@@ -48,6 +48,11 @@ ExactRay to_object(const ExactInverse& t, const Ray& world) {
   }
   r.tmin = world.tmin;
   if (!std::isinf(world.tmax)) r.tmax = mpq_class(world.tmax);
+  // world axis e_j in object space: column j of A⁻¹
+  std::array<std::array<mpq_class, 3>, 3> axes;
+  for (std::size_t j = 0; j < 3; ++j)
+    for (std::size_t i = 0; i < 3; ++i) axes[j][i] = t.inv[4 * i + j];
+  r.world_axes = std::move(axes);
   return r;
 }
 

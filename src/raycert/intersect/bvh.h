@@ -16,7 +16,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "raycert/core/fp_constants.h"
@@ -25,17 +27,22 @@
 
 namespace raycert {
 
-struct Aabb {
-  Vec3d lo, hi;
+template <class T>
+struct AabbT {
+  Vec3<T> lo, hi;
 };
+using Aabb = AabbT<double>;
 
 inline constexpr std::uint32_t bvh_leaf_size = 4;
 
-struct BvhNode {
-  Aabb box;
+// 56 bytes in double. T: the fast tier's copy in another scalar (intersect/mesh.h).
+template <class T>
+struct BvhNodeT {
+  AabbT<T> box;
   std::uint32_t index = 0;  // leaf: first entry in Bvh::prims; interior: the second child
   std::uint32_t count = 0;  // leaf: number of primitives (1 … bvh_leaf_size); interior: 0
 };
+using BvhNode = BvhNodeT<double>;
 
 struct Bvh {
   std::vector<BvhNode> nodes;         // nodes[0] is the root
@@ -44,7 +51,13 @@ struct Bvh {
 };
 
 // Builds over the primitives' boxes (primitive k has boxes[k]); needs at least one box.
+// The tree is built first as links (8 bytes a node) and the nodes with their boxes
+// allocated after, of the exact size (a mesh of 10^6 triangles has about 1.03·10^6 nodes).
 [[nodiscard]] Bvh build_bvh(const std::vector<Aabb>& boxes);
+// The same tree, for a large mesh: `boxes` is freed once the tree is known and before
+// the nodes are allocated, and `box_of(k)` gives primitive k's box again for the leaves
+// (so the boxes and the nodes are never resident together).
+[[nodiscard]] Bvh build_bvh(std::vector<Aabb>&& boxes, const std::function<Aabb(std::uint32_t)>& box_of);
 
 // ---------------------------------------------------------------------------------
 // The conservative slab test. Per axis with p1_i ≠ 0, computed t̂ = fl(fl(b − P0_i)·fl(1/p1_i))
@@ -242,7 +255,7 @@ template <class T>
 // its entry); `live(tnear)` whether a deferred node is still worth visiting (the caller
 // shrinks its tmax as hits come in); `leaf(node)` visits a leaf and returns true to stop.
 template <class Node, class Scalar, class Test, class Live, class Leaf>
-void traverse_near_first(const std::vector<Node>& nodes, Test&& test, Live&& live, Leaf&& leaf) {
+void traverse_near_first(std::span<const Node> nodes, Test&& test, Live&& live, Leaf&& leaf) {
   struct Entry {
     std::uint32_t node;
     Scalar tnear;

@@ -1,12 +1,19 @@
 // Triangle mesh (src/raycert/shapes/mesh.h) through its BVH, in the fast and robust tiers.
 // first: the hit of least t, ties to the lower prim (the triangle index); any: the first
-// triangle found that is hit; all (crossings): one `cross` event per triangle hit, sorted
-// by t then prim (a surface: no inside). Traversal is near first and shrinks the
-// interval to the best hit so far.
-// fast: the plain slab test and fast::intersect_triangle on prepared patches, generic in
-//   the scalar T; no promise (a ray through a shared edge may slip between the two
-//   triangles, or between two boxes).
-// robust: the conservative slab test (bvh.h) and robust::intersect(Triangle): the
+// triangle found that is hit; all (crossings): in fast and robust one `cross` event per
+// triangle hit, sorted by t then prim (a surface: no inside) — so a ray through a shared
+// edge or vertex may give several crossings where it crosses once or grazes (certified
+// and exact give one event per contact, decided exactly: mesh_certified.cpp,
+// docs/guarantees.md). Traversal is near first and shrinks the interval to the best hit
+// so far.
+// fast: the plain slab test and the seed's triangle test on its own faces (FaceT:
+//   the plane and the projected corner data, in leaf order), generic in the scalar T; a
+//   scene object builds them on first use and reads the mesh's nodes in place (MeshLazy);
+//   no promise (a ray through a shared edge may slip between the two triangles, or
+//   between two boxes).
+// robust: the conservative slab test (bvh.h) and robust::intersect(Triangle) in two
+//   halves (triangle.h: the classification on the corners, then t from the triangle's
+//   double-double normal, derived only for a triangle that passes): the
 //   watertight test decides every shared edge and vertex with the same exact signs from
 //   both sides, and no box that holds a hit is culled, so a ray through a closed mesh never
 //   escapes — except a ray lying in the plane of a triangle it meets: robust takes that
@@ -20,8 +27,12 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "raycert/core/query.h"
@@ -34,48 +45,133 @@ namespace raycert {
 
 namespace fast {
 
+// The fast tier's face of a triangle, in BVH leaf order: what the seed's test reads from
+// PatchT — the plane (n, d), then V0 and the edges on the projection (px, py) — and
+// nothing else (the point is P0 + t·p1, the normal the unit n): 88 bytes in double,
+// where a PatchT is 144 and the corners by index would cost a cache miss each.
 template <class T>
-struct MeshNodeT {
-  Vec3<T> lo, hi;
-  std::uint32_t index = 0, count = 0;  // as BvhNode
+struct FaceT {
+  Vec3<T> n;               // PlanarPatch::n
+  T d{};                   // PlanarPatch::d
+  T v0x{}, v0y{};          // V0[px], V0[py]
+  T e1x{}, e1y{};          // PlanarPatch::e1[px], e1[py]
+  T e2x{}, e2y{};          // PlanarPatch::e2[px], e2[py]
+  std::uint8_t proj = 0;   // px in bits 0–1, py in bits 2–3, solve_v_on_x in bit 4
+  [[nodiscard]] int px() const { return proj & 3; }
+  [[nodiscard]] int py() const { return (proj >> 2) & 3; }
+  [[nodiscard]] bool v_on_x() const { return (proj & 16) != 0; }
 };
 
-// The fast tier's copy of the mesh: boxes in T and the triangles' patches in BVH leaf
-// order (patches[k] is triangle prim[k]), so a leaf's triangles are contiguous.
+// The faces of a mesh in leaf order (faces[k]: triangle m.bvh.prims[k]), from the
+// triangles make_triangle builds (trusted_triangle), each value converted to T.
+template <class T>
+[[nodiscard]] std::vector<FaceT<T>> faces_of(const Mesh& m) {
+  std::vector<FaceT<T>> f(m.bvh.prims.size());
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const std::uint32_t p = m.bvh.prims[k];
+    const Triangle t = trusted_triangle(m.corner(p, 0), m.corner(p, 1), m.corner(p, 2));
+    const int px = t.proj_x, py = t.proj_y;
+    f[k] = {Vec3<T>(t.n), T(t.d), T(t.v0[px]), T(t.v0[py]), T(t.e1[px]), T(t.e1[py]), T(t.e2[px]), T(t.e2[py]),
+            std::uint8_t(px | py << 2 | (t.solve_v_on_x ? 16 : 0))};
+  }
+  return f;
+}
+
+// What the fast walk reads: the nodes, the faces and the triangle of each face.
+template <class T>
+struct MeshView {
+  std::span<const BvhNodeT<T>> nodes;
+  const FaceT<T>* faces = nullptr;
+  const std::uint32_t* prim = nullptr;
+};
+
+// The fast tier's mesh in the scalar T: the BVH's boxes converted, the faces, the
+// triangle of each face.
 template <class T>
 struct MeshT {
-  std::vector<MeshNodeT<T>> nodes;
-  std::vector<PatchT<T>> patches;
+  std::vector<BvhNodeT<T>> nodes;
+  std::vector<FaceT<T>> faces;
   std::vector<std::uint32_t> prim;
 };
+
+template <class T>
+[[nodiscard]] MeshView<T> view(const MeshT<T>& s) {
+  return {s.nodes, s.faces.data(), s.prim.data()};
+}
 
 template <class T>
 [[nodiscard]] MeshT<T> prepare(const Mesh& m) {
   MeshT<T> s;
   s.nodes.reserve(m.bvh.nodes.size());
-  for (const BvhNode& n : m.bvh.nodes) s.nodes.push_back({Vec3<T>(n.box.lo), Vec3<T>(n.box.hi), n.index, n.count});
+  for (const BvhNode& n : m.bvh.nodes)
+    s.nodes.push_back({{Vec3<T>(n.box.lo), Vec3<T>(n.box.hi)}, n.index, n.count});
+  s.faces = faces_of<T>(m);
   s.prim = m.bvh.prims;
-  s.patches.reserve(s.prim.size());
-  for (std::uint32_t p : s.prim) s.patches.push_back(prepare<T>(m.triangles[p]));
   return s;
 }
 
+// A scene object's fast data for a mesh: in double the mesh's own nodes and prims, and
+// the faces, built the first time the fast tier asks (once, thread-safe), so that a run
+// of the other tiers does not hold them. A copy builds its own.
+class MeshLazy {
+ public:
+  MeshLazy() : s_(std::make_unique<State>()) {}
+  MeshLazy(const MeshLazy&) : MeshLazy() {}
+  MeshLazy& operator=(const MeshLazy&) {
+    s_ = std::make_unique<State>();
+    return *this;
+  }
+  MeshLazy(MeshLazy&&) noexcept = default;
+  MeshLazy& operator=(MeshLazy&&) noexcept = default;
+  ~MeshLazy() = default;
+  // `m`: the mesh this data belongs to (the object's shape)
+  [[nodiscard]] MeshView<double> view(const Mesh& m) const {
+    std::call_once(s_->once, [&] { s_->faces = faces_of<double>(m); });
+    return {m.bvh.nodes, s_->faces.data(), m.bvh.prims.data()};
+  }
+  [[nodiscard]] bool built() const { return !s_->faces.empty(); }
+
+ private:
+  struct State {
+    std::once_flag once;
+    std::vector<FaceT<double>> faces;
+  };
+  std::unique_ptr<State> s_;
+};
+
+// The seed's triangle test (fast_planar.h) on face k: bit for bit intersect_triangle on
+// the triangle's PatchT (the same operations on the same values).
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect_face(const MeshView<T>& s, std::uint32_t k, const RayT<T>& r,
+                                                    Query q) {
+  const FaceT<T>& f = s.faces[k];
+  const std::optional<T> t = plane_t(f.n, f.d, r);
+  if (!t) return std::nullopt;
+  const int px = f.px(), py = f.py();
+  const T dx = (r.origin[px] + *t * r.dir[px]) - f.v0x, dy = (r.origin[py] + *t * r.dir[py]) - f.v0y;
+  return patch_at<true>(
+      *t, dx, dy, f.e1x, f.e1y, f.e2x, f.e2y, f.v_on_x(), [&] { return r.origin + *t * r.dir; },
+      [&] { return Vec3<T>(unit_normal_of(Vec3d(double(f.n.x), double(f.n.y), double(f.n.z)))); }, q);
+}
+
 // Visits every triangle whose box the plain slab test passes, near first;
-// `on_hit(k, h, stop)` receives patch k's hit, returns the new tmax and sets `stop` to
+// `on_hit(k, h, stop)` receives face k's hit, returns the new tmax and sets `stop` to
 // end the walk.
 template <class T, class OnHit>
-void walk(const MeshT<T>& s, const RayT<T>& r, Query q, OnHit&& on_hit) {
+void walk(const MeshView<T>& s, const RayT<T>& r, Query q, OnHit&& on_hit) {
   Vec3<T> inv;
   for (int i = 0; i < 3; ++i) inv[i] = T(1) / r.dir[i];
   RayT<T> cur = r;
   bool stop = false;
-  traverse_near_first<MeshNodeT<T>, T>(
+  traverse_near_first<BvhNodeT<T>, T>(
       s.nodes,
-      [&](const MeshNodeT<T>& n, T& tn) { return slab_plain(n.lo, n.hi, r.origin, inv, r.tmin, cur.tmax, tn); },
+      [&](const BvhNodeT<T>& n, T& tn) {
+        return slab_plain(n.box.lo, n.box.hi, r.origin, inv, r.tmin, cur.tmax, tn);
+      },
       [&](const T& tn) { return !(cur.tmax < tn); },
-      [&](const MeshNodeT<T>& n) {
+      [&](const BvhNodeT<T>& n) {
         for (std::uint32_t k = n.index; k < n.index + n.count; ++k)
-          if (auto h = intersect_triangle(s.patches[k], cur, q)) {
+          if (auto h = intersect_face(s, k, cur, q)) {
             cur.tmax = on_hit(k, *h, stop);
             if (stop) return true;
           }
@@ -84,7 +180,8 @@ void walk(const MeshT<T>& s, const RayT<T>& r, Query q, OnHit&& on_hit) {
 }
 
 template <class T>
-[[nodiscard]] std::optional<HitT<T>> intersect(const MeshT<T>& s, const RayT<T>& r, Query q, long* prim = nullptr) {
+[[nodiscard]] std::optional<HitT<T>> intersect(const MeshView<T>& s, const RayT<T>& r, Query q,
+                                               long* prim = nullptr) {
   std::optional<HitT<T>> best;
   std::uint32_t best_prim = 0;
   walk(s, r, q, [&](std::uint32_t k, const HitT<T>& h, bool& stop) {
@@ -100,7 +197,7 @@ template <class T>
 }
 
 template <class T>
-[[nodiscard]] Crossings crossings(const MeshT<T>& s, const RayT<T>& r, Query q) {
+[[nodiscard]] Crossings crossings(const MeshView<T>& s, const RayT<T>& r, Query q) {
   Crossings x;
   walk(s, r, q, [&](std::uint32_t k, const HitT<T>& h, bool&) {
     Event e;
@@ -118,6 +215,15 @@ template <class T>
     return a.hit.t < b.hit.t || (!(b.hit.t < a.hit.t) && a.prim < b.prim);
   });
   return x;
+}
+
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect(const MeshT<T>& s, const RayT<T>& r, Query q, long* prim = nullptr) {
+  return intersect(view(s), r, q, prim);
+}
+template <class T>
+[[nodiscard]] Crossings crossings(const MeshT<T>& s, const RayT<T>& r, Query q) {
+  return crossings(view(s), r, q);
 }
 
 }  // namespace fast
@@ -142,8 +248,9 @@ namespace certified {
 
 namespace detail {
 // Near-first walk of the mesh's BVH with the conservative slab test (the robust,
-// certified and exact tiers). `on_triangle(k)` is called for each triangle k of a passed
-// leaf and returns false to stop; the caller may lower `tmax` between calls.
+// certified and exact tiers). `on_triangle(k)` is called for each face k (leaf order:
+// mesh.faces[k], triangle mesh.bvh.prims[k]) of a passed leaf and returns false to stop;
+// the caller may lower `tmax` between calls.
 template <class OnTriangle>
 void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriangle&& on_triangle) {
   const SlabRay sr = slab_ray(r, m.bvh.boxes_in_slab_range);
@@ -152,7 +259,7 @@ void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriang
       [&](double tn) { return tn <= tmax; },
       [&](const BvhNode& n) {
         for (std::uint32_t k = n.index; k < n.index + n.count; ++k)
-          if (!on_triangle(m.bvh.prims[k])) return true;
+          if (!on_triangle(k)) return true;
         return false;
       });
 }
@@ -168,9 +275,14 @@ void walk_interval(const Mesh& m, const IntervalSlabRay& sr, double tmin, const 
       [&](double tn) { return tn <= tmax; },
       [&](const BvhNode& n) {
         for (std::uint32_t k = n.index; k < n.index + n.count; ++k)
-          if (!on_triangle(m.bvh.prims[k])) return true;
+          if (!on_triangle(k)) return true;
         return false;
       });
+}
+
+// Corner j of face k.
+[[nodiscard]] inline const Vec3d& face_corner(const Mesh& m, std::uint32_t k, int j) {
+  return m.corner(m.bvh.prims[k], j);
 }
 }  // namespace detail
 

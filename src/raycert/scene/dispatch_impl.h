@@ -18,9 +18,17 @@ const auto& fast_data(const FastData& fd) {
   return std::get<shape_index<S>>(fd);
 }
 
+// What the fast tier intersects: the prepared data, or the view that data built on first
+// use gives of the shape (a mesh: fast::MeshLazy::view).
+template <class S, class F>
+decltype(auto) fast_view(const S& s, const F& f) {
+  if constexpr (requires { f.view(s); }) return f.view(s);
+  else return (f);
+}
+
 template <class S>
-std::optional<Hit> fast_hit(const FastData& fd, const Ray& r, Query q, long* prim) {
-  const auto& f = fast_data<S>(fd);
+std::optional<Hit> fast_hit(const S& s, const FastData& fd, const Ray& r, Query q, long* prim) {
+  decltype(auto) f = fast_view(s, fast_data<S>(fd));
   // a triangle and a parallelogram share their prepared data (PatchT) and differ in the test
   if constexpr (std::is_same_v<S, Triangle>) return fast::intersect_triangle(f, r, q);
   else if constexpr (std::is_same_v<S, Parallelogram>) return fast::intersect_parallelogram(f, r, q);
@@ -49,7 +57,7 @@ std::optional<Hit> robust_hit(const S& s, const Ray& r, Query q, long* prim) {
 // plane's crossing in order; a polyhedron's clip interval as enter/leave.
 template <class S>
 Crossings fast_crossings(const S& s, const FastData& fd, const Ray& r, Query q) {
-  const auto& f = fast_data<S>(fd);
+  decltype(auto) f = fast_view(s, fast_data<S>(fd));
   if constexpr (requires { fast::crossings(f, r, q); }) {
     return fast::crossings(f, r, q);
   } else if constexpr (std::is_same_v<S, ParallelPlanes>) {

@@ -31,7 +31,10 @@ Object make_object(std::string id, Shape shape, std::optional<Transform> transfo
   std::visit(
       [&](const auto& sh) {
         using S = std::decay_t<decltype(sh)>;
-        o.fast.template emplace<shape_index<S>>(fast::prepare<double>(sh));
+        if constexpr (std::is_same_v<typename FastDataFor<S>::type, decltype(fast::prepare<double>(sh))>)
+          o.fast.template emplace<shape_index<S>>(fast::prepare<double>(sh));
+        else
+          o.fast.template emplace<shape_index<S>>();  // built on first use
       },
       o.shape);
   return o;

@@ -24,12 +24,22 @@ namespace raycert {
 // Shape (the variant of every shape in the registry's list) comes from registry.h.
 
 // The fast tier's data for each shape, prepared once per object: alternative k is the
-// fast::prepare<double> of the registry's shape k (read it with std::get<shape_index<S>>).
+// fast data of the registry's shape k (read it with std::get<shape_index<S>>) — its
+// fast::prepare<double>, except a mesh's, which is built when the fast tier first uses it
+// and reads the mesh's BVH in place (fast::MeshLazy).
+template <class S>
+struct FastDataFor {
+  using type = decltype(fast::prepare<double>(std::declval<const S&>()));
+};
+template <>
+struct FastDataFor<Mesh> {
+  using type = fast::MeshLazy;
+};
 template <class L>
 struct FastDataOf;
 template <class... S>
 struct FastDataOf<TypeList<S...>> {
-  using type = std::variant<decltype(fast::prepare<double>(std::declval<const S&>()))...>;
+  using type = std::variant<typename FastDataFor<S>::type...>;
 };
 using FastData = FastDataOf<Shapes>::type;
 

@@ -22,7 +22,7 @@ inline void require_floating(Tier tier) {
 
 template <class S>
 std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier, long* prim) {
-  if (tier == Tier::fast) return dispatch::fast_hit<S>(fd, r, q, prim);
+  if (tier == Tier::fast) return dispatch::fast_hit(s, fd, r, q, prim);
   return dispatch::robust_hit(s, r, q, prim);
 }
 

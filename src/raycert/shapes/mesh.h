@@ -1,12 +1,33 @@
 // Triangle mesh: the union of closed triangles T_k = (V[i_k0], V[i_k1], V[i_k2]), a
 // surface (DESIGN.md: a ray through a shared edge or vertex hits). Triangle k is prim k,
 // in the order given (for OBJ files: the file order, a polygon's fan triangles in turn).
-// Each triangle is built by make_triangle from the shared vertex doubles, so a shared
+// Each triangle is checked by make_triangle from the shared vertex doubles, so a shared
 // edge is the same segment in both triangles, in every tier. The BVH is built once here.
+//
+// Storage (what a large mesh costs): the vertices and the index triples once, and the BVH
+// (56-byte nodes, about one per triangle, and a 4-byte index per triangle) — about 86
+// bytes per triangle with half as many vertices as triangles, and no more at the peak of
+// building it (test MeshStorage.*). No Triangle (240 bytes) is kept: the robust, certified
+// and exact tests read the corners, and the little they need besides (the double-double
+// normal, for robust's t) is derived for the triangles a ray hits, bit for bit as
+// make_triangle stores it (trusted_triangle). The fast tier keeps its own 88-byte faces,
+// built when it is first used (intersect/mesh.h).
 // Wavefront OBJ reader: `v x y z [w]` (extra values checked and ignored), `f` with
 // `i`, `i/j`, `i//k`, `i/j/k` and negative (relative) indices; a face of M > 3 vertices
-// becomes the fan (0, m, m+1); `#` comments; every other statement (vn vt o g s usemtl
-// mtllib l …) is ignored. A face may only refer to vertices defined before it.
+// becomes the fan (0, m, m+1); `#` comments. A face may only refer to vertices defined
+// before it. The other statements of the Wavefront OBJ specification (version 3.0,
+// Appendix B1) that carry no polygonal surface are ignored:
+//   vertex data    vt vn vp cstype deg bmat step
+//   elements       p l curv curv2 (points and curves: no area to hit)
+//   free-form body parm trim hole scrv sp end
+//   connectivity   con
+//   grouping       g s mg o
+//   render         bevel c_interp d_interp lod maplib usemap usemtl mtllib shadow_obj
+//                  trace_obj ctech stech
+// A free-form surface (`surf`, and the superseded patches `bsp bzp cdc cdp`) is an error
+// (its surface would be lost), and so is any other keyword: a typo such as `F 1 2 3`
+// must not drop a triangle silently (`name:LINE: unknown statement 'F'`). Keywords are
+// case-sensitive, as in the specification.
 #pragma once
 
 #include <array>
@@ -23,9 +44,15 @@ namespace raycert {
 
 struct Mesh {
   std::vector<Vec3d> vertices;
-  std::vector<std::array<std::uint32_t, 3>> indices;
-  std::vector<Triangle> triangles;  // triangles[k] from indices[k]
-  Bvh bvh;                          // over the triangles' exact boxes
+  std::vector<std::array<std::uint32_t, 3>> indices;  // triangle k, in the order given
+  Bvh bvh;                                            // over the triangles' exact boxes
+
+  [[nodiscard]] std::size_t triangle_count() const { return indices.size(); }
+  // Corner j (0, 1, 2) of triangle k: V0, V1, V2 of its Triangle.
+  [[nodiscard]] const Vec3d& corner(std::size_t k, int j) const { return vertices[indices[k][std::size_t(j)]]; }
+  // Triangle k as make_triangle builds it (it derives the double-double normal: for
+  // output and tests, not for inner loops).
+  [[nodiscard]] Triangle triangle(std::size_t k) const;
 };
 
 // Throws InputError naming the field: `mesh.vertices[3]: coordinate 1 is not finite`,
@@ -36,9 +63,11 @@ struct Mesh {
 
 // The exact bounds of a triangle (min/max of its vertex doubles).
 [[nodiscard]] Aabb bounds(const Triangle& t);
+[[nodiscard]] Aabb bounds(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2);
 
 // Throws InputError `name:LINE: message` (malformed number, face with fewer than 3
-// vertices, index 0 or out of range, degenerate triangle) or `name: no triangles`.
+// vertices, index 0 or out of range, degenerate triangle, unknown or unsupported
+// statement) or `name: no triangles`.
 [[nodiscard]] Mesh parse_obj(std::istream& in, const std::string& name);
 [[nodiscard]] Mesh read_obj(const std::string& path);
 

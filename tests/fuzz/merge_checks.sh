@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # raycert merge takes exactly the shards 0 … N−1 of one campaign and range-checks every
 # number it reads; replay and fuzz never report a check that checked nothing; replay never
-# hands an invalid ray to a tier.
+# hands an invalid ray to a tier; usage errors start with "raycert:", are short and strict.
 # usage: merge_checks.sh RAYCERT WORK_DIR
 set -u
 raycert=$1 work=$2
@@ -86,6 +86,17 @@ for bad in nan inf -inf; do
   [ "$rc" -le 1 ] || fail "replay on a $bad origin: exit $rc: $out"
   [[ "$out" == *": rejected"* ]] || fail "replay on a $bad origin: not rejected: $out"
 done
+
+# usage errors: prefixed "raycert:", short, and strict numbers
+for args in "--threads -1" "--seed -1" "--seed 18446744073709551616" "--seed 1e23" "--shard 1/4junk" "--shard 3/2" "--worst -2"; do
+  err=$("$raycert" fuzz $args --rays 16 --family triangle --quiet --out-dir usage 2>&1 >/dev/null); rc=$?
+  [ "$rc" -eq 2 ] || fail "fuzz $args: exit $rc, expected 2 ($err)"
+  [[ "$err" == raycert:* ]] || fail "fuzz $args: the message does not start with 'raycert:': $err"
+  [ "${#err}" -lt 200 ] || fail "fuzz $args: a ${#err}-character message: $err"
+done
+[ -e usage/results.json ] && fail "a usage error wrote results"
+err=$("$raycert" trace --frobnicate 2>&1 >/dev/null)
+[[ "$err" == raycert:* ]] || fail "an unknown option's message does not start with 'raycert:': $err"
 
 if [ "$fails" -ne 0 ]; then
   echo "$fails check(s) failed"

@@ -186,6 +186,41 @@ TEST(MeshTiers, FastIsGenericInTheScalar) {
   EXPECT_EQ(prim, 0);
 }
 
+// In every scalar the mesh's fast answer is the brute-force one over the triangles'
+// PatchT<T>, bit for bit, with all outputs (the faces hold PatchT's values).
+template <class T>
+void expect_fast_mesh_is_brute_force_in() {
+  const Mesh m = sets::random_mesh(915, 800);
+  const auto f = fast::prepare<T>(m);
+  std::vector<fast::PatchT<T>> patches;
+  for (std::size_t k = 0; k < m.triangle_count(); ++k) patches.push_back(fast::prepare<T>(triangle_of(m, k)));
+  const Query full{Mode::first, out::t | out::point | out::normal | out::uv};
+  long hits = 0;
+  for (const Ray& rd : sets::random_rays(916, 500)) {
+    const auto r = fast::convert<T>(rd);
+    std::optional<HitT<T>> want;
+    long want_prim = -1, prim = -1;
+    for (std::size_t k = 0; k < patches.size(); ++k)
+      if (auto h = fast::intersect_triangle(patches[k], r, full))
+        if (!want || h->t < want->t) want = h, want_prim = long(k);
+    const auto got = fast::intersect(f, r, full, &prim);
+    ASSERT_EQ(bool(want), bool(got)) << test::describe(rd);
+    if (!want) continue;
+    ++hits;
+    EXPECT_TRUE(want->t == got->t && want->point == got->point && want->normal == got->normal &&
+                want->u == got->u && want->v == got->v)
+        << test::describe(rd);
+    EXPECT_EQ(prim, want_prim);
+  }
+  EXPECT_GT(hits, 50);
+}
+
+TEST(MeshTiers, FastFacesArePatchesInEveryScalar) {
+  expect_fast_mesh_is_brute_force_in<float>();
+  expect_fast_mesh_is_brute_force_in<double>();
+  expect_fast_mesh_is_brute_force_in<long double>();
+}
+
 // ---------------------------------------------------------------------------------
 // Closed meshes: every ray from inside leaves through the surface, so every ray hits.
 struct ClosedCase {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "raycert/intersect/certified_detail.h"
 #include "raycert/intersect/robust_detail.h"
@@ -13,9 +14,20 @@ namespace {
 // robust::intersect(Triangle) on face k: the classification on the corners, then the
 // triangle's data for t (bit for bit what make_triangle stores: the double-double normal
 // alone unless the normal or [u,v] is asked for).
-std::optional<Hit> face_hit(const Mesh& m, std::uint32_t k, const Ray& r, const detail::Shear& sh, Query q) {
+// The ray's sheared frame, made at the first triangle test (a ray that reaches no leaf
+// pays nothing for it).
+struct LazyShear {
+  const Ray& r;
+  std::optional<detail::Shear> sh;
+  const detail::Shear& get() {
+    if (!sh) sh.emplace(r.dir);
+    return *sh;
+  }
+};
+
+std::optional<Hit> face_hit(const Mesh& m, std::uint32_t k, const Ray& r, LazyShear& sh, Query q) {
   const Vec3d &v0 = detail::face_corner(m, k, 0), &v1 = detail::face_corner(m, k, 1), &v2 = detail::face_corner(m, k, 2);
-  if (!classify(v0, v1, v2, r, sh)) return std::nullopt;
+  if (!classify(v0, v1, v2, r, sh.get())) return std::nullopt;
   if (q.wants(out::normal) || q.wants(out::uv)) return finish(trusted_triangle(v0, v1, v2), r, q);
   return finish(v0, trusted_normal(v0, v1, v2), r, q);
 }
@@ -25,7 +37,7 @@ std::optional<Hit> intersect(const Mesh& m, const Ray& r, Query q, long* prim) {
   std::optional<Hit> best;
   std::uint32_t best_prim = 0;
   double tmax = r.tmax;
-  const detail::Shear sh(r.dir);
+  LazyShear sh{r, std::nullopt};
   detail::walk_conservative(m, r, tmax, [&](std::uint32_t f) {
     auto h = face_hit(m, f, r, sh, q);
     if (!h) return true;
@@ -45,7 +57,7 @@ std::optional<Hit> intersect(const Mesh& m, const Ray& r, Query q, long* prim) {
 
 Crossings crossings(const Mesh& m, const Ray& r, Query q) {
   Crossings x;
-  const detail::Shear sh(r.dir);
+  LazyShear sh{r, std::nullopt};
   detail::walk_conservative(m, r, r.tmax, [&](std::uint32_t f) {
     if (auto h = face_hit(m, f, r, sh, q)) x.events.push_back({*h, EventKind::cross, long(m.bvh.prims[f])});
     return true;

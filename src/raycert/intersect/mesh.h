@@ -33,6 +33,7 @@
 #include <mutex>
 #include <optional>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "raycert/core/query.h"
@@ -77,26 +78,30 @@ template <class T>
   return f;
 }
 
-// What the fast walk reads: the nodes, the faces and the triangle of each face.
+// What the fast walk reads: the nodes, the faces and the triangle of each face; in a
+// scalar other than double also each face's unit normal, PatchT's (the double unit
+// normal converted), which n in T no longer determines.
 template <class T>
 struct MeshView {
   std::span<const BvhNodeT<T>> nodes;
   const FaceT<T>* faces = nullptr;
   const std::uint32_t* prim = nullptr;
+  const Vec3<T>* unit_normal = nullptr;  // null: unit_normal_of(n), exact for double
 };
 
 // The fast tier's mesh in the scalar T: the BVH's boxes converted, the faces, the
-// triangle of each face.
+// triangle of each face (and in T ≠ double each face's unit normal).
 template <class T>
 struct MeshT {
   std::vector<BvhNodeT<T>> nodes;
   std::vector<FaceT<T>> faces;
   std::vector<std::uint32_t> prim;
+  std::vector<Vec3<T>> unit_normal;
 };
 
 template <class T>
 [[nodiscard]] MeshView<T> view(const MeshT<T>& s) {
-  return {s.nodes, s.faces.data(), s.prim.data()};
+  return {s.nodes, s.faces.data(), s.prim.data(), s.unit_normal.empty() ? nullptr : s.unit_normal.data()};
 }
 
 template <class T>
@@ -107,6 +112,11 @@ template <class T>
     s.nodes.push_back({{Vec3<T>(n.box.lo), Vec3<T>(n.box.hi)}, n.index, n.count});
   s.faces = faces_of<T>(m);
   s.prim = m.bvh.prims;
+  if constexpr (!std::is_same_v<T, double>)
+    for (std::uint32_t p : s.prim) {
+      const Triangle t = m.triangle(p);
+      s.unit_normal.push_back(Vec3<T>(t.unit_normal));
+    }
   return s;
 }
 
@@ -151,7 +161,11 @@ template <class T>
   const T dx = (r.origin[px] + *t * r.dir[px]) - f.v0x, dy = (r.origin[py] + *t * r.dir[py]) - f.v0y;
   return patch_at<true>(
       *t, dx, dy, f.e1x, f.e1y, f.e2x, f.e2y, f.v_on_x(), [&] { return r.origin + *t * r.dir; },
-      [&] { return Vec3<T>(unit_normal_of(Vec3d(double(f.n.x), double(f.n.y), double(f.n.z)))); }, q);
+      [&] {
+        if (s.unit_normal) return s.unit_normal[k];
+        return Vec3<T>(unit_normal_of(Vec3d(double(f.n.x), double(f.n.y), double(f.n.z))));
+      },
+      q);
 }
 
 // Visits every triangle whose box the plain slab test passes, near first;

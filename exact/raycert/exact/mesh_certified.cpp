@@ -1,6 +1,7 @@
 // The certified and exact tiers of the triangle mesh: the BVH with the conservative slab
 // test (bvh.h), and per triangle the certified filter with its exact fallback, or the
-// exact test. No CGAL here: exact::intersect_exact(Triangle) does the exact work.
+// exact test, on the triangle's corners (the mesh keeps no Triangle). No CGAL here:
+// exact::intersect_exact_triangle does the exact work.
 //
 // Culling after a hit: the best hit's t is the double nearest its exact t, so the exact t
 // may lie up to half an ulp ABOVE the rounded one. A triangle with the same exact t (a
@@ -62,10 +63,11 @@ void walk(const Mesh& m, const exact::ExactRay& r, const double& tmax, F&& f) {
 struct Candidate {
   Hit hit;
   std::uint32_t prim = 0;      // the triangle
-  std::uint32_t face = 0;      // its face: mesh.faces[face], mesh.bvh.prims[face] == prim
+  std::uint32_t face = 0;      // its place in leaf order: mesh.bvh.prims[face] == prim
   std::optional<mpq_class> t;  // the exact t, once it is known
 };
 
+// Corner j of the triangle at leaf position `face`.
 const Vec3d& corner(const Mesh& m, std::uint32_t face, int j) { return detail::face_corner(m, face, j); }
 
 template <class R>
@@ -92,9 +94,8 @@ bool before(const Mesh& m, const R& r, Candidate& a, Candidate& b, certified::St
   return c != 0 ? c < 0 : a.prim < b.prim;
 }
 
-// What certified::intersect(Triangle) does (filter, then the exact fallback), keeping
-// the exact t when the fallback ran.
-// (On face k: the triangle m.bvh.prims[k].)
+// What certified::intersect(Triangle) does (filter, then the exact fallback) on the
+// triangle at leaf position k (m.bvh.prims[k]), keeping the exact t when the fallback ran.
 std::optional<Candidate> certified_triangle(const Mesh& m, std::uint32_t k, const Ray& r, Query q,
                                             certified::Stats* st) {
   if (st) ++st->rays;

@@ -11,7 +11,7 @@
 namespace raycert::robust {
 
 namespace {
-// robust::intersect(Triangle) on face k: the classification on the corners, then the
+// robust::intersect(Triangle) at leaf position k: the classification on the corners, then the
 // triangle's data for t (bit for bit what make_triangle stores: the double-double normal
 // alone unless the normal or [u,v] is asked for).
 // The ray's sheared frame, made at the first triangle test (a ray that reaches no leaf
@@ -87,7 +87,7 @@ void enclose(const Bounded& x, double& lo, double& hi) {
   hi = std::nextafter(x.v.hi + w, inf);
 }
 
-// certified::filter(Triangle) on face k.
+// certified::filter(Triangle) at leaf position k.
 Filtered face_filter(const Mesh& m, std::uint32_t k, const BRay& r, Query q) {
   return filter_triangle(detail::face_corner(m, k, 0), detail::face_corner(m, k, 1), detail::face_corner(m, k, 2), r, q);
 }
@@ -127,9 +127,9 @@ Filtered filter(const Mesh& m, const BRay& r, Query q, long* prim) {
   // first: every triangle for t alone, the winner again for the other outputs
   const Query t_only{Mode::first, out::t};
   Filtered best;
-  std::uint32_t best_k = 0;         // the best hit's face
+  std::uint32_t best_k = 0;         // the best hit's leaf position
   bool tie = false;                 // another hit rounds to the best t: the order is unknown
-  std::vector<std::uint32_t> open;  // faces the filter left undecided
+  std::vector<std::uint32_t> open;  // leaf positions the filter left undecided
   double tmax = r.tmax;
   detail::walk_interval(m, sr, r.tmin, tmax, [&](std::uint32_t k) {
     const Filtered c = face_filter(m, k, r, t_only);

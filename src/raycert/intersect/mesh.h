@@ -262,9 +262,9 @@ namespace certified {
 
 namespace detail {
 // Near-first walk of the mesh's BVH with the conservative slab test (the robust,
-// certified and exact tiers). `on_triangle(k)` is called for each face k (leaf order:
-// mesh.faces[k], triangle mesh.bvh.prims[k]) of a passed leaf and returns false to stop;
-// the caller may lower `tmax` between calls.
+// certified and exact tiers). `on_triangle(k)` is called for each leaf position k (the
+// triangle mesh.bvh.prims[k]) of a passed leaf and returns false to stop; the caller may
+// lower `tmax` between calls.
 template <class OnTriangle>
 void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriangle&& on_triangle) {
   const SlabRay sr = slab_ray(r, m.bvh.boxes_in_slab_range);
@@ -294,7 +294,7 @@ void walk_interval(const Mesh& m, const IntervalSlabRay& sr, double tmin, const 
       });
 }
 
-// Corner j of face k.
+// Corner j of the triangle at leaf position k.
 [[nodiscard]] inline const Vec3d& face_corner(const Mesh& m, std::uint32_t k, int j) {
   return m.corner(m.bvh.prims[k], j);
 }

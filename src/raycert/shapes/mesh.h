@@ -12,6 +12,7 @@
 // normal, for robust's t) is derived for the triangles a ray hits, bit for bit as
 // make_triangle stores it (trusted_triangle). The fast tier keeps its own 88-byte faces,
 // built when it is first used (intersect/mesh.h).
+//
 // Wavefront OBJ reader: `v x y z [w]` (extra values checked and ignored), `f` with
 // `i`, `i/j`, `i//k`, `i/j/k` and negative (relative) indices; a face of M > 3 vertices
 // becomes the fan (0, m, m+1); `#` comments. A face may only refer to vertices defined

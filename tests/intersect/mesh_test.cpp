@@ -789,7 +789,10 @@ TEST(MeshStorage, AnObjSceneCostsAFewTimesItsFileSize) {
     std::ofstream(scene) << R"({"raycert_scene": 1, "objects": [{"id": "b", "type": "mesh", "obj": "big.obj"}]})";
   }
   const double file_kb = double(std::filesystem::file_size(obj)) / 1024;
+  // the peak so far is this process's earlier tests': reset it to the present (Linux ≥ 4.0)
+  std::ofstream("/proc/self/clear_refs") << "5";
   const long before = status_kb("VmRSS:");
+  if (status_kb("VmHWM:") > before + 1024) GTEST_SKIP() << "the peak resident set size cannot be reset here";
   std::ifstream in(scene);
   const Scene s = read_scene(in, scene);
   const long peak = status_kb("VmHWM:");

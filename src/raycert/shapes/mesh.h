@@ -6,8 +6,8 @@
 //
 // Storage (what a large mesh costs): the vertices and the index triples once, and the BVH
 // (56-byte nodes, about one per triangle, and a 4-byte index per triangle) — about 86
-// bytes per triangle with half as many vertices as triangles, and no more at the peak of
-// building it (test MeshStorage.*). No Triangle (240 bytes) is kept: the robust, certified
+// bytes per triangle with half as many vertices as triangles, and under a tenth more at
+// the peak of building it (test MeshStorage.*). No Triangle (240 bytes) is kept: the robust, certified
 // and exact tests read the corners, and the little they need besides (the double-double
 // normal, for robust's t) is derived for the triangles a ray hits, bit for bit as
 // make_triangle stores it (trusted_triangle). The fast tier keeps its own 88-byte faces,

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "raycert/intersect/certified_detail.h"
 #include "raycert/intersect/robust_detail.h"
@@ -10,12 +11,23 @@
 namespace raycert::robust {
 
 namespace {
-// robust::intersect(Triangle) on face k: the classification on the corners, then the
+// robust::intersect(Triangle) at leaf position k: the classification on the corners, then the
 // triangle's data for t (bit for bit what make_triangle stores: the double-double normal
 // alone unless the normal or [u,v] is asked for).
-std::optional<Hit> face_hit(const Mesh& m, std::uint32_t k, const Ray& r, const detail::Shear& sh, Query q) {
+// The ray's sheared frame, made at the first triangle test (a ray that reaches no leaf
+// pays nothing for it).
+struct LazyShear {
+  const Ray& r;
+  std::optional<detail::Shear> sh;
+  const detail::Shear& get() {
+    if (!sh) sh.emplace(r.dir);
+    return *sh;
+  }
+};
+
+std::optional<Hit> face_hit(const Mesh& m, std::uint32_t k, const Ray& r, LazyShear& sh, Query q) {
   const Vec3d &v0 = detail::face_corner(m, k, 0), &v1 = detail::face_corner(m, k, 1), &v2 = detail::face_corner(m, k, 2);
-  if (!classify(v0, v1, v2, r, sh)) return std::nullopt;
+  if (!classify(v0, v1, v2, r, sh.get())) return std::nullopt;
   if (q.wants(out::normal) || q.wants(out::uv)) return finish(trusted_triangle(v0, v1, v2), r, q);
   return finish(v0, trusted_normal(v0, v1, v2), r, q);
 }
@@ -25,7 +37,7 @@ std::optional<Hit> intersect(const Mesh& m, const Ray& r, Query q, long* prim) {
   std::optional<Hit> best;
   std::uint32_t best_prim = 0;
   double tmax = r.tmax;
-  const detail::Shear sh(r.dir);
+  LazyShear sh{r, std::nullopt};
   detail::walk_conservative(m, r, tmax, [&](std::uint32_t f) {
     auto h = face_hit(m, f, r, sh, q);
     if (!h) return true;
@@ -45,7 +57,7 @@ std::optional<Hit> intersect(const Mesh& m, const Ray& r, Query q, long* prim) {
 
 Crossings crossings(const Mesh& m, const Ray& r, Query q) {
   Crossings x;
-  const detail::Shear sh(r.dir);
+  LazyShear sh{r, std::nullopt};
   detail::walk_conservative(m, r, r.tmax, [&](std::uint32_t f) {
     if (auto h = face_hit(m, f, r, sh, q)) x.events.push_back({*h, EventKind::cross, long(m.bvh.prims[f])});
     return true;
@@ -75,7 +87,7 @@ void enclose(const Bounded& x, double& lo, double& hi) {
   hi = std::nextafter(x.v.hi + w, inf);
 }
 
-// certified::filter(Triangle) on face k.
+// certified::filter(Triangle) at leaf position k.
 Filtered face_filter(const Mesh& m, std::uint32_t k, const BRay& r, Query q) {
   return filter_triangle(detail::face_corner(m, k, 0), detail::face_corner(m, k, 1), detail::face_corner(m, k, 2), r, q);
 }
@@ -115,9 +127,9 @@ Filtered filter(const Mesh& m, const BRay& r, Query q, long* prim) {
   // first: every triangle for t alone, the winner again for the other outputs
   const Query t_only{Mode::first, out::t};
   Filtered best;
-  std::uint32_t best_k = 0;         // the best hit's face
+  std::uint32_t best_k = 0;         // the best hit's leaf position
   bool tie = false;                 // another hit rounds to the best t: the order is unknown
-  std::vector<std::uint32_t> open;  // faces the filter left undecided
+  std::vector<std::uint32_t> open;  // leaf positions the filter left undecided
   double tmax = r.tmax;
   detail::walk_interval(m, sr, r.tmin, tmax, [&](std::uint32_t k) {
     const Filtered c = face_filter(m, k, r, t_only);

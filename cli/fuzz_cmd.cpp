@@ -185,14 +185,14 @@ int run_replay(const ReplayOptions& opt) {
 }
 
 int run_merge(const MergeOptions& opt) {
-  refuse_output_equal_to_input(opt.out, opt.files, "--out");
+  // refused if it is an input, before any input is read
+  OutputFile out(opt.out, opt.files, "--out");
   std::vector<fuzz::Results> parts;
   for (const std::string& f : opt.files) {
     auto in = open_in(f);
     parts.push_back(fuzz::read_results_json(in, f));
   }
   const fuzz::Results m = fuzz::merge(parts);
-  OutputFile out(opt.out, opt.files, "--out");
   fuzz::write_results_json(m, out.stream());
   out.commit();
   fuzz::write_summary(m, std::cout);

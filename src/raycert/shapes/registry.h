@@ -236,30 +236,28 @@ struct ShapeTraits<Sphere> {
   }
 };
 
-template <>
-struct ShapeTraits<Cylinder> {
-  static constexpr std::string_view name = "cylinder";
+// The unit cylinder and cone: capped solids whose only parameters are the caps.
+template <class S>
+struct CappedTraits {
   static constexpr bool solid = true;
   static constexpr ShapeFamily family = ShapeFamily::quadratic_field;
-  static constexpr int plugin_type = RAYCERT_CYLINDER;
-  static void plugin_params(const Cylinder& s, std::vector<double>& p) { p.insert(p.end(), {s.zmin, s.zmax}); }
-  static void write_json(const Cylinder& s, JsonFields& w) {
+  static void plugin_params(const S& s, std::vector<double>& p) { p.insert(p.end(), {s.zmin, s.zmax}); }
+  static void write_json(const S& s, JsonFields& w) {
     w.number("zmin", s.zmin);
     w.number("zmax", s.zmax);
   }
 };
 
 template <>
-struct ShapeTraits<Cone> {
+struct ShapeTraits<Cylinder> : CappedTraits<Cylinder> {
+  static constexpr std::string_view name = "cylinder";
+  static constexpr int plugin_type = RAYCERT_CYLINDER;
+};
+
+template <>
+struct ShapeTraits<Cone> : CappedTraits<Cone> {
   static constexpr std::string_view name = "cone";
-  static constexpr bool solid = true;
-  static constexpr ShapeFamily family = ShapeFamily::quadratic_field;
   static constexpr int plugin_type = RAYCERT_CONE;
-  static void plugin_params(const Cone& s, std::vector<double>& p) { p.insert(p.end(), {s.zmin, s.zmax}); }
-  static void write_json(const Cone& s, JsonFields& w) {
-    w.number("zmin", s.zmin);
-    w.number("zmax", s.zmax);
-  }
 };
 
 // --- derived from the list -------------------------------------------------------------

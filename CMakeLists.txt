@@ -69,7 +69,6 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/qfield.cpp
   exact/raycert/exact/quadric_exact.cpp
   exact/raycert/exact/polygon_exact.cpp
-  exact/raycert/exact/certified.cpp
   exact/raycert/exact/mesh_certified.cpp
   exact/raycert/exact/trace.cpp
   exact/raycert/exact/scene.cpp)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "raycert/exact/certified.h"
+#include "raycert/scene/shape.h"
 #include "raycert/exact/exact.h"
 #include "raycert/sets/planar_sets.h"
 

@@ -73,13 +73,13 @@ struct BoundStats {
 template <class S>
 void check_robust(const S& s, const Ray& r, BoundStats& st) {
   const auto rb = robust::intersect(s, r, Query{});
-  const auto ex = exact::intersect_quadric(s, exact::exact_ray(r), Query{});
+  const auto ex = exact::intersect_exact(s, exact::exact_ray(r), Query{});
   if (!rb || !ex) return;
   const mpq_class lo = mpq_class(rb->t) - mpq_class(rb->t_err), hi = mpq_class(rb->t) + mpq_class(rb->t_err);
   ASSERT_TRUE(exact::compare(ex->t, lo) >= 0 && exact::compare(ex->t, hi) <= 0)
-      << test::describe(r) << " t " << rb->t << " err " << rb->t_err << " exact " << ex->e.hit.t;
+      << test::describe(r) << " t " << rb->t << " err " << rb->t_err << " exact " << ex->hit.t;
   const double ulp = std::abs(std::nextafter(rb->t, INFINITY) - rb->t);
-  st.err_ulp.push_back(double(ulp_distance(rb->t, ex->e.hit.t)));
+  st.err_ulp.push_back(double(ulp_distance(rb->t, ex->hit.t)));
   st.bound_ulp.push_back(rb->t_err / ulp);
   ++st.checked;
 }

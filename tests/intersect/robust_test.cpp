@@ -35,11 +35,11 @@ BoundCheck check_bound(const std::vector<sets::Case>& cases) {
     const auto e = test::run_exact(c, q);
     if (!r || !e) continue;
     ++bc.both_hit;
-    const mpq_class err = abs(exact::to_rational(r->t) - e->t);
+    const mpq_class err = abs(exact::to_rational(r->t) - e->t.p);
     EXPECT_LE(err, exact::to_rational(r->t_err)) << test::describe(c.ray);
     for (int i = 0; i < 3; ++i) {
       const mpq_class pe = abs(exact::to_rational(r->point[i]) -
-                               (exact::to_rational(c.ray.origin[i]) + e->t * exact::to_rational(c.ray.dir[i])));
+                               (exact::to_rational(c.ray.origin[i]) + e->t.p * exact::to_rational(c.ray.dir[i])));
       EXPECT_LE(pe, exact::to_rational(r->point_err)) << "point[" << i << "] " << test::describe(c.ray);
     }
     bc.observed_ulps.push_back(double(ulp_distance(r->t, e->hit.t)));

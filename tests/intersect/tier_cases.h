@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "raycert/exact/certified.h"
+#include "raycert/scene/shape.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/quadric_exact.h"
 #include "raycert/exact/rounding.h"

@@ -231,9 +231,9 @@ void expect_same_events(const Crossings& a, const Crossings& b, const Ray& r) {
 // The BVH walk on the rational ray against every triangle, without culling.
 void expect_culling_is_conservative(const Mesh& m, const exact::ExactRay& er) {
   const Query t_only{Mode::first, out::t};
-  std::optional<mpq_class> best;
+  std::optional<exact::QuadNum> best;
   long best_prim = -1;
-  std::vector<mpq_class> hit_ts;  // the exact t of every triangle hit
+  std::vector<exact::QuadNum> hit_ts;  // the exact t of every triangle hit
   for (std::size_t k = 0; k < m.triangle_count(); ++k)
     if (auto e = exact::intersect_exact(triangle_of(m, k), er, t_only)) {
       hit_ts.push_back(e->t);
@@ -249,7 +249,7 @@ void expect_culling_is_conservative(const Mesh& m, const exact::ExactRay& er) {
     EXPECT_EQ(e->t, *best);
     EXPECT_EQ(prim, best_prim);
   }
-  std::vector<mpq_class> ts;
+  std::vector<exact::QuadNum> ts;
   const Crossings x = exact::crossings(m, er, Query{Mode::all, out::t}, &ts);
   // one event per distinct exact t (triangles sharing an edge or vertex hit there give one)
   std::sort(hit_ts.begin(), hit_ts.end());

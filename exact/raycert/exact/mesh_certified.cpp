@@ -20,6 +20,8 @@
 
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
+#include "raycert/intersect/mesh.h"
+#include "raycert/intersect/triangle.h"
 
 namespace raycert {
 namespace {
@@ -70,16 +72,18 @@ struct Candidate {
 // Corner j of the triangle at leaf position `face`.
 const Vec3d& corner(const Mesh& m, std::uint32_t face, int j) { return detail::face_corner(m, face, j); }
 
-template <class R>
-std::optional<exact::ExactHit> exact_face(const Mesh& m, std::uint32_t f, const R& r, Query q) {
+std::optional<exact::ExactHit> exact_face(const Mesh& m, std::uint32_t f, const exact::ExactRay& r, Query q) {
   return exact::intersect_exact_triangle(corner(m, f, 0), corner(m, f, 1), corner(m, f, 2), r, q);
+}
+std::optional<exact::ExactHit> exact_face(const Mesh& m, std::uint32_t f, const Ray& r, Query q) {
+  return exact_face(m, f, exact::exact_ray(r), q);
 }
 
 template <class R>
 const mpq_class& exact_t(const Mesh& m, const R& r, Candidate& c, certified::Stats* st) {
   if (!c.t) {
     if (st) ++st->fallbacks;
-    c.t = exact_face(m, c.face, r, t_only)->t;  // known to be hit
+    c.t = exact_face(m, c.face, r, t_only)->t.p;  // known to be hit (a rational)
   }
   return *c.t;
 }
@@ -106,14 +110,14 @@ std::optional<Candidate> certified_triangle(const Mesh& m, std::uint32_t k, cons
   if (st) ++st->fallbacks;
   auto e = exact_face(m, k, r, q);
   if (!e) return std::nullopt;
-  return Candidate{e->hit, m.bvh.prims[k], k, std::move(e->t)};
+  return Candidate{e->hit, m.bvh.prims[k], k, std::move(e->t.p)};
 }
 
 template <class R>
 std::optional<Candidate> exact_triangle(const Mesh& m, std::uint32_t k, const R& r, Query q, certified::Stats*) {
   auto e = exact_face(m, k, r, q);
   if (!e) return std::nullopt;
-  return Candidate{e->hit, m.bvh.prims[k], k, std::move(e->t)};
+  return Candidate{e->hit, m.bvh.prims[k], k, std::move(e->t.p)};
 }
 
 // The first hit through the BVH with `test` per triangle (certified_triangle or
@@ -291,8 +295,11 @@ Crossings all_hits(const Mesh& m, const R& r, Query q, certified::Stats* st, Tes
 std::optional<exact::ExactHit> exact_hit(const Mesh& s, std::optional<Candidate> c, Query q, long* prim) {
   if (!c) return std::nullopt;
   if (prim) *prim = long(c->prim);
-  exact::ExactHit e{c->hit, std::move(*c->t), {}};  // exact_triangle always keeps the exact t
-  if (q.wants(out::normal)) e.normal_exact = exact::exact_normal(corner(s, c->face, 0), corner(s, c->face, 1), corner(s, c->face, 2));
+  exact::ExactHit e{c->hit, exact::QuadNum(std::move(*c->t)), {}};  // exact_triangle always keeps the exact t
+  if (q.wants(out::normal)) {
+    const auto n = exact::exact_normal(corner(s, c->face, 0), corner(s, c->face, 1), corner(s, c->face, 2));
+    for (std::size_t i = 0; i < 3; ++i) e.normal_exact[i] = n[i];
+  }
   return e;
 }
 
@@ -345,16 +352,24 @@ std::array<mpq_class, 3> exact_normal(const Vec3d& v0, const Vec3d& v1, const Ve
   return n;
 }
 
-std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim) {
-  return exact_hit(s, first_hit(s, r, q, nullptr, exact_any), q, prim);
-}
 std::optional<ExactHit> intersect_exact(const Mesh& s, const ExactRay& r, Query q, long* prim) {
+  if (prim) *prim = -1;
   return exact_hit(s, first_hit(s, r, q, nullptr, exact_any), q, prim);
 }
 
-Crossings crossings(const Mesh& s, const Ray& r, Query q) { return all_hits(s, r, q, nullptr, exact_any); }
-Crossings crossings(const Mesh& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts) {
-  return all_hits(s, r, q, nullptr, exact_any, ts);
+Crossings crossings(const Mesh& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  std::vector<mpq_class> rts;
+  Crossings x = all_hits(s, r, q, nullptr, exact_any, ts ? &rts : nullptr);
+  if (ts)
+    for (auto& t : rts) ts->push_back(QuadNum(std::move(t)));
+  if (normals)
+    for (const Event& e : x.events) {
+      const auto k = std::size_t(e.prim);
+      const auto n = exact_normal(s.corner(k, 0), s.corner(k, 1), s.corner(k, 2));
+      normals->push_back({n[0], n[1], n[2]});
+    }
+  return x;
 }
 
 }  // namespace exact

@@ -1,5 +1,4 @@
-// Exact plane, parallelogram and triangle in rationals (CGAL Simple_cartesian<Gmpq>).
-#include <CGAL/Gmpq.h>
+// Exact plane, parallelogram and triangle in rationals (CGAL Simple_cartesian<mpq_class>).
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/intersections.h>
 
@@ -7,6 +6,10 @@
 #include <cmath>
 #include <optional>
 
+#include "raycert/exact/certified_impl.h"
+#include "raycert/intersect/parallelogram.h"
+#include "raycert/intersect/plane.h"
+#include "raycert/intersect/triangle.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/qray_impl.h"
 #include "raycert/exact/rounding.h"
@@ -50,8 +53,9 @@ struct Interval {  // [lo, hi] ⊂ ℝ, hi possibly +∞
 V3 vec(const std::array<Q, 3>& a) { return {a[0], a[1], a[2]}; }
 P3 pt(const std::array<Q, 3>& a) { return {a[0], a[1], a[2]}; }
 void set_normal(ExactHit& e, const V3& n) {
-  for (int i = 0; i < 3; ++i) e.normal_exact[std::size_t(i)] = mpq(n[i]);
-  e.hit.normal = unit_vector(e.normal_exact);
+  const std::array<mpq_class, 3> ne{n[0], n[1], n[2]};
+  e.hit.normal = unit_vector(ne);
+  for (std::size_t i = 0; i < 3; ++i) e.normal_exact[i] = ne[i];
   e.hit.has |= out::normal;
 }
 
@@ -65,7 +69,7 @@ Interval ray_interval(const QRay& r) {
 
 void fill(const QRay& r, Query q, const Q& t, ExactHit& e) {
   Hit& h = e.hit;
-  e.t = mpq(t);
+  e.t = t;
   h.t = nearest(t);
   h.has = out::t;
   if (q.wants(out::point)) {
@@ -166,29 +170,33 @@ std::optional<ExactHit> plane(const Plane& s, const QRay& r, Query q) {
 
 }  // namespace
 
-std::optional<ExactHit> intersect_exact(const Plane& s, const Ray& r, Query q) { return plane(s, detail::qray(r), q); }
-std::optional<ExactHit> intersect_exact(const Triangle& s, const Ray& r, Query q) {
-  return patch<true>(s.v0, s.v1, s.v2, detail::qray(r), q);
-}
-std::optional<ExactHit> intersect_exact(const Parallelogram& s, const Ray& r, Query q) {
-  return patch<false>(s.v0, s.e1, s.e2, detail::qray(r), q);
-}
-std::optional<ExactHit> intersect_exact_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r,
-                                                 Query q) {
-  return patch<true>(v0, v1, v2, detail::qray(r), q);
-}
 std::optional<ExactHit> intersect_exact_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2,
                                                  const ExactRay& r, Query q) {
   return patch<true>(v0, v1, v2, detail::qray(r), q);
 }
-std::optional<ExactHit> intersect_exact(const Plane& s, const ExactRay& r, Query q) {
+std::optional<ExactHit> intersect_exact(const Plane& s, const ExactRay& r, Query q, long* prim) {
+  if (prim) *prim = -1;
   return plane(s, detail::qray(r), q);
 }
-std::optional<ExactHit> intersect_exact(const Triangle& s, const ExactRay& r, Query q) {
+std::optional<ExactHit> intersect_exact(const Triangle& s, const ExactRay& r, Query q, long* prim) {
+  if (prim) *prim = -1;
   return patch<true>(s.v0, s.v1, s.v2, detail::qray(r), q);
 }
-std::optional<ExactHit> intersect_exact(const Parallelogram& s, const ExactRay& r, Query q) {
+std::optional<ExactHit> intersect_exact(const Parallelogram& s, const ExactRay& r, Query q, long* prim) {
+  if (prim) *prim = -1;
   return patch<false>(s.v0, s.e1, s.e2, detail::qray(r), q);
+}
+Crossings crossings(const Plane& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  return single_event(intersect_exact(s, r, Query{Mode::first, q.outputs | out::t}), ts, normals);
+}
+Crossings crossings(const Triangle& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  return single_event(intersect_exact(s, r, Query{Mode::first, q.outputs | out::t}), ts, normals);
+}
+Crossings crossings(const Parallelogram& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  return single_event(intersect_exact(s, r, Query{Mode::first, q.outputs | out::t}), ts, normals);
 }
 
 bool cgal_ray_meets_triangle(const Triangle& s, const Ray& r) {
@@ -198,3 +206,9 @@ bool cgal_ray_meets_triangle(const Triangle& s, const Ray& r) {
 }
 
 }  // namespace raycert::exact
+
+// The certified tier: the filter, exact where it is undecided.
+RAYCERT_CERTIFIED_SURFACE(Plane)
+RAYCERT_CERTIFIED_SURFACE(Triangle)
+RAYCERT_CERTIFIED_SURFACE(Parallelogram)
+

@@ -7,6 +7,8 @@
 #include <optional>
 #include <vector>
 
+#include "raycert/exact/certified_impl.h"
+#include "raycert/intersect/polygon.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/rounding.h"
 
@@ -90,7 +92,8 @@ std::optional<Q> first_in_plane(const std::vector<Q2>& poly, const Q2& o, const 
 
 }  // namespace
 
-std::optional<ExactHit> intersect_exact(const Polygon& s, const ExactRay& r, Query q) {
+std::optional<ExactHit> intersect_exact(const Polygon& s, const ExactRay& r, Query q, long* prim) {
+  if (prim) *prim = -1;
   const std::size_t m = s.vertices.size();
   std::vector<Q3> v(m);
   for (std::size_t i = 0; i < m; ++i)
@@ -139,14 +142,19 @@ std::optional<ExactHit> intersect_exact(const Polygon& s, const ExactRay& r, Que
   }
   if (q.wants(out::normal)) {
     e.hit.normal = unit_vector(n);
-    e.normal_exact = n;
+    for (std::size_t c = 0; c < 3; ++c) e.normal_exact[c] = n[c];
     e.hit.has |= out::normal;
   }
   return e;
 }
 
-std::optional<ExactHit> intersect_exact(const Polygon& s, const Ray& r, Query q) {
-  return intersect_exact(s, exact_ray(r), q);
+Crossings crossings(const Polygon& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  return single_event(intersect_exact(s, r, Query{Mode::first, q.outputs | out::t}), ts, normals);
 }
 
 }  // namespace raycert::exact
+
+// The certified tier: the filter, exact where it is undecided.
+RAYCERT_CERTIFIED_SURFACE(Polygon)
+

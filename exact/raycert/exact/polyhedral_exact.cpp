@@ -1,5 +1,4 @@
 // Exact parallel planes, convex polyhedron and box in rationals.
-#include <CGAL/Gmpq.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
@@ -8,6 +7,8 @@
 #include <optional>
 
 #include "raycert/core/error.h"
+#include "raycert/exact/certified_impl.h"
+#include "raycert/intersect/polyhedral.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/qray_impl.h"
 #include "raycert/exact/rounding.h"
@@ -26,7 +27,7 @@ bool le_tmax(const Q& t, const QRay& r) { return r.le_tmax(t); }
 
 ExactHit make_hit(const Q& t, const QRay& r, Query q, const Vec3d& normal) {
   ExactHit e;
-  e.t = mpq(t);
+  e.t = t;
   e.hit.t = nearest(t);
   e.hit.has = out::t;
   if (q.wants(out::point)) {
@@ -34,8 +35,9 @@ ExactHit make_hit(const Q& t, const QRay& r, Query q, const Vec3d& normal) {
     e.hit.has |= out::point;
   }
   if (q.wants(out::normal)) {
-    for (int i = 0; i < 3; ++i) e.normal_exact[std::size_t(i)] = mpq_class(normal[i]);
-    e.hit.normal = unit_vector(e.normal_exact);
+    const std::array<mpq_class, 3> n{normal.x, normal.y, normal.z};
+    e.hit.normal = unit_vector(n);
+    for (std::size_t i = 0; i < 3; ++i) e.normal_exact[i] = n[i];
     e.hit.has |= out::normal;
   }
   return e;
@@ -99,7 +101,7 @@ std::optional<ExactHit> planes_hit(const ParallelPlanes& s, const QRay& r, Query
   return make_hit(*best, r, q, s.normal);
 }
 
-Crossings planes_crossings(const ParallelPlanes& s, const QRay& r, Query q, std::vector<mpq_class>* ts_out = nullptr) {
+Crossings planes_crossings(const ParallelPlanes& s, const QRay& r, Query q, std::vector<QuadNum>* ts_out = nullptr) {
   Crossings x;
   const Q den = qdot(s.normal, r.d);
   const Q np0 = qdot(s.normal, r.o);
@@ -156,7 +158,7 @@ std::optional<ExactHit> poly_hit(const ConvexPolyhedron& s, const QRay& r, Query
   return e;
 }
 
-Crossings poly_crossings(const ConvexPolyhedron& s, const QRay& r, Query q, std::vector<mpq_class>* ts_out = nullptr) {
+Crossings poly_crossings(const ConvexPolyhedron& s, const QRay& r, Query q, std::vector<QuadNum>* ts_out = nullptr) {
   Crossings x;
   x.solid = true;
   const Line L = line_interval(s, r);
@@ -193,15 +195,6 @@ Crossings poly_crossings(const ConvexPolyhedron& s, const QRay& r, Query q, std:
 }  // namespace
 
 using detail::qray;
-std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const Ray& r, Query q, long* prim) {
-  return planes_hit(s, qray(r), q, prim);
-}
-std::optional<ExactHit> intersect_exact(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
-  return poly_hit(s, qray(r), q, prim);
-}
-std::optional<ExactHit> intersect_exact(const Box& s, const Ray& r, Query q, long* prim) {
-  return poly_hit(s.planes, qray(r), q, prim);
-}
 std::optional<ExactHit> intersect_exact(const ParallelPlanes& s, const ExactRay& r, Query q, long* prim) {
   return planes_hit(s, qray(r), q, prim);
 }
@@ -211,17 +204,34 @@ std::optional<ExactHit> intersect_exact(const ConvexPolyhedron& s, const ExactRa
 std::optional<ExactHit> intersect_exact(const Box& s, const ExactRay& r, Query q, long* prim) {
   return poly_hit(s.planes, qray(r), q, prim);
 }
-Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q) { return planes_crossings(s, qray(r), q); }
-Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q) { return poly_crossings(s, qray(r), q); }
-Crossings crossings(const Box& s, const Ray& r, Query q) { return poly_crossings(s.planes, qray(r), q); }
-Crossings crossings(const ParallelPlanes& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts) {
-  return planes_crossings(s, qray(r), q, ts);
+// each event's normal: the normal of the plane or face it is on
+namespace {
+void face_normals(const Crossings& x, const std::vector<HalfSpace>* faces, const Vec3d* family_normal,
+                  std::vector<std::array<QuadNum, 3>>* normals) {
+  if (!normals) return;
+  for (const Event& e : x.events) {
+    const Vec3d& n = family_normal ? *family_normal : (*faces)[std::size_t(e.prim)].n;
+    normals->push_back({mpq_class(n.x), mpq_class(n.y), mpq_class(n.z)});
+  }
 }
-Crossings crossings(const ConvexPolyhedron& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts) {
-  return poly_crossings(s, qray(r), q, ts);
+}  // namespace
+Crossings crossings(const ParallelPlanes& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  Crossings x = planes_crossings(s, qray(r), q, ts);
+  face_normals(x, nullptr, &s.normal, normals);
+  return x;
 }
-Crossings crossings(const Box& s, const ExactRay& r, Query q, std::vector<mpq_class>* ts) {
-  return poly_crossings(s.planes, qray(r), q, ts);
+Crossings crossings(const ConvexPolyhedron& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  Crossings x = poly_crossings(s, qray(r), q, ts);
+  face_normals(x, &s.planes, nullptr, normals);
+  return x;
+}
+Crossings crossings(const Box& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  Crossings x = poly_crossings(s.planes, qray(r), q, ts);
+  face_normals(x, &s.planes.planes, nullptr, normals);
+  return x;
 }
 
 void check_nonempty(const ConvexPolyhedron& s, const std::string& field) {
@@ -236,3 +246,9 @@ void check_nonempty(const ConvexPolyhedron& s, const std::string& field) {
 }
 
 }  // namespace raycert::exact
+
+// The certified tier: the filter, exact where it is undecided.
+RAYCERT_CERTIFIED_BY_FILTER(ParallelPlanes)
+RAYCERT_CERTIFIED_BY_FILTER(ConvexPolyhedron)
+RAYCERT_CERTIFIED_BY_FILTER(Box)
+

@@ -7,12 +7,18 @@
 
 #include <gmpxx.h>
 
+#include <utility>
+
 namespace raycert::exact {
 
 struct QuadNum {
   mpq_class p = 0, q = 0, d = 0;  // p + q·√d, d ≥ 0
 
-  static QuadNum rational(const mpq_class& x) { return {x, 0, 0}; }
+  QuadNum() = default;
+  // a rational (q = 0), implicitly: every rational is one of these numbers
+  QuadNum(mpq_class p_) : p(std::move(p_)) {}  // NOLINT(google-explicit-constructor)
+  QuadNum(mpq_class p_, mpq_class q_, mpq_class d_) : p(std::move(p_)), q(std::move(q_)), d(std::move(d_)) {}
+  static QuadNum rational(const mpq_class& x) { return QuadNum(x); }
   [[nodiscard]] bool is_rational() const { return sgn(q) == 0 || sgn(d) == 0; }
 };
 
@@ -21,6 +27,13 @@ struct QuadNum {
 // sign(a − b): exact, for any radicands.
 [[nodiscard]] int compare(const QuadNum& a, const QuadNum& b);
 [[nodiscard]] int compare(const QuadNum& a, const mpq_class& b);
+
+// Exact comparisons as operators (a rational converts).
+[[nodiscard]] inline bool operator==(const QuadNum& a, const QuadNum& b) { return compare(a, b) == 0; }
+[[nodiscard]] inline bool operator<(const QuadNum& a, const QuadNum& b) { return compare(a, b) < 0; }
+[[nodiscard]] inline bool operator<=(const QuadNum& a, const QuadNum& b) { return compare(a, b) <= 0; }
+[[nodiscard]] inline bool operator>(const QuadNum& a, const QuadNum& b) { return compare(a, b) > 0; }
+[[nodiscard]] inline bool operator>=(const QuadNum& a, const QuadNum& b) { return compare(a, b) >= 0; }
 
 // a + b·x and a·x for rationals a, b.
 [[nodiscard]] QuadNum affine(const mpq_class& a, const mpq_class& b, const QuadNum& x);

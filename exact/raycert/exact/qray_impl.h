@@ -1,50 +1,31 @@
-// Internal to exact/ (not installed; includes CGAL): a ray with CGAL rational data, built
-// from a double Ray or an ExactRay, and the checks every exact intersector shares.
+// Internal to exact/ (not installed): the rational ray every exact intersector of the
+// rational family reads, and the checks they share. The one rational type of exact/ is
+// GMP's mpq_class; CGAL's kernels and solvers run on it through <CGAL/gmpxx.h>.
 #pragma once
 
-#include <CGAL/Gmpq.h>
+#include <CGAL/gmpxx.h>
 
 #include <array>
-#include <cmath>
 #include <optional>
 
 #include "raycert/exact/exact.h"
 
 namespace raycert::exact::detail {
 
-using Q = CGAL::Gmpq;
+using Q = mpq_class;
 
-inline Q q_of(const mpq_class& x) { return Q(x.get_mpq_t()); }
-inline mpq_class mpq(const Q& q) { return mpq_class(q.mpq()); }
+inline const mpq_class& mpq(const Q& q) { return q; }
 
+// An ExactRay seen as the intersectors read it (o, d, tmin, tmax; tmax empty: +∞).
 struct QRay {
-  std::array<Q, 3> o, d;
-  Q tmin;
-  std::optional<Q> tmax;  // empty: +∞
+  const std::array<Q, 3>& o;
+  const std::array<Q, 3>& d;
+  const Q& tmin;
+  const std::optional<Q>& tmax;
   bool le_tmax(const Q& t) const { return !tmax || t <= *tmax; }
   bool in_range(const Q& t) const { return t >= tmin && le_tmax(t); }
 };
 
-inline QRay qray(const Ray& r) {
-  QRay q;
-  for (int i = 0; i < 3; ++i) {
-    q.o[std::size_t(i)] = Q(r.origin[i]);
-    q.d[std::size_t(i)] = Q(r.dir[i]);
-  }
-  q.tmin = Q(r.tmin);
-  if (!std::isinf(r.tmax)) q.tmax = Q(r.tmax);
-  return q;
-}
-
-inline QRay qray(const ExactRay& r) {
-  QRay q;
-  for (std::size_t i = 0; i < 3; ++i) {
-    q.o[i] = q_of(r.origin[i]);
-    q.d[i] = q_of(r.dir[i]);
-  }
-  q.tmin = q_of(r.tmin);
-  if (r.tmax) q.tmax = q_of(*r.tmax);
-  return q;
-}
+inline QRay qray(const ExactRay& r) { return {r.origin, r.dir, r.tmin, r.tmax}; }
 
 }  // namespace raycert::exact::detail

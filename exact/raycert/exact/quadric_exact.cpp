@@ -1,5 +1,7 @@
 // Exact quadrics in GMP rationals and quadratic-field numbers (no CGAL).
 #include "raycert/exact/quadric_exact.h"
+#include "raycert/exact/certified_impl.h"
+#include "raycert/intersect/quadric.h"
 
 #include <mpfr.h>
 
@@ -194,13 +196,12 @@ void sphere_uv(const Sphere& s, const std::array<QuadNum, 3>& g, Hit& h) {
 }
 
 template <class S>
-QuadricHit make_hit(const S& s, const ExactRay& r, Query q, const QuadNum& t) {
-  QuadricHit out;
+ExactHit make_hit(const S& s, const ExactRay& r, Query q, const QuadNum& t) {
+  ExactHit out;
   out.t = t;
-  Hit& h = out.e.hit;
+  Hit& h = out.hit;
   h.t = nearest_double(t);
   h.has = out::t;
-  if (t.is_rational()) out.e.t = t.p;
   if (q.wants(out::point)) {
     for (std::size_t i = 0; i < 3; ++i) h.point[int(i)] = nearest_double(coord(r, i, t));
     h.has |= out::point;
@@ -209,7 +210,7 @@ QuadricHit make_hit(const S& s, const ExactRay& r, Query q, const QuadNum& t) {
     const auto g = gradient(s, r, t);
     if (q.wants(out::normal)) {
       h.normal = unit_of(g);
-      out.gradient = g;
+      out.normal_exact = g;
       h.has |= out::normal;
     }
     if constexpr (std::is_same_v<S, Sphere>)
@@ -219,20 +220,20 @@ QuadricHit make_hit(const S& s, const ExactRay& r, Query q, const QuadNum& t) {
 }
 
 template <class S>
-std::optional<QuadricHit> first_hit(const S& s, const ExactRay& r, Query q) {
+std::optional<ExactHit> first_hit(const S& s, const ExactRay& r, Query q) {
   mpq_class A, B, C;
   coefficients(s, r, A, B, C);
   const Roots roots = solve_quadratic(A, B, C);
   if (roots.whole_line) {
-    QuadricHit h = make_hit(s, r, q, QuadNum::rational(r.tmin));
-    h.e.hit.degenerate = true;
+    ExactHit h = make_hit(s, r, q, QuadNum::rational(r.tmin));
+    h.hit.degenerate = true;
     return h;
   }
   for (const QuadNum& t : roots.t) {
     if (compare(t, r.tmin) < 0) continue;
     if (r.tmax && compare(t, *r.tmax) > 0) return std::nullopt;
-    QuadricHit h = make_hit(s, r, q, t);
-    h.e.hit.tangent = roots.double_root;
+    ExactHit h = make_hit(s, r, q, t);
+    h.hit.tangent = roots.double_root;
     return h;
   }
   return std::nullopt;
@@ -251,7 +252,7 @@ Crossings all_crossings(const S& s, const ExactRay& r, Query q, std::vector<Quad
     x.inside_at_tmin = sgn(f) <= 0;
   }
   if (roots.whole_line) {
-    x.events.push_back({make_hit(s, r, q, QuadNum::rational(r.tmin)).e.hit, EventKind::touch, -1});
+    x.events.push_back({make_hit(s, r, q, QuadNum::rational(r.tmin)).hit, EventKind::touch, -1});
     if (ts) ts->push_back(QuadNum::rational(r.tmin));
     return x;
   }
@@ -261,7 +262,7 @@ Crossings all_crossings(const S& s, const ExactRay& r, Query q, std::vector<Quad
     EventKind kind = EventKind::cross;
     if (roots.double_root) kind = EventKind::touch;
     else if (solid) kind = k == 0 ? EventKind::enter : EventKind::leave;
-    x.events.push_back({make_hit(s, r, q, t).e.hit, kind, -1});
+    x.events.push_back({make_hit(s, r, q, t).hit, kind, -1});
     if (ts) ts->push_back(t);
   }
   return x;
@@ -301,22 +302,21 @@ Roots solve_quadratic(const mpq_class& A, const mpq_class& B, const mpq_class& C
   return out;
 }
 
-std::optional<QuadricHit> intersect_quadric(const Quadric& s, const ExactRay& r, Query q) { return first_hit(s, r, q); }
-std::optional<QuadricHit> intersect_quadric(const Sphere& s, const ExactRay& r, Query q) { return first_hit(s, r, q); }
-std::optional<ExactHit> intersect_exact(const Quadric& s, const Ray& r, Query q) {
-  auto h = first_hit(s, exact_ray(r), q);
-  if (!h) return std::nullopt;
-  return h->e;
+std::optional<ExactHit> intersect_exact(const Quadric& s, const ExactRay& r, Query q, long* prim) {
+  if (prim) *prim = -1;
+  return first_hit(s, r, q);
 }
-std::optional<ExactHit> intersect_exact(const Sphere& s, const Ray& r, Query q) {
-  auto h = first_hit(s, exact_ray(r), q);
-  if (!h) return std::nullopt;
-  return h->e;
+std::optional<ExactHit> intersect_exact(const Sphere& s, const ExactRay& r, Query q, long* prim) {
+  if (prim) *prim = -1;
+  return first_hit(s, r, q);
 }
-Crossings crossings(const Quadric& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts) {
+// (a transformed quadric's events carry t and the point, no normal: `normals` stays empty)
+Crossings crossings(const Quadric& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>*) {
   return all_crossings(s, r, q, ts, false);
 }
-Crossings crossings(const Sphere& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts) {
+Crossings crossings(const Sphere& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>*) {
   return all_crossings(s, r, q, ts, true);
 }
 
@@ -430,13 +430,12 @@ void capped_uv(const std::array<QuadNum, 3>& P, Surf surf, double cap_radius, Hi
 }
 
 template <class S>
-QuadricHit make_capped_hit(const S& s, const ExactRay& r, Query q, const CEvent<QuadNum>& e) {
-  QuadricHit out;
+ExactHit make_capped_hit(const S& s, const ExactRay& r, Query q, const CEvent<QuadNum>& e) {
+  ExactHit out;
   out.t = e.t;
-  Hit& h = out.e.hit;
+  Hit& h = out.hit;
   h.t = nearest_double(e.t);
   h.has = out::t;
-  if (e.t.is_rational()) out.e.t = e.t.p;
   h.boundary = e.boundary;
   h.tangent = e.tangent;
   h.degenerate = e.degenerate;
@@ -466,7 +465,7 @@ QuadricHit make_capped_hit(const S& s, const ExactRay& r, Query q, const CEvent<
         break;
     }
     h.normal = unit_of(g);
-    out.gradient = g;
+    out.normal_exact = g;
     h.has |= out::normal;
   }
   if (q.wants(out::uv)) {
@@ -493,7 +492,7 @@ auto capped_events(const S& s, const ExactRay& r, bool* inside) {
 }
 
 template <class S>
-std::optional<QuadricHit> capped_first(const S& s, const ExactRay& r, Query q) {
+std::optional<ExactHit> capped_first(const S& s, const ExactRay& r, Query q) {
   const auto ev = capped_events(s, r, nullptr);
   if (ev->empty()) return std::nullopt;
   return make_capped_hit(s, r, q, ev->front());
@@ -505,7 +504,7 @@ Crossings capped_crossings(const S& s, const ExactRay& r, Query q, std::vector<Q
   x.solid = true;
   const auto ev = capped_events(s, r, &x.inside_at_tmin);
   for (const auto& e : *ev) {
-    x.events.push_back({make_capped_hit(s, r, q, e).e.hit, e.kind, -1});
+    x.events.push_back({make_capped_hit(s, r, q, e).hit, e.kind, -1});
     if (ts) ts->push_back(e.t);
   }
   return x;
@@ -513,23 +512,28 @@ Crossings capped_crossings(const S& s, const ExactRay& r, Query q, std::vector<Q
 
 }  // namespace
 
-std::optional<QuadricHit> intersect_quadric(const Cylinder& s, const ExactRay& r, Query q) { return capped_first(s, r, q); }
-std::optional<QuadricHit> intersect_quadric(const Cone& s, const ExactRay& r, Query q) { return capped_first(s, r, q); }
-std::optional<ExactHit> intersect_exact(const Cylinder& s, const Ray& r, Query q) {
-  auto h = capped_first(s, exact_ray(r), q);
-  if (!h) return std::nullopt;
-  return h->e;
+std::optional<ExactHit> intersect_exact(const Cylinder& s, const ExactRay& r, Query q, long* prim) {
+  if (prim) *prim = -1;
+  return capped_first(s, r, q);
 }
-std::optional<ExactHit> intersect_exact(const Cone& s, const Ray& r, Query q) {
-  auto h = capped_first(s, exact_ray(r), q);
-  if (!h) return std::nullopt;
-  return h->e;
+std::optional<ExactHit> intersect_exact(const Cone& s, const ExactRay& r, Query q, long* prim) {
+  if (prim) *prim = -1;
+  return capped_first(s, r, q);
 }
-Crossings crossings(const Cylinder& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts) {
+Crossings crossings(const Cylinder& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>*) {
   return capped_crossings(s, r, q, ts);
 }
-Crossings crossings(const Cone& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts) {
+Crossings crossings(const Cone& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>*) {
   return capped_crossings(s, r, q, ts);
 }
 
 }  // namespace raycert::exact
+
+// The certified tier: the filter, exact where it is undecided.
+RAYCERT_CERTIFIED_BY_FILTER(Quadric)
+RAYCERT_CERTIFIED_BY_FILTER(Sphere)
+RAYCERT_CERTIFIED_BY_FILTER(Cylinder)
+RAYCERT_CERTIFIED_BY_FILTER(Cone)
+

@@ -68,4 +68,37 @@ Vec3d point_on(const Ray& r, const mpq_class& t) {
   return p;
 }
 
+std::array<QuadNum, 3> normal_to_world(const ExactInverse& t, const std::array<QuadNum, 3>& n) {
+  // the components share one radicand d (or are rational): (M⁻¹)ᵀ acts on p and q apart
+  mpq_class d = 0;
+  for (const QuadNum& c : n)
+    if (!c.is_rational()) d = c.d;
+  std::array<QuadNum, 3> w;
+  for (std::size_t i = 0; i < 3; ++i) {
+    w[i].d = d;
+    for (std::size_t j = 0; j < 3; ++j) {
+      w[i].p += t.normal[3 * i + j] * n[j].p;
+      if (!n[j].is_rational()) w[i].q += t.normal[3 * i + j] * n[j].q;
+    }
+  }
+  return w;
+}
+
+Vec3d point_on(const Ray& r, const QuadNum& t) {
+  if (t.is_rational()) return point_on(r, t.p);
+  Vec3d p;
+  for (int i = 0; i < 3; ++i) p[i] = nearest_double(affine(mpq_class(r.origin[i]), mpq_class(r.dir[i]), t));
+  return p;
+}
+
+Crossings single_event(std::optional<ExactHit> e, std::vector<QuadNum>* ts,
+                       std::vector<std::array<QuadNum, 3>>* normals) {
+  Crossings x;
+  if (!e) return x;
+  x.events.push_back({e->hit, e->hit.degenerate ? EventKind::touch : EventKind::cross, -1});
+  if (ts) ts->push_back(std::move(e->t));
+  if (normals) normals->push_back(std::move(e->normal_exact));
+  return x;
+}
+
 }  // namespace raycert::exact

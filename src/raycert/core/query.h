@@ -57,6 +57,14 @@ struct Crossings {
   bool inside_at_tmin = false;  // solids: P(tmin) lies in the closed solid
 };
 
+// A surface met at one point at most (a plane, a triangle, a polygon): its first hit as
+// the one event, `touch` where the ray lies in it.
+[[nodiscard]] inline Crossings single_crossing(const std::optional<Hit>& h) {
+  Crossings x;
+  if (h) x.events.push_back({*h, h->degenerate ? EventKind::touch : EventKind::cross, -1});
+  return x;
+}
+
 [[nodiscard]] Mode parse_mode(const std::string& s);
 [[nodiscard]] unsigned parse_outputs(const std::string& s);
 [[nodiscard]] std::string mode_name(Mode m);

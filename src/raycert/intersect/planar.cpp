@@ -133,7 +133,7 @@ certified::Filtered certified_patch(const PatchData& s, const R& r, Query q) {
 // ---------------------------------------------------------------------------------
 namespace robust {
 
-std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q) {
+std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, long* /*prim: none*/) {
   const double den = dot(s.normal, r.dir);
   if (den == 0) {
     // exactly parallel: in the plane iff n·P0 + d = 0 (exact sign)
@@ -186,7 +186,7 @@ bool classify(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r, c
   return su != 0 || sv != 0 || sw != 0;  // all zero: the ray lies in the plane
 }
 
-std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q) {
+std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q, long* /*prim: none*/) {
   if (!classify(s.v0, s.v1, s.v2, r)) return std::nullopt;
   return finish(s, r, q);
 }
@@ -210,7 +210,7 @@ std::optional<Hit> finish(const Triangle& s, const Ray& r, Query q) {
   return h;
 }
 
-std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q) {
+std::optional<Hit> intersect(const Parallelogram& s, const Ray& r, Query q, long* /*prim: none*/) {
   const Shear sh(r.dir);
   double ax, ay, ux, uy, vx, vy;
   sh.point(s.v0 - r.origin, ax, ay);
@@ -278,12 +278,12 @@ Filtered plane_filter(const Plane& s, const R& r, Query q) {
 }
 }  // namespace
 
-Filtered filter(const Plane& s, const Ray& r, Query q) { return plane_filter(s, r, q); }
-Filtered filter(const Triangle& s, const Ray& r, Query q) { return certified_patch<true>(data_of(s), r, q); }
-Filtered filter(const Parallelogram& s, const Ray& r, Query q) { return certified_patch<false>(data_of(s), r, q); }
-Filtered filter(const Plane& s, const BRay& r, Query q) { return plane_filter(s, r, q); }
-Filtered filter(const Triangle& s, const BRay& r, Query q) { return certified_patch<true>(data_of(s), r, q); }
-Filtered filter(const Parallelogram& s, const BRay& r, Query q) { return certified_patch<false>(data_of(s), r, q); }
+Filtered filter(const Plane& s, const Ray& r, Query q, long*) { return plane_filter(s, r, q); }
+Filtered filter(const Triangle& s, const Ray& r, Query q, long*) { return certified_patch<true>(data_of(s), r, q); }
+Filtered filter(const Parallelogram& s, const Ray& r, Query q, long*) { return certified_patch<false>(data_of(s), r, q); }
+Filtered filter(const Plane& s, const BRay& r, Query q, long*) { return plane_filter(s, r, q); }
+Filtered filter(const Triangle& s, const BRay& r, Query q, long*) { return certified_patch<true>(data_of(s), r, q); }
+Filtered filter(const Parallelogram& s, const BRay& r, Query q, long*) { return certified_patch<false>(data_of(s), r, q); }
 Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r, Query q) {
   return certified_patch<true>(PatchData{v0, v1, v2, nullptr}, r, q);
 }

@@ -79,12 +79,16 @@ template <class T>
 }  // namespace fast
 
 namespace robust {
-[[nodiscard]] std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<Hit> intersect(const Plane& s, const Ray& r, Query q, long* prim = nullptr);
+// mode all: the one crossing, if any
+[[nodiscard]] inline Crossings crossings(const Plane& s, const Ray& r, Query q) {
+  return single_crossing(intersect(s, r, Query{Mode::first, q.outputs | out::t}));
+}
 }
 
 namespace certified {
-[[nodiscard]] Filtered filter(const Plane& s, const Ray& r, Query q);
-[[nodiscard]] Filtered filter(const Plane& s, const BRay& r, Query q);  // a transformed object
+[[nodiscard]] Filtered filter(const Plane& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] Filtered filter(const Plane& s, const BRay& r, Query q, long* prim = nullptr);  // a transformed object
 }
 
 }  // namespace raycert

@@ -69,7 +69,7 @@ bool ray_in_filter_range(const BRay& r) {
 // ---------------------------------------------------------------------------------
 namespace robust {
 
-std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q) {
+std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q, long* /*prim: none*/) {
   if (!sheared_inside(s, r)) return std::nullopt;
   // the plane through vertex 0 with the Newell normal (docs/guarantees.md, robust); a ray
   // in (or nearly in) the plane gets an infinite bound: a miss
@@ -305,8 +305,8 @@ Filtered polygon_filter(const Polygon& s, const R& r, Query q) {
 
 }  // namespace
 
-Filtered filter(const Polygon& s, const Ray& r, Query q) { return polygon_filter(s, r, q); }
-Filtered filter(const Polygon& s, const BRay& r, Query q) { return polygon_filter(s, r, q); }
+Filtered filter(const Polygon& s, const Ray& r, Query q, long*) { return polygon_filter(s, r, q); }
+Filtered filter(const Polygon& s, const BRay& r, Query q, long*) { return polygon_filter(s, r, q); }
 
 }  // namespace certified
 }  // namespace raycert

@@ -102,14 +102,18 @@ template <class T>
 }  // namespace fast
 
 namespace robust {
-[[nodiscard]] std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<Hit> intersect(const Polygon& s, const Ray& r, Query q, long* prim = nullptr);
+// mode all: the one crossing, if any
+[[nodiscard]] inline Crossings crossings(const Polygon& s, const Ray& r, Query q) {
+  return single_crossing(intersect(s, r, Query{Mode::first, q.outputs | out::t}));
+}
 }
 
 namespace certified {
-[[nodiscard]] Filtered filter(const Polygon& s, const Ray& r, Query q);
+[[nodiscard]] Filtered filter(const Polygon& s, const Ray& r, Query q, long* prim = nullptr);
 // A transformed polygon: the same signs on the ray mapped within bounds (stage 1 on the
 // leading parts with the rest in its bound, stage 2 on the bounded values).
-[[nodiscard]] Filtered filter(const Polygon& s, const BRay& r, Query q);
+[[nodiscard]] Filtered filter(const Polygon& s, const BRay& r, Query q, long* prim = nullptr);
 }
 
 }  // namespace raycert

@@ -239,6 +239,16 @@ namespace certified {
 [[nodiscard]] Filtered filter(const ConvexPolyhedron& s, const BRay& r, Query q, long* prim = nullptr);
 [[nodiscard]] FilteredCrossings filter_crossings(const ParallelPlanes& s, const Ray& r, Query q);
 [[nodiscard]] FilteredCrossings filter_crossings(const ConvexPolyhedron& s, const Ray& r, Query q);
+// A box is its six half-spaces.
+[[nodiscard]] inline Filtered filter(const Box& s, const Ray& r, Query q, long* prim = nullptr) {
+  return filter(s.planes, r, q, prim);
+}
+[[nodiscard]] inline Filtered filter(const Box& s, const BRay& r, Query q, long* prim = nullptr) {
+  return filter(s.planes, r, q, prim);
+}
+[[nodiscard]] inline FilteredCrossings filter_crossings(const Box& s, const Ray& r, Query q) {
+  return filter_crossings(s.planes, r, q);
+}
 }  // namespace certified
 
 }  // namespace raycert

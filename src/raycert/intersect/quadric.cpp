@@ -230,8 +230,8 @@ Crossings all(const S& s, const Ray& r, Query q) {
 }
 }  // namespace
 
-std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q) { return first(s, r, q); }
-std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q) { return first(s, r, q); }
+std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q, long* /*prim: none*/) { return first(s, r, q); }
+std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q, long* /*prim: none*/) { return first(s, r, q); }
 Crossings crossings(const Quadric& s, const Ray& r, Query q) { return all(s, r, q); }
 Crossings crossings(const Sphere& s, const Ray& r, Query q) { return all(s, r, q); }
 
@@ -621,10 +621,10 @@ std::optional<Crossings> capped_crossings_filter(const S& s, const Ray& r, Query
 
 }  // namespace
 
-Filtered filter(const Cylinder& s, const Ray& r, Query q) { return capped_filter(s, r, q); }
-Filtered filter(const Cone& s, const Ray& r, Query q) { return capped_filter(s, r, q); }
-Filtered filter(const Cylinder& s, const BRay& r, Query q) { return capped_filter(s, r, q); }
-Filtered filter(const Cone& s, const BRay& r, Query q) { return capped_filter(s, r, q); }
+Filtered filter(const Cylinder& s, const Ray& r, Query q, long*) { return capped_filter(s, r, q); }
+Filtered filter(const Cone& s, const Ray& r, Query q, long*) { return capped_filter(s, r, q); }
+Filtered filter(const Cylinder& s, const BRay& r, Query q, long*) { return capped_filter(s, r, q); }
+Filtered filter(const Cone& s, const BRay& r, Query q, long*) { return capped_filter(s, r, q); }
 // the one result type of every event filter
 FilteredCrossings decided(std::optional<Crossings> x) {
   if (!x) return {};
@@ -637,10 +637,10 @@ FilteredCrossings filter_crossings(const Cylinder& s, const Ray& r, Query q) {
 FilteredCrossings filter_crossings(const Cone& s, const Ray& r, Query q) { return decided(capped_crossings_filter(s, r, q)); }
 
 
-Filtered filter(const Sphere& s, const Ray& r, Query q) { return first_filter(s, r, q); }
-Filtered filter(const Sphere& s, const BRay& r, Query q) { return first_filter(s, r, q); }
-Filtered filter(const Quadric& s, const Ray& r, Query q) { return first_filter(s, r, q); }
-Filtered filter(const Quadric& s, const BRay& r, Query q) { return first_filter(s, r, q); }
+Filtered filter(const Sphere& s, const Ray& r, Query q, long*) { return first_filter(s, r, q); }
+Filtered filter(const Sphere& s, const BRay& r, Query q, long*) { return first_filter(s, r, q); }
+Filtered filter(const Quadric& s, const Ray& r, Query q, long*) { return first_filter(s, r, q); }
+Filtered filter(const Quadric& s, const BRay& r, Query q, long*) { return first_filter(s, r, q); }
 FilteredCrossings filter_crossings(const Sphere& s, const Ray& r, Query q) { return decided(all_filter(s, r, q)); }
 FilteredCrossings filter_crossings(const Quadric& s, const Ray& r, Query q) { return decided(all_filter(s, r, q)); }
 
@@ -769,8 +769,8 @@ Crossings capped_crossings(const S& s, const Ray& r, Query q) {
 
 }  // namespace
 
-std::optional<Hit> intersect(const Cylinder& s, const Ray& r, Query q) { return capped_intersect(s, r, q); }
-std::optional<Hit> intersect(const Cone& s, const Ray& r, Query q) { return capped_intersect(s, r, q); }
+std::optional<Hit> intersect(const Cylinder& s, const Ray& r, Query q, long* /*prim: none*/) { return capped_intersect(s, r, q); }
+std::optional<Hit> intersect(const Cone& s, const Ray& r, Query q, long* /*prim: none*/) { return capped_intersect(s, r, q); }
 Crossings crossings(const Cylinder& s, const Ray& r, Query q) { return capped_crossings(s, r, q); }
 Crossings crossings(const Cone& s, const Ray& r, Query q) { return capped_crossings(s, r, q); }
 

@@ -546,16 +546,16 @@ template <bool cone>
 }  // namespace fast
 
 namespace robust {
-[[nodiscard]] std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q);
-[[nodiscard]] std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q, long* prim = nullptr);
 // Mode all: both roots (a near-double root, within its bound of tangency, is one touch).
 [[nodiscard]] Crossings crossings(const Quadric& s, const Ray& r, Query q);
 [[nodiscard]] Crossings crossings(const Sphere& s, const Ray& r, Query q);
 // Cylinder and cone: compensated coefficients, the shared solver, the caps' t with a
 // bound; where the side and a cap are within their bounds of each other the reported t
 // carries the larger bound (the exact answer is either).
-[[nodiscard]] std::optional<Hit> intersect(const Cylinder& s, const Ray& r, Query q);
-[[nodiscard]] std::optional<Hit> intersect(const Cone& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<Hit> intersect(const Cylinder& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] std::optional<Hit> intersect(const Cone& s, const Ray& r, Query q, long* prim = nullptr);
 [[nodiscard]] Crossings crossings(const Cylinder& s, const Ray& r, Query q);
 [[nodiscard]] Crossings crossings(const Cone& s, const Ray& r, Query q);
 }  // namespace robust
@@ -565,18 +565,18 @@ namespace robust {
 // the order of the roots, a root against tmin/tmax or a rounding is not decided. An exact
 // zero discriminant from exact data is a decided tangent touch.
 namespace certified {
-[[nodiscard]] Filtered filter(const Quadric& s, const Ray& r, Query q);
-[[nodiscard]] Filtered filter(const Sphere& s, const Ray& r, Query q);
-[[nodiscard]] Filtered filter(const Quadric& s, const BRay& r, Query q);
-[[nodiscard]] Filtered filter(const Sphere& s, const BRay& r, Query q);
+[[nodiscard]] Filtered filter(const Quadric& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] Filtered filter(const Sphere& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] Filtered filter(const Quadric& s, const BRay& r, Query q, long* prim = nullptr);
+[[nodiscard]] Filtered filter(const Sphere& s, const BRay& r, Query q, long* prim = nullptr);
 // Cylinder and cone: the side's and caps' decisions as bounded signs (capped_sets.h over
 // Bounded); undecided also when the side and a cap cannot be ordered (the rim) or a
 // cone's point cannot be told from the apex. The BRay forms serve transformed objects
 // (the point is then left to the caller; `t` is kept).
-[[nodiscard]] Filtered filter(const Cylinder& s, const Ray& r, Query q);
-[[nodiscard]] Filtered filter(const Cone& s, const Ray& r, Query q);
-[[nodiscard]] Filtered filter(const Cylinder& s, const BRay& r, Query q);
-[[nodiscard]] Filtered filter(const Cone& s, const BRay& r, Query q);
+[[nodiscard]] Filtered filter(const Cylinder& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] Filtered filter(const Cone& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] Filtered filter(const Cylinder& s, const BRay& r, Query q, long* prim = nullptr);
+[[nodiscard]] Filtered filter(const Cone& s, const BRay& r, Query q, long* prim = nullptr);
 // Mode all: every event decided, or undecided (the caller asks exact).
 [[nodiscard]] FilteredCrossings filter_crossings(const Cylinder& s, const Ray& r, Query q);
 [[nodiscard]] FilteredCrossings filter_crossings(const Sphere& s, const Ray& r, Query q);

@@ -28,7 +28,11 @@ struct Shear;  // robust_detail.h
 }
 
 namespace robust {
-[[nodiscard]] std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q);
+[[nodiscard]] std::optional<Hit> intersect(const Triangle& s, const Ray& r, Query q, long* prim = nullptr);
+// mode all: the one crossing, if any
+[[nodiscard]] inline Crossings crossings(const Triangle& s, const Ray& r, Query q) {
+  return single_crossing(intersect(s, r, Query{Mode::first, q.outputs | out::t}));
+}
 // The two halves of intersect(Triangle), for a mesh that keeps its triangles as corners:
 // the watertight classification reads the corners only; t and the outputs need the
 // triangle's precomputed normal, built (trusted_triangle) only for a triangle that passes.
@@ -42,8 +46,8 @@ namespace robust {
 }  // namespace robust
 
 namespace certified {
-[[nodiscard]] Filtered filter(const Triangle& s, const Ray& r, Query q);
-[[nodiscard]] Filtered filter(const Triangle& s, const BRay& r, Query q);  // a transformed object
+[[nodiscard]] Filtered filter(const Triangle& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] Filtered filter(const Triangle& s, const BRay& r, Query q, long* prim = nullptr);  // a transformed object
 // The same on a triangle given by its corners (a mesh's): the same answer, the unit
 // normal (when asked for) from the triangle's normal derived then (trusted_normal).
 [[nodiscard]] Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r, Query q);

@@ -37,24 +37,13 @@ std::optional<Hit> fast_hit(const S& s, const FastData& fd, const Ray& r, Query 
 }
 
 template <class S>
-constexpr bool is_quadric = ShapeTraits<S>::family == ShapeFamily::quadratic_field;
-
-// Whether the tiers' entry points for S report the primitive (the face, plane or triangle).
-template <class S>
-constexpr bool with_prim = requires(const S& s, const Ray& r, Query q, long* prim) { robust::intersect(s, r, q, prim); };
-
-// Whether S has an event list of its own (mode all) in every tier.
-template <class S>
-constexpr bool has_crossings = requires(const S& s, const Ray& r, Query q) { robust::crossings(s, r, q); };
-
-template <class S>
 std::optional<Hit> robust_hit(const S& s, const Ray& r, Query q, long* prim) {
-  if constexpr (with_prim<S>) return robust::intersect(s, r, q, prim);
-  else return robust::intersect(s, r, q);
+  return robust::intersect(s, r, q, prim);
 }
 
 // fast mode all: the shape's own event list where it has one; a family of planes as each
-// plane's crossing in order; a polyhedron's clip interval as enter/leave.
+// plane's crossing in order; a polyhedron's clip interval as enter/leave; a surface met
+// once at most as its first hit.
 template <class S>
 Crossings fast_crossings(const S& s, const FastData& fd, const Ray& r, Query q) {
   decltype(auto) f = fast_view(s, fast_data<S>(fd));
@@ -68,16 +57,11 @@ Crossings fast_crossings(const S& s, const FastData& fd, const Ray& r, Query q) 
     }
     std::stable_sort(x.events.begin(), x.events.end(), [](const Event& a, const Event& b) { return a.hit.t < b.hit.t; });
     return x;
-  } else {
+  } else if constexpr (requires { fast::clip(f, r); }) {
     return fast::solid_crossings(fast::clip(f, r), f.unit_normal, r, q);
+  } else {
+    return single_crossing(fast_hit(s, fd, r, Query{Mode::first, q.outputs | out::t}, nullptr));
   }
-}
-
-// A surface with one crossing at most: its first hit as one event.
-inline Crossings one_crossing(const std::optional<Hit>& h) {
-  Crossings x;
-  if (h) x.events.push_back({*h, h->degenerate ? EventKind::touch : EventKind::cross, -1});
-  return x;
 }
 
 }  // namespace raycert::dispatch

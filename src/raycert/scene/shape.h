@@ -7,10 +7,12 @@
 #include <vector>
 
 #include "raycert/intersect/mesh.h"
+#include "raycert/intersect/parallelogram.h"
 #include "raycert/intersect/plane.h"
 #include "raycert/intersect/polygon.h"
 #include "raycert/intersect/polyhedral.h"
 #include "raycert/intersect/quadric.h"
+#include "raycert/intersect/triangle.h"
 #include "raycert/shapes/mesh.h"
 #include "raycert/shapes/planar.h"
 #include "raycert/shapes/polygon.h"

@@ -28,12 +28,8 @@ std::optional<Hit> tier_hit(const S& s, const FastData& fd, const Ray& r, Query 
 
 template <class S>
 Crossings tier_crossings(const S& s, const FastData& fd, const Ray& r, Query q, Tier tier) {
-  if constexpr (dispatch::has_crossings<S>) {
-    if (tier == Tier::fast) return dispatch::fast_crossings(s, fd, r, q);
-    return robust::crossings(s, r, q);
-  } else {
-    return dispatch::one_crossing(tier_hit(s, fd, r, Query{Mode::first, q.outputs | out::t}, tier, nullptr));
-  }
+  if (tier == Tier::fast) return dispatch::fast_crossings(s, fd, r, q);
+  return robust::crossings(s, r, q);
 }
 
 // the point on the world ray at t (with robust's bound), the normal by (M⁻¹)ᵀ

@@ -38,9 +38,37 @@ namespace raycert {
 template <class... S>
 struct TypeList {};
 
-// The shapes, in the order of the Shape variant.
-using Shapes = TypeList<Plane, Triangle, Parallelogram, ParallelPlanes, ConvexPolyhedron, Box, Polygon, Mesh, Quadric,
-                        Sphere, Cylinder, Cone>;
+// The shapes, in the order of the Shape variant: RAYCERT_FOR_EACH_SHAPE(X) expands X(S)
+// for each. The type list Shapes is made from it, and so are the tiers' declarations
+// that a template cannot make (the overloads of certified.h and exact.h, one per shape).
+#define RAYCERT_FOR_EACH_SHAPE(X) \
+  X(Plane)                        \
+  X(Triangle)                     \
+  X(Parallelogram)                \
+  X(ParallelPlanes)               \
+  X(ConvexPolyhedron)             \
+  X(Box)                          \
+  X(Polygon)                      \
+  X(Mesh)                         \
+  X(Quadric)                      \
+  X(Sphere)                       \
+  X(Cylinder)                     \
+  X(Cone)
+
+namespace detail {
+struct ListEnd;
+template <class L>
+struct DropEnd;
+template <class... S>
+struct DropEnd<TypeList<ListEnd, S...>> {
+  using type = TypeList<S...>;
+};
+}  // namespace detail
+
+#define RAYCERT_COMMA_SHAPE(S) , S
+// TypeList<Plane, …, Cone>: ListEnd opens the list the X-list continues, and is dropped.
+using Shapes = detail::DropEnd<TypeList<detail::ListEnd RAYCERT_FOR_EACH_SHAPE(RAYCERT_COMMA_SHAPE)>>::type;
+#undef RAYCERT_COMMA_SHAPE
 
 enum class ShapeFamily { rational, quadratic_field, mesh };
 

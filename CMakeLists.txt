@@ -127,8 +127,14 @@ add_subdirectory(fuzz/targets)
 # --- install and package config ------------------------------------------------------------
 install(TARGETS raycert raycert_exact EXPORT raycertTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY src/raycert exact/raycert DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+# The public headers: src/ (the shapes, the fast and robust tiers, scenes) and exact/'s
+# double-speaking ones (certified.h, intersect.h, trace.h, scene.h). Internal headers are
+# not installed: *_impl.h and *_detail.h, and exact/'s GMP-speaking exact.h, qfield.h,
+# quadric_exact.h, rounding.h.
+install(DIRECTORY src/raycert DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h" PATTERN "*_impl.h" EXCLUDE)
+install(FILES exact/raycert/exact/certified.h exact/raycert/exact/intersect.h exact/raycert/exact/trace.h
+              exact/raycert/exact/scene.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/raycert/exact)
 install(EXPORT raycertTargets NAMESPACE raycert:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raycert)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/raycertConfig.cmake.in

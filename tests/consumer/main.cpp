@@ -1,7 +1,7 @@
 // Traces one ray at one triangle in the robust tier (raycert::raycert) and in the exact
 // and certified tiers (raycert::exact); exits 0 only if all agree on the hit at t = 2.
 #include <raycert/exact/certified.h>
-#include <raycert/exact/exact.h>
+#include <raycert/exact/intersect.h>
 #include <raycert/intersect/triangle.h>
 
 #include <cstdio>

@@ -15,6 +15,7 @@
 
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
+#include "raycert/exact/intersect.h"
 #include "raycert/exact/qfield.h"
 #include "raycert/scene/transform.h"
 #include "raycert/shapes/registry.h"
@@ -64,14 +65,11 @@ struct ExactRay {
 RAYCERT_FOR_EACH_SHAPE(RAYCERT_EXACT_TIER)
 #undef RAYCERT_EXACT_TIER
 
-// The same on a world ray: the doubles as the rationals they denote.
+// The same on a world ray: the doubles as the rationals they denote (intersect.h's
+// intersect and crossings in doubles are these, rounded).
 template <class S>
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const S& s, const Ray& r, Query q, long* prim = nullptr) {
   return intersect_exact(s, exact_ray(r), q, prim);
-}
-template <class S>
-[[nodiscard]] Crossings crossings(const S& s, const Ray& r, Query q) {
-  return crossings(s, exact_ray(r), q);
 }
 
 // A surface met at one point at most: its first hit as the one event (`touch` where the
@@ -122,13 +120,6 @@ struct ExactInverse {
 // Throws InputError naming `field` when the half-spaces have no common point (an exact
 // linear program, CGAL's QP solver on rationals).
 void check_nonempty(const ConvexPolyhedron& s, const std::string& field = "convex_polyhedron");
-
-template <class S>
-[[nodiscard]] std::optional<Hit> intersect(const S& s, const Ray& r, Query q) {
-  auto e = intersect_exact(s, exact_ray(r), q);
-  if (!e) return std::nullopt;
-  return e->hit;
-}
 
 // CGAL's own predicate, independent of our formulas: does the ray P0 + t·p1, t ≥ 0,
 // meet the closed triangle? (CGAL::do_intersect(Ray_3, Triangle_3), exact rationals.)

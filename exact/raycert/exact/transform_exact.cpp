@@ -101,4 +101,15 @@ Crossings single_event(std::optional<ExactHit> e, std::vector<QuadNum>* ts,
   return x;
 }
 
+// intersect.h: the exact tier in doubles
+#define RAYCERT_EXACT_IN_DOUBLES(S)                                                       \
+  std::optional<Hit> intersect(const S& s, const Ray& r, Query q, long* prim) {           \
+    auto e = intersect_exact(s, exact_ray(r), q, prim);                                   \
+    if (!e) return std::nullopt;                                                          \
+    return e->hit;                                                                        \
+  }                                                                                       \
+  Crossings crossings(const S& s, const Ray& r, Query q) { return crossings(s, exact_ray(r), q); }
+RAYCERT_FOR_EACH_SHAPE(RAYCERT_EXACT_IN_DOUBLES)
+#undef RAYCERT_EXACT_IN_DOUBLES
+
 }  // namespace raycert::exact

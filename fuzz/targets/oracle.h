@@ -26,6 +26,7 @@
 #include "decode_shapes.h"
 #include "fuzz_input.h"
 #include "raycert/exact/trace.h"
+#include "raycert/scene/scene_io.h"
 
 namespace raycert::fuzz {
 
@@ -37,59 +38,6 @@ namespace detail {
 inline void print(const char* name, double d) { std::fprintf(stderr, " %s=%a", name, d); }
 inline void print(const char* name, const Vec3d& v) {
   std::fprintf(stderr, " %s=(%a, %a, %a)", name, v.x, v.y, v.z);
-}
-
-inline void print_shape(const Shape& shape) {
-  std::fprintf(stderr, "shape %s:", shape_type_name(shape));
-  std::visit(
-      [](const auto& s) {
-        using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, Plane>) {
-          print("normal", s.normal);
-          print("d", s.d);
-          if (s.frame) {
-            print("frame.origin", s.frame->origin);
-            print("frame.u", s.frame->u);
-            print("frame.v", s.frame->v);
-          }
-        } else if constexpr (std::is_same_v<S, Triangle>) {
-          print("v0", s.v0);
-          print("v1", s.v1);
-          print("v2", s.v2);
-        } else if constexpr (std::is_same_v<S, Parallelogram>) {
-          print("origin", s.v0);
-          print("u", s.e1);
-          print("v", s.e2);
-        } else if constexpr (std::is_same_v<S, Polygon>) {
-          for (const Vec3d& v : s.vertices) print("vertex", v);
-        } else if constexpr (std::is_same_v<S, ParallelPlanes>) {
-          print("normal", s.normal);
-          for (double d : s.d) print("d", d);
-        } else if constexpr (std::is_same_v<S, ConvexPolyhedron>) {
-          for (const HalfSpace& h : s.planes) {
-            print("n", h.n);
-            print("d", h.d);
-          }
-        } else if constexpr (std::is_same_v<S, Box>) {
-          print("min", s.min);
-          print("max", s.max);
-        } else if constexpr (std::is_same_v<S, Mesh>) {
-          for (const Vec3d& v : s.vertices) print("vertex", v);
-          for (const auto& t : s.indices) std::fprintf(stderr, " tri=(%u, %u, %u)", t[0], t[1], t[2]);
-        } else if constexpr (std::is_same_v<S, Quadric>) {
-          for (double q : s.q) print("q", q);
-        } else if constexpr (std::is_same_v<S, Sphere>) {
-          print("center", s.center);
-          print("radius", s.radius);
-          print("pole", s.pole);
-          print("equator", s.equator);
-        } else {  // Cylinder, Cone
-          print("zmin", s.zmin);
-          print("zmax", s.zmax);
-        }
-      },
-      shape);
-  std::fprintf(stderr, "\n");
 }
 
 inline void print_hit(const char* tier, const std::optional<Hit>& h) {
@@ -115,14 +63,9 @@ inline void print_ray(const Ray& r) {
   std::fprintf(stderr, "\n");
 }
 
-inline void print_object(const Object& o) {
-  print_shape(o.shape);
-  if (o.transform) {
-    std::fprintf(stderr, "transform:");
-    for (double m : o.transform->m) std::fprintf(stderr, " %a", m);
-    std::fprintf(stderr, "\n");
-  }
-}
+// The object as the scene file writes it (every double a hexfloat; the registry's
+// write_json), so a finding can be replayed with `raycert trace`.
+inline void print_object(const Object& o) { std::fprintf(stderr, "object %s\n", object_json(o).c_str()); }
 
 [[noreturn]] inline void report(const Object& o, const Ray& r, Query q, const std::optional<Hit>& certified,
                                 const std::optional<Hit>& exact, const char* what) {

@@ -1,0 +1,81 @@
+// ns per ray for every family of the fuzzer's ray sets (sets/raycert/sets/families.h) in
+// every tier, mode first, t only, through the scene-level raycert::intersect(Object, …):
+// one row per family × generator × tier. A primitive added to the families is measured
+// here without an edit. Rays that the validator rejects (the raw-bits generator's NaN and
+// infinities) are left out, as the fuzzer leaves them out of its verdicts. Run:
+//   build/release/bench/bench_families --benchmark_filter='cylinder/uniform' --benchmark_min_time=0.1
+// Ratios between tiers are meaningful within one run; absolute figures vary by machine.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <map>
+#include <string>
+
+#include "raycert/core/error.h"
+#include "raycert/exact/trace.h"
+#include "raycert/sets/families.h"
+
+namespace raycert {
+namespace {
+
+constexpr long rays_per_set = 2048;
+constexpr std::size_t exact_rays = 128;  // the exact tier is slow: fewer rays per iteration
+
+sets::ObjectSet valid_rays(const sets::Generator& g) {
+  sets::ObjectSet s = g.make(7, rays_per_set);
+  std::erase_if(s.items, [](const sets::ObjectSet::Item& item) {
+    try {
+      validate(item.ray);
+      return false;
+    } catch (const InputError&) {
+      return true;
+    }
+  });
+  return s;
+}
+
+// Each generator's rays, made on first use (a filtered run makes only its own).
+const sets::ObjectSet& rays_of(const sets::Generator& g) {
+  static std::map<const sets::Generator*, sets::ObjectSet> cache;
+  auto it = cache.find(&g);
+  if (it == cache.end()) it = cache.emplace(&g, valid_rays(g)).first;
+  return it->second;
+}
+
+void run(benchmark::State& st, const sets::ObjectSet& s, Tier tier) {
+  const std::size_t n = tier == Tier::exact ? std::min(exact_rays, s.items.size()) : s.items.size();
+  certified::Stats cs;
+  long hits = 0, rays = 0;
+  const Query q{Mode::first, out::t};
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& item = s.items[i];
+      const auto h = intersect(s.objects[item.object], item.ray, q, tier, &cs);
+      hits += h.has_value();
+      benchmark::DoNotOptimize(h);
+    }
+    rays += long(n);
+  }
+  st.SetItemsProcessed(rays);
+  st.counters["hit_rate"] = double(hits) / double(std::max(1L, rays));
+  if (tier == Tier::certified) st.counters["fallback_rate"] = double(cs.fallbacks) / double(std::max<long long>(1, cs.rays));
+}
+
+std::string row_name(std::string s) {
+  std::replace(s.begin(), s.end(), ' ', '_');
+  return s;
+}
+
+const int registered = [] {
+  for (const sets::Family& f : sets::families())
+    for (const sets::Generator& g : f.generators)
+      for (Tier tier : {Tier::fast, Tier::robust, Tier::certified, Tier::exact})
+        benchmark::RegisterBenchmark(row_name(f.name + "/" + g.name + "/" + tier_name(tier)).c_str(),
+                                     [&g, tier](benchmark::State& st) { run(st, rays_of(g), tier); });
+  return 0;
+}();
+
+}  // namespace
+}  // namespace raycert
+
+BENCHMARK_MAIN();

@@ -48,8 +48,12 @@ add_library(raycert STATIC
   src/raycert/scene/shape.cpp
   src/raycert/scene/transform.cpp
   src/raycert/shapes/quadric.cpp
+  src/raycert/shapes/capped.cpp
+  src/raycert/shapes/cylinder.cpp
+  src/raycert/shapes/cone.cpp
   src/raycert/roots/quadratic.cpp
   src/raycert/intersect/quadric.cpp
+  src/raycert/intersect/capped.cpp
   src/raycert/scene/scene_io.cpp
   src/raycert/scene/output_file.cpp
   src/raycert/scene/trace.cpp)
@@ -68,6 +72,7 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/transform_exact.cpp
   exact/raycert/exact/qfield.cpp
   exact/raycert/exact/quadric_exact.cpp
+  exact/raycert/exact/capped_exact.cpp
   exact/raycert/exact/polygon_exact.cpp
   exact/raycert/exact/mesh_certified.cpp
   exact/raycert/exact/trace.cpp

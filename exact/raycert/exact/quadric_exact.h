@@ -3,6 +3,9 @@
 // point and [u,v] correctly rounded; the normal from 256-bit MPFR at the exact point.
 #pragma once
 
+#include <mpfr.h>
+
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -19,6 +22,11 @@ struct Roots {
   bool whole_line = false;
 };
 [[nodiscard]] Roots solve_quadratic(const mpq_class& A, const mpq_class& B, const mpq_class& C);
+
+// The point P0 + t·p1, coordinate i, exactly.
+[[nodiscard]] QuadNum coord(const ExactRay& r, std::size_t i, const QuadNum& t);
+// x at the precision of `out` (each step rounded to nearest); tmp is scratch.
+void set_mpfr(mpfr_t out, mpfr_t tmp, const QuadNum& x);
 
 // The quadrics' exact entry points are exact.h's (intersect_exact, crossings): t is a
 // quadratic-field number, normal_exact the gradient at the exact point. The cylinder and

@@ -116,4 +116,35 @@ inline int axis_plane(const Vec3d& n, double d, double* value) {
   return axis;
 }
 
+// Roots of A·t² + 2·Bc·t + C with D = Bc² − A·C, all bounded. Returns false when
+// undecided; n = 0, 1 (exact tangency) or 2 roots in increasing order.
+inline bool croots(const B& A, const B& Bc, const B& C, const B& D, int& n, B (&t)[2], bool& tangent) {
+  tangent = false;
+  n = 0;
+  const int sa = A.sign();
+  if (sa == 0) return false;  // A near 0: a root near infinity or the linear case; exact decides
+  if (D.is_exact_zero()) {    // exactly tangent
+    n = 1;
+    t[0] = -Bc / A;
+    tangent = true;
+    return std::isfinite(t[0].err);
+  }
+  const int sd = D.sign();
+  if (sd < 0) return true;
+  if (sd == 0) return false;
+  const B s = sqrt(D);
+  if (!std::isfinite(s.err)) return false;
+  const int sb = Bc.is_exact_zero() ? 1 : Bc.sign();
+  if (sb == 0) return false;
+  const B q = -(Bc + (sb > 0 ? s : -s));  // no cancellation: Bc and ±s of one sign
+  const B r1 = q / A, r2 = C / q;
+  if (!std::isfinite(r1.err) || !std::isfinite(r2.err)) return false;
+  // (−Bc − sb·s)/A is the smaller root iff sb·sa > 0
+  const bool r1_first = sb * sa > 0;
+  t[0] = r1_first ? r1 : r2;
+  t[1] = r1_first ? r2 : r1;
+  n = 2;
+  return true;
+}
+
 }  // namespace raycert::detail

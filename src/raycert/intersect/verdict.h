@@ -41,6 +41,11 @@ struct FilteredCrossings {
   bool decided = false;
   Crossings crossings;
 };
+// An event list that may be undecided (empty), as a FilteredCrossings.
+[[nodiscard]] inline FilteredCrossings decided(std::optional<Crossings> x) {
+  if (!x) return {};
+  return {true, std::move(*x)};
+}
 
 // The double nearest the exact value x, when the bound decides it: x ∈ [b − err, b + err]
 // must lie strictly inside the rounding interval of b.v.hi. Returns false if undecided.

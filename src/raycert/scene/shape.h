@@ -6,6 +6,8 @@
 #include <variant>
 #include <vector>
 
+#include "raycert/intersect/cone.h"
+#include "raycert/intersect/cylinder.h"
 #include "raycert/intersect/mesh.h"
 #include "raycert/intersect/parallelogram.h"
 #include "raycert/intersect/plane.h"

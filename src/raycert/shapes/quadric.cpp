@@ -9,6 +9,7 @@
 
 namespace raycert {
 
+
 double Quadric::at(int i, int j) const {
   // index of (i, j), i ≤ j, in a b c d / e f g / h i / j
   if (i > j) std::swap(i, j);
@@ -44,26 +45,6 @@ Sphere make_sphere(const Vec3d& center, double radius, const Vec3d& pole, const 
   if (exact_sign_of_sum({a.lo, b.lo, c.lo, a.hi, b.hi, c.hi}) != 0)
     throw InputError(field + ".equator", "not orthogonal to the pole");
   return Sphere{center, radius, pole, equator};
-}
-
-namespace {
-void check_caps(double zmin, double zmax, const std::string& field) {
-  if (std::isnan(zmin) || zmin == std::numeric_limits<double>::infinity())
-    throw InputError(field + ".zmin", "must be a number or -inf");
-  if (std::isnan(zmax) || zmax == -std::numeric_limits<double>::infinity())
-    throw InputError(field + ".zmax", "must be a number or +inf");
-  if (!(zmin < zmax)) throw InputError(field + ".zmax", "must be greater than zmin");
-}
-}  // namespace
-
-Cylinder make_cylinder(double zmin, double zmax, const std::string& field) {
-  check_caps(zmin, zmax, field);
-  return Cylinder{zmin, zmax};
-}
-
-Cone make_cone(double zmin, double zmax, const std::string& field) {
-  check_caps(zmin, zmax, field);
-  return Cone{zmin, zmax};
 }
 
 }  // namespace raycert

@@ -4,10 +4,7 @@
 //            a surface (in CSG the side x·Q·xᵀ ≤ 0 is the inside)
 //   sphere   |X − center| = radius, a solid; pole and equator (orthogonal, any length)
 //            orient its [u,v] mapping
-//   cylinder the unit cylinder x² + y² ≤ 1 in base position (SEED-NOTES §14), a solid,
-//            cut to zmin ≤ z ≤ zmax by two caps (±∞: uncapped)
-//   cone     the unit double cone x² + y² ≤ z², apex at the origin, a solid, cut the same
-//            way (zmin = 0: one nappe with its apex at the bottom)
+// (The capped cylinder and cone have files of their own: shapes/cylinder.h, cone.h.)
 // Other sizes and poses come from the object's transform.
 #pragma once
 
@@ -31,14 +28,6 @@ struct Sphere {
   Vec3d pole{0, 0, 1}, equator{1, 0, 0};
 };
 
-struct Cylinder {
-  double zmin = -std::numeric_limits<double>::infinity(), zmax = std::numeric_limits<double>::infinity();
-};
-
-struct Cone {
-  double zmin = -std::numeric_limits<double>::infinity(), zmax = std::numeric_limits<double>::infinity();
-};
-
 // Throw InputError naming `field`: non-finite entries, Q = 0; a radius that is not
 // positive and finite, a zero pole or equator, a pole not orthogonal to the equator
 // (decided exactly).
@@ -48,8 +37,5 @@ struct Cone {
 [[nodiscard]] Quadric make_revolution_quadric(double a, double b, double c, const std::string& field = "revolution_quadric");
 [[nodiscard]] Sphere make_sphere(const Vec3d& center, double radius, const Vec3d& pole = {0, 0, 1},
                                  const Vec3d& equator = {1, 0, 0}, const std::string& field = "sphere");
-// zmin < zmax, neither NaN; zmin may be −∞ and zmax +∞ (no cap on that side), not the reverse.
-[[nodiscard]] Cylinder make_cylinder(double zmin, double zmax, const std::string& field = "cylinder");
-[[nodiscard]] Cone make_cone(double zmin, double zmax, const std::string& field = "cone");
 
 }  // namespace raycert

@@ -27,6 +27,8 @@
 #include <vector>
 
 #include "raycert/plugin.h"
+#include "raycert/shapes/cone.h"
+#include "raycert/shapes/cylinder.h"
 #include "raycert/shapes/mesh.h"
 #include "raycert/shapes/planar.h"
 #include "raycert/shapes/polygon.h"

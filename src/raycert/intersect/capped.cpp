@@ -1,0 +1,382 @@
+// The capped solids (cylinder and cone, SEED-NOTES §14) in the robust tier and the
+// certified filter: what the two share, templated on the shape; each shape's entry points
+// at the end of each namespace. Fast: intersect/capped.h; exact: capped_exact.cpp.
+#include "raycert/intersect/cone.h"
+#include "raycert/intersect/cylinder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "raycert/core/dd.h"
+#include "raycert/core/fp_constants.h"
+#include "raycert/intersect/certified_detail.h"
+#include "raycert/intersect/robust_detail.h"
+#include "raycert/roots/quadratic.h"
+
+namespace raycert {
+namespace {
+
+constexpr double u = fp::unit_roundoff;
+
+template <class S>
+constexpr bool is_cone = std::is_same_v<S, Cone>;
+
+// The same for the unit cylinder's side: the ray's line passes farther than 1 from the z
+// axis, (x0·y1 − y0·x1)² > x1² + y1², the cross product within 2u(1 + u)(|x0y1| + |y0x1|)
+// (+ 2^-1070 for underflow). False: not decided here (also for a line parallel to the axis).
+bool cylinder_clear_miss(const Ray& r) {
+  const double a = r.origin.x * r.dir.y, b = r.origin.y * r.dir.x;
+  const double w = a - b;
+  const double ew = 2 * u * (1 + u) * (std::abs(a) + std::abs(b)) * (1 + 4 * u) + 0x1p-1070;
+  const double lo = std::abs(w) - ew;
+  const double hi = (r.dir.x * r.dir.x + r.dir.y * r.dir.y) * (1 + 4 * u);
+  return lo > 0 && std::isfinite(lo) && std::isfinite(hi) && hi > 0 && lo * lo * (1 - 4 * u) > hi;
+}
+
+}  // namespace
+
+namespace certified {
+namespace {
+using detail::B;
+using detail::BV;
+using detail::croots;
+}  // namespace
+
+namespace {
+
+// The side's set from bounded coefficients; empty optional: undecided.
+template <class R, bool cone>
+std::optional<detail::SideSet<B>> side_set_b(const R& r) {
+  using S = detail::SideSet<B>;
+  const BV o = detail::origin_of(r), d = detail::dir_of(r);
+  B A = d.x * d.x + d.y * d.y, Bc = o.x * d.x + o.y * d.y, C = o.x * o.x + o.y * o.y;
+  if constexpr (cone) {
+    A = A - d.z * d.z;
+    Bc = Bc - o.z * d.z;
+    C = C - o.z * o.z;
+  } else {
+    C = C - B::exact(1.0);
+  }
+  S s;
+  if (A.is_exact_zero()) {  // F(t) = 2B·t + C
+    if (Bc.is_exact_zero()) {
+      if (C.is_exact_zero()) {
+        s.kind = S::on_surface;
+        return s;
+      }
+      const int sc = C.sign();
+      if (sc == 0) return std::nullopt;
+      s.kind = sc < 0 ? S::all : S::none;
+      return s;
+    }
+    const int sb = Bc.sign();
+    if (sb == 0) return std::nullopt;
+    s.r0 = -C / (Bc * 2.0);
+    if (!std::isfinite(s.r0.err)) return std::nullopt;
+    s.kind = sb > 0 ? S::below : S::above;
+    return s;
+  }
+  const B D = Bc * Bc - A * C;
+  int n;
+  B t[2];
+  bool tangent;
+  if (!croots(A, Bc, C, D, n, t, tangent)) return std::nullopt;
+  const bool up = A.sign() > 0;  // croots decided it
+  if (n == 0) s.kind = up ? S::none : S::all;
+  else if (n == 1) {
+    s.r0 = s.r1 = t[0];
+    s.kind = up ? S::point : S::outside;
+    s.double_root = !up;
+  } else {
+    s.r0 = t[0];
+    s.r1 = t[1];
+    s.kind = up ? S::between : S::outside;
+  }
+  return s;
+}
+
+template <class R>
+std::optional<detail::SlabSet<B>> slab_set_b(double zmin, double zmax, const R& r) {
+  using Z = detail::SlabSet<B>;
+  const B z0 = detail::origin_of(r).z, z1 = detail::dir_of(r).z;
+  const bool has_lo = !std::isinf(zmin), has_hi = !std::isinf(zmax);
+  Z z;
+  if (z1.is_exact_zero()) {
+    auto side_of = [&](double zc) -> std::optional<int> {
+      const B x = z0 - B::exact(zc);
+      if (x.is_exact_zero()) return 0;
+      const int sx = x.sign();
+      if (sx == 0) return std::nullopt;
+      return sx;
+    };
+    z.kind = Z::all;
+    if (has_lo) {
+      const auto c = side_of(zmin);
+      if (!c) return std::nullopt;
+      if (*c == 0) z.kind = Z::in_lo;
+      if (*c < 0) z.kind = Z::none;
+    }
+    if (has_hi && z.kind == Z::all) {
+      const auto c = side_of(zmax);
+      if (!c) return std::nullopt;
+      if (*c == 0) z.kind = Z::in_hi;
+      if (*c > 0) z.kind = Z::none;
+    }
+    return z;
+  }
+  const int sz = z1.sign();
+  if (sz == 0) return std::nullopt;
+  std::optional<B> tlo, thi;
+  if (has_lo) tlo = (B::exact(zmin) - z0) / z1;
+  if (has_hi) thi = (B::exact(zmax) - z0) / z1;
+  if ((tlo && !std::isfinite(tlo->err)) || (thi && !std::isfinite(thi->err))) return std::nullopt;
+  detail::order_caps(z, tlo, thi, sz > 0);
+  return z;
+}
+
+struct CertifiedKernel {
+  using N = B;
+  std::optional<int> cmp(const B& a, const B& b) const {
+    const B d = a - b;
+    if (d.is_exact_zero()) return 0;
+    const int sd = d.sign();
+    if (sd == 0) return std::nullopt;
+    return sd;
+  }
+  void widen(B&, const B&) const {}
+};
+using CappedB = detail::Capped<CertifiedKernel>;
+
+template <class S, class R>
+auto certified_events(const S& s, const R& r, bool* inside) -> std::optional<detail::Few<detail::CEvent<B>, 6>> {
+  const auto side = side_set_b<R, is_cone<S>>(r);
+  if (!side) return std::nullopt;
+  const auto slab = slab_set_b(s.zmin, s.zmax, r);
+  if (!slab) return std::nullopt;
+  const auto pieces = CappedB::combine(CertifiedKernel{}, *side, *slab);
+  if (!pieces) return std::nullopt;
+  std::optional<B> tmax;
+  if (!std::isinf(r.tmax)) tmax = B::exact(r.tmax);
+  return CappedB::events(CertifiedKernel{}, *pieces, B::exact(r.tmin), tmax, inside);
+}
+
+// One decided event to a hit: t (and the point on a plain Ray) rounded, the cone's apex
+// told apart from its other points; false when undecided.
+template <class S, class R>
+bool certified_event_hit(const S& s, const R& r, Query q, const detail::CEvent<B>& e, Hit& h) {
+  h = Hit{};
+  if (!certified::decide_rounding(e.t, h.t)) return false;
+  h.has = out::t;
+  h.boundary = e.boundary;
+  h.tangent = e.tangent;
+  h.degenerate = e.degenerate;
+  detail::Surf surf = e.surf;
+  Vec3d p;
+  B P[3];
+  for (int i = 0; i < 3; ++i) P[i] = detail::point_coord(r, e.t, i);
+  // on a cap the point's z is the cap's exactly (a cap at z = 0 would otherwise straddle 0)
+  if (surf == detail::Surf::lo) P[2] = B::exact(s.zmin);
+  if (surf == detail::Surf::hi) P[2] = B::exact(s.zmax);
+  for (int i = 0; i < 3; ++i) p[i] = P[i].v.hi;
+  if (q.wants(out::point)) {
+    for (int i = 0; i < 3; ++i)
+      if (!certified::decide_rounding(P[i], h.point[i])) return false;
+    h.has |= out::point;
+  }
+  if constexpr (is_cone<S>) {
+    bool all_zero = true, some_nonzero = false;
+    for (const B& x : P) {
+      if (!x.is_exact_zero()) all_zero = false;
+      if (x.sign() != 0) some_nonzero = true;
+    }
+    if (all_zero) {
+      surf = detail::Surf::apex;
+      h.boundary = true;
+    } else if (!some_nonzero) {
+      return false;
+    }
+  }
+  if (q.wants(out::normal) || q.wants(out::uv)) fast::capped_normal_uv(s.zmin, s.zmax, is_cone<S>, surf, p, q, h);
+  return true;
+}
+
+template <class S, class R>
+Filtered capped_filter(const S& s, const R& r, Query q) {
+  Filtered f;
+  if (!detail::ray_in_range(r) || !in_certified_range(std::isinf(s.zmin) ? 0 : s.zmin) ||
+      !in_certified_range(std::isinf(s.zmax) ? 0 : s.zmax))
+    return f;
+  if constexpr (std::is_same_v<S, Cylinder> && std::is_same_v<R, Ray>)
+    if (cylinder_clear_miss(r)) return {Verdict::miss, {}};  // a miss costs less than a hit
+  const auto ev = certified_events(s, r, nullptr);
+  if (!ev) return f;
+  if (ev->empty()) return {Verdict::miss, {}};
+  if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+  if (!certified_event_hit(s, r, q, ev->front(), f.hit)) return f;
+  f.t = ev->front().t;
+  f.verdict = Verdict::hit;
+  return f;
+}
+
+template <class S>
+std::optional<Crossings> capped_crossings_filter(const S& s, const Ray& r, Query q) {
+  if (!detail::ray_in_range(r) || !in_certified_range(std::isinf(s.zmin) ? 0 : s.zmin) ||
+      !in_certified_range(std::isinf(s.zmax) ? 0 : s.zmax))
+    return std::nullopt;
+  Crossings x;
+  x.solid = true;
+  const auto ev = certified_events(s, r, &x.inside_at_tmin);
+  if (!ev) return std::nullopt;
+  for (const auto& e : *ev) {
+    Hit h;
+    if (!certified_event_hit(s, r, Query{Mode::all, q.outputs | out::t}, e, h)) return std::nullopt;
+    x.events.push_back({h, e.kind, -1});
+  }
+  return x;
+}
+
+}  // namespace
+
+Filtered filter(const Cylinder& s, const Ray& r, Query q, long*) { return capped_filter(s, r, q); }
+Filtered filter(const Cone& s, const Ray& r, Query q, long*) { return capped_filter(s, r, q); }
+Filtered filter(const Cylinder& s, const BRay& r, Query q, long*) { return capped_filter(s, r, q); }
+Filtered filter(const Cone& s, const BRay& r, Query q, long*) { return capped_filter(s, r, q); }
+
+FilteredCrossings filter_crossings(const Cylinder& s, const Ray& r, Query q) {
+  return decided(capped_crossings_filter(s, r, q));
+}
+FilteredCrossings filter_crossings(const Cone& s, const Ray& r, Query q) { return decided(capped_crossings_filter(s, r, q)); }
+
+
+}  // namespace certified
+
+namespace robust {
+namespace {
+
+using detail::TBound;
+
+struct RobustKernel {
+  using N = TBound;
+  std::optional<int> cmp(const TBound& a, const TBound& b) const { return a.t < b.t ? -1 : (a.t > b.t ? 1 : 0); }
+  // the larger (or smaller) of two values each within its bound is within the larger bound
+  void widen(TBound& chosen, const TBound& other) const {
+    if (std::abs(chosen.t - other.t) <= chosen.err + other.err) chosen.err = std::max(chosen.err, other.err);
+  }
+};
+using CappedR = detail::Capped<RobustKernel>;
+
+template <bool cone>
+detail::SideSet<TBound> side_set_r(const Ray& r) {
+  using S = detail::SideSet<TBound>;
+  const Vec3d& o = r.origin;
+  const Vec3d& d = r.dir;
+  CompensatedDot A, B, C;
+  A.add(d.x, d.x);
+  A.add(d.y, d.y);
+  B.add(o.x, d.x);
+  B.add(o.y, d.y);
+  C.add(o.x, o.x);
+  C.add(o.y, o.y);
+  if constexpr (cone) {
+    A.add(-d.z, d.z);
+    B.add(-o.z, d.z);
+    C.add(-o.z, o.z);
+  } else {
+    C.add(-1.0);
+  }
+  const double a = A.value(), b = B.value(), c = C.value();
+  S s;
+  // outside robust's range (a square overflowed): no bound, so no hit, as every robust tier
+  if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) return s;
+  if (a == 0 && b == 0) {
+    s.kind = c < 0 ? S::all : (c > 0 ? S::none : S::on_surface);
+    return s;
+  }
+  const auto rr = roots::solve(a, b, c, A.bound(a), B.bound(b), C.bound(c));
+  if (a == 0) {
+    s.kind = b > 0 ? S::below : S::above;
+    s.r0 = {rr.t[0], rr.err[0]};
+    return s;
+  }
+  const bool up = a > 0;
+  if (rr.n == 0) s.kind = up ? S::none : S::all;
+  else if (rr.n == 1) {
+    s.r0 = s.r1 = {rr.t[0], rr.err[0]};
+    s.kind = up ? S::point : S::outside;
+    s.double_root = !up;
+  } else {
+    s.r0 = {rr.t[0], rr.err[0]};
+    s.r1 = {rr.t[1], rr.err[1]};
+    s.kind = up ? S::between : S::outside;
+  }
+  return s;
+}
+
+// t = (zc − z0)/z1: two roundings, |t − t*| ≤ 2u|t|(1 + 4u), plus underflow
+detail::SlabSet<TBound> slab_set_r(double zmin, double zmax, const Ray& r) {
+  const auto z = fast::slab_set(zmin, zmax, r.origin.z, r.dir.z);
+  detail::SlabSet<TBound> out;
+  out.kind = detail::SlabSet<TBound>::Kind(z.kind);
+  out.s0 = z.s0;
+  out.s1 = z.s1;
+  auto bound = [](double t) { return TBound{t, 2 * u * std::abs(t) * (1 + 4 * u) + 0x1p-1074}; };
+  if (z.c0) out.c0 = bound(*z.c0);
+  if (z.c1) out.c1 = bound(*z.c1);
+  return out;
+}
+
+template <class S>
+auto robust_events(const S& s, const Ray& r, bool* inside) {
+  const auto pieces = CappedR::combine(RobustKernel{}, side_set_r<is_cone<S>>(r), slab_set_r(s.zmin, s.zmax, r));
+  std::optional<TBound> tmax;
+  if (!std::isinf(r.tmax)) tmax = TBound{r.tmax, 0};
+  return *CappedR::events(RobustKernel{}, *pieces, TBound{r.tmin, 0}, tmax, inside);
+}
+
+template <class S>
+Hit robust_event_hit(const S& s, const Ray& r, Query q, const detail::CEvent<TBound>& e) {
+  Hit h;
+  h.t = e.t.t;
+  h.t_err = e.t.err;
+  h.has = out::t;
+  h.degenerate = e.degenerate;
+  if (q.wants(out::point) || q.wants(out::normal) || q.wants(out::uv)) {
+    robust_point(r, e.t, h);
+    if (!q.wants(out::point)) h.has &= ~out::point;
+    fast::capped_normal_uv(s.zmin, s.zmax, is_cone<S>, e.surf, h.point, q, h);
+  }
+  return h;
+}
+
+// as every robust tier: conservative against tmin (t − err ≥ tmin), a non-finite bound is no hit
+bool robust_keep(const detail::CEvent<TBound>& e, const Ray& r) {
+  return std::isfinite(e.t.err) && (e.degenerate || e.t.t - e.t.err >= r.tmin);
+}
+
+template <class S>
+std::optional<Hit> capped_intersect(const S& s, const Ray& r, Query q) {
+  if constexpr (std::is_same_v<S, Cylinder>)
+    if (cylinder_clear_miss(r)) return std::nullopt;
+  for (const auto& e : robust_events(s, r, nullptr))
+    if (robust_keep(e, r)) return robust_event_hit(s, r, q, e);
+  return std::nullopt;
+}
+
+template <class S>
+Crossings capped_crossings(const S& s, const Ray& r, Query q) {
+  Crossings x;
+  x.solid = true;
+  for (const auto& e : robust_events(s, r, &x.inside_at_tmin))
+    if (robust_keep(e, r)) x.events.push_back({robust_event_hit(s, r, q, e), e.kind, -1});
+  return x;
+}
+
+}  // namespace
+
+std::optional<Hit> intersect(const Cylinder& s, const Ray& r, Query q, long* /*prim: none*/) { return capped_intersect(s, r, q); }
+std::optional<Hit> intersect(const Cone& s, const Ray& r, Query q, long* /*prim: none*/) { return capped_intersect(s, r, q); }
+Crossings crossings(const Cylinder& s, const Ray& r, Query q) { return capped_crossings(s, r, q); }
+Crossings crossings(const Cone& s, const Ray& r, Query q) { return capped_crossings(s, r, q); }
+
+}  // namespace robust
+}  // namespace raycert

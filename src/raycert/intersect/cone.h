@@ -1,0 +1,53 @@
+// Cone (shapes/cone.h) in the fast, robust and certified tiers. A ray through the apex is a
+// touch (tangent, boundary).
+// The machinery both capped solids share is intersect/capped.h (fast) and
+// intersect/capped.cpp (robust, the certified filter); the exact twin is
+// exact/raycert/exact/capped_exact.cpp.
+#pragma once
+
+#include <optional>
+
+#include "raycert/intersect/capped.h"
+#include "raycert/shapes/cone.h"
+
+namespace raycert {
+
+namespace fast {
+template <class T>
+struct ConeT {
+  T zmin, zmax;
+};
+template <class T>
+[[nodiscard]] ConeT<T> prepare(const Cone& s) {
+  return {T(s.zmin), T(s.zmax)};
+}
+// The first hit: the side's intervals clipped by the slab (capped_first).
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect(const ConeT<T>& s, const RayT<T>& r, Query q, long* = nullptr) {
+  return capped_first<T, true>(s.zmin, s.zmax, r, q);
+}
+// Mode all: enter and leave.
+[[nodiscard]] inline Crossings crossings(const ConeT<double>& s, const Ray& r, Query q) {
+  return capped_crossings<true>(s.zmin, s.zmax, r, q);
+}
+}  // namespace fast
+
+// robust: compensated coefficients, the shared solver, the caps' t with a bound; where
+// the side and a cap are within their bounds of each other the reported t carries the
+// larger bound (the exact answer is either).
+namespace robust {
+[[nodiscard]] std::optional<Hit> intersect(const Cone& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] Crossings crossings(const Cone& s, const Ray& r, Query q);
+}  // namespace robust
+
+// certified: the side's and caps' decisions as bounded signs (capped_sets.h over
+// Bounded); undecided also when the side and a cap cannot be ordered (the rim), or the point cannot be told from the apex. The
+// BRay form serves a transformed object (the point is then left to the caller; `t` is kept).
+namespace certified {
+[[nodiscard]] Filtered filter(const Cone& s, const Ray& r, Query q, long* prim = nullptr);
+[[nodiscard]] Filtered filter(const Cone& s, const BRay& r, Query q, long* prim = nullptr);
+// Mode all: every event decided, or undecided (the caller asks exact).
+[[nodiscard]] FilteredCrossings filter_crossings(const Cone& s, const Ray& r, Query q);
+}  // namespace certified
+
+}  // namespace raycert

@@ -6,3 +6,9 @@ raycert_test(test_intersect_mesh SOURCES mesh_test.cpp bvh_test.cpp LIBS raycert
 raycert_test(test_intersect_polygon SOURCES polygon_test.cpp LIBS raycert::exact)
 raycert_test(test_intersect_quadric SOURCES quadric_exact_test.cpp quadric_test.cpp LIBS raycert::exact)
 raycert_test(test_intersect_capped SOURCES capped_test.cpp LIBS raycert::exact)
+# Each primitive's typed test over the four tiers (four_tiers.h); polygon, mesh and quadric
+# have theirs in the test files above.
+raycert_test(test_intersect_primitives
+             SOURCES plane_test.cpp triangle_test.cpp parallelogram_test.cpp parallel_planes_test.cpp
+                     convex_polyhedron_test.cpp box_test.cpp sphere_test.cpp cylinder_test.cpp cone_test.cpp
+             LIBS raycert::exact)

@@ -2,6 +2,8 @@
 // meshes that no ray escapes, certified equal to exact, and BVH against brute force.
 #include <gtest/gtest.h>
 
+#include "four_tiers.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -923,6 +925,36 @@ TEST(MeshObj, EachIgnorableStatementIsIgnored) {
     EXPECT_EQ(m.vertices, (std::vector<Vec3d>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}})) << st;
     EXPECT_EQ(m.indices, (std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}})) << st;
   }
+}
+
+}  // namespace
+}  // namespace raycert
+
+// Mesh: one typed test over the four tiers (four_tiers.h) on rays whose first hit, or
+// miss, is known exactly beforehand.
+namespace raycert {
+namespace {
+
+template <class T>
+class MeshTiers : public ::testing::Test {};
+TYPED_TEST_SUITE(MeshTiers, test::FourTiers);
+
+TYPED_TEST(MeshTiers, KnownHitsAndMisses) {
+  // the octahedron with vertices (±2, 0, 0), (0, ±2, 0), (0, 0, ±2) as 8 triangles
+  // (a closed convex mesh): points inside each face, the face's normal outward
+  std::vector<Vec3d> vs{{2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  std::vector<test::SurfacePoint> pts;
+  for (const std::uint32_t ix : {0u, 1u})
+    for (const std::uint32_t iy : {2u, 3u})
+      for (const std::uint32_t iz : {4u, 5u}) {
+        tris.push_back({ix, iy, iz});
+        const Vec3d n{vs[ix].x / 2, vs[iy].y / 2, vs[iz].z / 2};
+        for (const auto& w : {Vec3d{0.5, 0.5, 1}, Vec3d{1, 0.5, 0.5}, Vec3d{0.25, 0.75, 1}})
+          pts.push_back({{n.x * w.x, n.y * w.y, n.z * w.z}, n});
+      }
+  const Mesh s = make_mesh(vs, tris);
+  test::expect_known_rays<TypeParam>(s, pts, 11017);
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 // their vertices are exactly coplanar doubles and every constructed target is exact.
 #include <gtest/gtest.h>
 
+#include "four_tiers.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -611,6 +613,27 @@ TEST(PolygonBadInput, LargePolygonsAreCheckedOrRefusedWithAReason) {
   comb.push_back({-1, 30000, 0});
   comb.push_back({-1, -1, 0});
   expect_error([&] { (void)make_polygon(comb); }, {"polygon.vertices", "too many edges overlap", "split the polygon"});
+}
+
+}  // namespace
+}  // namespace raycert
+
+// Polygon: one typed test over the four tiers (four_tiers.h) on rays whose first hit, or
+// miss, is known exactly beforehand.
+namespace raycert {
+namespace {
+
+template <class T>
+class PolygonTiers : public ::testing::Test {};
+TYPED_TEST_SUITE(PolygonTiers, test::FourTiers);
+
+TYPED_TEST(PolygonTiers, KnownHitsAndMisses) {
+  // the L-shape in z = 1 (non-convex: a ray's line meets its plane once)
+  const Polygon s = make_polygon({{0, 0, 1}, {4, 0, 1}, {4, 1, 1}, {1, 1, 1}, {1, 3, 1}, {0, 3, 1}});
+  std::vector<test::SurfacePoint> pts;
+  for (const Vec3d p : {Vec3d{0.5, 2, 1}, Vec3d{3, 0.5, 1}, Vec3d{0.5, 0.5, 1}, Vec3d{0.75, 2.875, 1}})
+    for (const double side : {1.0, -1.0}) pts.push_back({p, {0, 0, side}});
+  test::expect_known_rays<TypeParam>(s, pts, 10017);
 }
 
 }  // namespace

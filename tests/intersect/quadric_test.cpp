@@ -3,6 +3,8 @@
 // uniform, tangent, far-and-small and near-surface rays.
 #include <gtest/gtest.h>
 
+#include "four_tiers.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -339,6 +341,32 @@ TEST(SphereUV, EveryTierNearExactAndExactAtPolesAndSeam) {
       EXPECT_EQ(h->u, c.u) << tier_name(t) << " " << test::describe(c.r);
       EXPECT_NEAR(h->v, c.v, t == Tier::exact ? 0 : 1e-15) << tier_name(t);
     }
+}
+
+}  // namespace
+}  // namespace raycert
+
+// Quadric: one typed test over the four tiers (four_tiers.h) on rays whose first hit, or
+// miss, is known exactly beforehand.
+namespace raycert {
+namespace {
+
+template <class T>
+class QuadricTiers : public ::testing::Test {};
+TYPED_TEST_SUITE(QuadricTiers, test::FourTiers);
+
+TYPED_TEST(QuadricTiers, KnownHitsAndMisses) {
+  // the quadric x² + y² + z² − 49 = 0 (a sphere as a general quadric, a surface):
+  // the points (±2, 3, ±6) and permutations, outward normals
+  const Quadric s = make_quadric({1, 0, 0, 0, 1, 0, 0, 1, 0, -49});
+  std::vector<test::SurfacePoint> pts;
+  for (const auto& v : {Vec3d{2, 3, 6}, Vec3d{6, 2, 3}, Vec3d{3, 6, 2}})
+    for (const double sx : {1.0, -1.0})
+      for (const double sz : {1.0, -1.0}) {
+        const Vec3d w{sx * v.x, v.y, sz * v.z};
+        pts.push_back({w, w});
+      }
+  test::expect_known_rays<TypeParam>(s, pts, 12017);
 }
 
 }  // namespace

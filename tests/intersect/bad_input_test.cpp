@@ -5,9 +5,13 @@
 #include "raycert/core/error.h"
 #include "raycert/core/ray.h"
 #include "raycert/exact/trace.h"
-#include "raycert/shapes/planar.h"
+#include "raycert/shapes/parallelogram.h"
+#include "raycert/shapes/plane.h"
+#include "raycert/shapes/triangle.h"
 #include "raycert/shapes/polygon.h"
-#include "raycert/shapes/polyhedral.h"
+#include "raycert/shapes/box.h"
+#include "raycert/shapes/convex_polyhedron.h"
+#include "raycert/shapes/parallel_planes.h"
 #include "raycert/scene/transform.h"
 
 namespace raycert {

@@ -8,7 +8,9 @@
 #include "raycert/core/counting.h"
 #include "raycert/intersect/parallelogram.h"
 #include "raycert/intersect/plane.h"
-#include "raycert/intersect/polyhedral.h"
+#include "raycert/intersect/box.h"
+#include "raycert/intersect/convex_polyhedron.h"
+#include "raycert/intersect/parallel_planes.h"
 #include "raycert/intersect/triangle.h"
 #include "raycert/scene/transform.h"
 

@@ -8,7 +8,9 @@
 
 #include "raycert/core/error.h"
 #include "raycert/exact/certified_impl.h"
-#include "raycert/intersect/polyhedral.h"
+#include "raycert/intersect/box.h"
+#include "raycert/intersect/convex_polyhedron.h"
+#include "raycert/intersect/parallel_planes.h"
 #include "raycert/exact/exact.h"
 #include "raycert/exact/qray_impl.h"
 #include "raycert/exact/rounding.h"

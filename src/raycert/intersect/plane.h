@@ -14,7 +14,9 @@
 #include "raycert/core/ray.h"
 #include "raycert/intersect/verdict.h"
 #include "raycert/intersect/fast_planar.h"
-#include "raycert/shapes/planar.h"
+#include "raycert/shapes/parallelogram.h"
+#include "raycert/shapes/plane.h"
+#include "raycert/shapes/triangle.h"
 
 namespace raycert {
 

@@ -1,5 +1,7 @@
 // robust and certified tiers of parallel planes, convex polyhedron and box.
-#include "raycert/intersect/polyhedral.h"
+#include "raycert/intersect/box.h"
+#include "raycert/intersect/convex_polyhedron.h"
+#include "raycert/intersect/parallel_planes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -12,7 +12,9 @@
 #include "raycert/core/expansion.h"
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
-#include "raycert/shapes/planar.h"
+#include "raycert/shapes/parallelogram.h"
+#include "raycert/shapes/plane.h"
+#include "raycert/shapes/triangle.h"
 
 namespace raycert::detail {
 

@@ -20,7 +20,9 @@
 #include <nlohmann/json.hpp>
 
 #include "raycert/core/error.h"
-#include "raycert/shapes/planar.h"
+#include "raycert/shapes/parallelogram.h"
+#include "raycert/shapes/plane.h"
+#include "raycert/shapes/triangle.h"
 
 namespace raycert {
 namespace {

@@ -39,7 +39,9 @@
 
 #include "raycert/core/vec3.h"
 #include "raycert/intersect/bvh.h"
-#include "raycert/shapes/planar.h"
+#include "raycert/shapes/parallelogram.h"
+#include "raycert/shapes/plane.h"
+#include "raycert/shapes/triangle.h"
 
 namespace raycert {
 

@@ -1,4 +1,8 @@
-#include "raycert/shapes/planar.h"
+// The constructors of the planar shapes (shapes/plane.h, triangle.h, parallelogram.h),
+// which share the validation and the double-double normal of shapes/patch.h.
+#include "raycert/shapes/parallelogram.h"
+#include "raycert/shapes/plane.h"
+#include "raycert/shapes/triangle.h"
 
 #include <algorithm>
 #include <cmath>

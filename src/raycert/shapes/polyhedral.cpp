@@ -1,4 +1,8 @@
-#include "raycert/shapes/polyhedral.h"
+// The constructors of parallel planes, the convex polyhedron and the box
+// (shapes/parallel_planes.h, convex_polyhedron.h, box.h).
+#include "raycert/shapes/box.h"
+#include "raycert/shapes/convex_polyhedron.h"
+#include "raycert/shapes/parallel_planes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -30,9 +30,13 @@
 #include "raycert/shapes/cone.h"
 #include "raycert/shapes/cylinder.h"
 #include "raycert/shapes/mesh.h"
-#include "raycert/shapes/planar.h"
+#include "raycert/shapes/parallelogram.h"
+#include "raycert/shapes/plane.h"
+#include "raycert/shapes/triangle.h"
 #include "raycert/shapes/polygon.h"
-#include "raycert/shapes/polyhedral.h"
+#include "raycert/shapes/box.h"
+#include "raycert/shapes/convex_polyhedron.h"
+#include "raycert/shapes/parallel_planes.h"
 #include "raycert/shapes/quadric.h"
 
 namespace raycert {

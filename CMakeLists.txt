@@ -74,7 +74,7 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/quadric_exact.cpp
   exact/raycert/exact/capped_exact.cpp
   exact/raycert/exact/polygon_exact.cpp
-  exact/raycert/exact/mesh_certified.cpp
+  exact/raycert/exact/mesh_exact.cpp
   exact/raycert/exact/trace.cpp
   exact/raycert/exact/scene.cpp)
 add_library(raycert::exact ALIAS raycert_exact)

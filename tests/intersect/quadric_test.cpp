@@ -16,6 +16,7 @@
 #include "raycert/exact/certified.h"
 #include "raycert/exact/quadric_exact.h"
 #include "raycert/intersect/quadric.h"
+#include "raycert/intersect/sphere.h"
 
 namespace raycert {
 namespace {

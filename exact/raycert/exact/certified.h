@@ -27,11 +27,11 @@ struct Stats {
 // src/raycert/intersect/; these are defined in its exact file, exact/raycert/exact/
 // P_exact.cpp (most through the one generic body of certified_impl.h).
 //
-// The triangle mesh (mesh_certified.cpp): certified::intersect per triangle through the
+// The triangle mesh (mesh_exact.cpp): certified::intersect per triangle through the
 // BVH with the conservative slab test. first: the least exact t, ties at the same exact t
 // to the lower prim (rounded t's that tie are compared exactly). all: one event per
 // distinct exact t, the lowest prim's hit, `cross` or `touch` by the exact rule of
-// mesh_certified.cpp (a ray through a shared edge or vertex crosses once, or touches
+// mesh_exact.cpp (a ray through a shared edge or vertex crosses once, or touches
 // where it grazes), event for event exact's. Stats count rays; a ray falls back when a
 // triangle test, a comparison of tied t's or the edge/vertex rule needed the exact tier.
 #define RAYCERT_CERTIFIED_TIER(S)                                                                       \

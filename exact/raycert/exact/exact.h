@@ -87,7 +87,7 @@ template <class S>
 // per distinct exact t at which the ray meets the mesh, sorted by t, carrying the lowest
 // prim's hit: `cross` when a symbolically perturbed copy of the ray crosses an odd number
 // of the triangles there, else `touch` (a ray through an edge or vertex shared by
-// triangles crosses once or grazes; derivation in exact/raycert/exact/mesh_certified.cpp
+// triangles crosses once or grazes; derivation in exact/raycert/exact/mesh_exact.cpp
 // and docs/guarantees.md). (No CGAL.)
 
 // A transform inverted exactly in rationals: rows 0–2 of M⁻¹ and the normal matrix

@@ -2,6 +2,7 @@
 #include "raycert/exact/quadric_exact.h"
 #include "raycert/exact/certified_impl.h"
 #include "raycert/intersect/quadric.h"
+#include "raycert/intersect/sphere.h"
 
 #include <mpfr.h>
 

@@ -12,6 +12,7 @@
 #include "raycert/exact/exact.h"
 #include "raycert/exact/qfield.h"
 #include "raycert/shapes/quadric.h"
+#include "raycert/shapes/sphere.h"
 
 namespace raycert::exact {
 

@@ -3,7 +3,7 @@
 // triangle found that is hit; all (crossings): in fast and robust one `cross` event per
 // triangle hit, sorted by t then prim (a surface: no inside) — so a ray through a shared
 // edge or vertex may give several crossings where it crosses once or grazes (certified
-// and exact give one event per contact, decided exactly: mesh_certified.cpp,
+// and exact give one event per contact, decided exactly: mesh_exact.cpp,
 // docs/guarantees.md). Traversal is near first and shrinks the interval to the best hit
 // so far.
 // fast: the plain slab test and the seed's triangle test on its own faces (FaceT:

@@ -1,5 +1,6 @@
 // robust tiers of the quadric and the sphere.
 #include "raycert/intersect/quadric.h"
+#include "raycert/intersect/sphere.h"
 
 #include "raycert/core/fp_constants.h"
 

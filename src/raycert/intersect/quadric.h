@@ -1,5 +1,7 @@
-// Quadric and sphere in the fast, robust and certified tiers (SEED-NOTES §10–12); the
-// capped cylinder and cone are intersect/cylinder.h and cone.h.
+// The general quadric in the fast, robust and certified tiers (SEED-NOTES §10–12), and
+// the helpers of the quadratic surfaces (the sphere, intersect/sphere.h, shares them and
+// its robust and certified bodies, intersect/quadric.cpp); the capped cylinder and cone
+// are intersect/cylinder.h and cone.h.
 //
 // fast, general quadric: a2 = p1ᵀQp1, a1 = 2·p1ᵀQP0, a0 = P0ᵀQP0 (p1 with w = 0, P0 with
 // w = 1), the textbook roots (−a1 ± √(a1² − 4a2a0))/(2a2); the first root in [tmin, tmax].
@@ -22,6 +24,7 @@
 #include "raycert/core/ray.h"
 #include "raycert/intersect/verdict.h"
 #include "raycert/shapes/quadric.h"
+#include "raycert/shapes/sphere.h"
 
 namespace raycert {
 
@@ -38,43 +41,6 @@ template <class T>
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) p.q[i][j] = T(s.at(i, j));
   return p;
-}
-
-template <class T>
-struct SphereT {
-  Vec3<T> center;
-  T radius, r2;
-  Vec3<T> pole, equator, pole_x_equator;  // unit, for [u,v]
-};
-
-template <class T>
-[[nodiscard]] SphereT<T> prepare(const Sphere& s) {
-  using std::sqrt;
-  const Vec3<T> p(s.pole), e(s.equator);
-  const Vec3<T> pu = (T(1) / sqrt(dot(p, p))) * p, eu = (T(1) / sqrt(dot(e, e))) * e;
-  return {Vec3<T>(s.center), T(s.radius), T(s.radius) * T(s.radius), pu, eu, cross(pu, eu)};
-}
-
-// [u,v] on the sphere from the unit normal N (SEED-NOTES §13): v = arccos(−N·P)/π,
-// θ = arccos((E·N)/sin(πv))/(2π), u = θ if (P × E)·N > 0 else 1 − θ; u = 0 at the poles
-// (sin(πv) = 0) and on the seam (θ = 0), as the exact tier defines it.
-template <class T>
-void sphere_uv(const SphereT<T>& s, const Vec3<T>& n, T& u, T& v) {
-  using std::acos;
-  using std::sin;
-  const T pi = T(3.141592653589793238462643383279502884L);
-  const T c = -dot(n, s.pole);
-  const T pv = acos(c < T(-1) ? T(-1) : (c > T(1) ? T(1) : c));
-  v = pv / pi;
-  const T sv = sin(pv);
-  if (!(c > T(-1) && c < T(1)) || !(sv > T(0))) {  // a pole (sin(π) is not 0 in floating point)
-    u = T(0);
-    return;
-  }
-  T x = dot(s.equator, n) / sv;
-  x = x < T(-1) ? T(-1) : (x > T(1) ? T(1) : x);
-  const T theta = acos(x) / (T(2) * pi);
-  u = (dot(s.pole_x_equator, n) > T(0) || theta == T(0)) ? theta : T(1) - theta;
 }
 
 // The first of the two roots r0 ≤ r1 (or the double root) in [tmin, tmax].
@@ -161,41 +127,6 @@ template <class T>
   return h;
 }
 
-template <class T>
-void sphere_outputs(const SphereT<T>& s, const RayT<T>& r, Query q, HitT<T>& h) {
-  if (q.wants(out::point) || q.wants(out::normal) || q.wants(out::uv)) {
-    h.point = r.origin + h.t * r.dir;
-    if (q.wants(out::point)) h.has |= out::point;
-  }
-  if (q.wants(out::normal) || q.wants(out::uv)) {
-    const Vec3<T> n = (T(1) / s.radius) * (h.point - s.center);
-    if (q.wants(out::normal)) {
-      h.normal = n;
-      h.has |= out::normal;
-    }
-    if (q.wants(out::uv)) {
-      sphere_uv(s, n, h.u, h.v);
-      h.has |= out::uv;
-    }
-  }
-}
-
-// The algebraic solution, any direction.
-template <class T>
-[[nodiscard]] std::optional<HitT<T>> intersect(const SphereT<T>& s, const RayT<T>& r, Query q) {
-  const Vec3<T> f = r.origin - s.center;
-  const T A = dot(r.dir, r.dir), B = dot(f, r.dir), C = dot(f, f) - s.r2;
-  const T disc = B * B - A * C;
-  if (disc < T(0)) return std::nullopt;
-  using std::sqrt;
-  const T sq = sqrt(disc);
-  HitT<T> h;
-  if (!first_root((-B - sq) / A, (-B + sq) / A, r, h.t)) return std::nullopt;
-  h.has = out::t;
-  sphere_outputs(s, r, q, h);
-  return h;
-}
-
 // Mode all (double): both roots of the quadric (cross, a double root a touch); the
 // sphere's enter and leave, and whether P(tmin) is inside.
 [[nodiscard]] inline Crossings crossings(const QuadricT<double>& s, const Ray& r, Query q) {
@@ -214,54 +145,12 @@ template <class T>
   return x;
 }
 
-[[nodiscard]] inline Crossings crossings(const SphereT<double>& s, const Ray& r, Query q) {
-  Crossings x;
-  x.solid = true;
-  const Vec3d f = r.origin - s.center;
-  const Vec3d p = f + r.tmin * r.dir;
-  x.inside_at_tmin = dot(p, p) <= s.r2;
-  const double A = dot(r.dir, r.dir), B = dot(f, r.dir), C = dot(f, f) - s.r2;
-  const double disc = B * B - A * C;
-  if (disc < 0) return x;
-  const double sq = std::sqrt(disc);
-  const double t[2] = {(-B - sq) / A, (-B + sq) / A};
-  for (int k = 0; k < (disc == 0 ? 1 : 2); ++k) {
-    if (!in_range(t[k], r.tmin, r.tmax)) continue;
-    Hit h;
-    h.t = t[k];
-    h.has = out::t;
-    sphere_outputs(s, r, q, h);
-    x.events.push_back({h, disc == 0 ? EventKind::touch : (k == 0 ? EventKind::enter : EventKind::leave), -1});
-  }
-  return x;
-}
-
-// The seed's geometric solution; p1 must be a unit vector (DESIGN.md: a separate entry
-// point). A miss costs 9± 7* and one comparison, a hit 2± and a square root more.
-template <class T>
-[[nodiscard]] std::optional<HitT<T>> intersect_geometric(const SphereT<T>& s, const RayT<T>& r, Query q) {
-  const Vec3<T> v = s.center - r.origin;  // 3±
-  const T t0 = dot(v, r.dir);             // 2± 3*
-  const T d2 = dot(v, v) - t0 * t0;       // 3± 4*
-  const T td2 = s.r2 - d2;                // 1±
-  if (td2 < T(0)) return std::nullopt;    // 1 comparison
-  using std::sqrt;
-  const T td = sqrt(td2);
-  HitT<T> h;
-  if (!first_root(t0 - td, t0 + td, r, h.t)) return std::nullopt;  // 2±
-  h.has = out::t;
-  sphere_outputs(s, r, q, h);
-  return h;
-}
-
 }  // namespace fast
 
 namespace robust {
 [[nodiscard]] std::optional<Hit> intersect(const Quadric& s, const Ray& r, Query q, long* prim = nullptr);
-[[nodiscard]] std::optional<Hit> intersect(const Sphere& s, const Ray& r, Query q, long* prim = nullptr);
 // Mode all: both roots (a near-double root, within its bound of tangency, is one touch).
 [[nodiscard]] Crossings crossings(const Quadric& s, const Ray& r, Query q);
-[[nodiscard]] Crossings crossings(const Sphere& s, const Ray& r, Query q);
 }  // namespace robust
 
 // certified: A, B, C (and for the sphere the perpendicular-distance discriminant) in
@@ -270,11 +159,8 @@ namespace robust {
 // zero discriminant from exact data is a decided tangent touch.
 namespace certified {
 [[nodiscard]] Filtered filter(const Quadric& s, const Ray& r, Query q, long* prim = nullptr);
-[[nodiscard]] Filtered filter(const Sphere& s, const Ray& r, Query q, long* prim = nullptr);
 [[nodiscard]] Filtered filter(const Quadric& s, const BRay& r, Query q, long* prim = nullptr);
-[[nodiscard]] Filtered filter(const Sphere& s, const BRay& r, Query q, long* prim = nullptr);
 // Mode all: every event decided, or undecided (the caller asks exact).
-[[nodiscard]] FilteredCrossings filter_crossings(const Sphere& s, const Ray& r, Query q);
 [[nodiscard]] FilteredCrossings filter_crossings(const Quadric& s, const Ray& r, Query q);
 }  // namespace certified
 

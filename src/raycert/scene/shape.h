@@ -16,6 +16,7 @@
 #include "raycert/intersect/convex_polyhedron.h"
 #include "raycert/intersect/parallel_planes.h"
 #include "raycert/intersect/quadric.h"
+#include "raycert/intersect/sphere.h"
 #include "raycert/intersect/triangle.h"
 #include "raycert/shapes/mesh.h"
 #include "raycert/shapes/parallelogram.h"

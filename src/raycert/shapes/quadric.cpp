@@ -1,4 +1,5 @@
 #include "raycert/shapes/quadric.h"
+#include "raycert/shapes/sphere.h"
 
 #include <cmath>
 

@@ -2,9 +2,8 @@
 //   quadric  x·Q·xᵀ = 0 with x = [x y z 1] and the symmetric
 //            Q = [[a b c d] [b e f g] [c f h i] [d g i j]], given as q = {a, …, j};
 //            a surface (in CSG the side x·Q·xᵀ ≤ 0 is the inside)
-//   sphere   |X − center| = radius, a solid; pole and equator (orthogonal, any length)
-//            orient its [u,v] mapping
-// (The capped cylinder and cone have files of their own: shapes/cylinder.h, cone.h.)
+// (The sphere, the capped cylinder and the cone have files of their own: shapes/sphere.h,
+// cylinder.h, cone.h.)
 // Other sizes and poses come from the object's transform.
 #pragma once
 
@@ -22,20 +21,10 @@ struct Quadric {
   [[nodiscard]] double at(int i, int j) const;
 };
 
-struct Sphere {
-  Vec3d center;
-  double radius = 1;
-  Vec3d pole{0, 0, 1}, equator{1, 0, 0};
-};
-
-// Throw InputError naming `field`: non-finite entries, Q = 0; a radius that is not
-// positive and finite, a zero pole or equator, a pole not orthogonal to the equator
-// (decided exactly).
+// Throws InputError naming `field`: non-finite entries, Q = 0.
 [[nodiscard]] Quadric make_quadric(const std::array<double, 10>& q, const std::string& field = "quadric");
 // The quadric of revolution in base position x² + y² + a·z² + b·z + c = 0 (SEED-NOTES §11)
 // as a general quadric (b/2 is exact).
 [[nodiscard]] Quadric make_revolution_quadric(double a, double b, double c, const std::string& field = "revolution_quadric");
-[[nodiscard]] Sphere make_sphere(const Vec3d& center, double radius, const Vec3d& pole = {0, 0, 1},
-                                 const Vec3d& equator = {1, 0, 0}, const std::string& field = "sphere");
 
 }  // namespace raycert

@@ -38,6 +38,7 @@
 #include "raycert/shapes/convex_polyhedron.h"
 #include "raycert/shapes/parallel_planes.h"
 #include "raycert/shapes/quadric.h"
+#include "raycert/shapes/sphere.h"
 
 namespace raycert {
 

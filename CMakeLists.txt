@@ -41,7 +41,7 @@ add_library(raycert STATIC
   src/raycert/intersect/polyhedral.cpp
   src/raycert/shapes/polyhedral.cpp
   src/raycert/shapes/mesh.cpp
-  src/raycert/intersect/bvh.cpp
+  src/raycert/accel/bvh.cpp
   src/raycert/intersect/mesh.cpp
   src/raycert/shapes/polygon.cpp
   src/raycert/intersect/polygon.cpp

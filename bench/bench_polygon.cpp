@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "raycert/sets/rng.h"
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
 #include "raycert/intersect/polygon.h"
@@ -38,13 +39,14 @@ const fast::PolygonT<double>& fast_shape() {
 
 // Origins around the plane, aimed at points of the polygon's bounding square enlarged.
 std::vector<Ray> uniform(std::uint64_t seed, long n) {
-  std::mt19937_64 g(seed);
-  std::uniform_real_distribution<double> w(-5, 5), h(-4, 4), box(-3, 3);
+  sets::Rng g(seed);
   const Vec3d nrm = cross(eu, ev);
   std::vector<Ray> rays;
   for (long i = 0; i < n; ++i) {
-    const Vec3d o = at(w(g), w(g)) + h(g) * nrm + Vec3d{box(g), box(g), box(g)};
-    rays.push_back({o, at(w(g), w(g)) - o});
+    const double a = g.uniform(-5, 5), b = g.uniform(-5, 5), c = g.uniform(-4, 4);
+    const Vec3d o = at(a, b) + c * nrm + g.in_box(-3, 3);
+    const double e = g.uniform(-5, 5), f = g.uniform(-5, 5);
+    rays.push_back({o, at(e, f) - o});
   }
   return rays;
 }

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "raycert/sets/rng.h"
 #include "raycert/exact/trace.h"
 
 namespace raycert {
@@ -20,14 +21,14 @@ struct Set {
 };
 
 Set make_set(bool quadric, bool tangent) {
-  std::mt19937_64 g(quadric ? 11 : 12);
-  std::uniform_real_distribution<double> u(-1, 1);
+  sets::Rng rng(quadric ? 11 : 12);
+  const auto u = [&rng] { return rng.uniform(-1, 1); };
   Set s;
   std::vector<Vec3d> centres;
   std::vector<double> radii;
   for (int k = 0; k < 64; ++k) {
-    const Vec3d c{4 * u(g), 4 * u(g), 4 * u(g)};
-    const double R = tangent ? std::round(2 + 2 * std::abs(u(g))) : 0.25 + 2 * std::abs(u(g));
+    const Vec3d c{4 * u(), 4 * u(), 4 * u()};
+    const double R = tangent ? std::round(2 + 2 * std::abs(u())) : 0.25 + 2 * std::abs(u());
     centres.push_back(c);
     radii.push_back(quadric ? std::max(std::sqrt(R) * R, R) : R);
     if (quadric)  // an ellipsoid x²/a + y²/b + z²/c = 1 around c
@@ -45,10 +46,10 @@ Set make_set(bool quadric, bool tangent) {
       s.rays.push_back({k, r});
     } else {
       // aimed at the shape's bounding box, enlarged by 20% (about half hit)
-      const Vec3d o{8 * u(g), 8 * u(g), 8 * u(g)};
+      const Vec3d o{8 * u(), 8 * u(), 8 * u()};
       const Vec3d c = centres[k];
       const double e = 1.2 * radii[k];
-      s.rays.push_back({k, Ray{o, c + Vec3d{e * u(g), e * u(g), e * u(g)} - o}});
+      s.rays.push_back({k, Ray{o, c + Vec3d{e * u(), e * u(), e * u()} - o}});
     }
   }
   return s;

@@ -11,7 +11,7 @@
 #include "../support/compare.h"
 #include "../support/random.h"
 #include "raycert/sets/mesh_sets.h"
-#include "raycert/intersect/bvh.h"
+#include "raycert/accel/bvh.h"
 
 namespace raycert {
 namespace {

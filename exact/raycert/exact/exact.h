@@ -18,7 +18,7 @@
 #include "raycert/exact/intersect.h"
 #include "raycert/exact/qfield.h"
 #include "raycert/scene/transform.h"
-#include "raycert/shapes/registry.h"
+#include "raycert/registry.h"
 
 namespace raycert::exact {
 

@@ -11,7 +11,7 @@
 
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
-#include "raycert/shapes/registry.h"
+#include "raycert/registry.h"
 
 namespace raycert::exact {
 

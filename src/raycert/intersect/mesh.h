@@ -38,7 +38,7 @@
 
 #include "raycert/core/query.h"
 #include "raycert/core/ray.h"
-#include "raycert/intersect/bvh.h"
+#include "raycert/accel/bvh.h"
 #include "raycert/intersect/triangle.h"
 #include "raycert/shapes/mesh.h"
 

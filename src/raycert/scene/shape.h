@@ -6,28 +6,7 @@
 #include <variant>
 #include <vector>
 
-#include "raycert/intersect/cone.h"
-#include "raycert/intersect/cylinder.h"
-#include "raycert/intersect/mesh.h"
-#include "raycert/intersect/parallelogram.h"
-#include "raycert/intersect/plane.h"
-#include "raycert/intersect/polygon.h"
-#include "raycert/intersect/box.h"
-#include "raycert/intersect/convex_polyhedron.h"
-#include "raycert/intersect/parallel_planes.h"
-#include "raycert/intersect/quadric.h"
-#include "raycert/intersect/sphere.h"
-#include "raycert/intersect/triangle.h"
-#include "raycert/shapes/mesh.h"
-#include "raycert/shapes/parallelogram.h"
-#include "raycert/shapes/plane.h"
-#include "raycert/shapes/triangle.h"
-#include "raycert/shapes/polygon.h"
-#include "raycert/shapes/box.h"
-#include "raycert/shapes/convex_polyhedron.h"
-#include "raycert/shapes/parallel_planes.h"
-#include "raycert/shapes/quadric.h"
-#include "raycert/shapes/registry.h"
+#include "raycert/registry.h"
 #include "raycert/scene/transform.h"
 
 namespace raycert {

@@ -38,7 +38,7 @@
 #include <vector>
 
 #include "raycert/core/vec3.h"
-#include "raycert/intersect/bvh.h"
+#include "raycert/accel/bvh.h"
 #include "raycert/shapes/parallelogram.h"
 #include "raycert/shapes/plane.h"
 #include "raycert/shapes/triangle.h"

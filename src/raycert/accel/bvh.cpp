@@ -1,4 +1,4 @@
-#include "raycert/intersect/bvh.h"
+#include "raycert/accel/bvh.h"
 
 #include <array>
 #include <cassert>

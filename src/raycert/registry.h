@@ -13,7 +13,7 @@
 //   plugin_params(s, out)   the ABI's parameters, in the order plugin.h documents
 //   write_json(s, w)        the fields after id and type, as the scene reader reads them
 //
-// Adding a shape: docs/notes.md, "Adding a primitive".
+// Adding a shape: docs/notes.md, "The shape registry, and adding a primitive".
 #pragma once
 
 #include <array>
@@ -27,18 +27,19 @@
 #include <vector>
 
 #include "raycert/plugin.h"
-#include "raycert/shapes/cone.h"
-#include "raycert/shapes/cylinder.h"
-#include "raycert/shapes/mesh.h"
-#include "raycert/shapes/parallelogram.h"
-#include "raycert/shapes/plane.h"
-#include "raycert/shapes/triangle.h"
-#include "raycert/shapes/polygon.h"
-#include "raycert/shapes/box.h"
-#include "raycert/shapes/convex_polyhedron.h"
-#include "raycert/shapes/parallel_planes.h"
-#include "raycert/shapes/quadric.h"
-#include "raycert/shapes/sphere.h"
+// Each shape's tiers (intersect/P.h, which includes its data, shapes/P.h).
+#include "raycert/intersect/box.h"
+#include "raycert/intersect/cone.h"
+#include "raycert/intersect/convex_polyhedron.h"
+#include "raycert/intersect/cylinder.h"
+#include "raycert/intersect/mesh.h"
+#include "raycert/intersect/parallel_planes.h"
+#include "raycert/intersect/parallelogram.h"
+#include "raycert/intersect/plane.h"
+#include "raycert/intersect/polygon.h"
+#include "raycert/intersect/quadric.h"
+#include "raycert/intersect/sphere.h"
+#include "raycert/intersect/triangle.h"
 
 namespace raycert {
 

@@ -49,6 +49,9 @@ add_library(raycert STATIC
   src/raycert/scene/transform.cpp
   src/raycert/shapes/quadric.cpp
   src/raycert/roots/quadratic.cpp
+  src/raycert/roots/cubic.cpp
+  src/raycert/roots/quartic.cpp
+  src/raycert/roots/polynomial.cpp
   src/raycert/intersect/quadric.cpp
   src/raycert/scene/scene_io.cpp
   src/raycert/scene/output_file.cpp

@@ -1,0 +1,475 @@
+#include "raycert/roots/polynomial.h"
+
+#include <bit>
+#include <cstdint>
+#include <tuple>
+#include <utility>
+
+#include "raycert/core/dd.h"
+#include "raycert/core/fp_constants.h"
+#include "raycert/core/ulp.h"
+#include "raycert/roots/cubic.h"
+#include "raycert/roots/quadratic.h"
+#include "raycert/roots/quartic.h"
+
+namespace raycert::roots {
+namespace {
+constexpr double u = fp::unit_roundoff;
+// Covers the rounding of the few operations that compute one bound: each multiplies by at
+// most (1 + u), and (1 + u)^16 < 1 + 2^-48.
+constexpr double up = 1 + 0x1p-48;
+constexpr double gamma(int n) { return n * u / (1 - n * u); }
+// Absolute error a Horner step can suffer from underflow, 3·2^-1075 < 2^-1072 (header).
+constexpr double ufl_unit = 0x1p-1072;
+// Iteration budget of one refinement (each iteration is one certified evaluation). Only the
+// tightness depends on it: the bracket stays valid when it runs out.
+constexpr int refine_budget = 400;
+
+double from_ordinal(std::int64_t o) {
+  return o >= 0 ? std::bit_cast<double>(std::uint64_t(o)) : -std::bit_cast<double>(std::uint64_t(-o));
+}
+
+// A point strictly between x0 < x1 when one exists: the midpoint of their ordinals, so that
+// a bracket spanning many binades is halved in the exponent (≤ 64 steps from any bracket).
+double split(double x0, double x1) {
+  const std::int64_t o0 = ordinal(x0), o1 = ordinal(x1);
+  // halves first: o1 − o0 overflows for brackets across 0 spanning large magnitudes
+  std::int64_t m = (o0 >> 1) + (o1 >> 1) + (o0 & o1 & 1);
+  if (m <= o0) m = o0 + 1;
+  if (m >= o1) m = o1 - 1;
+  return from_ordinal(m);
+}
+
+// x0 ≤ x1: no double strictly between (the difference of ordinals as unsigned: no overflow)
+bool adjacent(double x0, double x1) { return std::uint64_t(ordinal(x1)) - std::uint64_t(ordinal(x0)) <= 1; }
+
+double ulp_of(double x) { return std::max(std::abs(std::nextafter(x, INFINITY) - x), 0x1p-1074); }
+
+// Upper bound of (|a_i| + e_i) Horner sums at R ≥ 0 and of their first two derivatives.
+struct AbsHorner {
+  double h0 = 0, h1 = 0, h2 = 0;  // Σ c_i R^i, Σ i c_i R^(i−1), Σ i(i−1) c_i R^(i−2) / 2
+};
+AbsHorner abs_horner(const Poly& p, double R, bool with_errors, bool with_values) {
+  AbsHorner h;
+  for (int i = p.d; i >= 0; --i) {
+    const double c = (with_values ? std::abs(p.a[i]) : 0.0) + (with_errors ? p.e[i] : 0.0);
+    h.h2 = h.h2 * R + h.h1;
+    h.h1 = h.h1 * R + h.h0;
+    h.h0 = h.h0 * R + c;
+  }
+  // Horner on non-negative terms: relative error ≤ γ_{2d} each (the derivatives ≤ γ_{3d})
+  const double g = 1 / (1 - gamma(3 * p.d + 2));
+  h.h0 *= g * up;
+  h.h1 *= g * up;
+  h.h2 *= g * up;
+  return h;
+}
+
+struct Site {
+  double lo, hi, t;
+  int m;  // roots of p' it may hold (0 for the end points)
+  int s;  // certified sign of p over it, 0 undecided
+};
+
+struct Refiner {
+  const Poly& p;
+  int budget = refine_budget;
+
+  // The one root in [x0, x1] (sign s0 at x0, −s0 at x1, exactly one root inside).
+  RootItem refine(double x0, double x1, int s0, double hint) {
+    RootItem r;
+    double best = NAN, bestv = INFINITY;
+    double x = (hint > x0 && hint < x1) ? hint : split(x0, x1);
+    double w1 = INFINITY, w2 = INFINITY;  // bracket widths one and two steps ago
+    while (budget > 0 && !adjacent(x0, x1)) {
+      if (!(x > x0 && x < x1)) x = split(x0, x1);
+      --budget;
+      const PolyEval ev = evaluate(p, x);
+      const int s = ev.sign();
+      if (s == 0) {
+        best = x;
+        // the compensated residual gives a better estimate than x itself when the step is real
+        if (ev.dv != 0 && std::isfinite(ev.dv)) {
+          const double xn = x - ev.v / ev.dv;
+          if (xn > x0 && xn < x1) best = xn;
+        }
+        endgame(x, ev, x0, x1, s0);
+        break;
+      }
+      if (std::abs(ev.v) < bestv) {
+        bestv = std::abs(ev.v);
+        best = x;
+      }
+      if (s == s0) x0 = x;
+      else x1 = x;
+      // Newton from x with the compensated residual; bisection when it leaves the bracket
+      // or the bracket failed to halve in two steps
+      const double w = x1 - x0;
+      double xn = (ev.dv != 0) ? x - ev.v / ev.dv : NAN;
+      if (xn == x) xn = std::nextafter(x, s == s0 ? x1 : x0);  // the root is within an ulp
+      if (!(xn > x0 && xn < x1) || !(w <= 0.5 * w2)) xn = split(x0, x1);
+      w2 = w1;
+      w1 = w;
+      x = xn;
+    }
+    r.lo = x0;
+    r.hi = x1;
+    r.t = (best >= x0 && best <= x1) ? best : split(x0, x1);
+    if (adjacent(x0, x1)) {
+      // both ends certified, the root between two neighbours: the one with the smaller residual
+      const double v0 = std::abs(evaluate(p, x0).v), v1 = std::abs(evaluate(p, x1).v);
+      r.t = v0 <= v1 ? x0 : x1;
+    }
+    r.mult = 1;
+    r.cluster = false;
+    return r;
+  }
+
+  // x undecided inside (x0, x1): certified points on each side, at doubling distances.
+  void endgame(double x, const PolyEval& ev, double& x0, double& x1, int s0) {
+    double d0 = ulp_of(x);
+    if (ev.dv != 0 && std::isfinite(ev.dv)) d0 = std::max(d0, (std::abs(ev.v) + ev.b) / std::abs(ev.dv));
+    for (double dl = d0; budget > 0; dl *= 2) {
+      const double y = x - dl;
+      if (!(y > x0)) break;
+      --budget;
+      const int s = evaluate(p, y).sign();
+      if (s == s0) {
+        x0 = y;
+        break;
+      }
+      if (s == -s0) {  // the root is left of y after all
+        x1 = y;
+        const RootItem in = refine(x0, x1, s0, NAN);
+        x0 = in.lo;
+        x1 = in.hi;
+        return;
+      }
+    }
+    for (double dr = d0; budget > 0; dr *= 2) {
+      const double y = x + dr;
+      if (!(y < x1)) break;
+      --budget;
+      const int s = evaluate(p, y).sign();
+      if (s == -s0) {
+        x1 = y;
+        break;
+      }
+      if (s == s0) {  // the root is right of y
+        x0 = y;
+        const RootItem in = refine(x0, x1, s0, NAN);
+        x0 = in.lo;
+        x1 = in.hi;
+        return;
+      }
+    }
+  }
+};
+
+// From `from` towards `stop` (dir = ±1) at doubling distances, the first point with a
+// certified sign; `stop` itself (whose sign is known, maybe 0) when none is found before.
+std::pair<double, int> search(const Poly& p, double from, double stop, int dir, int stop_sign, double width) {
+  double d = std::max(width, ulp_of(from));
+  for (;;) {
+    const double y = from + dir * d;
+    if (!std::isfinite(y) || (dir < 0 ? y <= stop : y >= stop)) return {stop, stop_sign};
+    const int s = evaluate(p, y).sign();
+    if (s != 0) return {y, s};
+    d *= 2;
+  }
+}
+
+double hint_in(const double* h, int nh, double a, double b) {
+  for (int k = 0; k < nh; ++k)
+    if (h[k] > a && h[k] < b) return h[k];
+  return NAN;
+}
+
+}  // namespace
+
+PolyEval evaluate(const Poly& p, double x) {
+  const int d = p.d;
+  const double ax = std::abs(x), mx = std::max(1.0, ax);
+  double s = p.a[d], c = 0, pt = std::abs(p.a[d]), pe = p.e[d], ds = 0, q = 1;
+  for (int i = d - 1; i >= 0; --i) {
+    ds = ds * x + s;
+    const DD pr = two_prod(s, x);
+    const DD sm = two_sum(pr.hi, p.a[i]);
+    s = sm.hi;
+    c = c * x + (pr.lo + sm.lo);
+    pt = pt * ax + std::abs(p.a[i]);
+    pe = pe * ax + p.e[i];
+    q = q * mx + 1;
+  }
+  PolyEval r;
+  r.v = s + c;
+  r.dv = ds;
+  // Graillat–Langlois–Louvet (header): |ĉ − p(x)| ≤ (u|ĉ| + γ_{2d}² p̃)/(1 − u), p̃ ≤ pt/(1 − γ_{2d}),
+  // coefficient errors ≤ pe/(1 − γ_{2d}), underflow ≤ q·2^-1072
+  const double g = gamma(2 * d);
+  r.b = ((u * std::abs(r.v) + g * g * pt / (1 - g)) / (1 - u) + pe / (1 - g) + q * ufl_unit) * up;
+  if (!std::isfinite(r.v) || !std::isfinite(x)) r.b = INFINITY;
+  return r;
+}
+
+int sign_over(const Poly& p, double lo, double hi) {
+  if (!(lo <= hi)) return 0;
+  if (lo == hi) return evaluate(p, lo).sign();
+  const double c = lo / 2 + hi / 2;
+  const double w0 = std::max(c - lo, hi - c);
+  const double w = std::nextafter(w0, INFINITY);  // ≥ the true half width
+  const PolyEval ev = evaluate(p, c);
+  const double R = std::nextafter(std::abs(c) + w, INFINITY);
+  // |p'(c)| ≤ |computed| + γ_{3d}·Σ i|a_i||c|^(i−1) + Σ i e_i |c|^(i−1) (+ underflow);
+  // max over the interval of |p''| ≤ 2·h2(R) with coefficients |a_i| + e_i
+  const AbsHorner ha = abs_horner(p, std::abs(c), false, true), he = abs_horner(p, std::abs(c), true, false);
+  const AbsHorner hr = abs_horner(p, R, true, true);
+  const double dmax = (std::abs(ev.dv) + gamma(3 * p.d + 2) * ha.h1 + he.h1 +
+                       (p.d + 1) * ufl_unit * std::pow(std::max(1.0, R), p.d)) * up;
+  const double var = (dmax * w + hr.h2 * w * w) * up;  // ½·(2·h2)·w²
+  const double m = std::abs(ev.v);
+  if (!std::isfinite(var) || !std::isfinite(ev.b) || !(m > (ev.b + var) * up)) return 0;
+  return ev.v > 0 ? 1 : -1;
+}
+
+Poly derivative(const Poly& p) {
+  Poly q;
+  q.d = std::max(p.d - 1, 0);
+  if (p.d == 0) return q;
+  for (int i = 0; i < p.d; ++i) {
+    const double k = i + 1;
+    q.a[i] = k * p.a[i + 1];
+    // k·a rounded: u·|k·a|, exact when k is a power of two (barring underflow, 2^-1074)
+    const bool pow2 = ((i + 1) & i) == 0;
+    q.e[i] = (k * p.e[i + 1] + (pow2 ? 0.0 : u * std::abs(q.a[i])) + (q.a[i] != 0 && std::abs(q.a[i]) < 0x1p-1020 ? 0x1p-1074 : 0.0)) * up;
+  }
+  return q;
+}
+
+bool normalize(Poly& p) {
+  for (int i = 0; i <= p.d; ++i)
+    if (!std::isfinite(p.a[i]) || !std::isfinite(p.e[i]) || p.e[i] < 0) return false;
+  while (p.d > 0 && p.a[p.d] == 0 && p.e[p.d] == 0) --p.d;
+  double m = 0;
+  for (int i = 0; i <= p.d; ++i) m = std::max(m, std::abs(p.a[i]));
+  if (!(m > 0)) return false;  // every coefficient 0 (within its bound p may be ≡ 0)
+  const int k = std::ilogb(m);
+  for (int i = 0; i <= p.d; ++i) {
+    const double y = std::ldexp(p.a[i], -k);
+    // a coefficient pushed into the subnormal range is rounded there: 2^-1074
+    p.e[i] = std::ldexp(p.e[i], -k) + (y != 0 && std::abs(y) < 0x1p-1022 ? 0x1p-1074 : 0.0);
+    p.a[i] = y;
+  }
+  if (p.d == 0 && !(std::abs(p.a[0]) > p.e[0])) return false;
+  return true;
+}
+
+double root_bound(const Poly& p) {
+  const int d = p.d;
+  if (d == 0) return 0;
+  const double ad = (std::abs(p.a[d]) - p.e[d]) * (1 - 2 * u);
+  if (!(ad > 0)) return INFINITY;
+  double B = 0;
+  for (int i = 0; i < d; ++i) {
+    const double r = (std::abs(p.a[i]) + p.e[i]) / ad * (1 + 2 * u);
+    if (r > 0) B = std::max(B, std::pow(r, 1.0 / (d - i)));
+  }
+  // pow is within an ulp, the rounded exponent 1/(d−i) moves r^(1/(d−i)) by a relative
+  // |ln r|·u/(d−i) ≤ 2^-42 for finite r: the margin 2^-40 covers both
+  return 2 * B * (1 + 0x1p-40);
+}
+
+RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, const double* hints, int nhints) {
+  RootItems out;
+  Site sites[RootItems::capacity + 2];
+  int ns = 0;
+  for (int k = 0; k < crit.n; ++k) {
+    const RootItem& c = crit.it[k];
+    const double a = std::max(c.lo, lo), b = std::min(c.hi, hi);
+    if (!(a <= b)) continue;
+    if (ns > 0 && a <= sites[ns - 1].hi) {  // touching intervals: one site
+      sites[ns - 1].hi = std::max(sites[ns - 1].hi, b);
+      sites[ns - 1].m += c.mult;
+      continue;
+    }
+    sites[ns++] = {a, b, std::clamp(c.t, a, b), c.mult, 0};
+  }
+  // the end points as sites when no root interval of p' covers them
+  if (ns == 0 || sites[0].lo > lo) {
+    for (int k = ns; k > 0; --k) sites[k] = sites[k - 1];
+    sites[0] = {lo, lo, lo, 0, 0};
+    ++ns;
+  }
+  if (sites[ns - 1].hi < hi) sites[ns++] = {hi, hi, hi, 0, 0};
+  for (int k = 0; k < ns; ++k) sites[k].s = sign_over(p, sites[k].lo, sites[k].hi);
+
+  Refiner ref{p};
+  double cx = lo;
+  int cs = 0;
+  bool have = false;
+  for (int j = 0; j < ns;) {
+    const Site& sj = sites[j];
+    if (sj.s != 0) {
+      // a monotone piece between two certified signs: one root exactly when they differ
+      if (have && cs != sj.s) {
+        ref.budget = refine_budget;
+        out.push(ref.refine(cx, sj.lo, cs, hint_in(hints, nhints, cx, sj.lo)));
+      }
+      cx = sj.hi;
+      cs = sj.s;
+      have = true;
+      ++j;
+      continue;
+    }
+    // a run of undecided sites j..k−1: p may vanish there
+    int k = j, msum = 0;
+    while (k < ns && sites[k].s == 0) msum += sites[k++].m;
+    double xl = sj.lo, xr = sites[k - 1].hi;
+    int sl = 0, sr = 0;
+    if (have) {
+      const double wid = sj.hi - sj.lo;
+      std::tie(xl, sl) = search(p, sj.lo, cx, -1, cs, wid);
+      if (sl != cs) {  // the monotone piece left of the cluster holds a root
+        ref.budget = refine_budget;
+        out.push(ref.refine(cx, xl, cs, hint_in(hints, nhints, cx, xl)));
+      }
+    }
+    if (k < ns) std::tie(xr, sr) = search(p, xr, sites[k].lo, +1, sites[k].s, sites[k - 1].hi - sites[k - 1].lo);
+    // Rolle: at most msum + 1 roots of p in [xl, xr]; the end signs give the parity
+    int mult = msum + 1;
+    if (sl != 0 && sr != 0 && ((mult % 2 == 1) != (sl != sr))) --mult;
+    if (mult == 1 && sl != 0 && sr != 0) {  // exactly one root: certified bisection finds it
+      ref.budget = refine_budget;
+      out.push(ref.refine(xl, xr, sl, hint_in(hints, nhints, xl, xr)));
+    } else if (mult > 0) {
+      RootItem c;
+      c.lo = xl;
+      c.hi = xr;
+      c.t = (msum == 1 && k == j + 1) ? sj.t : xl / 2 + xr / 2;
+      c.mult = mult;
+      c.cluster = true;
+      out.push(c);
+    }
+    cx = xr;
+    cs = sr;
+    have = sr != 0;
+    j = k;
+  }
+  return out;
+}
+
+RootItems quadratic_items(const Poly& p, double lo, double hi) {
+  // A·t² + 2B·t + C with A = a2, B = a1/2 (exact barring underflow), C = a0
+  const double B = p.a[1] / 2, eB = p.e[1] / 2 + (B != 0 && std::abs(B) < 0x1p-1021 ? 0x1p-1074 : 0.0);
+  const QuadraticRoots q = solve(p.a[2], B, p.a[0], p.e[2], eB, p.e[0]);
+  const bool decided = std::abs(p.a[2]) > p.e[2] && (q.n > 0 || !q.near_tangent);
+  bool finite = true;
+  for (int k = 0; k < q.n; ++k) finite &= std::isfinite(q.err[k]) && std::isfinite(q.t[k]);
+  if (!decided || !finite || q.linear) {  // the generic recursion instead
+    const RootItems c = real_root_items(derivative(p), lo, hi);
+    return isolate(p, c, lo, hi);
+  }
+  RootItems r;
+  auto item = [&](double t, double e, int m, bool cl) {
+    RootItem it;
+    it.lo = std::nextafter(t - e, -INFINITY);
+    it.hi = std::nextafter(t + e, INFINITY);
+    it.t = t;
+    it.mult = m;
+    it.cluster = cl;
+    return it;
+  };
+  if (q.n == 1) {
+    r.push(item(q.t[0], q.err[0], 2, true));
+  } else if (q.n == 2) {
+    RootItem a = item(q.t[0], q.err[0], 1, false), b = item(q.t[1], q.err[1], 1, false);
+    if (a.hi >= b.lo) {  // the two bounds overlap: one cluster of two
+      a.hi = b.hi;
+      a.t = a.lo / 2 + a.hi / 2;
+      a.mult = 2;
+      a.cluster = true;
+      r.push(a);
+    } else {
+      r.push(a);
+      r.push(b);
+    }
+  }
+  // keep only what meets [lo, hi]
+  RootItems out;
+  for (int k = 0; k < r.n; ++k)
+    if (r.it[k].hi >= lo && r.it[k].lo <= hi) out.push(r.it[k]);
+  return out;
+}
+
+RootItems real_root_items(const Poly& p, double lo, double hi) {
+  RootItems none;
+  if (p.d == 0) return none;  // a constant, certified non-zero by normalize
+  if (lo == hi) {
+    if (evaluate(p, lo).sign() == 0) none.push({lo, lo, lo, p.d, true});
+    return none;
+  }
+  switch (p.d) {
+    case 1:
+      return isolate(p, none, lo, hi);
+    case 3:
+      return cubic_items(p, lo, hi);
+    case 4:
+      return quartic_items(p, lo, hi);
+    default:
+      return isolate(p, real_root_items(derivative(p), lo, hi), lo, hi);
+  }
+}
+
+RootItems solve_front(Poly p, double tmin, double tmax) {
+  RootItems out;
+  if (!(tmin <= tmax) || !normalize(p)) {
+    out.gave_up = true;
+    return out;
+  }
+  // exact zero roots: t^z divides p exactly
+  int z = 0;
+  while (z < p.d && p.a[z] == 0 && p.e[z] == 0) ++z;
+  Poly q;
+  q.d = p.d - z;
+  for (int i = 0; i <= q.d; ++i) {
+    q.a[i] = p.a[i + z];
+    q.e[i] = p.e[i + z];
+  }
+  const double B = root_bound(q);
+  if (!std::isfinite(B) && (!std::isfinite(tmin) || !std::isfinite(tmax))) {
+    out.gave_up = true;
+    return out;
+  }
+  const double lo = std::max(tmin, -B), hi = std::min(tmax, B);
+  const bool zero_in = z > 0 && tmin <= 0 && 0 <= tmax;
+  auto append = [&](const RootItems& r) {
+    for (int k = 0; k < r.n; ++k) out.push(r.it[k]);
+    out.gave_up |= r.gave_up;
+  };
+  if (!zero_in) {
+    if (lo <= hi) append(real_root_items(q, lo, hi));
+    return out;
+  }
+  // split at 0, where q is certified non-zero (q(0) = a_z ≠ 0, exact)
+  if (lo < 0) append(real_root_items(q, lo, 0.0));
+  out.push({0.0, 0.0, 0.0, z, false});
+  if (hi > 0) append(real_root_items(q, 0.0, hi));
+  return out;
+}
+
+PolyRoots<2 * max_degree> real_roots(const double* a, int degree, double tmin, double tmax, const double* e) {
+  Poly p;
+  if (degree < 0 || degree > max_degree) {
+    PolyRoots<2 * max_degree> r;
+    r.gave_up = r.uncertain = true;
+    return r;
+  }
+  p.d = degree;
+  for (int i = 0; i <= degree; ++i) {
+    p.a[i] = a[i];
+    p.e[i] = e ? e[i] : 0.0;
+  }
+  return to_poly_roots<2 * max_degree>(solve_front(p, tmin, tmax));
+}
+
+}  // namespace raycert::roots

@@ -1,0 +1,170 @@
+// All real roots of a polynomial  p(t) = Σ_{i=0..d} a_i·t^i  (double coefficients, each
+// known to within an absolute bound e_i, 0 for exact) in [tmin, tmax], never missing one.
+// Used by the torus (seed §9, a quartic), algebraic surfaces (§15, degree d) and
+// surfaces of revolution (§16, degree 2·deg K).
+//
+// Isolation by the derivative's roots (Collins–Loos; Eberly, "Robust and Error-Free
+// Geometric Computing", 2020, ch. 6): the real roots of p' split the line into pieces on
+// which p is monotone, so each piece holds at most one root of p, and holds one exactly
+// when the signs of p at its two ends differ. The roots of p' come from the same
+// procedure one degree lower (down to p^(d) = const), each as an interval with a count.
+//
+// Signs are certified. p(x) is evaluated by the compensated Horner scheme (Graillat,
+// Langlois, Louvet, "Compensated Horner scheme", 2005, Thm. 3; "Algorithms for accurate,
+// validated and fast polynomial evaluation", Japan J. Indust. Appl. Math. 26, 2009):
+//   |ĉ − p(x)| ≤ u·|p(x)| + γ_{2d}²·p̃(|x|),   p̃(y) = Σ|a_i|·y^i,   γ_n = n·u/(1 − n·u),
+// so |ĉ − p(x)| ≤ (u·|ĉ| + γ_{2d}²·p̃(|x|))/(1 − u); p̃ computed by Horner carries a
+// relative error ≤ γ_{2d}; coefficient errors add Σ e_i·|x|^i; underflow adds at most
+// 3·2^-1075 per Horner step, each later multiplied by |x| ≤ max(1,|x|), i.e. ≤
+// 2^-1072·Σ_i max(1,|x|)^i. A value whose magnitude does not exceed this bound has no
+// sign ("undecided"); non-finite values are undecided too. The sign of p over a whole
+// interval [c − w, c + w] (a root interval of p') is decided from
+//   |p(x) − p(c)| ≤ |p'(c)|·w + ½·max|p''|·w²,  max|p''| ≤ Σ i(i−1)(|a_i| + e_i)(|c| + w)^(i−2).
+//
+// Results. Each reported interval [t − err, t + err] is either
+//   * a simple root (cluster = false, mult = 1): it holds exactly one root of p, simple,
+//     bracketed by certified opposite signs (so t ± err are where the signs were seen);
+//   * a cluster (cluster = true): it holds at most `mult` real roots counted with
+//     multiplicity, possibly none (a near-double root may be a complex pair). The count
+//     comes from Rolle: k roots of p' (counted with multiplicity) allow at most k + 1 of p;
+//     the parity comes from the signs at the cluster's ends when both are certified.
+// and every real root of p in [tmin, tmax] lies in one of them (intervals disjoint, in
+// increasing order). A cluster appears where p is within its evaluation bound of zero over
+// an interval: near multiple roots, or where the double evaluation over/underflows.
+//
+// Range. Coefficients are scaled by one power of two (exact) so the largest is in [1, 2).
+// The guarantees hold for every input with finite coefficients; tightness needs
+// p̃(|t|) < 2^1000 over the searched range (beyond, evaluations are undecided and the
+// answer is a wide cluster, still covering every root). Infinite [tmin, tmax] is replaced
+// by Fujiwara's bound: every root satisfies |t| < 2·max_i |a_i/a_d|^(1/(d−i)).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace raycert::roots {
+
+inline constexpr int max_degree = 16;
+
+// Σ a[i]·t^i, |true a_i − a[i]| ≤ e[i].
+struct Poly {
+  int d = 0;
+  double a[max_degree + 1] = {};
+  double e[max_degree + 1] = {};
+};
+
+// Roots in increasing order; N ≥ 2·degree (the number of reported intervals is at most
+// the number of monotone pieces plus the number of clusters).
+template <int N>
+struct PolyRoots {
+  int n = 0;
+  double t[N] = {};
+  double err[N] = {};
+  int mult[N] = {};
+  bool cluster[N] = {};
+  bool uncertain = false;  // some cluster was reported (the count is not decided) or gave_up
+  bool gave_up = false;    // non-finite input, or p ≡ 0 within its bounds: nothing reported
+};
+
+// A result interval in the form the algorithms exchange: [lo, hi] ∋ the root(s), t the
+// best estimate inside.
+struct RootItem {
+  double lo = 0, hi = 0, t = 0;
+  int mult = 1;
+  bool cluster = false;
+};
+struct RootItems {
+  static constexpr int capacity = 2 * max_degree + 2;
+  int n = 0;
+  RootItem it[capacity];
+  bool gave_up = false;
+  void push(const RootItem& r) {
+    if (n < capacity) it[n++] = r;
+    else {  // cannot happen (see PolyRoots); keep the guarantee by widening the last item
+      RootItem& l = it[n - 1];
+      l.hi = r.hi;
+      l.mult += r.mult;
+      l.cluster = true;
+    }
+  }
+};
+
+// A certified evaluation: |v − p(x)| ≤ b for every p within the coefficient bounds; dv ≈
+// p'(x) (plain Horner, an estimate for Newton steps only).
+struct PolyEval {
+  double v = 0, b = 0, dv = 0;
+  [[nodiscard]] int sign() const {
+    if (!(std::abs(v) > b) || !std::isfinite(b)) return 0;
+    return v > 0 ? 1 : -1;
+  }
+};
+[[nodiscard]] PolyEval evaluate(const Poly& p, double x);
+
+// The certified sign of p over [lo, hi] (0: undecided, p may vanish there).
+[[nodiscard]] int sign_over(const Poly& p, double lo, double hi);
+
+// The derivative, with its coefficient bounds (i·a_i rounded: u·|i·a_i| + i·e_i).
+[[nodiscard]] Poly derivative(const Poly& p);
+
+// Scales p by a power of two so that max|a_i| ∈ [1, 2), drops exact-zero leading
+// coefficients; false if a coefficient or bound is not finite or p is 0 within its bounds.
+[[nodiscard]] bool normalize(Poly& p);
+
+// The isolation step: p's roots in [lo, hi] given `crit`, intervals holding every root of
+// p' in [lo, hi] (at most mult each); `hints` (any order, may be NaN) are starting points
+// for the refinement, e.g. the roots from a closed-form solver.
+[[nodiscard]] RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, const double* hints = nullptr,
+                                int nhints = 0);
+
+// The recursion: p's roots in [lo, hi] (finite), p normalized. Degrees 3 and 4 use the
+// cubic and quartic solvers.
+[[nodiscard]] RootItems real_root_items(const Poly& p, double lo, double hi);
+
+// The front every solver shares: normalizes p, takes out exact zero roots (t^z | p),
+// replaces an infinite range by root_bound, then real_root_items.
+[[nodiscard]] RootItems solve_front(Poly p, double tmin, double tmax);
+
+// The real roots of a quadratic p (degree 2) from the robust quadratic solver, as
+// intervals (used for the critical points of a cubic; may extend beyond [lo, hi]).
+[[nodiscard]] RootItems quadratic_items(const Poly& p, double lo, double hi);
+
+// Fujiwara's bound for the roots of p (normalized, a_d ≠ 0 beyond its bound e_d), rounded up;
+// infinite when a_d may vanish.
+[[nodiscard]] double root_bound(const Poly& p);
+
+// Converts items to the public result, the same for every solver.
+template <int N>
+[[nodiscard]] PolyRoots<N> to_poly_roots(const RootItems& items);
+
+// All real roots of Σ_{i=0..degree} a[i]·t^i in [tmin, tmax] (ascending coefficients;
+// degree ≤ max_degree). e (optional) gives the coefficients' absolute error bounds.
+[[nodiscard]] PolyRoots<2 * max_degree> real_roots(const double* a, int degree,
+                                                   double tmin = -std::numeric_limits<double>::infinity(),
+                                                   double tmax = std::numeric_limits<double>::infinity(),
+                                                   const double* e = nullptr);
+
+// ---------------------------------------------------------------------------------------
+template <int N>
+PolyRoots<N> to_poly_roots(const RootItems& items) {
+  PolyRoots<N> r;
+  r.gave_up = items.gave_up;
+  r.uncertain = items.gave_up;
+  for (int k = 0; k < items.n && r.n < N; ++k) {
+    const RootItem& it = items.it[k];
+    double t = it.t;
+    if (!(t >= it.lo && t <= it.hi)) t = it.lo + (it.hi - it.lo) / 2;
+    // err ≥ max(t − lo, hi − t): each difference rounded to nearest is within half an
+    // ulp of the true one, so the next double up is an upper bound
+    const double e = std::max(t - it.lo, it.hi - t);
+    r.t[r.n] = t;
+    r.err[r.n] = e > 0 ? std::nextafter(e, INFINITY) : 0.0;
+    r.mult[r.n] = it.mult;
+    r.cluster[r.n] = it.cluster;
+    r.uncertain |= it.cluster;
+    ++r.n;
+  }
+  return r;
+}
+
+}  // namespace raycert::roots

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "raycert/roots/cubic.h"
+#include "raycert/roots/quadratic.h"
 
 namespace raycert::roots {
 namespace {
@@ -40,7 +41,12 @@ void residual(const Factors& f, double a, double b, double c, double d, double F
   F[2] = f.a1 * f.b2 + f.a2 * f.b1 - c;
   F[3] = f.b1 * f.b2 - d;
 }
-double size(const double F[4]) { return std::abs(F[0]) + std::abs(F[1]) + std::abs(F[2]) + std::abs(F[3]); }
+// The size of a residual: the sum of the coefficients' relative errors (absolute where the
+// coefficient is 0), so that a small coefficient (a root near 0) weighs as much as a big one.
+double size(const double F[4], double a, double b, double c, double d) {
+  auto rel = [](double f, double x) { return x != 0 ? std::abs(f / x) : std::abs(f); };
+  return rel(F[0], a) + rel(F[1], b) + rel(F[2], c) + rel(F[3], d);
+}
 
 // One Newton–Raphson step on the factor coefficients: J·δ = −F, Gaussian elimination with
 // partial pivoting on the 4×4 Jacobian (columns α₁, β₁, α₂, β₂). False if J is singular.
@@ -78,7 +84,7 @@ bool newton_step(Factors& f, const double F[4]) {
 // x² + α·x + β = 0 without cancellation; appends to out (real first is the caller's sort).
 void quadratic_pair(double al, double be, QuarticComplexRoots& out, double* re, double* im, int& n) {
   const double h = al / 2;
-  const double D = h * h - be;
+  const double D = kahan_discriminant(1, h, be);  // h² − β within 2 ulp
   if (D >= 0) {
     const double q = -(h + std::copysign(std::sqrt(D), h));
     re[n] = q;
@@ -151,10 +157,10 @@ QuarticComplexRoots quartic_1010(double A, double B, double C, double D, double 
   double ea = INFINITY, eb;
   if (g > 0) {
     residual(fa, a, b, c, d, F);
-    ea = size(F);
+    ea = size(F, a, b, c, d);
   }
   residual(fb, a, b, c, d, F);
-  eb = size(F);
+  eb = size(F, a, b, c, d);
   Factors f = (ea < eb) ? fa : fb;
   double e = std::min(ea, eb);
   // Newton–Raphson on (α₁, β₁, α₂, β₂) until the residual stops decreasing
@@ -163,10 +169,16 @@ QuarticComplexRoots quartic_1010(double A, double B, double C, double D, double 
     Factors t = f;
     if (!newton_step(t, F)) break;
     residual(t, a, b, c, d, F);
-    const double et = size(F);
+    const double et = size(F, a, b, c, d);
     if (!(et < e)) break;
     f = t;
     e = et;
+  }
+  // β₁β₂ = d: the smaller β from the larger one (no cancellation in a small β)
+  if (std::abs(f.b1) > std::abs(f.b2)) {
+    if (f.b1 != 0) f.b2 = d / f.b1;
+  } else if (f.b2 != 0) {
+    f.b1 = d / f.b2;
   }
   QuarticComplexRoots r;
   double re[4], im[4];

@@ -189,7 +189,12 @@ TEST(Quartic, TorusGrazingRays) {
   {
     const auto p = test::torus_quartic({-5, 0, 0.5}, {1, 0, 0}, 2, 0.5);
     const auto r = checked(p);
-    ASSERT_GE(r.n, 2);
+    ASSERT_EQ(r.n, 2);
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_TRUE(r.cluster[k]);
+      EXPECT_EQ(r.mult[k], 2);
+      EXPECT_NEAR(r.t[k], k == 0 ? 3 : 7, 1e-12);
+    }
   }
   for (int i = 0; i < 4000; ++i) {
     const double R = rng.uniform(1, 4), r = rng.uniform(0.1, 0.9) * R;

@@ -132,7 +132,8 @@ class ExactPoly {
 
   // The double nearest the root isolated in [lo, hi] (exactly one root, simple or not),
   // starting from t; nullopt when the search does not settle within `steps` ulps.
-  [[nodiscard]] std::optional<double> nearest_root(double lo, double hi, double t, int steps = 4096) const {
+  [[nodiscard]] std::optional<double> nearest_root(double lo, [[maybe_unused]] double hi, double t,
+                                                  int steps = 4096) const {
     const mpq_class qlo(lo);
     int sl = sign_at(qlo);
     if (sl == 0) return lo;

@@ -14,7 +14,7 @@ namespace {
 int scale_exponent(const double* c, int n) {
   int k = INT_MIN;
   for (int i = 1; i <= n; ++i)
-    if (c[i - 1] != 0 && std::isfinite(c[i - 1])) k = std::max(k, (std::ilogb(c[i - 1]) + i) / i);
+    if (c[i - 1] != 0 && std::isfinite(c[i - 1])) k = std::max(k, (detail::exponent(c[i - 1]) + i) / i);
   return k == INT_MIN ? 0 : k;
 }
 
@@ -26,9 +26,10 @@ int cubic_closed_form(double a, double b, double c, double d, double t[3]) {
     for (int k = 0; k < q.n; ++k) t[k] = q.t[k];
     return q.n;
   }
-  double m[3] = {b / a, c / a, d / a};
+  const double inv = 1 / a;
+  double m[3] = {b * inv, c * inv, d * inv};
   const int k = scale_exponent(m, 3);
-  const double B = std::ldexp(m[0], -k), C = std::ldexp(m[1], -2 * k), D = std::ldexp(m[2], -3 * k);
+  const double B = detail::scale2(m[0], -k), C = detail::scale2(m[1], -2 * k), D = detail::scale2(m[2], -3 * k);
   const double Q = (B * B - 3 * C) / 9, R = (2 * B * B * B - 9 * B * C + 27 * D) / 54;
   const double Q3 = Q * Q * Q, R2 = R * R, B3 = B / 3;
   int n;
@@ -45,7 +46,7 @@ int cubic_closed_form(double a, double b, double c, double d, double t[3]) {
     t[0] = S + (S != 0 ? Q / S : 0.0) - B3;
     n = 1;
   }
-  for (int i = 0; i < n; ++i) t[i] = std::ldexp(t[i], k);
+  for (int i = 0; i < n; ++i) t[i] = detail::scale2(t[i], k);
   return n;
 }
 

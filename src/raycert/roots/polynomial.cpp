@@ -1,6 +1,7 @@
 #include "raycert/roots/polynomial.h"
 
 #include <bit>
+#include <climits>
 #include <cstdint>
 #include <tuple>
 #include <utility>
@@ -19,8 +20,9 @@ constexpr double u = fp::unit_roundoff;
 // most (1 + u), and (1 + u)^16 < 1 + 2^-48.
 constexpr double up = 1 + 0x1p-48;
 constexpr double gamma(int n) { return n * u / (1 - n * u); }
-// Absolute error a Horner step can suffer from underflow, 3·2^-1075 < 2^-1072 (header).
-constexpr double ufl_unit = 0x1p-1072;
+// Absolute error a Horner step can suffer from underflow: a few roundings of at most
+// 2^-1075 each (3 with FMA, up to 8 in Dekker's product), below 2^-1068 (header).
+constexpr double ufl_unit = 0x1p-1068;
 // Iteration budget of one refinement (each iteration is one certified evaluation). Only the
 // tightness depends on it: the bracket stays valid when it runs out.
 constexpr int refine_budget = 400;
@@ -45,26 +47,6 @@ bool adjacent(double x0, double x1) { return std::uint64_t(ordinal(x1)) - std::u
 
 double ulp_of(double x) { return std::max(std::abs(std::nextafter(x, INFINITY) - x), 0x1p-1074); }
 
-// Upper bound of (|a_i| + e_i) Horner sums at R ≥ 0 and of their first two derivatives.
-struct AbsHorner {
-  double h0 = 0, h1 = 0, h2 = 0;  // Σ c_i R^i, Σ i c_i R^(i−1), Σ i(i−1) c_i R^(i−2) / 2
-};
-AbsHorner abs_horner(const Poly& p, double R, bool with_errors, bool with_values) {
-  AbsHorner h;
-  for (int i = p.d; i >= 0; --i) {
-    const double c = (with_values ? std::abs(p.a[i]) : 0.0) + (with_errors ? p.e[i] : 0.0);
-    h.h2 = h.h2 * R + h.h1;
-    h.h1 = h.h1 * R + h.h0;
-    h.h0 = h.h0 * R + c;
-  }
-  // Horner on non-negative terms: relative error ≤ γ_{2d} each (the derivatives ≤ γ_{3d})
-  const double g = 1 / (1 - gamma(3 * p.d + 2));
-  h.h0 *= g * up;
-  h.h1 *= g * up;
-  h.h2 *= g * up;
-  return h;
-}
-
 struct Site {
   double lo, hi, t;
   int m;  // roots of p' it may hold (0 for the end points)
@@ -79,6 +61,8 @@ struct Refiner {
   RootItem refine(double x0, double x1, int s0, double hint) {
     RootItem r;
     double best = NAN, bestv = INFINITY;
+    double v0 = NAN, v1 = NAN;  // |p| at x0, x1 once evaluated there
+    bool acc0 = false, acc1 = false;  // … by the compensated scheme
     double x = (hint > x0 && hint < x1) ? hint : split(x0, x1);
     double w1 = INFINITY, w2 = INFINITY;  // bracket widths one and two steps ago
     while (budget > 0 && !adjacent(x0, x1)) {
@@ -94,20 +78,29 @@ struct Refiner {
           if (xn > x0 && xn < x1) best = xn;
         }
         endgame(x, ev, x0, x1, s0);
+        v0 = v1 = NAN;
         break;
       }
       if (std::abs(ev.v) < bestv) {
         bestv = std::abs(ev.v);
         best = x;
       }
-      if (s == s0) x0 = x;
-      else x1 = x;
-      // Newton from x with the compensated residual; bisection when it leaves the bracket
-      // or the bracket failed to halve in two steps
+      if (s == s0) {
+        x0 = x;
+        v0 = std::abs(ev.v);
+        acc0 = ev.compensated;
+      } else {
+        x1 = x;
+        v1 = std::abs(ev.v);
+        acc1 = ev.compensated;
+      }
+      // Newton from x with the compensated residual; within an ulp of the root, the
+      // neighbour towards it; bisection when Newton leaves the bracket or the bracket
+      // failed to halve in two steps
       const double w = x1 - x0;
       double xn = (ev.dv != 0) ? x - ev.v / ev.dv : NAN;
-      if (xn == x) xn = std::nextafter(x, s == s0 ? x1 : x0);  // the root is within an ulp
-      if (!(xn > x0 && xn < x1) || !(w <= 0.5 * w2)) xn = split(x0, x1);
+      if (std::abs(xn - x) <= ulp_of(x)) xn = std::nextafter(x, s == s0 ? INFINITY : -INFINITY);
+      else if (!(xn > x0 && xn < x1) || !(w <= 0.5 * w2)) xn = split(x0, x1);
       w2 = w1;
       w1 = w;
       x = xn;
@@ -117,7 +110,9 @@ struct Refiner {
     r.t = (best >= x0 && best <= x1) ? best : split(x0, x1);
     if (adjacent(x0, x1)) {
       // both ends certified, the root between two neighbours: the one with the smaller residual
-      const double v0 = std::abs(evaluate(p, x0).v), v1 = std::abs(evaluate(p, x1).v);
+      // (the compensated values: the plain ones may be too coarse to compare)
+      if (std::isnan(v0) || !acc0) v0 = std::abs(evaluate_accurate(p, x0).v);
+      if (std::isnan(v1) || !acc1) v1 = std::abs(evaluate_accurate(p, x1).v);
       r.t = v0 <= v1 ? x0 : x1;
     }
     r.mult = 1;
@@ -187,13 +182,43 @@ double hint_in(const double* h, int nh, double a, double b) {
 
 }  // namespace
 
-PolyEval evaluate(const Poly& p, double x) {
+namespace {
+// Per degree d: γ_{2d}²/(1 − γ_{2d}), γ_{2d}/(1 − γ_{2d}) and 1/(1 − γ_{2d}), rounded up (1/(1 − g) ≤ 1 + 2g for
+// g ≤ ½), so that evaluate multiplies instead of dividing.
+struct EvalConstants {
+  double g2[max_degree + 1], inv[max_degree + 1], gi[max_degree + 1];
+  constexpr EvalConstants() : g2(), inv(), gi() {
+    for (int d = 0; d <= max_degree; ++d) {
+      const double g = gamma(2 * d);
+      inv[d] = 1 + 2 * g;
+      g2[d] = g * g * inv[d] * (1 + 4 * u);
+      gi[d] = g * inv[d] * (1 + 4 * u);  // γ_{2d}/(1 − γ_{2d})
+    }
+  }
+};
+constexpr EvalConstants eval_constants;
+}  // namespace
+
+namespace {
+// TwoProduct: by FMA when it is one instruction, else Dekker's splitting (a library call per
+// std::fma costs more than the 17 flops). Both exact barring overflow and underflow (Dekker
+// needs |a|, |b| < 2^996: beyond, the result is not finite and the bound infinite).
+inline DD exact_product(double a, double b) {
+#ifdef __FMA__
+  return two_prod(a, b);
+#else
+  return two_prod_dekker(a, b);
+#endif
+}
+
+// The compensated Horner scheme with its bound (header).
+PolyEval evaluate_compensated(const Poly& p, double x) {
   const int d = p.d;
   const double ax = std::abs(x), mx = std::max(1.0, ax);
   double s = p.a[d], c = 0, pt = std::abs(p.a[d]), pe = p.e[d], ds = 0, q = 1;
   for (int i = d - 1; i >= 0; --i) {
     ds = ds * x + s;
-    const DD pr = two_prod(s, x);
+    const DD pr = exact_product(s, x);
     const DD sm = two_sum(pr.hi, p.a[i]);
     s = sm.hi;
     c = c * x + (pr.lo + sm.lo);
@@ -204,29 +229,63 @@ PolyEval evaluate(const Poly& p, double x) {
   PolyEval r;
   r.v = s + c;
   r.dv = ds;
+  r.compensated = true;
   // Graillat–Langlois–Louvet (header): |ĉ − p(x)| ≤ (u|ĉ| + γ_{2d}² p̃)/(1 − u), p̃ ≤ pt/(1 − γ_{2d}),
-  // coefficient errors ≤ pe/(1 − γ_{2d}), underflow ≤ q·2^-1072
-  const double g = gamma(2 * d);
-  r.b = ((u * std::abs(r.v) + g * g * pt / (1 - g)) / (1 - u) + pe / (1 - g) + q * ufl_unit) * up;
+  // coefficient errors ≤ pe/(1 − γ_{2d}), underflow ≤ q·2^-1072; 1/(1 − u) ≤ 1 + 2u
+  r.b = (u * (1 + 2 * u) * std::abs(r.v) + eval_constants.g2[d] * pt * (1 + 2 * u) + eval_constants.inv[d] * pe +
+         q * ufl_unit) *
+        up;
   if (!std::isfinite(r.v) || !std::isfinite(x)) r.b = INFINITY;
   return r;
 }
+}  // namespace
+
+PolyEval evaluate(const Poly& p, double x) {
+  // First plain Horner with Higham's bound |fl(p(x)) − p(x)| ≤ γ_{2d}·p̃(|x|) (Accuracy and
+  // Stability of Numerical Algorithms, 2nd ed., eq. (5.3)), plus the coefficient errors and
+  // underflow as above: it decides the sign away from the roots at a third of the cost.
+  const int d = p.d;
+  const double ax = std::abs(x), mx = std::max(1.0, ax);
+  double s = p.a[d], pt = std::abs(p.a[d]), pe = p.e[d], ds = 0, q = 1;
+  for (int i = d - 1; i >= 0; --i) {
+    ds = ds * x + s;
+    s = s * x + p.a[i];
+    pt = pt * ax + std::abs(p.a[i]);
+    pe = pe * ax + p.e[i];
+    q = q * mx + 1;
+  }
+  const double b = (eval_constants.gi[d] * pt + eval_constants.inv[d] * pe + q * ufl_unit) * up;
+  if (std::abs(s) > b && std::isfinite(s) && std::isfinite(b)) return {s, b, ds};
+  return evaluate_compensated(p, x);
+}
+
+PolyEval evaluate_accurate(const Poly& p, double x) { return evaluate_compensated(p, x); }
 
 int sign_over(const Poly& p, double lo, double hi) {
   if (!(lo <= hi)) return 0;
   if (lo == hi) return evaluate(p, lo).sign();
   const double c = lo / 2 + hi / 2;
-  const double w0 = std::max(c - lo, hi - c);
-  const double w = std::nextafter(w0, INFINITY);  // ≥ the true half width
+  const double w = std::nextafter(std::max(c - lo, hi - c), INFINITY);  // ≥ the true half width
   const PolyEval ev = evaluate(p, c);
-  const double R = std::nextafter(std::abs(c) + w, INFINITY);
-  // |p'(c)| ≤ |computed| + γ_{3d}·Σ i|a_i||c|^(i−1) + Σ i e_i |c|^(i−1) (+ underflow);
-  // max over the interval of |p''| ≤ 2·h2(R) with coefficients |a_i| + e_i
-  const AbsHorner ha = abs_horner(p, std::abs(c), false, true), he = abs_horner(p, std::abs(c), true, false);
-  const AbsHorner hr = abs_horner(p, R, true, true);
-  const double dmax = (std::abs(ev.dv) + gamma(3 * p.d + 2) * ha.h1 + he.h1 +
-                       (p.d + 1) * ufl_unit * std::pow(std::max(1.0, R), p.d)) * up;
-  const double var = (dmax * w + hr.h2 * w * w) * up;  // ½·(2·h2)·w²
+  const double ac = std::abs(c), R = std::nextafter(ac + w, INFINITY), mR = std::max(1.0, R);
+  // one pass of Horner on non-negative terms: at |c|, Σ i|a_i||c|^(i−1) (a1) and
+  // Σ i e_i |c|^(i−1) (e1); at R, Σ i(i−1)(|a_i| + e_i) R^(i−2) / 2 (h2); Σ_i max(1, R)^i (q)
+  double a0 = 0, a1 = 0, e0 = 0, e1 = 0, h0 = 0, h1 = 0, h2 = 0, q = 0;
+  for (int i = p.d; i >= 0; --i) {
+    a1 = a1 * ac + a0;
+    a0 = a0 * ac + std::abs(p.a[i]);
+    e1 = e1 * ac + e0;
+    e0 = e0 * ac + p.e[i];
+    h2 = h2 * R + h1;
+    h1 = h1 * R + h0;
+    h0 = h0 * R + std::abs(p.a[i]) + p.e[i];
+    q = q * mR + 1;
+  }
+  // Horner on non-negative terms: relative error ≤ γ_{3d+2}, 1/(1 − γ) ≤ 1 + 2γ
+  const double g = gamma(3 * p.d + 2), cg = (1 + 2 * g) * up;
+  // |p'(c)| ≤ |computed| + γ_{3d+2}·a1 + e1 (+ underflow, d·q·2^-1072); max|p''| ≤ 2·h2
+  const double dmax = (std::abs(ev.dv) + (g * a1 + e1 + p.d * q * ufl_unit) * cg) * up;
+  const double var = (dmax * w + h2 * cg * w * w) * up;  // |p'(c)|·w + ½·max|p''|·w²
   const double m = std::abs(ev.v);
   if (!std::isfinite(var) || !std::isfinite(ev.b) || !(m > (ev.b + var) * up)) return 0;
   return ev.v > 0 ? 1 : -1;
@@ -255,9 +314,9 @@ bool normalize(Poly& p) {
   if (!(m > 0)) return false;  // every coefficient 0 (within its bound p may be ≡ 0)
   const int k = std::ilogb(m);
   for (int i = 0; i <= p.d; ++i) {
-    const double y = std::ldexp(p.a[i], -k);
+    const double y = detail::scale2(p.a[i], -k);
     // a coefficient pushed into the subnormal range is rounded there: 2^-1074
-    p.e[i] = std::ldexp(p.e[i], -k) + (y != 0 && std::abs(y) < 0x1p-1022 ? 0x1p-1074 : 0.0);
+    p.e[i] = detail::scale2(p.e[i], -k) + (y != 0 && std::abs(y) < 0x1p-1022 ? 0x1p-1074 : 0.0);
     p.a[i] = y;
   }
   if (p.d == 0 && !(std::abs(p.a[0]) > p.e[0])) return false;
@@ -269,14 +328,18 @@ double root_bound(const Poly& p) {
   if (d == 0) return 0;
   const double ad = (std::abs(p.a[d]) - p.e[d]) * (1 - 2 * u);
   if (!(ad > 0)) return INFINITY;
-  double B = 0;
+  // r_i = (|a_i| + e_i)/|a_d| rounded up; r < 2^(E+1) with E = ⌊log2 r⌋, so
+  // r^(1/(d−i)) < 2^⌈(E+1)/(d−i)⌉: a power of two, no pow and no rounding to account for
+  int e = INT_MIN;
   for (int i = 0; i < d; ++i) {
     const double r = (std::abs(p.a[i]) + p.e[i]) / ad * (1 + 2 * u);
-    if (r > 0) B = std::max(B, std::pow(r, 1.0 / (d - i)));
+    if (!(r > 0)) continue;
+    if (!std::isfinite(r)) return INFINITY;
+    const int E = std::ilogb(r) + 1, k = d - i;
+    e = std::max(e, E >= 0 ? (E + k - 1) / k : -((-E) / k));
   }
-  // pow is within an ulp, the rounded exponent 1/(d−i) moves r^(1/(d−i)) by a relative
-  // |ln r|·u/(d−i) ≤ 2^-42 for finite r: the margin 2^-40 covers both
-  return 2 * B * (1 + 0x1p-40);
+  if (e == INT_MIN) return 0x1p-1000;  // p = a_d·t^d (handled as zero roots before)
+  return std::ldexp(2.0, e);
 }
 
 RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, const double* hints, int nhints) {

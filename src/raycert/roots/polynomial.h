@@ -14,9 +14,10 @@
 // validated and fast polynomial evaluation", Japan J. Indust. Appl. Math. 26, 2009):
 //   |ĉ − p(x)| ≤ u·|p(x)| + γ_{2d}²·p̃(|x|),   p̃(y) = Σ|a_i|·y^i,   γ_n = n·u/(1 − n·u),
 // so |ĉ − p(x)| ≤ (u·|ĉ| + γ_{2d}²·p̃(|x|))/(1 − u); p̃ computed by Horner carries a
-// relative error ≤ γ_{2d}; coefficient errors add Σ e_i·|x|^i; underflow adds at most
-// 3·2^-1075 per Horner step, each later multiplied by |x| ≤ max(1,|x|), i.e. ≤
-// 2^-1072·Σ_i max(1,|x|)^i. A value whose magnitude does not exceed this bound has no
+// relative error ≤ γ_{2d}; coefficient errors add Σ e_i·|x|^i; underflow adds at most a few
+// roundings of 2^-1075 per Horner step (< 2^-1068), each later multiplied by |x| ≤
+// max(1,|x|), i.e. ≤ 2^-1068·Σ_i max(1,|x|)^i. Plain Horner, |fl(p(x)) − p(x)| ≤
+// γ_{2d}·p̃(|x|) (Higham, eq. (5.3)), is tried first: it decides most signs away from roots. A value whose magnitude does not exceed this bound has no
 // sign ("undecided"); non-finite values are undecided too. The sign of p over a whole
 // interval [c − w, c + w] (a root interval of p') is decided from
 //   |p(x) − p(c)| ≤ |p'(c)|·w + ½·max|p''|·w²,  max|p''| ≤ Σ i(i−1)(|a_i| + e_i)(|c| + w)^(i−2).
@@ -40,12 +41,26 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace raycert::roots {
 
 inline constexpr int max_degree = 16;
+
+namespace detail {
+// 2^e exactly for a normal exponent e ∈ [−1022, 1023] (multiplying by it scales exactly
+// unless the product leaves the normal range), without a call to ldexp.
+[[nodiscard]] inline double exp2i(int e) { return std::bit_cast<double>(std::uint64_t(1023 + e) << 52); }
+// x·2^e, exact barring overflow and underflow: one multiplication when 2^e is normal.
+[[nodiscard]] inline double scale2(double x, int e) {
+  return (e >= -1022 && e <= 1023) ? x * exp2i(e) : std::ldexp(x, e);
+}
+// ⌊log2 |x|⌋ for normal x (a subnormal reads as −1023; only used to choose scales).
+[[nodiscard]] inline int exponent(double x) { return int((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff) - 1023; }
+}  // namespace detail
 
 // Σ a[i]·t^i, |true a_i − a[i]| ≤ e[i].
 struct Poly {
@@ -69,10 +84,10 @@ struct PolyRoots {
 
 // A result interval in the form the algorithms exchange: [lo, hi] ∋ the root(s), t the
 // best estimate inside.
-struct RootItem {
-  double lo = 0, hi = 0, t = 0;
-  int mult = 1;
-  bool cluster = false;
+struct RootItem {  // trivial: arrays of it are not zeroed
+  double lo, hi, t;
+  int mult;
+  bool cluster;
 };
 struct RootItems {
   static constexpr int capacity = 2 * max_degree + 2;
@@ -94,12 +109,17 @@ struct RootItems {
 // p'(x) (plain Horner, an estimate for Newton steps only).
 struct PolyEval {
   double v = 0, b = 0, dv = 0;
+  bool compensated = false;  // v from the compensated scheme (else plain Horner, decided)
   [[nodiscard]] int sign() const {
     if (!(std::abs(v) > b) || !std::isfinite(b)) return 0;
     return v > 0 ? 1 : -1;
   }
 };
+// Plain Horner first (Higham's bound γ_{2d}·p̃(|x|)); the compensated scheme when that does
+// not decide the sign.
 [[nodiscard]] PolyEval evaluate(const Poly& p, double x);
+// Always the compensated scheme (an accurate residual).
+[[nodiscard]] PolyEval evaluate_accurate(const Poly& p, double x);
 
 // The certified sign of p over [lo, hi] (0: undecided, p may vanish there).
 [[nodiscard]] int sign_over(const Poly& p, double lo, double hi);

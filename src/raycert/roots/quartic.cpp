@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "raycert/roots/cubic.h"
@@ -11,12 +12,21 @@
 namespace raycert::roots {
 namespace {
 
-// The largest real root of φ³ + g·φ² + h·φ + k, Newton-refined while |f| decreases.
+// The largest real root of φ³ + g·φ² + h·φ + k (g, h, k of moderate size: the quartic is
+// scaled), by Viète's or Cardano's formula for that root alone, then Newton while |f|
+// decreases.
 double largest_cubic_root(double g, double h, double k) {
-  double r[3];
-  const int n = cubic_closed_form(1, g, h, k, r);
-  double x = r[0];
-  for (int i = 1; i < n; ++i) x = std::max(x, r[i]);
+  const double Q = (g * g - 3 * h) / 9, R = (2 * g * g * g - 9 * g * h + 27 * k) / 54;
+  const double Q3 = Q * Q * Q, R2 = R * R, g3 = g / 3;
+  double x;
+  if (R2 < Q3) {
+    // roots −2√Q·cos((θ + 2πj)/3) − g/3; the largest is j = 1 (the cosine in [−1, −½])
+    const double th = std::acos(std::clamp(R / std::sqrt(Q3), -1.0, 1.0));
+    x = -2 * std::sqrt(Q) * std::cos((th + 2 * std::numbers::pi) / 3) - g3;
+  } else {
+    const double S = -std::copysign(std::cbrt(std::abs(R) + std::sqrt(R2 - Q3)), R);
+    x = S + (S != 0 ? Q / S : 0.0) - g3;
+  }
   auto f = [&](double y) { return ((y + g) * y + h) * y + k; };
   double fx = f(x);
   for (int it = 0; it < 4 && fx != 0; ++it) {
@@ -48,36 +58,26 @@ double size(const double F[4], double a, double b, double c, double d) {
   return rel(F[0], a) + rel(F[1], b) + rel(F[2], c) + rel(F[3], d);
 }
 
-// One Newton–Raphson step on the factor coefficients: J·δ = −F, Gaussian elimination with
-// partial pivoting on the 4×4 Jacobian (columns α₁, β₁, α₂, β₂). False if J is singular.
+// One Newton–Raphson step on the factor coefficients, J·δ = −F with J the Jacobian
+// (columns α₁, β₁, α₂, β₂). δα₂ = −F₀ − δα₁ from the first row leaves, for (δα₁, δβ₁, δβ₂),
+//   [α₂−α₁ 1 1; β₂−β₁ α₂ α₁; 0 β₂ β₁]·(x, y, w) = (R₂, R₃, R₄),
+//   R₂ = −F₁ + α₁F₀, R₃ = −F₂ + β₁F₀, R₄ = −F₃,
+// solved by Cramer's rule; its determinant (α₂−α₁)(α₂β₁ − α₁β₂) + (β₂−β₁)² is the resultant
+// of the two quadratic factors (zero when they share a root). False if it is 0.
 bool newton_step(Factors& f, const double F[4]) {
-  double M[4][5] = {{1, 0, 1, 0, -F[0]},
-                    {f.a2, 1, f.a1, 1, -F[1]},
-                    {f.b2, f.a2, f.b1, f.a1, -F[2]},
-                    {0, f.b2, 0, f.b1, -F[3]}};
-  for (int c = 0; c < 4; ++c) {
-    int piv = c;
-    for (int r = c + 1; r < 4; ++r)
-      if (std::abs(M[r][c]) > std::abs(M[piv][c])) piv = r;
-    if (M[piv][c] == 0) return false;
-    if (piv != c)
-      for (int j = 0; j < 5; ++j) std::swap(M[c][j], M[piv][j]);
-    for (int r = c + 1; r < 4; ++r) {
-      const double m = M[r][c] / M[c][c];
-      for (int j = c; j < 5; ++j) M[r][j] -= m * M[c][j];
-    }
-  }
-  double x[4];
-  for (int r = 3; r >= 0; --r) {
-    double s = M[r][4];
-    for (int j = r + 1; j < 4; ++j) s -= M[r][j] * x[j];
-    x[r] = s / M[r][r];
-  }
-  if (!(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]) && std::isfinite(x[3]))) return false;
-  f.a1 += x[0];
-  f.b1 += x[1];
-  f.a2 += x[2];
-  f.b2 += x[3];
+  const double da = f.a2 - f.a1, db = f.b2 - f.b1, m = f.a2 * f.b1 - f.a1 * f.b2;
+  const double det = da * m + db * db;
+  if (det == 0 || !std::isfinite(det)) return false;
+  const double R2 = -F[1] + f.a1 * F[0], R3 = -F[2] + f.b1 * F[0], R4 = -F[3];
+  const double x = (R2 * m + R3 * db - R4 * da) / det;
+  const double y = (da * (R3 * f.b1 - f.a1 * R4) - R2 * db * f.b1 + db * R4) / det;
+  const double w = (da * (f.a2 * R4 - R3 * f.b2) - db * R4 + R2 * db * f.b2) / det;
+  const double z = -F[0] - x;
+  if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && std::isfinite(w))) return false;
+  f.a1 += x;
+  f.b1 += y;
+  f.a2 += z;
+  f.b2 += w;
   return true;
 }
 
@@ -129,14 +129,15 @@ QuarticComplexRoots from_cubic(double B, double C, double D, double E) {
 
 QuarticComplexRoots quartic_1010(double A, double B, double C, double D, double E) {
   if (A == 0) return from_cubic(B, C, D, E);
-  double m[4] = {B / A, C / A, D / A, E / A};
+  const double inv = 1 / A;
+  const double m[4] = {B * inv, C * inv, D * inv, E * inv};
   // x = 2^k·y: |a|, |b|^(1/2), |c|^(1/3), |d|^(1/4) of the y-quartic at most about 1
   int k = INT_MIN;
   for (int i = 1; i <= 4; ++i)
-    if (m[i - 1] != 0 && std::isfinite(m[i - 1])) k = std::max(k, (std::ilogb(m[i - 1]) + i) / i);
+    if (m[i - 1] != 0 && std::isfinite(m[i - 1])) k = std::max(k, (detail::exponent(m[i - 1]) + i) / i);
   if (k == INT_MIN) k = 0;
-  const double a = std::ldexp(m[0], -k), b = std::ldexp(m[1], -2 * k), c = std::ldexp(m[2], -3 * k),
-               d = std::ldexp(m[3], -4 * k);
+  const double a = detail::scale2(m[0], -k), b = detail::scale2(m[1], -2 * k), c = detail::scale2(m[2], -3 * k),
+               d = detail::scale2(m[3], -4 * k);
   // the resolvent's largest root and the LDLᵀ pivots
   const double phi = largest_cubic_root(-b, a * c - 4 * d, 4 * b * d - c * c - a * a * d);
   const double l1 = a / 2, l3 = phi / 2;
@@ -164,15 +165,17 @@ QuarticComplexRoots quartic_1010(double A, double B, double C, double D, double 
   Factors f = (ea < eb) ? fa : fb;
   double e = std::min(ea, eb);
   // Newton–Raphson on (α₁, β₁, α₂, β₂) until the residual stops decreasing
+  residual(f, a, b, c, d, F);
   for (int it = 0; it < 8 && e > 0; ++it) {
-    residual(f, a, b, c, d, F);
     Factors t = f;
     if (!newton_step(t, F)) break;
-    residual(t, a, b, c, d, F);
-    const double et = size(F, a, b, c, d);
+    double Ft[4];
+    residual(t, a, b, c, d, Ft);
+    const double et = size(Ft, a, b, c, d);
     if (!(et < e)) break;
     f = t;
     e = et;
+    for (int i = 0; i < 4; ++i) F[i] = Ft[i];
   }
   // β₁β₂ = d: the smaller β from the larger one (no cancellation in a small β)
   if (std::abs(f.b1) > std::abs(f.b2)) {
@@ -186,8 +189,8 @@ QuarticComplexRoots quartic_1010(double A, double B, double C, double D, double 
   quadratic_pair(f.a1, f.b1, r, re, im, n);
   quadratic_pair(f.a2, f.b2, r, re, im, n);
   for (int i = 0; i < 4; ++i) {
-    re[i] = std::ldexp(re[i], k);
-    im[i] = std::ldexp(im[i], k);
+    re[i] = detail::scale2(re[i], k);
+    im[i] = detail::scale2(im[i], k);
   }
   order(r, re, im, n);
   return r;

@@ -202,9 +202,10 @@ class ExactPoly {
   std::vector<Factor> factors_;
 };
 
-// Checks a solver's answer against the exact polynomial: each simple root's interval holds
-// exactly its multiplicity, each cluster at most its count, intervals in order, and every
-// root in [tmin, tmax] inside their union. Returns a description of the first failure.
+// Checks a solver's answer against the exact polynomial: each root's bracket [lo, hi] holds
+// exactly its multiplicity, each cluster's at most its count, brackets in order and inside
+// [t − err, t + err], and every root in [tmin, tmax] inside their union. Returns a
+// description of the first failure.
 struct CheckResult {
   bool ok = true;
   std::string why;
@@ -224,26 +225,29 @@ CheckResult check_roots(const ExactPoly& ex, const roots::PolyRoots<N>& r, doubl
   }
   std::vector<std::pair<mpq_class, mpq_class>> iv;
   for (int k = 0; k < r.n; ++k) {
-    if (!std::isfinite(r.err[k]) || !std::isfinite(r.t[k])) {
-      fail("non-finite root or bound " + std::to_string(k));
+    const std::string K = std::to_string(k);
+    if (!std::isfinite(r.err[k]) || !std::isfinite(r.t[k]) || !std::isfinite(r.lo[k]) || !std::isfinite(r.hi[k])) {
+      fail("non-finite root, bracket or bound " + K);
       continue;
     }
-    const mpq_class lo = mpq_class(r.t[k]) - mpq_class(r.err[k]), hi = mpq_class(r.t[k]) + mpq_class(r.err[k]);
+    const mpq_class lo(r.lo[k]), hi(r.hi[k]);
+    if (!(r.lo[k] <= r.t[k] && r.t[k] <= r.hi[k])) fail("t outside its bracket at " + K);
+    if (mpq_class(r.t[k]) - mpq_class(r.err[k]) > lo || mpq_class(r.t[k]) + mpq_class(r.err[k]) < hi)
+      fail("err does not cover the bracket at " + K);
     const int n = ex.count(lo, hi);
     if (!r.cluster[k]) {
       ++c.simple;
       if (n != r.mult[k])
-        fail("root " + std::to_string(k) + ": interval holds " + std::to_string(n) + " roots, reported " +
-             std::to_string(r.mult[k]));
+        fail("root " + K + ": bracket holds " + std::to_string(n) + " roots, reported " + std::to_string(r.mult[k]));
+      if (r.mult[k] > 1 && !(r.t[k] == 0 && r.err[k] == 0)) fail("a multiple root other than an exact 0 at " + K);
     } else {
       ++c.clusters;
-      if (n > r.mult[k])
-        fail("cluster " + std::to_string(k) + ": holds " + std::to_string(n) + " > " + std::to_string(r.mult[k]));
+      if (n > r.mult[k]) fail("cluster " + K + ": holds " + std::to_string(n) + " > " + std::to_string(r.mult[k]));
     }
-    if (k > 0 && !(r.t[k - 1] < r.t[k])) fail("not increasing at " + std::to_string(k));
+    if (k > 0 && !(r.hi[k - 1] <= r.lo[k])) fail("brackets overlap or are out of order at " + K);
     iv.push_back({lo, hi});
   }
-  // merge overlapping intervals and count the union within [tmin, tmax]
+  // merge touching brackets and count the union within [tmin, tmax]
   std::optional<mpq_class> qlo, qhi;
   if (!std::isinf(tmin)) qlo = mpq_class(tmin);
   if (!std::isinf(tmax)) qhi = mpq_class(tmax);
@@ -262,7 +266,7 @@ CheckResult check_roots(const ExactPoly& ex, const roots::PolyRoots<N>& r, doubl
   }
   const int total = ex.count(qlo, qhi);
   if (covered != total)
-    fail("intervals cover " + std::to_string(covered) + " of the " + std::to_string(total) + " roots in range");
+    fail("brackets cover " + std::to_string(covered) + " of the " + std::to_string(total) + " roots in range");
   return c;
 }
 

@@ -55,7 +55,7 @@ TEST(Polynomial, RandomRootsDegree5To12) {
         ++clusters;
         continue;
       }
-      const auto t = ex.nearest_root(r.t[k] - r.err[k], r.t[k] + r.err[k], r.t[k]);
+      const auto t = ex.nearest_root(r.lo[k], r.hi[k], r.t[k]);
       ASSERT_TRUE(t.has_value());
       acc.add(r.t[k], *t);
     }
@@ -141,6 +141,17 @@ TEST(Polynomial, DegreeSixteenAndRefusals) {
   EXPECT_TRUE(roots::real_roots(nan, 2).gave_up);
   const double c[1] = {3};
   EXPECT_EQ(roots::real_roots(c, 0).n, 0);
+}
+
+TEST(Polynomial, RootsNextToAnExactZeroRoot) {
+  // t·(t + ε) with ε at and near the bottom of the subnormals: the root −ε may not be
+  // separable from the exact root 0; either way both are covered and counted
+  for (double eps : {0x1p-1074, -0x1p-1074, 0x1p-1070, 1e-320, -1e-310, 1e-300}) {
+    (void)checked({0, eps, 1});
+    (void)checked({0, 0, eps, 1});
+    (void)checked({0, eps, 1}, 0, 1);
+    (void)checked({0, eps, 1}, -1, 0);
+  }
 }
 
 }  // namespace

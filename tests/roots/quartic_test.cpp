@@ -79,7 +79,7 @@ void run_accuracy(std::uint64_t seed, int n, double sep, AccuracyRun& run) {
     std::vector<double> exact;
     for (int k = 0; k < r.n; ++k) {
       if (r.cluster[k]) continue;
-      const auto t = ex.nearest_root(r.t[k] - r.err[k], r.t[k] + r.err[k], r.t[k]);
+      const auto t = ex.nearest_root(r.lo[k], r.hi[k], r.t[k]);
       ASSERT_TRUE(t.has_value());
       exact.push_back(*t);
       run.certified.add(r.t[k], *t);

@@ -66,7 +66,7 @@ std::vector<double> exact_simple_roots(const ExactPoly& ex, const roots::PolyRoo
   std::vector<double> out;
   for (int k = 0; k < r.n; ++k) {
     if (r.cluster[k] || r.mult[k] != 1) continue;
-    const auto t = ex.nearest_root(r.t[k] - r.err[k], r.t[k] + r.err[k], r.t[k]);
+    const auto t = ex.nearest_root(r.lo[k], r.hi[k], r.t[k]);
     if (t) out.push_back(*t);
   }
   return out;

@@ -311,7 +311,9 @@ bool normalize(Poly& p) {
   while (p.d > 0 && p.a[p.d] == 0 && p.e[p.d] == 0) --p.d;
   double m = 0;
   for (int i = 0; i <= p.d; ++i) m = std::max(m, std::abs(p.a[i]));
-  if (!(m > 0)) return false;  // every coefficient 0 (within its bound p may be ≡ 0)
+  bool all_may_vanish = true;
+  for (int i = 0; i <= p.d; ++i) all_may_vanish &= !(std::abs(p.a[i]) > p.e[i]);
+  if (!(m > 0) || all_may_vanish) return false;  // within its bounds p may be ≡ 0
   const int k = std::ilogb(m);
   for (int i = 0; i <= p.d; ++i) {
     const double y = detail::scale2(p.a[i], -k);
@@ -425,7 +427,10 @@ RootItems quadratic_items(const Poly& p, double lo, double hi) {
   // A·t² + 2B·t + C with A = a2, B = a1/2 (exact barring underflow), C = a0
   const double B = p.a[1] / 2, eB = p.e[1] / 2 + (B != 0 && std::abs(B) < 0x1p-1021 ? 0x1p-1074 : 0.0);
   const QuadraticRoots q = solve(p.a[2], B, p.a[0], p.e[2], eB, p.e[0]);
-  const bool decided = std::abs(p.a[2]) > p.e[2] && (q.n > 0 || !q.near_tangent);
+  // (A far below B, C would be scaled into the subnormal range, where the solver may find
+  // no bound: the generic recursion takes that case)
+  const double mc = std::max({std::abs(p.a[0]), std::abs(B), std::abs(p.a[2])});
+  const bool decided = std::abs(p.a[2]) > p.e[2] && std::abs(p.a[2]) >= 0x1p-1000 * mc && (q.n > 0 || !q.near_tangent);
   bool finite = true;
   for (int k = 0; k < q.n; ++k) finite &= std::isfinite(q.err[k]) && std::isfinite(q.t[k]);
   if (!decided || !finite || q.linear) {  // the generic recursion instead
@@ -513,10 +518,28 @@ RootItems solve_front(Poly p, double tmin, double tmax) {
     if (lo <= hi) append(real_root_items(q, lo, hi));
     return out;
   }
-  // split at 0, where q is certified non-zero (q(0) = a_z ≠ 0, exact)
-  if (lo < 0) append(real_root_items(q, lo, 0.0));
-  out.push({0.0, 0.0, 0.0, z, false});
-  if (hi > 0) append(real_root_items(q, 0.0, hi));
+  // split at 0, where q is certified non-zero (q(0) = a_z ≠ 0, exact). A root of q whose
+  // bracket ends at 0 (|root| within a few ulps of 2^-1074) joins the zero root in a cluster.
+  RootItems neg, pos;
+  if (lo < 0) neg = real_root_items(q, lo, 0.0);
+  if (hi > 0) pos = real_root_items(q, 0.0, hi);
+  RootItem zero{0.0, 0.0, 0.0, z, false};
+  if (neg.n > 0 && neg.it[neg.n - 1].hi == 0) {
+    zero.lo = neg.it[neg.n - 1].lo;
+    zero.mult += neg.it[neg.n - 1].mult;
+    zero.cluster = true;
+    --neg.n;
+  }
+  if (pos.n > 0 && pos.it[0].lo == 0) {
+    zero.hi = pos.it[0].hi;
+    zero.mult += pos.it[0].mult;
+    zero.cluster = true;
+    for (int k = 1; k < pos.n; ++k) pos.it[k - 1] = pos.it[k];
+    --pos.n;
+  }
+  append(neg);
+  out.push(zero);
+  append(pos);
   return out;
 }
 

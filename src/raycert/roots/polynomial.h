@@ -22,14 +22,16 @@
 // interval [c − w, c + w] (a root interval of p') is decided from
 //   |p(x) − p(c)| ≤ |p'(c)|·w + ½·max|p''|·w²,  max|p''| ≤ Σ i(i−1)(|a_i| + e_i)(|c| + w)^(i−2).
 //
-// Results. Each reported interval [t − err, t + err] is either
-//   * a simple root (cluster = false, mult = 1): it holds exactly one root of p, simple,
-//     bracketed by certified opposite signs (so t ± err are where the signs were seen);
+// Results. Each reported root k comes as a bracket [lo_k, hi_k] (doubles, lo_k ≤ t_k ≤ hi_k;
+// the symmetric [t_k − err_k, t_k + err_k] contains it and is the error bound) that is either
+//   * a root (cluster = false): it holds exactly mult roots of p counted with
+//     multiplicity — mult = 1, a simple root bracketed by certified opposite signs at lo
+//     and hi; mult > 1 only for t = 0 exactly, when t^mult divides p exactly;
 //   * a cluster (cluster = true): it holds at most `mult` real roots counted with
 //     multiplicity, possibly none (a near-double root may be a complex pair). The count
 //     comes from Rolle: k roots of p' (counted with multiplicity) allow at most k + 1 of p;
 //     the parity comes from the signs at the cluster's ends when both are certified.
-// and every real root of p in [tmin, tmax] lies in one of them (intervals disjoint, in
+// and every real root of p in [tmin, tmax] lies in one of the brackets (disjoint, in
 // increasing order). A cluster appears where p is within its evaluation bound of zero over
 // an interval: near multiple roots, or where the double evaluation over/underflows.
 //
@@ -75,7 +77,8 @@ template <int N>
 struct PolyRoots {
   int n = 0;
   double t[N] = {};
-  double err[N] = {};
+  double err[N] = {};         // [t − err, t + err] ⊇ [lo, hi]
+  double lo[N] = {}, hi[N] = {};  // the bracket the count is about
   int mult[N] = {};
   bool cluster[N] = {};
   bool uncertain = false;  // some cluster was reported (the count is not decided) or gave_up
@@ -170,15 +173,24 @@ PolyRoots<N> to_poly_roots(const RootItems& items) {
   PolyRoots<N> r;
   r.gave_up = items.gave_up;
   r.uncertain = items.gave_up;
-  for (int k = 0; k < items.n && r.n < N; ++k) {
-    const RootItem& it = items.it[k];
+  for (int k = 0; k < items.n; ++k) {
+    RootItem it = items.it[k];
+    if (r.n == N) {  // cannot happen (N ≥ 2·degree); keep every root covered regardless
+      it.lo = r.lo[N - 1];
+      it.mult += r.mult[N - 1];
+      it.cluster = true;
+      it.t = it.lo / 2 + it.hi / 2;
+      --r.n;
+    }
     double t = it.t;
-    if (!(t >= it.lo && t <= it.hi)) t = it.lo + (it.hi - it.lo) / 2;
+    if (!(t >= it.lo && t <= it.hi)) t = it.lo / 2 + it.hi / 2;
     // err ≥ max(t − lo, hi − t): each difference rounded to nearest is within half an
     // ulp of the true one, so the next double up is an upper bound
     const double e = std::max(t - it.lo, it.hi - t);
     r.t[r.n] = t;
     r.err[r.n] = e > 0 ? std::nextafter(e, INFINITY) : 0.0;
+    r.lo[r.n] = it.lo;
+    r.hi[r.n] = it.hi;
     r.mult[r.n] = it.mult;
     r.cluster[r.n] = it.cluster;
     r.uncertain |= it.cluster;

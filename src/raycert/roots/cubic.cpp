@@ -50,12 +50,12 @@ int cubic_closed_form(double a, double b, double c, double d, double t[3]) {
   return n;
 }
 
-RootItems cubic_items(const Poly& p, double lo, double hi) {
+RootItems cubic_items(const Poly& p, double lo, double hi, bool coarse) {
   // the critical points from the quadratic p', then isolation with closed-form starts
   const RootItems crit = quadratic_items(derivative(p), lo, hi);
   double h[3];
   const int nh = cubic_closed_form(p.a[3], p.a[2], p.a[1], p.a[0], h);
-  return isolate(p, crit, lo, hi, h, nh);
+  return isolate(p, crit, lo, hi, h, nh, coarse);
 }
 
 PolyRoots<6> solve_cubic(double a, double b, double c, double d, double tmin, double tmax) {

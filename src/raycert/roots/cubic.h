@@ -43,6 +43,6 @@ namespace raycert::roots {
 [[nodiscard]] int cubic_closed_form(double a, double b, double c, double d, double t[3]);
 
 // The cubic solver on a Poly of degree 3 with coefficient bounds (the quartic's p').
-[[nodiscard]] RootItems cubic_items(const Poly& p, double lo, double hi);
+[[nodiscard]] RootItems cubic_items(const Poly& p, double lo, double hi, bool coarse = false);
 
 }  // namespace raycert::roots

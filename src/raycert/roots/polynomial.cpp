@@ -49,13 +49,20 @@ double ulp_of(double x) { return std::max(std::abs(std::nextafter(x, INFINITY) -
 
 struct Site {
   double lo, hi, t;
-  int m;  // roots of p' it may hold (0 for the end points)
-  int s;  // certified sign of p over it, 0 undecided
+  int m;     // roots of p' it may hold (0 for the end points)
+  int s;     // certified sign of p over it, 0 undecided
+  int item;  // the one crit item it is, unclipped (−1: an end point, merged or clipped)
 };
+
+// A critical point's bracket is wide enough at this relative width (isolate narrows it
+// when the sign of p over it is undecided).
+constexpr double coarse_width = 0x1p-24;
+bool coarse_enough(double x0, double x1) { return x1 - x0 <= coarse_width * std::max(std::abs(x0), std::abs(x1)); }
 
 struct Refiner {
   const Poly& p;
   int budget = refine_budget;
+  bool coarse = false;
 
   // The one root in [x0, x1] (sign s0 at x0, −s0 at x1, exactly one root inside).
   RootItem refine(double x0, double x1, int s0, double hint) {
@@ -64,8 +71,21 @@ struct Refiner {
     double v0 = NAN, v1 = NAN;  // |p| at x0, x1 once evaluated there
     bool acc0 = false, acc1 = false;  // … by the compensated scheme
     double x = (hint > x0 && hint < x1) ? hint : split(x0, x1);
+    if (coarse && x == hint) {
+      // a bracket hint·(1 ± 2^-30) from the start, usually decided by plain Horner
+      const double d = std::max(std::abs(hint) * 0x1p-30, 0x1p-1000), y0 = hint - d, y1 = hint + d;
+      if (y0 > x0 && y1 < x1) {
+        budget -= 2;
+        const int a = evaluate(p, y0).sign(), b = evaluate(p, y1).sign();
+        if (a == s0) x0 = y0;
+        else if (a == -s0) x1 = y0;
+        if (b == -s0 && y1 < x1) x1 = y1;
+        else if (b == s0 && y1 > x0) x0 = y1;
+        if (!(x > x0 && x < x1)) x = split(x0, x1);
+      }
+    }
     double w1 = INFINITY, w2 = INFINITY;  // bracket widths one and two steps ago
-    while (budget > 0 && !adjacent(x0, x1)) {
+    while (budget > 0 && !adjacent(x0, x1) && !(coarse && coarse_enough(x0, x1))) {
       if (!(x > x0 && x < x1)) x = split(x0, x1);
       --budget;
       const PolyEval ev = evaluate(p, x);
@@ -117,6 +137,7 @@ struct Refiner {
     }
     r.mult = 1;
     r.cluster = false;
+    r.coarse = coarse && !adjacent(x0, x1);
     return r;
   }
 
@@ -344,7 +365,8 @@ double root_bound(const Poly& p) {
   return std::ldexp(2.0, e);
 }
 
-RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, const double* hints, int nhints) {
+RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, const double* hints, int nhints,
+                  bool coarse) {
   RootItems out;
   Site sites[RootItems::capacity + 2];
   int ns = 0;
@@ -355,20 +377,42 @@ RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, co
     if (ns > 0 && a <= sites[ns - 1].hi) {  // touching intervals: one site
       sites[ns - 1].hi = std::max(sites[ns - 1].hi, b);
       sites[ns - 1].m += c.mult;
+      sites[ns - 1].item = -1;
       continue;
     }
-    sites[ns++] = {a, b, std::clamp(c.t, a, b), c.mult, 0};
+    sites[ns++] = {a, b, std::clamp(c.t, a, b), c.mult, 0, (a == c.lo && b == c.hi) ? k : -1};
   }
   // the end points as sites when no root interval of p' covers them
   if (ns == 0 || sites[0].lo > lo) {
     for (int k = ns; k > 0; --k) sites[k] = sites[k - 1];
-    sites[0] = {lo, lo, lo, 0, 0};
+    sites[0] = {lo, lo, lo, 0, 0, -1};
     ++ns;
   }
-  if (sites[ns - 1].hi < hi) sites[ns++] = {hi, hi, hi, 0, 0};
-  for (int k = 0; k < ns; ++k) sites[k].s = sign_over(p, sites[k].lo, sites[k].hi);
+  if (sites[ns - 1].hi < hi) sites[ns++] = {hi, hi, hi, 0, 0, -1};
+  Poly dp;
+  bool have_dp = false;
+  for (int k = 0; k < ns; ++k) {
+    Site& st = sites[k];
+    st.s = sign_over(p, st.lo, st.hi);
+    if (st.s != 0 || st.item < 0 || !crit.it[st.item].coarse) continue;
+    // a critical point's bracket left wide: narrow it to adjacent doubles and try again
+    if (!have_dp) {
+      dp = derivative(p);
+      have_dp = true;
+    }
+    const int s0 = evaluate(dp, st.lo).sign();
+    if (s0 == 0 || evaluate(dp, st.hi).sign() != -s0) continue;
+    Refiner full{dp};
+    const RootItem f = full.refine(st.lo, st.hi, s0, st.t);
+    if (k > 0 && !(f.lo > sites[k - 1].hi)) continue;
+    st.lo = f.lo;
+    st.hi = f.hi;
+    st.t = f.t;
+    st.s = sign_over(p, st.lo, st.hi);
+  }
 
   Refiner ref{p};
+  ref.coarse = coarse;
   double cx = lo;
   int cs = 0;
   bool have = false;
@@ -413,6 +457,7 @@ RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, co
       c.t = (msum == 1 && k == j + 1) ? sj.t : xl / 2 + xr / 2;
       c.mult = mult;
       c.cluster = true;
+      c.coarse = false;
       out.push(c);
     }
     cx = xr;
@@ -434,8 +479,8 @@ RootItems quadratic_items(const Poly& p, double lo, double hi) {
   bool finite = true;
   for (int k = 0; k < q.n; ++k) finite &= std::isfinite(q.err[k]) && std::isfinite(q.t[k]);
   if (!decided || !finite || q.linear) {  // the generic recursion instead
-    const RootItems c = real_root_items(derivative(p), lo, hi);
-    return isolate(p, c, lo, hi);
+    const RootItems c = real_root_items(derivative(p), lo, hi, true);
+    return isolate(p, c, lo, hi, nullptr, 0, true);
   }
   RootItems r;
   auto item = [&](double t, double e, int m, bool cl) {
@@ -445,6 +490,7 @@ RootItems quadratic_items(const Poly& p, double lo, double hi) {
     it.t = t;
     it.mult = m;
     it.cluster = cl;
+    it.coarse = false;
     return it;
   };
   if (q.n == 1) {
@@ -469,22 +515,22 @@ RootItems quadratic_items(const Poly& p, double lo, double hi) {
   return out;
 }
 
-RootItems real_root_items(const Poly& p, double lo, double hi) {
+RootItems real_root_items(const Poly& p, double lo, double hi, bool coarse) {
   RootItems none;
   if (p.d == 0) return none;  // a constant, certified non-zero by normalize
   if (lo == hi) {
-    if (evaluate(p, lo).sign() == 0) none.push({lo, lo, lo, p.d, true});
+    if (evaluate(p, lo).sign() == 0) none.push({lo, lo, lo, p.d, true, false});
     return none;
   }
   switch (p.d) {
     case 1:
-      return isolate(p, none, lo, hi);
+      return isolate(p, none, lo, hi, nullptr, 0, coarse);
     case 3:
-      return cubic_items(p, lo, hi);
+      return cubic_items(p, lo, hi, coarse);
     case 4:
-      return quartic_items(p, lo, hi);
+      return quartic_items(p, lo, hi, coarse);
     default:
-      return isolate(p, real_root_items(derivative(p), lo, hi), lo, hi);
+      return isolate(p, real_root_items(derivative(p), lo, hi, true), lo, hi, nullptr, 0, coarse);
   }
 }
 
@@ -523,7 +569,7 @@ RootItems solve_front(Poly p, double tmin, double tmax) {
   RootItems neg, pos;
   if (lo < 0) neg = real_root_items(q, lo, 0.0);
   if (hi > 0) pos = real_root_items(q, 0.0, hi);
-  RootItem zero{0.0, 0.0, 0.0, z, false};
+  RootItem zero{0.0, 0.0, 0.0, z, false, false};
   if (neg.n > 0 && neg.it[neg.n - 1].hi == 0) {
     zero.lo = neg.it[neg.n - 1].lo;
     zero.mult += neg.it[neg.n - 1].mult;

@@ -91,6 +91,7 @@ struct RootItem {  // trivial: arrays of it are not zeroed
   double lo, hi, t;
   int mult;
   bool cluster;
+  bool coarse;  // a simple root whose bracket was left wide (a critical point); may be narrowed
 };
 struct RootItems {
   static constexpr int capacity = 2 * max_degree + 2;
@@ -136,13 +137,15 @@ struct PolyEval {
 
 // The isolation step: p's roots in [lo, hi] given `crit`, intervals holding every root of
 // p' in [lo, hi] (at most mult each); `hints` (any order, may be NaN) are starting points
-// for the refinement, e.g. the roots from a closed-form solver.
+// for the refinement, e.g. the roots from a closed-form solver. coarse: the roots are only
+// wanted as splitting points (roots of a derivative), so a bracket of relative width 2^-24
+// is enough — isolate narrows such a bracket further when the sign over it is undecided.
 [[nodiscard]] RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, const double* hints = nullptr,
-                                int nhints = 0);
+                                int nhints = 0, bool coarse = false);
 
 // The recursion: p's roots in [lo, hi] (finite), p normalized. Degrees 3 and 4 use the
 // cubic and quartic solvers.
-[[nodiscard]] RootItems real_root_items(const Poly& p, double lo, double hi);
+[[nodiscard]] RootItems real_root_items(const Poly& p, double lo, double hi, bool coarse = false);
 
 // The front every solver shares: normalizes p, takes out exact zero roots (t^z | p),
 // replaces an infinite range by root_bound, then real_root_items.

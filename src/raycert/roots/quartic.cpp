@@ -259,10 +259,10 @@ QuarticComplexRoots ferrari_quartic(double A, double B, double C, double D, doub
   return out;
 }
 
-RootItems quartic_items(const Poly& p, double lo, double hi) {
-  const RootItems crit = cubic_items(derivative(p), lo, hi);
+RootItems quartic_items(const Poly& p, double lo, double hi, bool coarse) {
+  const RootItems crit = cubic_items(derivative(p), lo, hi, true);
   const QuarticComplexRoots s = quartic_1010(p.a[4], p.a[3], p.a[2], p.a[1], p.a[0]);
-  return isolate(p, crit, lo, hi, s.re, s.nreal);
+  return isolate(p, crit, lo, hi, s.re, s.nreal, coarse);
 }
 
 PolyRoots<8> solve_quartic(double A, double B, double C, double D, double E, double tmin, double tmax) {

@@ -67,6 +67,6 @@ struct QuarticComplexRoots {
                                          double tmax = std::numeric_limits<double>::infinity());
 
 // The same on a Poly of degree 4 with coefficient bounds (the polynomial solver's step).
-[[nodiscard]] RootItems quartic_items(const Poly& p, double lo, double hi);
+[[nodiscard]] RootItems quartic_items(const Poly& p, double lo, double hi, bool coarse = false);
 
 }  // namespace raycert::roots

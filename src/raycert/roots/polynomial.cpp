@@ -33,13 +33,24 @@ double from_ordinal(std::int64_t o) {
 
 // A point strictly between x0 < x1 when one exists: the midpoint of their ordinals, so that
 // a bracket spanning many binades is halved in the exponent (≤ 64 steps from any bracket).
-double split(double x0, double x1) {
+double split_ordinal(double x0, double x1) {
   const std::int64_t o0 = ordinal(x0), o1 = ordinal(x1);
   // halves first: o1 − o0 overflows for brackets across 0 spanning large magnitudes
   std::int64_t m = (o0 >> 1) + (o1 >> 1) + (o0 & o1 & 1);
   if (m <= o0) m = o0 + 1;
   if (m >= o1) m = o1 - 1;
   return from_ordinal(m);
+}
+
+// The bisection point: 0 for a bracket across 0; the arithmetic midpoint, or on every
+// other step the ordinal one when the ends differ by more than 2^8 in magnitude (a root far
+// smaller than the bracket is then found in the exponent, not in 1000 halvings).
+double split(double x0, double x1, int step) {
+  if (x0 < 0 && x1 > 0) return 0.0;
+  const double a = std::abs(x0), b = std::abs(x1);
+  if ((step & 1) && std::min(a, b) * 0x1p8 < std::max(a, b)) return split_ordinal(x0, x1);
+  const double m = x0 / 2 + x1 / 2;
+  return (m > x0 && m < x1) ? m : split_ordinal(x0, x1);
 }
 
 // x0 ≤ x1: no double strictly between (the difference of ordinals as unsigned: no overflow)
@@ -70,7 +81,7 @@ struct Refiner {
     double best = NAN, bestv = INFINITY;
     double v0 = NAN, v1 = NAN;  // |p| at x0, x1 once evaluated there
     bool acc0 = false, acc1 = false;  // … by the compensated scheme
-    double x = (hint > x0 && hint < x1) ? hint : split(x0, x1);
+    double x = (hint > x0 && hint < x1) ? hint : split(x0, x1, 0);
     if (coarse && x == hint) {
       // a bracket hint·(1 ± 2^-30) from the start, usually decided by plain Horner
       const double d = std::max(std::abs(hint) * 0x1p-30, 0x1p-1000), y0 = hint - d, y1 = hint + d;
@@ -81,12 +92,13 @@ struct Refiner {
         else if (a == -s0) x1 = y0;
         if (b == -s0 && y1 < x1) x1 = y1;
         else if (b == s0 && y1 > x0) x0 = y1;
-        if (!(x > x0 && x < x1)) x = split(x0, x1);
+        if (!(x > x0 && x < x1)) x = split(x0, x1, 0);
       }
     }
-    double w1 = INFINITY, w2 = INFINITY;  // bracket widths one and two steps ago
+    double dx = x1 - x0, dxold = dx;  // the last two step lengths (safeguarded Newton,
+    int nsplit = 0;                    // Numerical Recipes' rtsafe)
     while (budget > 0 && !adjacent(x0, x1) && !(coarse && coarse_enough(x0, x1))) {
-      if (!(x > x0 && x < x1)) x = split(x0, x1);
+      if (!(x > x0 && x < x1)) x = split(x0, x1, nsplit++);
       --budget;
       const PolyEval ev = evaluate(p, x);
       const int s = ev.sign();
@@ -114,20 +126,19 @@ struct Refiner {
         v1 = std::abs(ev.v);
         acc1 = ev.compensated;
       }
-      // Newton from x with the compensated residual; within an ulp of the root, the
-      // neighbour towards it; bisection when Newton leaves the bracket or the bracket
-      // failed to halve in two steps
-      const double w = x1 - x0;
+      // Newton from x with the (compensated near the root) residual; within an ulp of the
+      // root, the neighbour towards it; bisection when Newton leaves the bracket or its
+      // step is not below half the one before last
       double xn = (ev.dv != 0) ? x - ev.v / ev.dv : NAN;
       if (std::abs(xn - x) <= ulp_of(x)) xn = std::nextafter(x, s == s0 ? INFINITY : -INFINITY);
-      else if (!(xn > x0 && xn < x1) || !(w <= 0.5 * w2)) xn = split(x0, x1);
-      w2 = w1;
-      w1 = w;
+      else if (!(xn > x0 && xn < x1) || !(2 * std::abs(xn - x) <= dxold)) xn = split(x0, x1, nsplit++);
+      dxold = dx;
+      dx = std::abs(xn - x);
       x = xn;
     }
     r.lo = x0;
     r.hi = x1;
-    r.t = (best >= x0 && best <= x1) ? best : split(x0, x1);
+    r.t = (best >= x0 && best <= x1) ? best : split(x0, x1, 0);
     if (adjacent(x0, x1)) {
       // both ends certified, the root between two neighbours: the one with the smaller residual
       // (the compensated values: the plain ones may be too coarse to compare)

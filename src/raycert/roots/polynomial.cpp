@@ -53,10 +53,17 @@ double split(double x0, double x1, int step) {
   return (m > x0 && m < x1) ? m : split_ordinal(x0, x1);
 }
 
+// The neighbouring double above (dir > 0) or below, for finite x (std::nextafter is a
+// library call); beyond the largest finite, infinity.
+double next_double(double x, int dir) {
+  if (!std::isfinite(x)) return std::nextafter(x, dir > 0 ? INFINITY : -INFINITY);
+  return from_ordinal(ordinal(x) + (dir > 0 ? 1 : -1));
+}
+
 // x0 ≤ x1: no double strictly between (the difference of ordinals as unsigned: no overflow)
 bool adjacent(double x0, double x1) { return std::uint64_t(ordinal(x1)) - std::uint64_t(ordinal(x0)) <= 1; }
 
-double ulp_of(double x) { return std::max(std::abs(std::nextafter(x, INFINITY) - x), 0x1p-1074); }
+double ulp_of(double x) { return std::max(std::abs(next_double(x, 1) - x), 0x1p-1074); }
 
 struct Site {
   double lo, hi, t;
@@ -130,7 +137,7 @@ struct Refiner {
       // root, the neighbour towards it; bisection when Newton leaves the bracket or its
       // step is not below half the one before last
       double xn = (ev.dv != 0) ? x - ev.v / ev.dv : NAN;
-      if (std::abs(xn - x) <= ulp_of(x)) xn = std::nextafter(x, s == s0 ? INFINITY : -INFINITY);
+      if (std::abs(xn - x) <= ulp_of(x)) xn = next_double(x, s == s0 ? 1 : -1);
       else if (!(xn > x0 && xn < x1) || !(2 * std::abs(xn - x) <= dxold)) xn = split(x0, x1, nsplit++);
       dxold = dx;
       dx = std::abs(xn - x);
@@ -232,25 +239,28 @@ constexpr EvalConstants eval_constants;
 }  // namespace
 
 namespace {
-// TwoProduct: by FMA when it is one instruction, else Dekker's splitting (a library call per
+// TwoProduct: by FMA where it is one instruction, else Dekker's splitting (a library call per
 // std::fma costs more than the 17 flops). Both exact barring overflow and underflow (Dekker
-// needs |a|, |b| < 2^996: beyond, the result is not finite and the bound infinite).
-inline DD exact_product(double a, double b) {
-#ifdef __FMA__
-  return two_prod(a, b);
-#else
-  return two_prod_dekker(a, b);
-#endif
-}
+// needs |a|, |b| < 2^996: beyond, the result is not finite and the bound infinite). On
+// x86-64 built without -march=…fma (RAYCERT_NATIVE_FMA off), a second copy of the scheme is
+// compiled for FMA and chosen at run time when the processor has it: the same exact
+// products, faster.
+struct FmaProduct {
+  static DD mul(double a, double b) { return two_prod(a, b); }
+};
+struct DekkerProduct {
+  static DD mul(double a, double b) { return two_prod_dekker(a, b); }
+};
 
 // The compensated Horner scheme with its bound (header).
-PolyEval evaluate_compensated(const Poly& p, double x) {
+template <class Product>
+inline PolyEval compensated_horner(const Poly& p, double x) {
   const int d = p.d;
   const double ax = std::abs(x), mx = std::max(1.0, ax);
   double s = p.a[d], c = 0, pt = std::abs(p.a[d]), pe = p.e[d], ds = 0, q = 1;
   for (int i = d - 1; i >= 0; --i) {
     ds = ds * x + s;
-    const DD pr = exact_product(s, x);
+    const DD pr = Product::mul(s, x);
     const DD sm = two_sum(pr.hi, p.a[i]);
     s = sm.hi;
     c = c * x + (pr.lo + sm.lo);
@@ -270,6 +280,20 @@ PolyEval evaluate_compensated(const Poly& p, double x) {
   if (!std::isfinite(r.v) || !std::isfinite(x)) r.b = INFINITY;
   return r;
 }
+
+#if defined(__FMA__)
+PolyEval evaluate_compensated(const Poly& p, double x) { return compensated_horner<FmaProduct>(p, x); }
+#elif defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("fma"))) PolyEval compensated_fma(const Poly& p, double x) {
+  return compensated_horner<FmaProduct>(p, x);
+}
+PolyEval evaluate_compensated(const Poly& p, double x) {
+  static const bool has_fma = __builtin_cpu_supports("fma");
+  return has_fma ? compensated_fma(p, x) : compensated_horner<DekkerProduct>(p, x);
+}
+#else
+PolyEval evaluate_compensated(const Poly& p, double x) { return compensated_horner<DekkerProduct>(p, x); }
+#endif
 }  // namespace
 
 PolyEval evaluate(const Poly& p, double x) {
@@ -297,9 +321,9 @@ int sign_over(const Poly& p, double lo, double hi) {
   if (!(lo <= hi)) return 0;
   if (lo == hi) return evaluate(p, lo).sign();
   const double c = lo / 2 + hi / 2;
-  const double w = std::nextafter(std::max(c - lo, hi - c), INFINITY);  // ≥ the true half width
+  const double w = next_double(std::max(c - lo, hi - c), 1);  // ≥ the true half width
   const PolyEval ev = evaluate(p, c);
-  const double ac = std::abs(c), R = std::nextafter(ac + w, INFINITY), mR = std::max(1.0, R);
+  const double ac = std::abs(c), R = next_double(ac + w, 1), mR = std::max(1.0, R);
   // one pass of Horner on non-negative terms: at |c|, Σ i|a_i||c|^(i−1) (a1) and
   // Σ i e_i |c|^(i−1) (e1); at R, Σ i(i−1)(|a_i| + e_i) R^(i−2) / 2 (h2); Σ_i max(1, R)^i (q)
   double a0 = 0, a1 = 0, e0 = 0, e1 = 0, h0 = 0, h1 = 0, h2 = 0, q = 0;
@@ -496,8 +520,8 @@ RootItems quadratic_items(const Poly& p, double lo, double hi) {
   RootItems r;
   auto item = [&](double t, double e, int m, bool cl) {
     RootItem it;
-    it.lo = std::nextafter(t - e, -INFINITY);
-    it.hi = std::nextafter(t + e, INFINITY);
+    it.lo = next_double(t - e, -1);
+    it.hi = next_double(t + e, 1);
     it.t = t;
     it.mult = m;
     it.cluster = cl;

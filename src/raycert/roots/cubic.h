@@ -6,10 +6,11 @@
 //    (quadratic.h) with the coefficient bound u·|3a| for the rounded 3a; each critical
 //    point comes as an interval (a near-double critical point as a cluster).
 // 2. Between consecutive critical points p is monotone: one root exactly when the
-//    certified signs of p at the two ends differ (polynomial.h, compensated Horner).
+//    certified signs of p at the two ends differ (polynomial.h: plain, then compensated
+//    Horner, each with its rigorous error bound).
 // 3. Starting points from the closed form on the monic cubic t³ + B·t² + C·t + D, after
 //    scaling t = 2^k·s so that |B|, |C|^(1/2), |D|^(1/3) ≤ 1 (powers of two: exact; no
-//    overflow in B³, 27·D for any finite input):
+//    overflow in B³, 27·D whenever b/a, c/a, d/a are finite — else no starting points):
 //      Q = (B² − 3C)/9,  R = (2B³ − 9BC + 27D)/54;
 //      R² < Q³: three real roots −2√Q·cos((θ + 2πk)/3) − B/3, θ = arccos(R/√Q³) (Viète);
 //      else one: S = −sign(R)·∛(|R| + √(R² − Q³)),  t = S + Q/S − B/3 (Cardano).

@@ -3,24 +3,36 @@
 // Used by the torus (seed §9, a quartic), algebraic surfaces (§15, degree d) and
 // surfaces of revolution (§16, degree 2·deg K).
 //
-// Isolation by the derivative's roots (Collins–Loos; Eberly, "Robust and Error-Free
-// Geometric Computing", 2020, ch. 6): the real roots of p' split the line into pieces on
-// which p is monotone, so each piece holds at most one root of p, and holds one exactly
-// when the signs of p at its two ends differ. The roots of p' come from the same
-// procedure one degree lower (down to p^(d) = const), each as an interval with a count.
+// Isolation by the derivative's roots (G. E. Collins, R. Loos, "Polynomial real root
+// isolation by differentiation", SYMSAC 1976): the real roots of p' split the line into
+// pieces on which p is monotone, so each piece holds at most one root of p, and holds one
+// exactly when the signs of p at its two ends differ. The roots of p' come from the same
+// procedure one degree lower (the quartic's from the cubic, the cubic's from the robust
+// quadratic), each as an interval with a count. Those intervals only need to separate:
+// a derivative's roots are bracketed to a relative 2^-24, and narrowed to neighbouring
+// doubles only where the sign of p over one is undecided.
 //
-// Signs are certified. p(x) is evaluated by the compensated Horner scheme (Graillat,
-// Langlois, Louvet, "Compensated Horner scheme", 2005, Thm. 3; "Algorithms for accurate,
-// validated and fast polynomial evaluation", Japan J. Indust. Appl. Math. 26, 2009):
-//   |ĉ − p(x)| ≤ u·|p(x)| + γ_{2d}²·p̃(|x|),   p̃(y) = Σ|a_i|·y^i,   γ_n = n·u/(1 − n·u),
-// so |ĉ − p(x)| ≤ (u·|ĉ| + γ_{2d}²·p̃(|x|))/(1 − u); p̃ computed by Horner carries a
-// relative error ≤ γ_{2d}; coefficient errors add Σ e_i·|x|^i; underflow adds at most a few
-// roundings of 2^-1075 per Horner step (< 2^-1068), each later multiplied by |x| ≤
-// max(1,|x|), i.e. ≤ 2^-1068·Σ_i max(1,|x|)^i. Plain Horner, |fl(p(x)) − p(x)| ≤
-// γ_{2d}·p̃(|x|) (Higham, eq. (5.3)), is tried first: it decides most signs away from roots. A value whose magnitude does not exceed this bound has no
-// sign ("undecided"); non-finite values are undecided too. The sign of p over a whole
-// interval [c − w, c + w] (a root interval of p') is decided from
+// Signs are certified. First plain Horner, |fl(p(x)) − p(x)| ≤ γ_{2d}·p̃(|x|) (Higham,
+// Accuracy and Stability of Numerical Algorithms, 2nd ed., §5.1), p̃(y) = Σ|a_i|·y^i,
+// γ_n = n·u/(1 − n·u); where that does not decide, the compensated Horner scheme
+// (Graillat, Langlois, Louvet, "Compensated Horner scheme", 2005, Thm. 3; "Algorithms for
+// accurate, validated and fast polynomial evaluation", Japan J. Indust. Appl. Math. 26,
+// 2009), with TwoProduct by FMA or Dekker's splitting:
+//   |ĉ − p(x)| ≤ u·|p(x)| + γ_{2d}²·p̃(|x|),  so |ĉ − p(x)| ≤ (u·|ĉ| + γ_{2d}²·p̃(|x|))/(1 − u).
+// p̃ computed by Horner carries a relative error ≤ γ_{2d}; coefficient errors add
+// Σ e_i·|x|^i; underflow adds at most a few roundings of 2^-1075 per Horner step
+// (< 2^-1068), each later multiplied by |x| ≤ max(1,|x|), i.e. ≤ 2^-1068·Σ_i max(1,|x|)^i.
+// A value whose magnitude does not exceed its bound has no sign ("undecided"); non-finite
+// values are undecided too. The sign of p over a whole interval [c − w, c + w] (a root
+// interval of p') is decided from
 //   |p(x) − p(c)| ≤ |p'(c)|·w + ½·max|p''|·w²,  max|p''| ≤ Σ i(i−1)(|a_i| + e_i)(|c| + w)^(i−2).
+//
+// Refinement (the Newton polishing): in a bracket with certified opposite signs, Newton
+// steps with the compensated residual, safeguarded by bisection (Numerical Recipes'
+// rtsafe test); within an ulp of the root, the neighbour towards it, so the bracket ends as
+// two neighbouring doubles and t is the one with the smaller |p|. Where the evaluation is
+// undecided the bracket is closed at doubling distances on both sides. The bracket is the
+// bound: derived from certified signs alone, it does not depend on the iteration.
 //
 // Results. Each reported root k comes as a bracket [lo_k, hi_k] (doubles, lo_k ≤ t_k ≤ hi_k;
 // the symmetric [t_k − err_k, t_k + err_k] contains it and is the error bound) that is either
@@ -31,15 +43,16 @@
 //     multiplicity, possibly none (a near-double root may be a complex pair). The count
 //     comes from Rolle: k roots of p' (counted with multiplicity) allow at most k + 1 of p;
 //     the parity comes from the signs at the cluster's ends when both are certified.
-// and every real root of p in [tmin, tmax] lies in one of the brackets (disjoint, in
-// increasing order). A cluster appears where p is within its evaluation bound of zero over
+// and every real root of p in [tmin, tmax] lies in one of the brackets (in increasing order,
+// disjoint but for a shared end where the sign of p is certified non-zero). A cluster appears where p is within its evaluation bound of zero over
 // an interval: near multiple roots, or where the double evaluation over/underflows.
 //
 // Range. Coefficients are scaled by one power of two (exact) so the largest is in [1, 2).
 // The guarantees hold for every input with finite coefficients; tightness needs
 // p̃(|t|) < 2^1000 over the searched range (beyond, evaluations are undecided and the
 // answer is a wide cluster, still covering every root). Infinite [tmin, tmax] is replaced
-// by Fujiwara's bound: every root satisfies |t| < 2·max_i |a_i/a_d|^(1/(d−i)).
+// by Fujiwara's bound: every root satisfies |t| < 2·max_i |a_i/a_d|^(1/(d−i)), rounded up to
+// a power of two. Cost (bench/bench_roots.cpp): about 10 evaluations per quartic root found.
 #pragma once
 
 #include <algorithm>

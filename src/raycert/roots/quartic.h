@@ -26,7 +26,7 @@
 //   * the two quadratics x² + αx + β by the cancellation-free pair q = −(α/2 + sign(α)√Δ),
 //     x = q and x = β/q.
 //   Before all this x = 2^k·y scales the monic quartic so that |a|, |b|^(1/2), |c|^(1/3),
-//   |d|^(1/4) ≤ 1 (exact), so nothing overflows for any finite input.
+//   |d|^(1/4) ≤ 1 (exact), so nothing overflows once B/A, …, E/A are finite.
 //
 // The certified answer (solve_quartic): the critical points are the roots of the cubic
 // p' (cubic.h, with the bound u·|3B| for the rounded 3B); between them p is monotone and

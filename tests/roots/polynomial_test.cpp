@@ -228,3 +228,38 @@ TEST(Polynomial, SignOverIntervalIsCertified) {
 
 }  // namespace
 }  // namespace raycert
+
+namespace raycert {
+namespace {
+
+// Raw 64-bit patterns as coefficients of degrees 5..10, every exponent: the exact checks for
+// every finite input, a refusal only where a root may lie beyond the doubles.
+TEST(Polynomial, RawBitPatternCoefficients) {
+  test::Rng rng(508);
+  long gave_up = 0, n = 0;
+  for (int i = 0; i < 200; ++i) {
+    const int d = 5 + i % 6;
+    std::vector<double> p(std::size_t(d) + 1);
+    for (auto& c : p) {
+      std::uint64_t b = rng.g();
+      if (i % 2 == 0) b = (b & 0x800fffffffffffffULL) | (std::uint64_t(rng.integer(700, 1350)) << 52);
+      c = std::bit_cast<double>(b);
+      if (!std::isfinite(c)) c = 1;
+    }
+    ++n;
+    const auto r = roots::real_roots(p.data(), d);
+    const ExactPoly ex(p);
+    if (r.gave_up) {
+      const mpq_class big(0x1p1020);
+      EXPECT_GT(ex.count(std::nullopt, mpq_class(-big)) + ex.count(big, std::nullopt), 0) << test::hex(p);
+      ++gave_up;
+      continue;
+    }
+    const auto c = test::check_roots(ex, r, -INFINITY, INFINITY);
+    ASSERT_TRUE(c.ok) << c.why << " seed 508 case " << i << " " << test::hex(p);
+  }
+  EXPECT_LT(gave_up, n / 3);
+}
+
+}  // namespace
+}  // namespace raycert

@@ -247,3 +247,48 @@ TEST(Quartic, RawSolversOnEasyCases) {
 
 }  // namespace
 }  // namespace raycert
+
+namespace raycert {
+namespace {
+
+// Raw 64-bit patterns as coefficients (NaN, ±Inf, subnormals, ±0, every exponent): no hang,
+// a refusal for non-finite input, and the exact checks for every finite one.
+TEST(Quartic, RawBitPatternCoefficients) {
+  test::Rng rng(406);
+  long finite = 0, refused = 0, gave_up = 0;
+  for (int i = 0; i < 1500; ++i) {
+    std::vector<double> p(5);
+    for (auto& c : p) {
+      std::uint64_t b = rng.g();
+      if (i % 3 == 0) b = (b & 0x800fffffffffffffULL) | (std::uint64_t(rng.integer(900, 1150)) << 52);  // near 1
+      c = std::bit_cast<double>(b);
+    }
+    if (i % 50 == 7) p[std::size_t(rng.integer(0, 4))] = (i % 100 == 7) ? NAN : -INFINITY;
+    bool all_finite = true;
+    for (double c : p) all_finite &= std::isfinite(c);
+    if (!all_finite) {
+      const auto r = solve(p);
+      EXPECT_TRUE(r.gave_up);
+      ++refused;
+      continue;
+    }
+    ++finite;
+    const auto r = solve(p);
+    const ExactPoly ex(p);
+    if (r.gave_up) {
+      // allowed only where a root may lie beyond the doubles (the root bound overflows)
+      const mpq_class big(0x1p1020);
+      EXPECT_GT(ex.count(std::nullopt, mpq_class(-big)) + ex.count(big, std::nullopt), 0) << test::hex(p);
+      ++gave_up;
+      continue;
+    }
+    const auto c = test::check_roots(ex, r, -INFINITY, INFINITY);
+    ASSERT_TRUE(c.ok) << c.why << " seed 406 case " << i << " " << test::hex(p);
+  }
+  EXPECT_GT(finite, 500);
+  EXPECT_GT(refused, 10);
+  EXPECT_LT(gave_up, finite / 4);
+}
+
+}  // namespace
+}  // namespace raycert

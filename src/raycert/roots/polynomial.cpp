@@ -370,11 +370,15 @@ bool normalize(Poly& p) {
   bool all_may_vanish = true;
   for (int i = 0; i <= p.d; ++i) all_may_vanish &= !(std::abs(p.a[i]) > p.e[i]);
   if (!(m > 0) || all_may_vanish) return false;  // within its bounds p may be ≡ 0
-  const int k = std::ilogb(m);
+  // the largest coefficient to [1, 2) — unless that pushes a_d below 2^-1000: then a_d to
+  // 2^-1000 as long as the largest stays below 2^1021 (a spread beyond 2^2020 loses a_d)
+  int k = std::ilogb(m);
+  if (p.a[p.d] != 0 && std::ilogb(p.a[p.d]) - k < -1000) k = std::max(std::ilogb(p.a[p.d]) + 1000, std::ilogb(m) - 1020);
   for (int i = 0; i <= p.d; ++i) {
     const double y = detail::scale2(p.a[i], -k);
-    // a coefficient pushed into the subnormal range is rounded there: 2^-1074
-    p.e[i] = detail::scale2(p.e[i], -k) + (y != 0 && std::abs(y) < 0x1p-1022 ? 0x1p-1074 : 0.0);
+    // a coefficient pushed into the subnormal range is rounded there, or flushed to 0: 2^-1074
+    // (a flushed one is no exact zero: t = 0 is then no exact root)
+    p.e[i] = detail::scale2(p.e[i], -k) + (p.a[i] != 0 && std::abs(y) < 0x1p-1022 ? 0x1p-1074 : 0.0);
     p.a[i] = y;
   }
   if (p.d == 0 && !(std::abs(p.a[0]) > p.e[0])) return false;
@@ -384,20 +388,22 @@ bool normalize(Poly& p) {
 double root_bound(const Poly& p) {
   const int d = p.d;
   if (d == 0) return 0;
-  const double ad = (std::abs(p.a[d]) - p.e[d]) * (1 - 2 * u);
+  const double ad = (std::abs(p.a[d]) - p.e[d]) * (1 - 2 * u);  // ≤ |a_d| − e_d
   if (!(ad > 0)) return INFINITY;
-  // r_i = (|a_i| + e_i)/|a_d| rounded up; r < 2^(E+1) with E = ⌊log2 r⌋, so
-  // r^(1/(d−i)) < 2^⌈(E+1)/(d−i)⌉: a power of two, no pow and no rounding to account for
+  // r_i = (|a_i| + e_i)/|a_d| < 2^E, E = ⌊log2(|a_i| + e_i)⌋ + 1 − ⌊log2(|a_d| − e_d)⌋ (in
+  // exponents: no quotient to overflow), so r_i^(1/(d−i)) < 2^⌈E/(d−i)⌉ and the bound,
+  // twice the largest, is a power of two: no pow and no rounding to account for
+  const int ed = std::ilogb(ad);
   int e = INT_MIN;
   for (int i = 0; i < d; ++i) {
-    const double r = (std::abs(p.a[i]) + p.e[i]) / ad * (1 + 2 * u);
-    if (!(r > 0)) continue;
-    if (!std::isfinite(r)) return INFINITY;
-    const int E = std::ilogb(r) + 1, k = d - i;
+    const double num = (std::abs(p.a[i]) + p.e[i]) * (1 + 2 * u);  // ≥ |a_i| + e_i
+    if (!(num > 0)) continue;
+    if (!std::isfinite(num)) return INFINITY;
+    const int E = std::ilogb(num) + 1 - ed, k = d - i;
     e = std::max(e, E >= 0 ? (E + k - 1) / k : -((-E) / k));
   }
   if (e == INT_MIN) return 0x1p-1000;  // p = a_d·t^d (handled as zero roots before)
-  return std::ldexp(2.0, e);
+  return e + 1 > 1023 ? INFINITY : std::ldexp(1.0, e + 1);
 }
 
 RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, const double* hints, int nhints,

@@ -122,3 +122,36 @@ TEST(Cubic, ClosedFormIsOnlyAStart) {
 
 }  // namespace
 }  // namespace raycert
+
+namespace raycert {
+namespace {
+
+TEST(Cubic, DiscriminantSignMatchesExactRootCount) {
+  test::Rng rng(304);
+  long decided = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const std::vector<double> p{rng.log_uniform(-2, 2), rng.log_uniform(-2, 2), rng.log_uniform(-2, 2),
+                                rng.log_uniform(-2, 2)};
+    roots::Poly q;
+    q.d = 3;
+    for (int k = 0; k < 4; ++k) q.a[k] = p[std::size_t(k)];
+    const int s = roots::cubic_discriminant_sign(q);
+    const int real = ExactPoly(p).count(std::nullopt, std::nullopt);
+    if (s != 0) ++decided;
+    if (s > 0) {
+      ASSERT_EQ(real, 3) << test::hex(p);
+    }
+    if (s < 0) {
+      ASSERT_EQ(real, 1) << test::hex(p);
+    }
+  }
+  EXPECT_GT(decided, 2900);
+  roots::Poly q;
+  q.d = 3;
+  const auto t = test::poly_from_roots({2, 2, -1}, {});
+  for (int k = 0; k < 4; ++k) q.a[k] = t[std::size_t(k)];
+  EXPECT_EQ(roots::cubic_discriminant_sign(q), 0) << "a double root";
+}
+
+}  // namespace
+}  // namespace raycert

@@ -292,3 +292,51 @@ TEST(Quartic, RawBitPatternCoefficients) {
 
 }  // namespace
 }  // namespace raycert
+
+namespace raycert {
+namespace {
+
+// The certified discriminant signs agree with the exact count of real roots (Rees).
+TEST(Quartic, DiscriminantSignsMatchExactRootCounts) {
+  test::Rng rng(407);
+  long decided = 0, n = 0;
+  int seen[3] = {0, 0, 0};  // 0, 2, 4 real roots decided
+  for (int i = 0; i < 3000; ++i) {
+    std::vector<double> p = i % 2 ? random_quartic(rng, i % 4) : std::vector<double>(5);
+    if (i % 2 == 0)
+      for (auto& c : p) c = rng.log_uniform(-2, 2);
+    roots::Poly q;
+    q.d = 4;
+    for (int k = 0; k < 5; ++k) q.a[k] = p[std::size_t(k)];
+    const auto g = roots::quartic_discriminant_signs(q);
+    const ExactPoly ex(p);
+    const int real = ex.count(std::nullopt, std::nullopt);  // with multiplicity
+    ++n;
+    if (g.delta < 0) {
+      ++decided;
+      ++seen[1];
+      ASSERT_EQ(real, 2) << test::hex(p);
+    } else if (g.delta > 0 && g.P < 0 && g.D < 0) {
+      ++decided;
+      ++seen[2];
+      ASSERT_EQ(real, 4) << test::hex(p);
+    } else if (g.delta > 0 && (g.P > 0 || g.D > 0)) {
+      ++decided;
+      ++seen[0];
+      ASSERT_EQ(real, 0) << test::hex(p);
+    }
+  }
+  EXPECT_GT(decided, n * 9 / 10);
+  EXPECT_GT(seen[0], 100);
+  EXPECT_GT(seen[1], 100);
+  EXPECT_GT(seen[2], 100);
+  // exact double roots: Δ = 0 exactly, never a sign
+  roots::Poly q;
+  q.d = 4;
+  const auto dbl = test::poly_from_roots({1, 1, 2, 3}, {});
+  for (int k = 0; k < 5; ++k) q.a[k] = dbl[std::size_t(k)];
+  EXPECT_EQ(roots::quartic_discriminant_signs(q).delta, 0);
+}
+
+}  // namespace
+}  // namespace raycert

@@ -50,11 +50,24 @@ int cubic_closed_form(double a, double b, double c, double d, double t[3]) {
   return n;
 }
 
+int cubic_discriminant_sign(const Poly& p) {
+  for (int i = 0; i <= 3; ++i)
+    if (p.e[i] != 0) return 0;  // for exact coefficients only
+  const double a = p.a[3], b = p.a[2], c = p.a[1], d = p.a[0];
+  const double t[5] = {18 * a * b * c * d, -4 * b * b * b * d, b * b * c * c, -4 * a * c * c * c, -27 * a * a * d * d};
+  return certified_sum_sign(t, 5);
+}
+
 RootItems cubic_items(const Poly& p, double lo, double hi, bool coarse) {
-  // the critical points from the quadratic p', then isolation with closed-form starts
-  const RootItems crit = quadratic_items(derivative(p), lo, hi);
   double h[3];
   const int nh = cubic_closed_form(p.a[3], p.a[2], p.a[1], p.a[0], h);
+  // the short way: three bracketed roots are all of them; one, when Δ < 0 says it is the
+  // only real root
+  RootItems out;
+  if (nh == 3 && bracket_all_roots(p, h, 3, lo, hi, coarse, out)) return out;
+  if (nh == 1 && cubic_discriminant_sign(p) < 0 && bracket_all_roots(p, h, 1, lo, hi, coarse, out)) return out;
+  // else the critical points from the quadratic p', then isolation with closed-form starts
+  const RootItems crit = quadratic_items(derivative(p), lo, hi);
   return isolate(p, crit, lo, hi, h, nh, coarse);
 }
 

@@ -23,6 +23,10 @@
 //    (u·|p| + γ_6²·p̃(|t|))/|p'(t)| on each side — typically one ulp.
 // 5. Double roots: where p is within its evaluation bound of 0 around a critical point
 //    the result is a cluster of at most 2 (or 3) roots (polynomial.h, "Results").
+// The short way, tried first: when the closed form gives three real roots and each is
+// bracketed by certified opposite signs at t ± δ (disjoint brackets), those are all the
+// roots; when it gives one and the certified discriminant is negative, that one is. Steps
+// 1–2 are then skipped.
 //
 // Range: as polynomial.h (coefficients scaled by a power of two, guarantees for every
 // finite input, tight while p̃(|t|) < 2^1000).
@@ -42,6 +46,11 @@ namespace raycert::roots {
 // Step 3 alone, unverified (starting points, the benchmark): the number of real roots
 // found (1 or 3, any order, 0..2 when a = 0) and the roots in t.
 [[nodiscard]] int cubic_closed_form(double a, double b, double c, double d, double t[3]);
+
+// The sign of the discriminant Δ = 18abcd − 4b³d + b²c² − 4ac³ − 27a²d² (Δ > 0: three
+// distinct real roots, Δ < 0: one real and a complex pair), certified (polynomial.h,
+// certified_sum_sign); 0 when undecided or when p's coefficients are not exact.
+[[nodiscard]] int cubic_discriminant_sign(const Poly& p);
 
 // The cubic solver on a Poly of degree 3 with coefficient bounds (the quartic's p').
 [[nodiscard]] RootItems cubic_items(const Poly& p, double lo, double hi, bool coarse = false);

@@ -509,6 +509,74 @@ RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, co
   return out;
 }
 
+int certified_sum_sign(const double* t, int n) {
+  double sum = 0, mag = 0;
+  for (int k = 0; k < n; ++k) {
+    sum += t[k];
+    mag += std::abs(t[k]);
+  }
+  const double bound = (gamma(40) * mag + 0x1p-1040) * up;
+  if (!std::isfinite(mag) || !(std::abs(sum) > bound)) return 0;
+  return sum > 0 ? 1 : -1;
+}
+
+bool bracket_all_roots(const Poly& p, const double* hints, int n, double lo, double hi, bool coarse, RootItems& out) {
+  double h[max_degree];
+  if (n > max_degree) return false;
+  for (int k = 0; k < n; ++k) {
+    h[k] = hints[k];
+    if (!std::isfinite(h[k])) return false;
+  }
+  std::sort(h, h + n);
+  double a[max_degree], b[max_degree];
+  int sa[max_degree];
+  for (int k = 0; k < n; ++k) {
+    if (k > 0 && !(h[k] > h[k - 1])) return false;
+    // no further than halfway to the neighbouring hints: the brackets stay disjoint
+    const double L = k > 0 ? h[k - 1] / 2 + h[k] / 2 : -INFINITY, R = k + 1 < n ? h[k] / 2 + h[k + 1] / 2 : INFINITY;
+    bool found = false;
+    for (double d = std::abs(h[k]) * 0x1p-45 + 0x1p-1060; d < INFINITY && !found; d *= 256) {
+      const double y0 = h[k] - d, y1 = h[k] + d;
+      if (!(y0 > L && y1 < R)) break;
+      const int s0 = evaluate(p, y0).sign(), s1 = evaluate(p, y1).sign();
+      if (s0 != 0 && s1 == -s0) {
+        a[k] = y0;
+        b[k] = y1;
+        sa[k] = s0;
+        found = true;
+      } else if (s0 != 0 && s1 == s0) {
+        break;  // no sign change near this hint: not the root it stands for
+      }
+    }
+    if (!found) return false;
+  }
+  // n disjoint sign changes: one root in each, no other (the caller knows there are n)
+  Refiner ref{p};
+  ref.coarse = coarse;
+  for (int k = 0; k < n; ++k) {
+    if (b[k] < lo || a[k] > hi) continue;
+    ref.budget = refine_budget;
+    RootItem r = ref.refine(a[k], b[k], sa[k], h[k]);
+    // a bracket across an end of the range: the sign there says which side holds the root
+    // (r.lo keeps the sign sa[k]); undecided, the bracket is kept whole
+    bool keep = true;
+    if (r.lo < lo && lo < r.hi) {
+      const int se = evaluate(p, lo).sign();
+      if (se != 0 && se != sa[k]) keep = false;  // the sign changes left of lo
+      else if (se != 0) r.lo = lo;
+    }
+    if (keep && r.lo < hi && hi < r.hi) {
+      const int se = evaluate(p, hi).sign();
+      if (se != 0 && se == sa[k]) keep = false;  // the sign changes right of hi
+      else if (se != 0) r.hi = hi;
+    }
+    if (!keep || r.hi < lo || r.lo > hi) continue;
+    r.t = std::clamp(r.t, r.lo, r.hi);
+    out.push(r);
+  }
+  return true;
+}
+
 RootItems quadratic_items(const Poly& p, double lo, double hi) {
   // A·t² + 2B·t + C with A = a2, B = a1/2 (exact barring underflow), C = a0
   const double B = p.a[1] / 2, eB = p.e[1] / 2 + (B != 0 && std::abs(B) < 0x1p-1021 ? 0x1p-1074 : 0.0);

@@ -158,6 +158,19 @@ struct PolyEval {
 [[nodiscard]] RootItems isolate(const Poly& p, const RootItems& crit, double lo, double hi, const double* hints = nullptr,
                                 int nhints = 0, bool coarse = false);
 
+// The short way when the number of real roots is known (n = degree, or a discriminant
+// says n): brackets with certified opposite signs at h ± δ around the n hints (sorted,
+// distinct), disjoint — each then holds exactly one root and there are no others — refined
+// and kept where they meet [lo, hi]. False (out untouched) when a hint cannot be bracketed.
+[[nodiscard]] bool bracket_all_roots(const Poly& p, const double* hints, int n, double lo, double hi, bool coarse,
+                                     RootItems& out);
+
+// The certified sign of a sum of n ≤ 17 terms, each a product of at most 7 doubles (small
+// integer constants included), as computed in double: |Σ̂ − Σ| ≤ γ_40·Σ|t̂_k| + 2^-1040
+// (γ_7 per product, γ_16 for the recursive sum, with room; 2^-1040 covers underflow in
+// products of factors below 2^8). 0 when undecided or not finite.
+[[nodiscard]] int certified_sum_sign(const double* t, int n);
+
 // The recursion: p's roots in [lo, hi] (finite), p normalized. Degrees 3 and 4 use the
 // cubic and quartic solvers.
 [[nodiscard]] RootItems real_root_items(const Poly& p, double lo, double hi, bool coarse = false);

@@ -259,9 +259,39 @@ QuarticComplexRoots ferrari_quartic(double A, double B, double C, double D, doub
   return out;
 }
 
+QuarticSigns quartic_discriminant_signs(const Poly& p) {
+  QuarticSigns r;
+  for (int i = 0; i <= 4; ++i)
+    if (p.e[i] != 0) return r;  // for exact coefficients only
+  const double a = p.a[4], b = p.a[3], c = p.a[2], d = p.a[1], e = p.a[0];
+  const double t[16] = {256 * a * a * a * e * e * e,  -192 * a * a * b * d * e * e, -128 * a * a * c * c * e * e,
+                        144 * a * a * c * d * d * e,  -27 * a * a * d * d * d * d,  144 * a * b * b * c * e * e,
+                        -6 * a * b * b * d * d * e,   -80 * a * b * c * c * d * e,  18 * a * b * c * d * d * d,
+                        16 * a * c * c * c * c * e,   -4 * a * c * c * c * d * d,   -27 * b * b * b * b * e * e,
+                        18 * b * b * b * c * d * e,   -4 * b * b * b * d * d * d,   -4 * b * b * c * c * c * e,
+                        b * b * c * c * d * d};
+  r.delta = certified_sum_sign(t, 16);
+  const double tp[2] = {8 * a * c, -3 * b * b};
+  r.P = certified_sum_sign(tp, 2);
+  const double td[5] = {64 * a * a * a * e, -16 * a * a * c * c, 16 * a * b * b * c, -16 * a * a * b * d,
+                        -3 * b * b * b * b};
+  r.D = certified_sum_sign(td, 5);
+  return r;
+}
+
 RootItems quartic_items(const Poly& p, double lo, double hi, bool coarse) {
-  const RootItems crit = cubic_items(derivative(p), lo, hi, true);
   const QuarticComplexRoots s = quartic_1010(p.a[4], p.a[3], p.a[2], p.a[1], p.a[0]);
+  // the short way: the number of real roots from the signs (Rees) — Δ > 0 with P > 0 or
+  // D > 0: none; Δ < 0: two — or four bracketed roots, which are all of them
+  RootItems out;
+  if (s.nreal == 4 && bracket_all_roots(p, s.re, 4, lo, hi, coarse, out)) return out;
+  if (s.nreal <= 2) {
+    const QuarticSigns g = quartic_discriminant_signs(p);
+    if (s.nreal == 0 && g.delta > 0 && (g.P > 0 || g.D > 0)) return out;
+    if (s.nreal == 2 && g.delta < 0 && bracket_all_roots(p, s.re, 2, lo, hi, coarse, out)) return out;
+  }
+  // else the critical points from the cubic p', then isolation with the Algorithm 1010 starts
+  const RootItems crit = cubic_items(derivative(p), lo, hi, true);
   return isolate(p, crit, lo, hi, s.re, s.nreal, coarse);
 }
 

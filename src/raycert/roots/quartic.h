@@ -28,7 +28,10 @@
 //   Before all this x = 2^k·y scales the monic quartic so that |a|, |b|^(1/2), |c|^(1/3),
 //   |d|^(1/4) ≤ 1 (exact), so nothing overflows once B/A, …, E/A are finite.
 //
-// The certified answer (solve_quartic): the critical points are the roots of the cubic
+// The certified answer (solve_quartic). The short way first: four Algorithm 1010 roots,
+// each bracketed by certified opposite signs at x ± δ (disjoint brackets), are all the
+// roots; two are when the certified discriminant is negative; none when Δ > 0 and P > 0 or
+// D > 0 (quartic_discriminant_signs). Otherwise: the critical points are the roots of the cubic
 // p' (cubic.h, with the bound u·|3B| for the rounded 3B); between them p is monotone and
 // holds a root exactly when the certified signs at the ends differ; each root is polished
 // by Newton on the original quartic (compensated residual) from the Algorithm 1010 start
@@ -65,6 +68,16 @@ struct QuarticComplexRoots {
 [[nodiscard]] PolyRoots<8> solve_quartic(double A, double B, double C, double D, double E,
                                          double tmin = -std::numeric_limits<double>::infinity(),
                                          double tmax = std::numeric_limits<double>::infinity());
+
+// The certified signs (0: undecided, or p's coefficients not exact) of the discriminant Δ
+// (16 terms, degree 6) and of P = 8ac − 3b², D = 64a³e − 16a²c² + 16ab²c − 16a²bd − 3b⁴ for
+// a·x⁴ + b·x³ + c·x² + d·x + e. E. L. Rees, "Graphical discussion of the roots of a quartic
+// equation", Amer. Math. Monthly 29 (1922): Δ < 0, two distinct real roots and a complex
+// pair; Δ > 0, four distinct real roots if P < 0 and D < 0, none if P > 0 or D > 0.
+struct QuarticSigns {
+  int delta = 0, P = 0, D = 0;
+};
+[[nodiscard]] QuarticSigns quartic_discriminant_signs(const Poly& p);
 
 // The same on a Poly of degree 4 with coefficient bounds (the polynomial solver's step).
 [[nodiscard]] RootItems quartic_items(const Poly& p, double lo, double hi, bool coarse = false);

@@ -340,3 +340,30 @@ TEST(Quartic, DiscriminantSignsMatchExactRootCounts) {
 
 }  // namespace
 }  // namespace raycert
+
+namespace raycert {
+namespace {
+
+// With coefficient bounds the discriminant short way is off: the general path (critical
+// points from the cubic p', isolation) on the paper's set, checked against the nominal
+// polynomial (which lies within the bounds).
+TEST(Quartic, CoefficientBoundsTakeTheGeneralPath) {
+  test::Rng rng(408);
+  test::Accuracy acc;
+  for (int i = 0; i < 3000; ++i) {
+    const auto p = random_quartic(rng, i % 4);
+    double e[5];
+    for (int k = 0; k < 5; ++k) e[k] = std::abs(p[std::size_t(k)]) * 0x1p-80;
+    const auto r = roots::real_roots(p.data(), 4, -INFINITY, INFINITY, e);
+    const ExactPoly ex(p);
+    const auto c = test::check_roots(ex, r, -INFINITY, INFINITY);
+    ASSERT_TRUE(c.ok) << c.why << " seed 408 case " << i << " " << test::hex(p);
+    for (int k = 0; k < r.n; ++k)
+      if (!r.cluster[k]) acc.add(r.t[k], *ex.nearest_root(r.lo[k], r.hi[k], r.t[k]));
+  }
+  acc.print("quartic, bounded coefficients");
+  EXPECT_GE(acc.fraction(), 0.99);
+}
+
+}  // namespace
+}  // namespace raycert

@@ -11,7 +11,12 @@ add_executable(bench_quadric bench_quadric.cpp)
 target_link_libraries(bench_quadric PRIVATE raycert::exact benchmark::benchmark)
 add_executable(bench_quadric_sets bench_quadric_sets.cpp)
 target_link_libraries(bench_quadric_sets PRIVATE raycert::exact raycert_sets benchmark::benchmark)
-# The root solvers against Ferrari and Eigen's companion matrix (Eigen only here).
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The root solvers against Ferrari and, when Eigen is installed, its companion matrix (Eigen
+# is used here only; without it the Eigen benchmarks are left out).
+find_package(Eigen3 3.3 NO_MODULE)
 add_executable(bench_roots bench_roots.cpp)
-target_link_libraries(bench_roots PRIVATE raycert::raycert raycert_sets Eigen3::Eigen benchmark::benchmark)
+target_link_libraries(bench_roots PRIVATE raycert::raycert raycert_sets benchmark::benchmark)
+if(Eigen3_FOUND)
+  target_link_libraries(bench_roots PRIVATE Eigen3::Eigen)
+  target_compile_definitions(bench_roots PRIVATE RAYCERT_BENCH_EIGEN)
+endif()

@@ -367,3 +367,19 @@ TEST(Quartic, CoefficientBoundsTakeTheGeneralPath) {
 
 }  // namespace
 }  // namespace raycert
+
+namespace raycert {
+namespace {
+
+// Regression (found by RawBitPatternCoefficients): scaling by 2^-957 flushed a0 = −0x1.9p-269
+// to 0, which was then taken for an exact zero root, reported as t = 0 with err = 0; the
+// true root is about 9e-370, between 0 and the smallest subnormal.
+TEST(Quartic, FlushedCoefficientIsNoExactZeroRoot) {
+  const std::vector<double> p{-0x1.9171bcfac748fp-269, 0x1.797d9b9fd8f2ep+957, -0x1.43cda25b3d95cp+259,
+                              -0x1.2a9a8cdfdfccp-14, -0x1.d7291feb30a86p+36};
+  const auto r = checked(p);
+  for (int k = 0; k < r.n; ++k) EXPECT_FALSE(r.t[k] == 0 && r.err[k] == 0 && !r.cluster[k]);
+}
+
+}  // namespace
+}  // namespace raycert

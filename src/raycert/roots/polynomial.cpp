@@ -72,9 +72,17 @@ struct Site {
   int item;  // the one crit item it is, unclipped (−1: an end point, merged or clipped)
 };
 
-// A critical point's bracket is wide enough at this relative width (isolate narrows it
-// when the sign of p over it is undecided).
+// Tuning that affects the speed only (every bracket is certified by signs whatever they are):
+// a critical point's bracket is wide enough at this relative width (isolate narrows it when
+// the sign of p over it is undecided); the first bracket tried around a critical point's
+// start, start·(1 ± coarse_probe); around a root's start in the short way, start·(1 ±
+// short_probe), then 256 times wider, up to halfway to the next start.
 constexpr double coarse_width = 0x1p-24;
+constexpr double coarse_probe = 0x1p-30;
+constexpr double short_probe = 0x1p-45;
+constexpr double short_probe_growth = 256;
+// Absolute floor of those probes (a start at 0): far below any scale that matters.
+constexpr double probe_floor = 0x1p-1000;
 bool coarse_enough(double x0, double x1) { return x1 - x0 <= coarse_width * std::max(std::abs(x0), std::abs(x1)); }
 
 struct Refiner {
@@ -91,7 +99,7 @@ struct Refiner {
     double x = (hint > x0 && hint < x1) ? hint : split(x0, x1, 0);
     if (coarse && x == hint) {
       // a bracket hint·(1 ± 2^-30) from the start, usually decided by plain Horner
-      const double d = std::max(std::abs(hint) * 0x1p-30, 0x1p-1000), y0 = hint - d, y1 = hint + d;
+      const double d = std::max(std::abs(hint) * coarse_probe, probe_floor), y0 = hint - d, y1 = hint + d;
       if (y0 > x0 && y1 < x1) {
         budget -= 2;
         const int a = evaluate(p, y0).sign(), b = evaluate(p, y1).sign();
@@ -535,7 +543,7 @@ bool bracket_all_roots(const Poly& p, const double* hints, int n, double lo, dou
     // no further than halfway to the neighbouring hints: the brackets stay disjoint
     const double L = k > 0 ? h[k - 1] / 2 + h[k] / 2 : -INFINITY, R = k + 1 < n ? h[k] / 2 + h[k + 1] / 2 : INFINITY;
     bool found = false;
-    for (double d = std::abs(h[k]) * 0x1p-45 + 0x1p-1060; d < INFINITY && !found; d *= 256) {
+    for (double d = std::abs(h[k]) * short_probe + probe_floor; d < INFINITY && !found; d *= short_probe_growth) {
       const double y0 = h[k] - d, y1 = h[k] + d;
       if (!(y0 > L && y1 < R)) break;
       const int s0 = evaluate(p, y0).sign(), s1 = evaluate(p, y1).sign();

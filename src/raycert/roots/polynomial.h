@@ -54,7 +54,9 @@
 // answer is a wide cluster, still covering every root). Infinite [tmin, tmax] is replaced
 // by Fujiwara's bound: every root satisfies |t| < 2·max_i |a_i/a_d|^(1/(d−i)), rounded up to
 // a power of two; when that bound overflows (a root may lie beyond the doubles) an infinite
-// range is refused (gave_up). Cost (bench/bench_roots.cpp): about 10 evaluations per quartic root found.
+// range is refused (gave_up). Cost: a few certified evaluations per root when the number of
+// real roots is known up front (the cubic's and quartic's short way), about 10 per root
+// through the critical points; ns per equation in bench/bench_roots.cpp.
 #pragma once
 
 #include <algorithm>

@@ -52,7 +52,7 @@ int cubic_closed_form(double a, double b, double c, double d, double t[3]) {
 
 int cubic_discriminant_sign(const Poly& p) {
   for (int i = 0; i <= 3; ++i)
-    if (p.e[i] != 0) return 0;  // for exact coefficients only
+    if (p.e[i] != 0 || !in_sum_range(p.a[i])) return 0;  // exact coefficients, no under/overflow
   const double a = p.a[3], b = p.a[2], c = p.a[1], d = p.a[0];
   const double t[5] = {18 * a * b * c * d, -4 * b * b * b * d, b * b * c * c, -4 * a * c * c * c, -27 * a * a * d * d};
   return certified_sum_sign(t, 5);

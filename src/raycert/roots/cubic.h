@@ -49,7 +49,8 @@ namespace raycert::roots {
 
 // The sign of the discriminant Δ = 18abcd − 4b³d + b²c² − 4ac³ − 27a²d² (Δ > 0: three
 // distinct real roots, Δ < 0: one real and a complex pair), certified (polynomial.h,
-// certified_sum_sign); 0 when undecided or when p's coefficients are not exact.
+// certified_sum_sign); 0 when undecided, or when p's coefficients are not exact or not 0 or in
+// [2^-120, 2^8] (no product under- or overflows).
 [[nodiscard]] int cubic_discriminant_sign(const Poly& p);
 
 // The cubic solver on a Poly of degree 3 with coefficient bounds (the quartic's p').

@@ -523,7 +523,7 @@ int certified_sum_sign(const double* t, int n) {
     sum += t[k];
     mag += std::abs(t[k]);
   }
-  const double bound = (gamma(40) * mag + 0x1p-1040) * up;
+  const double bound = gamma(40) * mag * up;
   if (!std::isfinite(mag) || !(std::abs(sum) > bound)) return 0;
   return sum > 0 ? 1 : -1;
 }

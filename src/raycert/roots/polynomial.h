@@ -168,10 +168,15 @@ struct PolyEval {
                                      RootItems& out);
 
 // The certified sign of a sum of n ≤ 17 terms, each a product of at most 7 doubles (small
-// integer constants included), as computed in double: |Σ̂ − Σ| ≤ γ_40·Σ|t̂_k| + 2^-1040
-// (γ_7 per product, γ_16 for the recursive sum, with room; 2^-1040 covers underflow in
-// products of factors below 2^8). 0 when undecided or not finite.
+// integer constants included), as computed in double: |Σ̂ − Σ| ≤ γ_40·Σ|t̂_k| (γ_7 per
+// product, γ_16 for the recursive sum, with room). Valid when no product under- or
+// overflows: the caller keeps every factor 0 or in [2^-120, 2^8] (in_sum_range). 0 when
+// undecided or not finite.
 [[nodiscard]] int certified_sum_sign(const double* t, int n);
+[[nodiscard]] inline bool in_sum_range(double x) {
+  const double a = std::abs(x);
+  return a == 0 || (a >= 0x1p-120 && a <= 0x1p8);
+}
 
 // The recursion: p's roots in [lo, hi] (finite), p normalized. Degrees 3 and 4 use the
 // cubic and quartic solvers.

@@ -262,7 +262,7 @@ QuarticComplexRoots ferrari_quartic(double A, double B, double C, double D, doub
 QuarticSigns quartic_discriminant_signs(const Poly& p) {
   QuarticSigns r;
   for (int i = 0; i <= 4; ++i)
-    if (p.e[i] != 0) return r;  // for exact coefficients only
+    if (p.e[i] != 0 || !in_sum_range(p.a[i])) return r;  // exact coefficients, no under/overflow
   const double a = p.a[4], b = p.a[3], c = p.a[2], d = p.a[1], e = p.a[0];
   const double t[16] = {256 * a * a * a * e * e * e,  -192 * a * a * b * d * e * e, -128 * a * a * c * c * e * e,
                         144 * a * a * c * d * d * e,  -27 * a * a * d * d * d * d,  144 * a * b * b * c * e * e,

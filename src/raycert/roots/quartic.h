@@ -69,7 +69,8 @@ struct QuarticComplexRoots {
                                          double tmin = -std::numeric_limits<double>::infinity(),
                                          double tmax = std::numeric_limits<double>::infinity());
 
-// The certified signs (0: undecided, or p's coefficients not exact) of the discriminant Δ
+// The certified signs (0: undecided, or p's coefficients not exact or not 0 or in
+// [2^-120, 2^8]) of the discriminant Δ
 // (16 terms, degree 6) and of P = 8ac − 3b², D = 64a³e − 16a²c² + 16ab²c − 16a²bd − 3b⁴ for
 // a·x⁴ + b·x³ + c·x² + d·x + e. E. L. Rees, "Graphical discussion of the roots of a quartic
 // equation", Amer. Math. Monthly 29 (1922): Δ < 0, two distinct real roots and a complex

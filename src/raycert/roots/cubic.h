@@ -4,7 +4,11 @@
 //
 // 1. Critical points: p'(t) = 3a·t² + 2b·t + c by the robust quadratic solver
 //    (quadratic.h) with the coefficient bound u·|3a| for the rounded 3a; each critical
-//    point comes as an interval (a near-double critical point as a cluster).
+//    point comes as an interval (a near-double critical point as a cluster), checked by
+//    certified signs (opposite signs of p' at the ends of each of two intervals; for a
+//    cluster or no root, the vertex certified inside an interval at whose ends p' has the
+//    sign of its leading coefficient), so that nothing rests on the solver's first-order
+//    bound; where a check fails, the roots of p' come from the generic recursion.
 // 2. Between consecutive critical points p is monotone: one root exactly when the
 //    certified signs of p at the two ends differ (polynomial.h: plain, then compensated
 //    Horner, each with its rigorous error bound).

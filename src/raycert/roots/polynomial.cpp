@@ -595,10 +595,11 @@ RootItems quadratic_items(const Poly& p, double lo, double hi) {
   const bool decided = std::abs(p.a[2]) > p.e[2] && std::abs(p.a[2]) >= 0x1p-1000 * mc && (q.n > 0 || !q.near_tangent);
   bool finite = true;
   for (int k = 0; k < q.n; ++k) finite &= std::isfinite(q.err[k]) && std::isfinite(q.t[k]);
-  if (!decided || !finite || q.linear) {  // the generic recursion instead
+  auto generic = [&] {  // the generic recursion instead
     const RootItems c = real_root_items(derivative(p), lo, hi, true);
     return isolate(p, c, lo, hi, nullptr, 0, true);
-  }
+  };
+  if (!decided || !finite || q.linear) return generic();
   RootItems r;
   auto item = [&](double t, double e, int m, bool cl) {
     RootItem it;
@@ -610,8 +611,20 @@ RootItems quadratic_items(const Poly& p, double lo, double hi) {
     it.coarse = false;
     return it;
   };
+  // The answer is checked by certified signs, so that it does not rest on the solver's
+  // first-order bound: two roots, each interval with opposite signs at its ends; a cluster
+  // or no root, the vertex (the root of the linear p') certified inside an interval at
+  // whose ends p has the sign of A — then p is monotone away from it and has no root there.
+  const int sA = p.a[2] > 0 ? 1 : -1;
+  const Poly dq = derivative(p);
+  auto vertex_inside = [&](double l, double h) {
+    return evaluate(dq, l).sign() == -sA && evaluate(dq, h).sign() == sA;
+  };
   if (q.n == 1) {
-    r.push(item(q.t[0], q.err[0], 2, true));
+    const RootItem c = item(q.t[0], q.err[0], 2, true);
+    if (!vertex_inside(c.lo, c.hi) || evaluate(p, c.lo).sign() != sA || evaluate(p, c.hi).sign() != sA)
+      return generic();
+    r.push(c);
   } else if (q.n == 2) {
     RootItem a = item(q.t[0], q.err[0], 1, false), b = item(q.t[1], q.err[1], 1, false);
     if (a.hi >= b.lo) {  // the two bounds overlap: one cluster of two
@@ -619,11 +632,22 @@ RootItems quadratic_items(const Poly& p, double lo, double hi) {
       a.t = a.lo / 2 + a.hi / 2;
       a.mult = 2;
       a.cluster = true;
+      if (!vertex_inside(a.lo, a.hi) || evaluate(p, a.lo).sign() != sA || evaluate(p, a.hi).sign() != sA)
+        return generic();
       r.push(a);
     } else {
+      for (const RootItem& c : {a, b}) {
+        const int sl = evaluate(p, c.lo).sign();
+        if (sl == 0 || evaluate(p, c.hi).sign() != -sl) return generic();
+      }
       r.push(a);
       r.push(b);
     }
+  } else {
+    // no real root: p has the sign of A over an interval around −B/A that holds the vertex
+    const double v = -B / p.a[2];
+    const double w = std::abs(v) * 0x1p-40 + probe_floor;
+    if (!std::isfinite(v) || !vertex_inside(v - w, v + w) || sign_over(p, v - w, v + w) != sA) return generic();
   }
   // keep only what meets [lo, hi]
   RootItems out;

@@ -396,7 +396,7 @@ bool normalize(Poly& p) {
 double root_bound(const Poly& p) {
   const int d = p.d;
   if (d == 0) return 0;
-  const double ad = (std::abs(p.a[d]) - p.e[d]) * (1 - 2 * u);  // ≤ |a_d| − e_d
+  const double ad = (std::abs(p.a[d]) - p.e[d]) * (1 - 2 * u);  // ≤ |a_d| − e_d: (1 + u)²(1 − 2u) < 1
   if (!(ad > 0)) return INFINITY;
   // r_i = (|a_i| + e_i)/|a_d| < 2^E, E = ⌊log2(|a_i| + e_i)⌋ + 1 − ⌊log2(|a_d| − e_d)⌋ (in
   // exponents: no quotient to overflow), so r_i^(1/(d−i)) < 2^⌈E/(d−i)⌉ and the bound,
@@ -404,7 +404,8 @@ double root_bound(const Poly& p) {
   const int ed = std::ilogb(ad);
   int e = INT_MIN;
   for (int i = 0; i < d; ++i) {
-    const double num = (std::abs(p.a[i]) + p.e[i]) * (1 + 2 * u);  // ≥ |a_i| + e_i
+    // ≥ |a_i| + e_i: the sum and this product each round by at most u, (1 − u)²(1 + 4u) > 1
+    const double num = (std::abs(p.a[i]) + p.e[i]) * (1 + 4 * u);
     if (!(num > 0)) continue;
     if (!std::isfinite(num)) return INFINITY;
     const int E = std::ilogb(num) + 1 - ed, k = d - i;

@@ -191,6 +191,29 @@ TEST(Polynomial, EvaluationBoundHoldsExactly) {
   std::printf("[evaluate] %ld evaluations, %ld with the error above 1/64 of the bound\n", n, tight);
 }
 
+// With coefficient bounds: |v − P(x)| ≤ b for a polynomial P at the corners of the bounds.
+TEST(Polynomial, EvaluationBoundCoversCoefficientErrors) {
+  test::Rng rng(509);
+  for (int i = 0; i < 3000; ++i) {
+    const int d = 1 + i % 12;
+    roots::Poly p;
+    p.d = d;
+    test::QPoly q;
+    for (int k = 0; k <= d; ++k) {
+      p.a[k] = rng.log_uniform(-4, 4);
+      p.e[k] = std::abs(p.a[k]) * std::ldexp(1.0, -rng.integer(1, 60));
+      q.push_back(mpq_class(p.a[k]) + (rng.integer(0, 1) ? 1 : -1) * mpq_class(p.e[k]));
+    }
+    for (int j = 0; j < 4; ++j) {
+      const double x = rng.log_uniform(-3, 3);
+      const roots::PolyEval e = roots::evaluate(p, x);
+      ASSERT_LE(abs(mpq_class(e.v) - test::eval(q, mpq_class(x))), mpq_class(e.b)) << "degree " << d << " x " << x;
+      const roots::PolyEval c = roots::evaluate_accurate(p, x);
+      ASSERT_LE(abs(mpq_class(c.v) - test::eval(q, mpq_class(x))), mpq_class(c.b)) << "degree " << d << " x " << x;
+    }
+  }
+}
+
 // sign_over: a certified sign over [lo, hi] means no root there and that sign at lo.
 TEST(Polynomial, SignOverIntervalIsCertified) {
   test::Rng rng(507);

@@ -232,14 +232,20 @@ double hint_in(const double* h, int nh, double a, double b) {
 namespace {
 // Per degree d: γ_{2d}²/(1 − γ_{2d}), γ_{2d}/(1 − γ_{2d}) and 1/(1 − γ_{2d}), rounded up (1/(1 − g) ≤ 1 + 2g for
 // g ≤ ½), so that evaluate multiplies instead of dividing.
+// For the plain scheme, one Horner sum P = Σ c_i·|x|^i with c_i = |a_i| + ke·e_i + κ carries
+// all three terms: gp·P ≥ γ_{2d}·p̃ + Σ e_i|x|^i + 2^-1068·Σ max(1,|x|)^i when gp ≥ γ_{2d}
+// (with the rounding of c_i and of P: 1/(1 − γ_{2d+3}) ≤ 1 + 2γ_{2d+3}), gp·ke ≥ 1 and
+// gp·κ ≥ (d + 1)·2^-1068 (Σ max(1,|x|)^i ≤ (d + 1)·max(1,|x|^d) ≤ (d + 1)·Σ|x|^i).
 struct EvalConstants {
-  double g2[max_degree + 1], inv[max_degree + 1], gi[max_degree + 1];
-  constexpr EvalConstants() : g2(), inv(), gi() {
+  double g2[max_degree + 1], inv[max_degree + 1], gp[max_degree + 1], ke[max_degree + 1], kappa[max_degree + 1];
+  constexpr EvalConstants() : g2(), inv(), gp(), ke(), kappa() {
     for (int d = 0; d <= max_degree; ++d) {
       const double g = gamma(2 * d);
       inv[d] = 1 + 2 * g;
       g2[d] = g * g * inv[d] * (1 + 4 * u);
-      gi[d] = g * inv[d] * (1 + 4 * u);  // γ_{2d}/(1 − γ_{2d})
+      gp[d] = d == 0 ? 0 : g * (1 + 2 * gamma(2 * d + 3)) * (1 + 4 * u);
+      ke[d] = d == 0 ? 0 : (1 + 4 * u) / gp[d];
+      kappa[d] = d == 0 ? 0 : (d + 1) * ufl_unit * (1 + 4 * u) / gp[d];
     }
   }
 };
@@ -306,19 +312,23 @@ PolyEval evaluate_compensated(const Poly& p, double x) { return compensated_horn
 
 PolyEval evaluate(const Poly& p, double x) {
   // First plain Horner with Higham's bound |fl(p(x)) − p(x)| ≤ γ_{2d}·p̃(|x|) (Accuracy and
-  // Stability of Numerical Algorithms, 2nd ed., eq. (5.3)), plus the coefficient errors and
-  // underflow as above: it decides the sign away from the roots at a third of the cost.
+  // Stability of Numerical Algorithms, 2nd ed., §5.1), plus the coefficient errors and
+  // underflow as above, all in one bounding sum (EvalConstants): it decides the sign away
+  // from the roots at a fraction of the cost.
   const int d = p.d;
-  const double ax = std::abs(x), mx = std::max(1.0, ax);
-  double s = p.a[d], pt = std::abs(p.a[d]), pe = p.e[d], ds = 0, q = 1;
+  if (d == 0) {
+    const double b = (p.e[0] + ufl_unit) * up;
+    if (std::abs(p.a[0]) > b && std::isfinite(p.a[0])) return {p.a[0], b, 0.0};
+    return evaluate_compensated(p, x);
+  }
+  const double ax = std::abs(x), ke = eval_constants.ke[d], kappa = eval_constants.kappa[d];
+  double s = p.a[d], P = std::abs(p.a[d]) + ke * p.e[d] + kappa, ds = 0;
   for (int i = d - 1; i >= 0; --i) {
     ds = ds * x + s;
     s = s * x + p.a[i];
-    pt = pt * ax + std::abs(p.a[i]);
-    pe = pe * ax + p.e[i];
-    q = q * mx + 1;
+    P = P * ax + (std::abs(p.a[i]) + ke * p.e[i] + kappa);
   }
-  const double b = (eval_constants.gi[d] * pt + eval_constants.inv[d] * pe + q * ufl_unit) * up;
+  const double b = eval_constants.gp[d] * P * up;
   if (std::abs(s) > b && std::isfinite(s) && std::isfinite(b)) return {s, b, ds};
   return evaluate_compensated(p, x);
 }

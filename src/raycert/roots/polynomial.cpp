@@ -236,16 +236,20 @@ namespace {
 // all three terms: gp·P ≥ γ_{2d}·p̃ + Σ e_i|x|^i + 2^-1068·Σ max(1,|x|)^i when gp ≥ γ_{2d}
 // (with the rounding of c_i and of P: 1/(1 − γ_{2d+3}) ≤ 1 + 2γ_{2d+3}), gp·ke ≥ 1 and
 // gp·κ ≥ (d + 1)·2^-1068 (Σ max(1,|x|)^i ≤ (d + 1)·max(1,|x|^d) ≤ (d + 1)·Σ|x|^i).
+// The compensated scheme likewise with g2p ≥ γ_{2d}²·(1 + 2u)·(1 + 2γ_{2d+3}), g2p·ke2 ≥ 1 + 2γ_{2d}
+// and g2p·κ2 ≥ (d + 1)·2^-1068.
 struct EvalConstants {
-  double g2[max_degree + 1], inv[max_degree + 1], gp[max_degree + 1], ke[max_degree + 1], kappa[max_degree + 1];
-  constexpr EvalConstants() : g2(), inv(), gp(), ke(), kappa() {
-    for (int d = 0; d <= max_degree; ++d) {
-      const double g = gamma(2 * d);
-      inv[d] = 1 + 2 * g;
-      g2[d] = g * g * inv[d] * (1 + 4 * u);
-      gp[d] = d == 0 ? 0 : g * (1 + 2 * gamma(2 * d + 3)) * (1 + 4 * u);
-      ke[d] = d == 0 ? 0 : (1 + 4 * u) / gp[d];
-      kappa[d] = d == 0 ? 0 : (d + 1) * ufl_unit * (1 + 4 * u) / gp[d];
+  double gp[max_degree + 1], ke[max_degree + 1], kappa[max_degree + 1];
+  double g2p[max_degree + 1], ke2[max_degree + 1], kappa2[max_degree + 1];
+  constexpr EvalConstants() : gp(), ke(), kappa(), g2p(), ke2(), kappa2() {
+    for (int d = 1; d <= max_degree; ++d) {
+      const double g = gamma(2 * d), g3 = 1 + 2 * gamma(2 * d + 3);
+      gp[d] = g * g3 * (1 + 4 * u);
+      ke[d] = (1 + 4 * u) / gp[d];
+      kappa[d] = (d + 1) * ufl_unit * (1 + 4 * u) / gp[d];
+      g2p[d] = g * g * (1 + 2 * u) * g3 * (1 + 4 * u);
+      ke2[d] = (1 + 2 * g) * (1 + 4 * u) / g2p[d];
+      kappa2[d] = (d + 1) * ufl_unit * (1 + 4 * u) / g2p[d];
     }
   }
 };
@@ -270,27 +274,29 @@ struct DekkerProduct {
 template <class Product>
 inline PolyEval compensated_horner(const Poly& p, double x) {
   const int d = p.d;
-  const double ax = std::abs(x), mx = std::max(1.0, ax);
-  double s = p.a[d], c = 0, pt = std::abs(p.a[d]), pe = p.e[d], ds = 0, q = 1;
+  PolyEval r;
+  r.compensated = true;
+  if (d == 0) {  // a constant: exact, but for its bound
+    r.v = p.a[0];
+    r.b = std::isfinite(r.v) ? (p.e[0] + ufl_unit) * up : INFINITY;
+    return r;
+  }
+  const double ax = std::abs(x), ke = eval_constants.ke2[d], kappa = eval_constants.kappa2[d];
+  double s = p.a[d], c = 0, P = std::abs(p.a[d]) + ke * p.e[d] + kappa, ds = 0;
   for (int i = d - 1; i >= 0; --i) {
     ds = ds * x + s;
     const DD pr = Product::mul(s, x);
     const DD sm = two_sum(pr.hi, p.a[i]);
     s = sm.hi;
     c = c * x + (pr.lo + sm.lo);
-    pt = pt * ax + std::abs(p.a[i]);
-    pe = pe * ax + p.e[i];
-    q = q * mx + 1;
+    P = P * ax + (std::abs(p.a[i]) + ke * p.e[i] + kappa);
   }
-  PolyEval r;
   r.v = s + c;
   r.dv = ds;
-  r.compensated = true;
-  // Graillat–Langlois–Louvet (header): |ĉ − p(x)| ≤ (u|ĉ| + γ_{2d}² p̃)/(1 − u), p̃ ≤ pt/(1 − γ_{2d}),
-  // coefficient errors ≤ pe/(1 − γ_{2d}), underflow ≤ q·2^-1072; 1/(1 − u) ≤ 1 + 2u
-  r.b = (u * (1 + 2 * u) * std::abs(r.v) + eval_constants.g2[d] * pt * (1 + 2 * u) + eval_constants.inv[d] * pe +
-         q * ufl_unit) *
-        up;
+  // Graillat–Langlois–Louvet (header): |ĉ − p(x)| ≤ (u|ĉ| + γ_{2d}² p̃)/(1 − u), plus the
+  // coefficient errors and underflow, the last three in one bounding sum (EvalConstants);
+  // 1/(1 − u) ≤ 1 + 2u
+  r.b = (u * (1 + 2 * u) * std::abs(r.v) + eval_constants.g2p[d] * P) * up;
   if (!std::isfinite(r.v) || !std::isfinite(x)) r.b = INFINITY;
   return r;
 }

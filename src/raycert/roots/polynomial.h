@@ -50,7 +50,7 @@
 // Range. Coefficients are scaled by one power of two (exact) so the largest is in [1, 2)
 // (or a_d is 2^-1000 when that would push it lower).
 // The guarantees hold for every input with finite coefficients; tightness needs
-// p̃(|t|) < 2^1000 over the searched range (beyond, evaluations are undecided and the
+// p̃(|t|) < 2^1000 and Σ e_i·|t|^i < 2^900 over the searched range (beyond, evaluations are undecided and the
 // answer is a wide cluster, still covering every root). Infinite [tmin, tmax] is replaced
 // by Fujiwara's bound: every root satisfies |t| < 2·max_i |a_i/a_d|^(1/(d−i)), rounded up to
 // a power of two; when that bound overflows (a root may lie beyond the doubles) an infinite

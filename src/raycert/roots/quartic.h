@@ -20,11 +20,14 @@
 //     cubic.h, then Newton on the resolvent), for which d₂ ≤ 0 holds in exact arithmetic
 //     (the classical choice in Ferrari's method), so γ is real.
 //   * the factor coefficients (α₁, β₁, α₂, β₂) are refined by Newton–Raphson on the
-//     four equations α₁+α₂ = a, β₁+β₂+α₁α₂ = b, α₁β₂+α₂β₁ = c, β₁β₂ = d (Jacobian solved
-//     directly, a 4×4 system), until the residual stops decreasing (at most 8 steps) — the
-//     step that gives the method its accuracy;
+//     four equations α₁+α₂ = a, β₁+β₂+α₁α₂ = b, α₁β₂+α₂β₁ = c, β₁β₂ = d — the step that
+//     gives the method its accuracy. The Jacobian in closed form: δα₂ = −F₀ − δα₁ from the
+//     first row, Cramer's rule on the remaining 3×3, whose determinant
+//     (α₂−α₁)(α₂β₁ − α₁β₂) + (β₂−β₁)² is the resultant of the two factors. Steps go on
+//     while the residual, the sum of the four coefficients' relative errors, decreases
+//     (at most 8); then the smaller β is recomputed as d/(the larger), without cancellation;
 //   * the two quadratics x² + αx + β by the cancellation-free pair q = −(α/2 + sign(α)√Δ),
-//     x = q and x = β/q.
+//     x = q and x = β/q, Δ = α²/4 − β by Kahan's discriminant (quadratic.h).
 //   Before all this x = 2^k·y scales the monic quartic so that |a|, |b|^(1/2), |c|^(1/3),
 //   |d|^(1/4) ≤ 1 (exact), so nothing overflows once B/A, …, E/A are finite.
 //

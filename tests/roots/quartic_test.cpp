@@ -217,6 +217,19 @@ TEST(Quartic, TorusGrazingRays) {
   }
   std::printf("[torus grazing] %ld root intervals, %ld clusters\n", roots, clusters);
   EXPECT_GT(roots, 4000);
+  // exactly tangent, exact data: the line z = r along x at height y0 touches the top circle
+  // of the tube where x² + y0² = R² — two exact double roots (dyadic data, exact coefficients)
+  long tangent_clusters = 0;
+  for (int i = 0; i < 500; ++i) {
+    const double R = rng.integer(8, 64) / 16.0, r = rng.integer(1, 7) / 16.0 * R;
+    const double y0 = rng.integer(-15, 15) / 16.0 * R, L = rng.integer(80, 200) / 16.0;
+    const auto p = test::torus_quartic({-L, y0, r}, {1, 0, 0}, R, r);
+    const auto res = checked(p, 0, INFINITY);
+    ASSERT_FALSE(HasFailure()) << "tangent case " << i;
+    for (int k = 0; k < res.n; ++k) tangent_clusters += res.cluster[k] && res.mult[k] == 2;
+  }
+  std::printf("[torus tangent] %ld clusters of 2 on 500 exactly tangent rays\n", tangent_clusters);
+  EXPECT_GE(tangent_clusters, 500) << "each exact double root reported as a cluster of 2";
 }
 
 TEST(Quartic, RangeAndOrder) {

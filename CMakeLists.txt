@@ -52,6 +52,9 @@ add_library(raycert STATIC
   src/raycert/shapes/cylinder.cpp
   src/raycert/shapes/cone.cpp
   src/raycert/roots/quadratic.cpp
+  src/raycert/roots/cubic.cpp
+  src/raycert/roots/quartic.cpp
+  src/raycert/roots/polynomial.cpp
   src/raycert/intersect/quadric.cpp
   src/raycert/intersect/capped.cpp
   src/raycert/scene/scene_io.cpp

@@ -140,7 +140,7 @@ install(TARGETS raycert raycert_exact EXPORT raycertTargets
 # not installed: *_impl.h and *_detail.h, and exact/'s GMP-speaking exact.h, qfield.h,
 # quadric_exact.h, rounding.h.
 install(DIRECTORY src/raycert DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.h" PATTERN "*_impl.h" EXCLUDE)
+        FILES_MATCHING PATTERN "*.h" PATTERN "*_impl.h" EXCLUDE PATTERN "*_detail.h" EXCLUDE)
 install(FILES exact/raycert/exact/certified.h exact/raycert/exact/intersect.h exact/raycert/exact/trace.h
               exact/raycert/exact/scene.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/raycert/exact)
 install(EXPORT raycertTargets NAMESPACE raycert:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/raycert)

@@ -26,7 +26,7 @@ TYPED_TEST(BoxTiers, KnownHitsAndMisses) {
       pts.push_back({{-1 + 3 * a, b, -2}, {0, 0, -1}});
       pts.push_back({{-1 + 3 * a, b, -1}, {0, 0, 1}});
     }
-  test::expect_known_rays<TypeParam>(s, pts, 6017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{2, EventKind::enter}, 6017);
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ TYPED_TEST(ConeTiers, KnownHitsAndMisses) {
       pts.push_back({q, {q.x, 0, -q.z}});
     }
   for (const auto& xy : {Vec3d{1, 1, 0}, Vec3d{0.5, -1, 0}, Vec3d{-1.5, 0.25, 0}}) pts.push_back({{xy.x, xy.y, 2}, {0, 0, 1}});
-  test::expect_known_rays<TypeParam>(s, pts, 9017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{2, EventKind::enter}, 9017);
 }
 
 }  // namespace

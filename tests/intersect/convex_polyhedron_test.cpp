@@ -27,7 +27,7 @@ TYPED_TEST(ConvexPolyhedronTiers, KnownHitsAndMisses) {
           pts.push_back({{sx * w.x, sy * w.y, sz * w.z}, n});
       }
   const ConvexPolyhedron s = make_convex_polyhedron(hs);
-  test::expect_known_rays<TypeParam>(s, pts, 5017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{2, EventKind::enter}, 5017);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ TYPED_TEST(CylinderTiers, KnownHitsAndMisses) {
     pts.push_back({{xy.x, xy.y, 2}, {0, 0, 1}});
     pts.push_back({{xy.x, xy.y, -1}, {0, 0, -1}});
   }
-  test::expect_known_rays<TypeParam>(s, pts, 8017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{2, EventKind::enter}, 8017);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // One typed test body over the four tiers, for every primitive's own test file
 // (tests/intersect/P_test.cpp): rays whose first hit is known exactly before any tier
-// runs, and rays known to miss.
+// runs, and rays known to miss — on the shape in base position and in an exact pose
+// (exact_pose: the transformed paths of every tier).
 //
 // A known hit is built from a point P on the shape with dyadic coordinates and the
 // outward direction n there (a surface: either side): a direction d with d·n < 0, well
@@ -12,8 +13,9 @@
 // n·(X − P) ≤ 0; a plane, triangle or polygon in n·(X − P) = 0).
 //
 // What each tier must do (capability flags of the tier types below):
-//   exact, certified  the hit, t and the point bit for bit; mode any hits; mode all's
-//                     first event is at t; every miss a miss (in all three modes)
+//   exact, certified  the hit, t and the point bit for bit; mode any hits; mode all
+//                     gives the shape's number of events, the first at t and of the
+//                     expected kind, none inside at tmin; every miss a miss (all modes)
 //   robust            the hit, |t̂ − t| ≤ the t_err it reports; every miss a miss
 //   fast              the hit, |t̂ − t| ≤ 2^-30·t on these well-conditioned rays
 //                     (measured, not promised elsewhere); every miss a miss
@@ -72,10 +74,11 @@ inline bool exact_difference(double a, double b, double& out) {
   return (a - (s - bb)) + (-b - bb) == 0 && std::isfinite(s);
 }
 
-// `count` known hits and as many misses from the given points.
+// `count` known hits and as many misses from the given points (asserted: a point list that
+// yields no usable direction fails instead of looping).
 inline KnownRays known_rays(Rng& rng, const std::vector<SurfacePoint>& points, int count) {
   KnownRays out;
-  while (int(out.hits.size()) < count) {
+  for (long tries = 0; int(out.hits.size()) < count && tries < 1000L * count; ++tries) {
     const SurfacePoint& sp = points[rng.integer<std::size_t>(0, points.size() - 1)];
     // a direction of small dyadic components, entering well away from grazing
     Vec3d d;
@@ -92,12 +95,35 @@ inline KnownRays known_rays(Rng& rng, const std::vector<SurfacePoint>& points, i
     const double s = std::ldexp(1.0, rng.integer(-4, 3));
     out.misses.push_back(Ray{sp.p + s * sp.n, sp.n});
   }
+  EXPECT_EQ(int(out.hits.size()), count) << "the surface points gave too few usable rays";
+  return out;
+}
+
+// What mode all must give on a known hit in exact and certified: the number of events
+// (a convex solid: enter and leave; a family of planes: one per plane; a surface met once:
+// one) and the first one's kind.
+struct AllEvents {
+  std::size_t count;
+  EventKind first;
+};
+
+// The object's pose for the transformed variant: an axis permutation with power-of-two
+// scales and a dyadic translation, X' = (2y + 1, z/2 − 2, x + 1/2), so that every point,
+// normal and mapped ray stays exact and the known answers carry over.
+inline Transform exact_pose() {
+  return make_transform({0, 2, 0, 1, 0, 0, 0.5, -2, 1, 0, 0, 0.5, 0, 0, 0, 1});
+}
+inline std::vector<SurfacePoint> posed(const std::vector<SurfacePoint>& pts) {
+  std::vector<SurfacePoint> out;
+  for (const SurfacePoint& sp : pts)
+    // the point by M, the normal by (M⁻¹)ᵀ
+    out.push_back({{2 * sp.p.y + 1, 0.5 * sp.p.z - 2, sp.p.x + 0.5}, {0.5 * sp.n.y, 2 * sp.n.z, sp.n.x}});
   return out;
 }
 
 // The typed body: every known ray through `o` in tier T (flags above).
 template <class T>
-void expect_known_rays(const Object& o, const KnownRays& k) {
+void expect_known_rays(const Object& o, const KnownRays& k, AllEvents all_events) {
   const Query first{Mode::first, out::t | out::point}, any{Mode::any, out::t}, all{Mode::all, out::t};
   certified::Stats st;
   for (const KnownHit& c : k.hits) {
@@ -108,8 +134,10 @@ void expect_known_rays(const Object& o, const KnownRays& k) {
       for (int i = 0; i < 3; ++i) EXPECT_TRUE(same_bits(h->point[i], c.point[i])) << describe(c.ray);
       EXPECT_TRUE(intersect(o, c.ray, any, T::tier, &st)) << describe(c.ray);
       const Crossings x = crossings(o, c.ray, all, T::tier, &st);
-      ASSERT_FALSE(x.events.empty()) << describe(c.ray);
+      ASSERT_EQ(x.events.size(), all_events.count) << describe(c.ray);
       EXPECT_TRUE(same_bits(x.events.front().hit.t, c.t)) << describe(c.ray);
+      EXPECT_EQ(int(x.events.front().kind), int(all_events.first)) << describe(c.ray);
+      EXPECT_FALSE(x.inside_at_tmin) << describe(c.ray);
     } else if constexpr (T::bounded) {
       EXPECT_LE(std::abs(h->t - c.t), h->t_err) << std::hexfloat << h->t << " vs " << c.t << " " << describe(c.ray);
     } else {
@@ -123,15 +151,24 @@ void expect_known_rays(const Object& o, const KnownRays& k) {
       EXPECT_TRUE(crossings(o, r, all, T::tier, &st).events.empty()) << describe(r);
     }
   }
-  EXPECT_FALSE(k.hits.empty());
-  EXPECT_FALSE(k.misses.empty());
+  // certified counted every ray it was asked
+  if constexpr (T::tier == Tier::certified) EXPECT_GT(st.rays, 0);
 }
 
-// Shorthand: count known rays of each kind through the object made from `shape`.
+// Shorthand: `count` known rays of each kind through the object made from `shape`, in
+// base position and in the exact pose.
 template <class T, class S>
-void expect_known_rays(const S& shape, const std::vector<SurfacePoint>& points, std::uint64_t seed, int count = 200) {
+void expect_known_rays(const S& shape, const std::vector<SurfacePoint>& points, AllEvents all_events,
+                       std::uint64_t seed, int count = 200) {
   Rng rng(seed);
-  expect_known_rays<T>(make_object("shape", shape), known_rays(rng, points, count));
+  {
+    SCOPED_TRACE("in base position");
+    expect_known_rays<T>(make_object("shape", shape), known_rays(rng, points, count), all_events);
+  }
+  {
+    SCOPED_TRACE("transformed");
+    expect_known_rays<T>(make_object("shape", shape, exact_pose()), known_rays(rng, posed(points), count), all_events);
+  }
 }
 
 }  // namespace raycert::test

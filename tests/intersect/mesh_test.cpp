@@ -954,7 +954,7 @@ TYPED_TEST(MeshTiers, KnownHitsAndMisses) {
           pts.push_back({{n.x * w.x, n.y * w.y, n.z * w.z}, n});
       }
   const Mesh s = make_mesh(vs, tris);
-  test::expect_known_rays<TypeParam>(s, pts, 11017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{2, EventKind::cross}, 11017);
 }
 
 }  // namespace

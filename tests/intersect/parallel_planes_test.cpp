@@ -23,7 +23,7 @@ TYPED_TEST(ParallelPlanesTiers, KnownHitsAndMisses) {
       pts.push_back({{x, y, 1}, {0, 0, 1}});
       pts.push_back({{x, y, -2}, {0, 0, -1}});
     }
-  test::expect_known_rays<TypeParam>(s, pts, 4017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{3, EventKind::cross}, 4017);
 }
 
 }  // namespace

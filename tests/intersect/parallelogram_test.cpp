@@ -22,7 +22,7 @@ TYPED_TEST(ParallelogramTiers, KnownHitsAndMisses) {
   for (const double a : {0.25, 0.5, 0.75})
     for (const double b : {0.125, 0.5, 0.875})
       for (const double side : {1.0, -1.0}) pts.push_back({o + a * u + b * v, side * cross(u, v)});
-  test::expect_known_rays<TypeParam>(s, pts, 3017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{1, EventKind::cross}, 3017);
 }
 
 }  // namespace

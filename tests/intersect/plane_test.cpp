@@ -19,7 +19,7 @@ TYPED_TEST(PlaneTiers, KnownHitsAndMisses) {
   std::vector<test::SurfacePoint> pts;
   for (const Vec3d p : {Vec3d{1, 0.5, 0.5}, Vec3d{3, 0, 0}, Vec3d{1, 1, 0}, Vec3d{-1, 2, 0}})
     for (const double side : {1.0, -1.0}) pts.push_back({p, side * Vec3d{1, 2, 2}});
-  test::expect_known_rays<TypeParam>(s, pts, 1017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{1, EventKind::cross}, 1017);
 }
 
 }  // namespace

@@ -633,7 +633,7 @@ TYPED_TEST(PolygonTiers, KnownHitsAndMisses) {
   std::vector<test::SurfacePoint> pts;
   for (const Vec3d p : {Vec3d{0.5, 2, 1}, Vec3d{3, 0.5, 1}, Vec3d{0.5, 0.5, 1}, Vec3d{0.75, 2.875, 1}})
     for (const double side : {1.0, -1.0}) pts.push_back({p, {0, 0, side}});
-  test::expect_known_rays<TypeParam>(s, pts, 10017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{1, EventKind::cross}, 10017);
 }
 
 }  // namespace

@@ -358,7 +358,7 @@ TYPED_TEST_SUITE(QuadricTiers, test::FourTiers);
 
 TYPED_TEST(QuadricTiers, KnownHitsAndMisses) {
   // the quadric x² + y² + z² − 49 = 0 (a sphere as a general quadric, a surface):
-  // the points (±2, 3, ±6) and permutations, outward normals
+  // the points (±2, 3, ±6) and their cyclic permutations, outward normals
   const Quadric s = make_quadric({1, 0, 0, 0, 1, 0, 0, 1, 0, -49});
   std::vector<test::SurfacePoint> pts;
   for (const auto& v : {Vec3d{2, 3, 6}, Vec3d{6, 2, 3}, Vec3d{3, 6, 2}})
@@ -367,7 +367,7 @@ TYPED_TEST(QuadricTiers, KnownHitsAndMisses) {
         const Vec3d w{sx * v.x, v.y, sz * v.z};
         pts.push_back({w, w});
       }
-  test::expect_known_rays<TypeParam>(s, pts, 12017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{2, EventKind::cross}, 12017);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Sphere: one typed test over the four tiers (four_tiers.h) on rays whose first hit, or
 // miss, is known exactly beforehand.
-// The sphere about (1, −2, 1/2) of radius 7: the points centre + (±2, ±3, ±6) and their
+// The sphere about (1, −2, 1/2) of radius 7: the points centre + (±2, 3, ±6) and their cyclic
 // permutations (2² + 3² + 6² = 7²), outward radial normals.
 #include <gtest/gtest.h>
 
@@ -25,7 +25,7 @@ TYPED_TEST(SphereTiers, KnownHitsAndMisses) {
         const Vec3d w{sx * v.x, v.y, sz * v.z};
         pts.push_back({c + w, w});
       }
-  test::expect_known_rays<TypeParam>(s, pts, 7017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{2, EventKind::enter}, 7017);
 }
 
 }  // namespace

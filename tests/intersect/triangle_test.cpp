@@ -22,7 +22,7 @@ TYPED_TEST(TriangleTiers, KnownHitsAndMisses) {
   std::vector<test::SurfacePoint> pts;
   for (const auto& w : {Vec3d{0.25, 0.25, 0.5}, Vec3d{0.5, 0.25, 0.25}, Vec3d{0.125, 0.5, 0.375}})
     for (const double side : {1.0, -1.0}) pts.push_back({w.y * v1 + w.z * v2, side * n});
-  test::expect_known_rays<TypeParam>(s, pts, 2017);
+  test::expect_known_rays<TypeParam>(s, pts, test::AllEvents{1, EventKind::cross}, 2017);
 }
 
 }  // namespace

@@ -19,9 +19,9 @@ struct Stats {
 };
 
 // Every shape S has the same two entry points:
-//   intersect: mode first or any; `prim` receives the plane of a family, the face of a
-//     polyhedron or the triangle of a mesh that is hit (left alone by a shape without
-//     primitives);
+//   intersect: mode first or any; `prim` receives, on a hit, the plane of a family, the
+//     face of a polyhedron or the triangle of a mesh (for a shape without primitives, or
+//     on a miss, its value is unspecified: the scene-level raycert::intersect sets −1);
 //   crossings: mode all, the filter's events, or exact's when one is undecided (counted).
 // A shape's filter is raycert::certified::filter / filter_crossings in its header under
 // src/raycert/intersect/; these are defined in its exact file, exact/raycert/exact/

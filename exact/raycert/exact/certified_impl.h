@@ -15,8 +15,8 @@
 
 namespace raycert::certified::detail {
 
-// `filter` is the shape's certified::filter (passed in, as the shape's header is read
-// after this one).
+// `filter` is the shape's certified::filter (the macros below pass it in, resolved where
+// each shape's overloads are known).
 template <class S, class Filter>
 std::optional<Hit> by_filter(const S& s, const Ray& r, Query q, Stats* st, long* prim, Filter&& filter) {
   if (st) ++st->rays;

@@ -49,11 +49,13 @@ struct ExactRay {
 // The exact tier of every shape S, the same two entry points (the shape's own file,
 // exact/raycert/exact/P_exact.cpp, defines them):
 //   intersect_exact: the first hit in [tmin, tmax] (mode first) or any hit (mode any);
-//     `prim` receives the plane of a family, the face of a polyhedron or the triangle of
-//     a mesh that is hit, and −1 for a shape without primitives.
+//     `prim` receives, on a hit, the plane of a family, the face of a polyhedron or the
+//     triangle of a mesh (for a shape without primitives, or on a miss, its value is
+//     unspecified: the scene-level raycert::intersect sets −1).
 //   crossings: mode all, the events in order of exact t; `ts`, when given, receives each
-//     event's exact t and `normals` each event's exact normal (left empty by a shape
-//     whose events carry no normal on a transformed ray: the quadrics).
+//     event's exact t and `normals` each event's exact normal (left empty by the quadric,
+//     the sphere, the cylinder and the cone, as before this interface: their events on a
+//     transformed object carry t and the point, no normal — a gap noted in docs/notes.md).
 // Conventions (DESIGN.md): closed shapes, a ray through an edge or vertex hits
 // (boundary = true), a ray lying in the surface hits at the first t of the overlap
 // (degenerate = true).

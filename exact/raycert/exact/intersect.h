@@ -15,8 +15,8 @@
 
 namespace raycert::exact {
 
-// intersect: mode first or any; `prim` receives the plane of a family, the face of a
-// polyhedron or the triangle of a mesh that is hit (−1 for a shape without primitives).
+// intersect: mode first or any; `prim` receives, on a hit, the plane of a family, the
+// face of a polyhedron or the triangle of a mesh (otherwise its value is unspecified).
 // crossings: mode all, every event in order of exact t.
 #define RAYCERT_EXACT_IN_DOUBLES(S)                                                                     \
   [[nodiscard]] std::optional<Hit> intersect(const S& s, const Ray& r, Query q, long* prim = nullptr); \

@@ -8,7 +8,6 @@
 
 #include <cmath>
 
-#include "raycert/intersect/capped_sets.h"
 
 #include "raycert/exact/rounding.h"
 #include "raycert/exact/unit_impl.h"

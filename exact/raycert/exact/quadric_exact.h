@@ -29,15 +29,8 @@ struct Roots {
 // x at the precision of `out` (each step rounded to nearest); tmp is scratch.
 void set_mpfr(mpfr_t out, mpfr_t tmp, const QuadNum& x);
 
-// The quadrics' exact entry points are exact.h's (intersect_exact, crossings): t is a
-// quadratic-field number, normal_exact the gradient at the exact point. The cylinder and
-// the cone (solids, capped or not): the side's roots as quadratic-field numbers, the
-// caps' t as rationals, compared exactly (a tie is the rim: the cap is reported,
-// boundary = true); a ray through the cone's apex is a touch (tangent, boundary). The
-// normal is the side's (x, y, 0) or (x, y, −z), a cap's (0, 0, ±1), at the apex
-// (0, 0, −1) if zmax > 0 else (0, 0, 1). [u,v]: u = atan2(y, x)/2π in [0, 1) (0 on the
-// axis); v = (z − zmin)/(zmax − zmin) on the side of a capped solid, z on an uncapped
-// one, the distance from the axis over the cap's radius on a cap. Each output rounded
-// from the exact value (u and a cap's v through 256-bit MPFR).
+// The quadric's and the sphere's exact entry points are exact.h's (intersect_exact,
+// crossings): t is a quadratic-field number, normal_exact the gradient at the exact point.
+// (The capped cylinder and cone: capped_exact.cpp.)
 
 }  // namespace raycert::exact

@@ -11,12 +11,24 @@
 
 #include "raycert/intersect/fast_planar.h"
 #include "raycert/intersect/verdict.h"
+#include "raycert/shapes/parallelogram.h"
 
 namespace raycert {
 
 namespace fast {
 template <class T>
 [[nodiscard]] std::optional<HitT<T>> intersect_parallelogram(const PatchT<T>& s, const RayT<T>& r, Query q) {
+  return intersect_patch<false>(s, r, q);
+}
+// The prepared parallelogram: the patch data, typed so that fast::intersect is the parallelogram's test.
+template <class T>
+struct ParallelogramT : PatchT<T> {};
+template <class T>
+[[nodiscard]] ParallelogramT<T> prepare(const Parallelogram& s) {
+  return {prepare<T>(static_cast<const PlanarPatch&>(s))};
+}
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect(const ParallelogramT<T>& s, const RayT<T>& r, Query q, long* = nullptr) {
   return intersect_patch<false>(s, r, q);
 }
 }  // namespace fast

@@ -61,7 +61,7 @@ void plane_uv(const PlaneT<T>& s, const Vec3<T>& p, T& u, T& v) {
 }
 
 template <class T>
-[[nodiscard]] std::optional<HitT<T>> intersect(const PlaneT<T>& s, const RayT<T>& r, Query q) {
+[[nodiscard]] std::optional<HitT<T>> intersect(const PlaneT<T>& s, const RayT<T>& r, Query q, long* = nullptr) {
   const T den = dot(s.n, r.dir);
   if (den == T(0)) return std::nullopt;  // parallel: 2± 3*
   const T t = -(dot(s.n, r.origin) + s.d) / den;

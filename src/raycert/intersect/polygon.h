@@ -83,7 +83,7 @@ template <class T>
 }
 
 template <class T>
-[[nodiscard]] std::optional<HitT<T>> intersect(const PolygonT<T>& s, const RayT<T>& r, Query q) {
+[[nodiscard]] std::optional<HitT<T>> intersect(const PolygonT<T>& s, const RayT<T>& r, Query q, long* = nullptr) {
   // Ray–plane: a parallel ray is rejected after 2± 3*.
   const T den = dot(s.n, r.dir);
   if (den == T(0)) return std::nullopt;

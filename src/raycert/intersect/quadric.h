@@ -1,19 +1,15 @@
-// The general quadric in the fast, robust and certified tiers (SEED-NOTES §10–12), and
-// the helpers of the quadratic surfaces (the sphere, intersect/sphere.h, shares them and
-// its robust and certified bodies, intersect/quadric.cpp); the capped cylinder and cone
-// are intersect/cylinder.h and cone.h.
-//
-// fast, general quadric: a2 = p1ᵀQp1, a1 = 2·p1ᵀQP0, a0 = P0ᵀQP0 (p1 with w = 0, P0 with
-// w = 1), the textbook roots (−a1 ± √(a1² − 4a2a0))/(2a2); the first root in [tmin, tmax].
-// fast, sphere: the algebraic solution (the same with A = p1·p1, B = f·p1, C = f·f − R²,
-// f = P0 − centre, half-b form) and the seed's geometric solution for a unit direction
-// (chord midpoint t0 = v·p1, D² = v·v − t0², tD² = R² − D²).
-// robust: the coefficients as compensated dot products with error bounds, the shared
-// solver of roots/quadratic.h (Kahan discriminant, cancellation-free roots, scaling),
-// and for the sphere the perpendicular-distance discriminant of Haines, Günther and
-// Akenine-Möller (Ray Tracing Gems, 2019, ch. 7): D = A·R² − |f × p1|².
-// A sphere is a solid (the first hit from inside is the exit); a general quadric is a
-// surface. Normals: the unit gradient (not flipped towards the ray).
+// The general quadric (shapes/quadric.h) in the fast, robust and certified tiers
+// (SEED-NOTES §10–11), and the helpers of the quadratic surfaces: the sphere
+// (intersect/sphere.h) shares them, and its robust and certified bodies are here too, in
+// intersect/quadric.cpp. The capped cylinder and cone are intersect/cylinder.h and cone.h.
+// fast: a2 = p1ᵀQp1, a1 = 2·p1ᵀQP0, a0 = P0ᵀQP0 (p1 with w = 0, P0 with w = 1), the
+// textbook roots (−a1 ± √(a1² − 4a2a0))/(2a2); the first root in [tmin, tmax].
+// robust: the coefficients as compensated dot products with error bounds and the shared
+// solver of roots/quadratic.h (Kahan discriminant, cancellation-free roots, scaling).
+// certified: A, B, C in double-double with bounds; undecided when the sign of the
+// discriminant, the sign of A, the order of the roots, a root against tmin/tmax or a
+// rounding is not decided. A general quadric is a surface. Normals: the unit gradient (not
+// flipped towards the ray).
 #pragma once
 
 #include <cmath>
@@ -24,7 +20,6 @@
 #include "raycert/core/ray.h"
 #include "raycert/intersect/verdict.h"
 #include "raycert/shapes/quadric.h"
-#include "raycert/shapes/sphere.h"
 
 namespace raycert {
 
@@ -116,7 +111,7 @@ void quadric_outputs(const QuadricT<T>& s, const RayT<T>& r, Query q, HitT<T>& h
 }
 
 template <class T>
-[[nodiscard]] std::optional<HitT<T>> intersect(const QuadricT<T>& s, const RayT<T>& r, Query q) {
+[[nodiscard]] std::optional<HitT<T>> intersect(const QuadricT<T>& s, const RayT<T>& r, Query q, long* = nullptr) {
   T t[2];
   bool touch;
   const int n = quadric_roots(s, r, t, touch);
@@ -127,8 +122,7 @@ template <class T>
   return h;
 }
 
-// Mode all (double): both roots of the quadric (cross, a double root a touch); the
-// sphere's enter and leave, and whether P(tmin) is inside.
+// Mode all (double): both roots of the quadric (cross, a double root a touch).
 [[nodiscard]] inline Crossings crossings(const QuadricT<double>& s, const Ray& r, Query q) {
   Crossings x;
   double t[2];
@@ -153,10 +147,7 @@ namespace robust {
 [[nodiscard]] Crossings crossings(const Quadric& s, const Ray& r, Query q);
 }  // namespace robust
 
-// certified: A, B, C (and for the sphere the perpendicular-distance discriminant) in
-// double-double with bounds; undecided when the sign of the discriminant, the sign of A,
-// the order of the roots, a root against tmin/tmax or a rounding is not decided. An exact
-// zero discriminant from exact data is a decided tangent touch.
+// certified: an exact zero discriminant from exact data is a decided tangent touch.
 namespace certified {
 [[nodiscard]] Filtered filter(const Quadric& s, const Ray& r, Query q, long* prim = nullptr);
 [[nodiscard]] Filtered filter(const Quadric& s, const BRay& r, Query q, long* prim = nullptr);

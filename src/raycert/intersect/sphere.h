@@ -78,7 +78,7 @@ void sphere_outputs(const SphereT<T>& s, const RayT<T>& r, Query q, HitT<T>& h) 
 
 // The algebraic solution, any direction.
 template <class T>
-[[nodiscard]] std::optional<HitT<T>> intersect(const SphereT<T>& s, const RayT<T>& r, Query q) {
+[[nodiscard]] std::optional<HitT<T>> intersect(const SphereT<T>& s, const RayT<T>& r, Query q, long* = nullptr) {
   const Vec3<T> f = r.origin - s.center;
   const T A = dot(r.dir, r.dir), B = dot(f, r.dir), C = dot(f, f) - s.r2;
   const T disc = B * B - A * C;

@@ -13,12 +13,24 @@
 
 #include "raycert/intersect/fast_planar.h"
 #include "raycert/intersect/verdict.h"
+#include "raycert/shapes/triangle.h"
 
 namespace raycert {
 
 namespace fast {
 template <class T>
 [[nodiscard]] std::optional<HitT<T>> intersect_triangle(const PatchT<T>& s, const RayT<T>& r, Query q) {
+  return intersect_patch<true>(s, r, q);
+}
+// The prepared triangle: the patch data, typed so that fast::intersect is the triangle's test.
+template <class T>
+struct TriangleT : PatchT<T> {};
+template <class T>
+[[nodiscard]] TriangleT<T> prepare(const Triangle& s) {
+  return {prepare<T>(static_cast<const PlanarPatch&>(s))};
+}
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect(const TriangleT<T>& s, const RayT<T>& r, Query q, long* = nullptr) {
   return intersect_patch<true>(s, r, q);
 }
 }  // namespace fast

@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <optional>
 
-#include "raycert/intersect/parallelogram.h"
-#include "raycert/intersect/triangle.h"
 #include "raycert/scene/shape.h"
 
 namespace raycert::dispatch {
@@ -29,11 +27,7 @@ decltype(auto) fast_view(const S& s, const F& f) {
 template <class S>
 std::optional<Hit> fast_hit(const S& s, const FastData& fd, const Ray& r, Query q, long* prim) {
   decltype(auto) f = fast_view(s, fast_data<S>(fd));
-  // a triangle and a parallelogram share their prepared data (PatchT) and differ in the test
-  if constexpr (std::is_same_v<S, Triangle>) return fast::intersect_triangle(f, r, q);
-  else if constexpr (std::is_same_v<S, Parallelogram>) return fast::intersect_parallelogram(f, r, q);
-  else if constexpr (requires { fast::intersect(f, r, q, prim); }) return fast::intersect(f, r, q, prim);
-  else return fast::intersect(f, r, q);
+  return fast::intersect(f, r, q, prim);
 }
 
 template <class S>

@@ -6,7 +6,7 @@
 //         C = x0² + y0² − z0²; a cap  t = (zc − z0)/z1; a ray through the apex touches.
 //   normal (x, y, −z) on the side, (0, 0, ±1) on a cap, at the apex (0, 0, −1) if
 //   zmax > 0 else (0, 0, 1); [u,v] as the cylinder's, the cap's radius |zc|.
-// Its tiers: intersect/cone.h; its exact twin: exact/raycert/exact/cone_exact.cpp.
+// Its tiers: intersect/cone.h; its exact twin: exact/raycert/exact/capped_exact.cpp.
 #pragma once
 
 #include <string>

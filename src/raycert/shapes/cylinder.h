@@ -6,7 +6,7 @@
 //   normal (x, y, 0) on the side, (0, 0, ±1) on a cap; [u,v]: u = atan2(y, x)/2π in
 //   [0, 1), v = (z − zmin)/(zmax − zmin) on the side of a capped cylinder (z if uncapped),
 //   the distance from the axis on a cap.
-// Its tiers: intersect/cylinder.h; its exact twin: exact/raycert/exact/cylinder_exact.cpp.
+// Its tiers: intersect/cylinder.h; its exact twin: exact/raycert/exact/capped_exact.cpp.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// Parallelogram (SEED-NOTES §4): R(u,v) = origin + u·U + v·V, 0 ≤ u, v ≤ 1, a surface;
+// Parallelogram (SEED-NOTES §3): R(u,v) = origin + u·U + v·V, 0 ≤ u, v ≤ 1, a surface;
 // the triangle's test with the bounds u ≤ 1, v ≤ 1 in place of u + v ≤ 1. The shared
 // patch data: shapes/patch.h.
 // Its tiers: intersect/parallelogram.h; its exact twin: exact/raycert/exact/planar_exact.cpp.

@@ -1,4 +1,4 @@
-// Triangle (SEED-NOTES §3): R(u,v) = V0 + u·(V1 − V0) + v·(V2 − V0), 0 ≤ u, v,
+// Triangle (SEED-NOTES §4): R(u,v) = V0 + u·(V1 − V0) + v·(V2 − V0), 0 ≤ u, v,
 // u + v ≤ 1, a surface; Möller–Trumbore: with s = P0 − V0, q = s × e1, p = p1 × e2,
 // det = e1·p, u = s·p/det, v = p1·q/det, t = e2·q/det (the seed's operation count).
 // The shared patch data: shapes/patch.h.

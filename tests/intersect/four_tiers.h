@@ -152,7 +152,9 @@ void expect_known_rays(const Object& o, const KnownRays& k, AllEvents all_events
     }
   }
   // certified counted every ray it was asked
-  if constexpr (T::tier == Tier::certified) EXPECT_GT(st.rays, 0);
+  if constexpr (T::tier == Tier::certified) {
+    EXPECT_GT(st.rays, 0);
+  }
 }
 
 // Shorthand: `count` known rays of each kind through the object made from `shape`, in

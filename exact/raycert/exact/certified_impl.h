@@ -24,7 +24,7 @@ std::optional<Hit> by_filter(const S& s, const Ray& r, Query q, Stats* st, long*
   if (f.verdict == Verdict::hit) return f.hit;
   if (f.verdict == Verdict::miss) return std::nullopt;
   if (st) ++st->fallbacks;
-  auto e = exact::intersect_exact(s, exact::exact_ray(r), q, prim);
+  auto e = exact::intersect_exact(s, r, q, prim);
   if (!e) return std::nullopt;
   return e->hit;
 }

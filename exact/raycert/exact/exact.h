@@ -78,6 +78,11 @@ template <class S>
   return intersect_exact(s, exact_ray(r), q, prim);
 }
 
+// The mesh's own path for a world ray (preferred to the template above): the BVH walked
+// and culled in double, a triangle's rationals made only when its box is met, so a miss
+// costs what it costs the other tiers. The same answer as on exact_ray(r).
+[[nodiscard]] std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim = nullptr);
+
 // A surface met at one point at most: its first hit as the one event (`touch` where the
 // ray lies in it), for the surfaces' crossings.
 [[nodiscard]] Crossings single_event(std::optional<ExactHit> e, std::vector<QuadNum>* ts,

@@ -43,11 +43,27 @@ double above(const mpq_class& x) {
 }
 
 // The walk of the BVH for each kind of ray; `tmax` an upper bound of the exact tmax.
+// A world ray whose rationals are made on first use (the first triangle whose box the
+// double walk meets): a miss converts nothing.
+struct LazyRay {
+  const Ray& r;
+  mutable std::optional<exact::ExactRay> e;
+  const exact::ExactRay& get() const {
+    if (!e) e = exact::exact_ray(r);
+    return *e;
+  }
+};
+
 double tmax_above(const Ray& r) { return r.tmax; }
+double tmax_above(const LazyRay& r) { return r.r.tmax; }
 double tmax_above(const exact::ExactRay& r) { return r.tmax ? above(*r.tmax) : inf; }
 template <class F>
 void walk(const Mesh& m, const Ray& r, const double& tmax, F&& f) {
   detail::walk_conservative(m, r, tmax, f);
+}
+template <class F>
+void walk(const Mesh& m, const LazyRay& r, const double& tmax, F&& f) {
+  detail::walk_conservative(m, r.r, tmax, f);
 }
 template <class F>
 void walk(const Mesh& m, const exact::ExactRay& r, const double& tmax, F&& f) {
@@ -78,6 +94,9 @@ const Vec3d& corner(const Mesh& m, std::uint32_t face, int j) { return detail::f
 
 std::optional<exact::ExactHit> exact_face(const Mesh& m, std::uint32_t f, const exact::ExactRay& r, Query q) {
   return exact::intersect_exact_triangle(corner(m, f, 0), corner(m, f, 1), corner(m, f, 2), r, q);
+}
+std::optional<exact::ExactHit> exact_face(const Mesh& m, std::uint32_t f, const LazyRay& r, Query q) {
+  return exact_face(m, f, r.get(), q);
 }
 std::optional<exact::ExactHit> exact_face(const Mesh& m, std::uint32_t f, const Ray& r, Query q) {
   return exact_face(m, f, exact::exact_ray(r), q);
@@ -239,6 +258,7 @@ bool perturbed_line_crosses(const Mesh& m, std::uint32_t k, const exact::ExactRa
 }
 
 const exact::ExactRay& as_exact_ray(const exact::ExactRay& r, std::optional<exact::ExactRay>&) { return r; }
+const exact::ExactRay& as_exact_ray(const LazyRay& r, std::optional<exact::ExactRay>&) { return r.get(); }
 const exact::ExactRay& as_exact_ray(const Ray& r, std::optional<exact::ExactRay>& cache) {
   if (!cache) cache = exact::exact_ray(r);
   return *cache;
@@ -354,6 +374,12 @@ std::array<mpq_class, 3> exact_normal(const Vec3d& v0, const Vec3d& v1, const Ve
   }
   for (std::size_t i = 0; i < 3; ++i) n[i] = e1[(i + 1) % 3] * e2[(i + 2) % 3] - e1[(i + 2) % 3] * e2[(i + 1) % 3];
   return n;
+}
+
+std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim) {
+  if (prim) *prim = -1;
+  const LazyRay lazy{r, std::nullopt};
+  return exact_hit(s, first_hit(s, lazy, q, nullptr, exact_any), q, prim);
 }
 
 std::optional<ExactHit> intersect_exact(const Mesh& s, const ExactRay& r, Query q, long* prim) {

@@ -15,7 +15,7 @@ namespace {
 template <class S>
 std::optional<Hit> tier_hit(const S& s, const Ray& r, Query q, Tier tier, certified::Stats* st, long* prim) {
   if (tier == Tier::certified) return certified::intersect(s, r, q, st, prim);
-  auto e = exact::intersect_exact(s, exact::exact_ray(r), q, prim);
+  auto e = exact::intersect_exact(s, r, q, prim);  // exact_ray(r), or a shape's own world-ray path
   if (!e) return std::nullopt;
   return e->hit;
 }

@@ -104,7 +104,7 @@ Crossings single_event(std::optional<ExactHit> e, std::vector<QuadNum>* ts,
 // intersect.h: the exact tier in doubles
 #define RAYCERT_EXACT_IN_DOUBLES(S)                                                       \
   std::optional<Hit> intersect(const S& s, const Ray& r, Query q, long* prim) {           \
-    auto e = intersect_exact(s, exact_ray(r), q, prim);                                   \
+    auto e = intersect_exact(s, r, q, prim);                                              \
     if (!e) return std::nullopt;                                                          \
     return e->hit;                                                                        \
   }                                                                                       \

@@ -11,6 +11,7 @@
 #include <map>
 #include <string>
 
+#include "object_set_run.h"
 #include "raycert/core/error.h"
 #include "raycert/exact/trace.h"
 #include "raycert/sets/families.h"
@@ -44,21 +45,7 @@ const sets::ObjectSet& rays_of(const sets::Generator& g) {
 
 void run(benchmark::State& st, const sets::ObjectSet& s, Tier tier) {
   const std::size_t n = tier == Tier::exact ? std::min(exact_rays, s.items.size()) : s.items.size();
-  certified::Stats cs;
-  long hits = 0, rays = 0;
-  const Query q{Mode::first, out::t};
-  for (auto _ : st) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto& item = s.items[i];
-      const auto h = intersect(s.objects[item.object], item.ray, q, tier, &cs);
-      hits += h.has_value();
-      benchmark::DoNotOptimize(h);
-    }
-    rays += long(n);
-  }
-  st.SetItemsProcessed(rays);
-  st.counters["hit_rate"] = double(hits) / double(std::max(1L, rays));
-  if (tier == Tier::certified) st.counters["fallback_rate"] = double(cs.fallbacks) / double(std::max<long long>(1, cs.rays));
+  bench::run_object_set(st, s, n, tier, Query{Mode::first, out::t});
 }
 
 std::string row_name(std::string s) {

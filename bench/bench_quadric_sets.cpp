@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "object_set_run.h"
 #include "raycert/exact/trace.h"
 #include "raycert/sets/quadric_sets.h"
 
@@ -40,21 +41,7 @@ const sets::ObjectSet& get(sets::QuadricKind k, const std::string& set, Part par
 void run(benchmark::State& st, sets::QuadricKind k, std::string set, Part part, Tier tier, unsigned outputs) {
   const sets::ObjectSet& s = get(k, set, part);
   const std::size_t n = tier == Tier::exact ? std::min<std::size_t>(256, s.items.size()) : s.items.size();
-  certified::Stats cs;
-  long hits = 0, rays = 0;
-  const Query q{Mode::first, outputs};
-  for (auto _ : st) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto& item = s.items[i];
-      const auto h = intersect(s.objects[item.object], item.ray, q, tier, &cs);
-      hits += h.has_value();
-      benchmark::DoNotOptimize(h);
-    }
-    rays += long(n);
-  }
-  st.SetItemsProcessed(rays);
-  st.counters["hit_rate"] = double(hits) / double(std::max(1L, rays));
-  if (tier == Tier::certified) st.counters["fallback_rate"] = double(cs.fallbacks) / double(std::max<long long>(1, cs.rays));
+  bench::run_object_set(st, s, n, tier, Query{Mode::first, outputs});
 }
 
 const int registered = [] {

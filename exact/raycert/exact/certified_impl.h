@@ -41,14 +41,18 @@ Crossings crossings_by_filter(const S& s, const Ray& r, Query q, Stats* st, Filt
 
 }  // namespace raycert::certified::detail
 
-// A solid, or a family of surfaces, with an event filter of its own.
-#define RAYCERT_CERTIFIED_BY_FILTER(S)                                                                        \
+// The first or any hit: the filter, exact where it is undecided.
+#define RAYCERT_CERTIFIED_INTERSECT(S)                                                                        \
   std::optional<raycert::Hit> raycert::certified::intersect(const S& s, const Ray& r, Query q, Stats* st,     \
                                                             long* prim) {                                     \
     return detail::by_filter(s, r, q, st, prim, [](const S& a, const Ray& b, Query c, long* d) {              \
       return filter(a, b, c, d);                                                                              \
     });                                                                                                       \
-  }                                                                                                           \
+  }
+
+// A solid, or a family of surfaces, with an event filter of its own.
+#define RAYCERT_CERTIFIED_BY_FILTER(S)                                                                        \
+  RAYCERT_CERTIFIED_INTERSECT(S)                                                                              \
   raycert::Crossings raycert::certified::crossings(const S& s, const Ray& r, Query q, Stats* st) {            \
     return detail::crossings_by_filter(s, r, q, st,                                                           \
                                        [](const S& a, const Ray& b, Query c) { return filter_crossings(a, b, c); }); \
@@ -56,12 +60,7 @@ Crossings crossings_by_filter(const S& s, const Ray& r, Query q, Stats* st, Filt
 
 // A surface met once at most: mode all is its certified first hit as the one event.
 #define RAYCERT_CERTIFIED_SURFACE(S)                                                                          \
-  std::optional<raycert::Hit> raycert::certified::intersect(const S& s, const Ray& r, Query q, Stats* st,     \
-                                                            long* prim) {                                     \
-    return detail::by_filter(s, r, q, st, prim, [](const S& a, const Ray& b, Query c, long* d) {              \
-      return filter(a, b, c, d);                                                                              \
-    });                                                                                                       \
-  }                                                                                                           \
+  RAYCERT_CERTIFIED_INTERSECT(S)                                                                              \
   raycert::Crossings raycert::certified::crossings(const S& s, const Ray& r, Query q, Stats* st) {            \
     return single_crossing(intersect(s, r, Query{Mode::first, q.outputs | out::t}, st, nullptr));            \
   }

@@ -15,7 +15,8 @@
 // What each tier must do (capability flags of the tier types below):
 //   exact, certified  the hit, t and the point bit for bit; mode any hits; mode all
 //                     gives the shape's number of events, the first at t and of the
-//                     expected kind, none inside at tmin; every miss a miss (all modes)
+//                     expected kind, none inside at tmin; the unit normal along the
+//                     known one in modes first and all; every miss a miss (all modes)
 //   robust            the hit, |t̂ − t| ≤ the t_err it reports; every miss a miss
 //   fast              the hit, |t̂ − t| ≤ 2^-30·t on these well-conditioned rays
 //                     (measured, not promised elsewhere); every miss a miss
@@ -60,6 +61,7 @@ struct KnownHit {
   Ray ray;
   double t;
   Vec3d point;
+  Vec3d normal;  // the outward direction at the point (any length)
 };
 
 struct KnownRays {
@@ -90,7 +92,7 @@ inline KnownRays known_rays(Rng& rng, const std::vector<SurfacePoint>& points, i
     bool exact = true;
     for (int i = 0; i < 3; ++i) exact = exact && exact_difference(sp.p[i], t * d[i], o[i]);
     if (!exact) continue;
-    out.hits.push_back({Ray{o, d}, t, sp.p});
+    out.hits.push_back({Ray{o, d}, t, sp.p, sp.n});
     // the miss: from beyond P along n
     const double s = std::ldexp(1.0, rng.integer(-4, 3));
     out.misses.push_back(Ray{sp.p + s * sp.n, sp.n});
@@ -138,6 +140,16 @@ void expect_known_rays(const Object& o, const KnownRays& k, AllEvents all_events
       EXPECT_TRUE(same_bits(x.events.front().hit.t, c.t)) << describe(c.ray);
       EXPECT_EQ(int(x.events.front().kind), int(all_events.first)) << describe(c.ray);
       EXPECT_FALSE(x.inside_at_tmin) << describe(c.ray);
+      // the unit normal, in modes first and all, along the known normal (either sign: a
+      // surface's own orientation, a mesh's winding)
+      const Vec3d n = (1 / std::sqrt(dot(c.normal, c.normal))) * c.normal;
+      const auto hn = intersect(o, c.ray, Query{Mode::first, out::t | out::normal}, T::tier, &st);
+      ASSERT_TRUE(hn && (hn->has & out::normal)) << describe(c.ray);
+      EXPECT_NEAR(std::abs(dot(hn->normal, n)), 1.0, 1e-14) << describe(c.ray);
+      const Crossings xn = crossings(o, c.ray, Query{Mode::all, out::t | out::normal}, T::tier, &st);
+      ASSERT_FALSE(xn.events.empty()) << describe(c.ray);
+      EXPECT_TRUE(xn.events.front().hit.has & out::normal) << describe(c.ray);
+      EXPECT_NEAR(std::abs(dot(xn.events.front().hit.normal, n)), 1.0, 1e-14) << describe(c.ray);
     } else if constexpr (T::bounded) {
       EXPECT_LE(std::abs(h->t - c.t), h->t_err) << std::hexfloat << h->t << " vs " << c.t << " " << describe(c.ray);
     } else {

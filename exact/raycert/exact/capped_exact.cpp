@@ -195,12 +195,15 @@ std::optional<ExactHit> capped_first(const S& s, const ExactRay& r, Query q) {
 }
 
 template <class S>
-Crossings capped_crossings(const S& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts) {
+Crossings capped_crossings(const S& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                           std::vector<std::array<QuadNum, 3>>* normals) {
   Crossings x;
   x.solid = true;
   const auto ev = capped_events(s, r, &x.inside_at_tmin);
   for (const auto& e : *ev) {
-    x.events.push_back({make_capped_hit(s, r, q, e).hit, e.kind, -1});
+    ExactHit h = make_capped_hit(s, r, q, e);
+    if (normals) normals->push_back(h.normal_exact);
+    x.events.push_back({h.hit, e.kind, -1});
     if (ts) ts->push_back(e.t);
   }
   return x;
@@ -217,12 +220,12 @@ std::optional<ExactHit> intersect_exact(const Cone& s, const ExactRay& r, Query 
   return capped_first(s, r, q);
 }
 Crossings crossings(const Cylinder& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
-                    std::vector<std::array<QuadNum, 3>>*) {
-  return capped_crossings(s, r, q, ts);
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  return capped_crossings(s, r, q, ts, normals);
 }
 Crossings crossings(const Cone& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
-                    std::vector<std::array<QuadNum, 3>>*) {
-  return capped_crossings(s, r, q, ts);
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  return capped_crossings(s, r, q, ts, normals);
 }
 
 }  // namespace raycert::exact

@@ -57,9 +57,7 @@ struct ExactRay {
 //     triangle of a mesh (for a shape without primitives, or on a miss, its value is
 //     unspecified: the scene-level raycert::intersect sets −1).
 //   crossings: mode all, the events in order of exact t; `ts`, when given, receives each
-//     event's exact t and `normals` each event's exact normal (left empty by the quadric,
-//     the sphere, the cylinder and the cone, as before this interface: their events on a
-//     transformed object carry t and the point, no normal — a gap noted in docs/notes.md).
+//     event's exact t and `normals` each event's exact normal (when the normal is asked for).
 // Conventions (DESIGN.md): closed shapes, a ray through an edge or vertex hits
 // (boundary = true), a ray lying in the surface hits at the first t of the overlap
 // (degenerate = true).

@@ -241,7 +241,8 @@ std::optional<ExactHit> first_hit(const S& s, const ExactRay& r, Query q) {
 }
 
 template <class S>
-Crossings all_crossings(const S& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts, bool solid) {
+Crossings all_crossings(const S& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                        std::vector<std::array<QuadNum, 3>>* normals, bool solid) {
   Crossings x;
   x.solid = solid;
   mpq_class A, B, C;
@@ -253,7 +254,9 @@ Crossings all_crossings(const S& s, const ExactRay& r, Query q, std::vector<Quad
     x.inside_at_tmin = sgn(f) <= 0;
   }
   if (roots.whole_line) {
-    x.events.push_back({make_hit(s, r, q, QuadNum::rational(r.tmin)).hit, EventKind::touch, -1});
+    ExactHit h = make_hit(s, r, q, QuadNum::rational(r.tmin));
+    if (normals) normals->push_back(h.normal_exact);
+    x.events.push_back({h.hit, EventKind::touch, -1});
     if (ts) ts->push_back(QuadNum::rational(r.tmin));
     return x;
   }
@@ -263,7 +266,9 @@ Crossings all_crossings(const S& s, const ExactRay& r, Query q, std::vector<Quad
     EventKind kind = EventKind::cross;
     if (roots.double_root) kind = EventKind::touch;
     else if (solid) kind = k == 0 ? EventKind::enter : EventKind::leave;
-    x.events.push_back({make_hit(s, r, q, t).hit, kind, -1});
+    ExactHit h = make_hit(s, r, q, t);
+    if (normals) normals->push_back(h.normal_exact);
+    x.events.push_back({h.hit, kind, -1});
     if (ts) ts->push_back(t);
   }
   return x;
@@ -311,14 +316,13 @@ std::optional<ExactHit> intersect_exact(const Sphere& s, const ExactRay& r, Quer
   if (prim) *prim = -1;
   return first_hit(s, r, q);
 }
-// (a transformed quadric's events carry t and the point, no normal: `normals` stays empty)
 Crossings crossings(const Quadric& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
-                    std::vector<std::array<QuadNum, 3>>*) {
-  return all_crossings(s, r, q, ts, false);
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  return all_crossings(s, r, q, ts, normals, false);
 }
 Crossings crossings(const Sphere& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
-                    std::vector<std::array<QuadNum, 3>>*) {
-  return all_crossings(s, r, q, ts, true);
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  return all_crossings(s, r, q, ts, normals, true);
 }
 
 }  // namespace raycert::exact

@@ -74,8 +74,7 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
 }
 
 // exact mode all: each event's point from its exact t on the world ray, its normal from
-// its exact normal by (M⁻¹)ᵀ (events of a shape that gives no exact normals, the
-// quadrics, carry t and the point)
+// its exact normal by (M⁻¹)ᵀ (an event without an exact normal would carry none)
 Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q) {
   const exact::ExactInverse inv = exact::exact_inverse(*o.transform);
   const exact::ExactRay er = exact::to_object(inv, r);

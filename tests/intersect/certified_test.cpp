@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "../support/compare.h"
+#include "../support/exact_value.h"
 #include "raycert/core/ulp.h"
 #include "tier_cases.h"
 
@@ -71,7 +72,7 @@ TEST_P(Certified, MidpointTiesGoToEven) {
     EXPECT_TRUE(test::same_bits(cert->t, ex->hit.t));
     // the exact t is a midpoint (by construction); the answer has an even significand
     const double lo = std::nextafter(cert->t, -INFINITY), hi = std::nextafter(cert->t, INFINITY);
-    const mpq_class t = ex->t.p, r = exact::to_rational(cert->t);
+    const mpq_class t = test::rational(ex->t), r = exact::to_rational(cert->t);
     EXPECT_TRUE(t == (r + exact::to_rational(lo)) / 2 || t == (r + exact::to_rational(hi)) / 2);
     EXPECT_EQ(std::bit_cast<std::uint64_t>(cert->t) & 1, 0u);
     // half the time the lower neighbour is odd: ties really go up as well as down
@@ -108,7 +109,7 @@ TEST(CertifiedSurface, RaysThroughEdgesAndVerticesOfClosedSurface) {
       }
       ASSERT_TRUE(ex) << test::describe(r);
       ASSERT_TRUE(test::same_bits(cert->t, ex->hit.t)) << test::describe(r);
-      ASSERT_EQ(ex->t.p, 1) << test::describe(r);
+      ASSERT_EQ(test::rational(ex->t), 1) << test::describe(r);
       boundary = boundary || ex->hit.boundary;
       ++hits;
     }

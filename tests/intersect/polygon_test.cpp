@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "../support/compare.h"
+#include "../support/exact_value.h"
 #include "../support/random.h"
 #include "raycert/core/counting.h"
 #include "raycert/core/error.h"
@@ -195,7 +196,7 @@ TEST(PolygonExact, AgreesWithUnionOfRectanglesOnGridTargets) {
           ASSERT_EQ(h.has_value(), in_union(o, a, b)) << o.name << " " << e->name << " " << a << "," << b;
           if (!h) continue;
           ++hits;
-          EXPECT_EQ(h->t.p, 1);
+          EXPECT_EQ(test::rational(h->t), 1);
           EXPECT_EQ(h->hit.point, target);
           EXPECT_EQ(h->hit.boundary, on_union_boundary(o, a, b)) << o.name << " " << a << "," << b;
           boundary += h->hit.boundary;
@@ -234,7 +235,7 @@ TEST(PolygonExact, RayInThePlaneHitsAtTheFirstTOfTheOverlap) {
     const auto h = exact::intersect_exact(p, c.r, t_point);
     ASSERT_EQ(h.has_value(), c.t.has_value()) << test::describe(c.r);
     if (!h) continue;
-    EXPECT_EQ(h->t.p, *c.t) << test::describe(c.r);
+    EXPECT_EQ(test::rational(h->t), *c.t) << test::describe(c.r);
     EXPECT_TRUE(h->hit.degenerate);
     EXPECT_EQ(h->hit.boundary, c.boundary) << test::describe(c.r);
     // certified falls back and agrees
@@ -309,7 +310,7 @@ TEST(PolygonCertified, EqualsExactThroughVerticesEdgesAndBesideThem) {
         const auto ex = exact::intersect_exact(p, r, t_point);
         if (ex && ex->hit.boundary && !ex->hit.degenerate) {
           ++through_boundary;
-          EXPECT_EQ(ex->t.p, 1);  // the ray meets the boundary at its target
+          EXPECT_EQ(test::rational(ex->t), 1);  // the ray meets the boundary at its target
         }
         // k ulp beside, in each direction component
         for (int k : {-3, -1, 1, 2}) {
@@ -399,10 +400,10 @@ TEST(PolygonRobust, TAndPointWithinTheirBounds) {
         disagree += rb.has_value() != ex.has_value();
         if (!rb || !ex) continue;
         ++both;
-        EXPECT_LE(abs(exact::to_rational(rb->t) - ex->t.p), exact::to_rational(rb->t_err)) << test::describe(r);
+        EXPECT_LE(abs(exact::to_rational(rb->t) - test::rational(ex->t)), exact::to_rational(rb->t_err)) << test::describe(r);
         for (int c = 0; c < 3; ++c) {
           const mpq_class pe = abs(exact::to_rational(rb->point[c]) -
-                                   (exact::to_rational(r.origin[c]) + ex->t.p * exact::to_rational(r.dir[c])));
+                                   (exact::to_rational(r.origin[c]) + test::rational(ex->t) * exact::to_rational(r.dir[c])));
           EXPECT_LE(pe, exact::to_rational(rb->point_err)) << test::describe(r);
         }
       }

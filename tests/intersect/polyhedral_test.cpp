@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../support/compare.h"
+#include "../support/exact_value.h"
 #include "../support/random.h"
 #include "raycert/core/error.h"
 #include "raycert/exact/certified.h"
@@ -237,7 +238,7 @@ TEST(ConvexPolyhedron, RobustTWithinItsBound) {
     const auto ex = exact::intersect_exact(s.poly, r, Query{});
     if (!rb || !ex) continue;
     ++both;
-    const mpq_class err = abs(mpq_class(rb->t) - ex->t.p);
+    const mpq_class err = abs(mpq_class(rb->t) - test::rational(ex->t));
     EXPECT_LE(err, mpq_class(rb->t_err)) << test::describe(r);
   }
   EXPECT_GT(both, 1000);
@@ -266,7 +267,7 @@ TEST(Box, AllTiersOnRaysThroughCornersAndEdges) {
     if (e) EXPECT_EQ(pc, pe);
     // the exact answer always hits: the ray reaches its boundary target at t = 1
     ASSERT_TRUE(e);
-    EXPECT_LE(e->t.p, 1);
+    EXPECT_LE(test::rational(e->t), 1);
     const auto f = fast::intersect(fb, r, Query{});
     fast_agree += f && same_bits(f->t, e->hit.t);
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../support/compare.h"
+#include "../support/exact_value.h"
 #include "raycert/core/ulp.h"
 #include "tier_cases.h"
 
@@ -35,11 +36,11 @@ BoundCheck check_bound(const std::vector<sets::Case>& cases) {
     const auto e = test::run_exact(c, q);
     if (!r || !e) continue;
     ++bc.both_hit;
-    const mpq_class err = abs(exact::to_rational(r->t) - e->t.p);
+    const mpq_class err = abs(exact::to_rational(r->t) - test::rational(e->t));
     EXPECT_LE(err, exact::to_rational(r->t_err)) << test::describe(c.ray);
     for (int i = 0; i < 3; ++i) {
       const mpq_class pe = abs(exact::to_rational(r->point[i]) -
-                               (exact::to_rational(c.ray.origin[i]) + e->t.p * exact::to_rational(c.ray.dir[i])));
+                               (exact::to_rational(c.ray.origin[i]) + test::rational(e->t) * exact::to_rational(c.ray.dir[i])));
       EXPECT_LE(pe, exact::to_rational(r->point_err)) << "point[" << i << "] " << test::describe(c.ray);
     }
     bc.observed_ulps.push_back(double(ulp_distance(r->t, e->hit.t)));

@@ -43,10 +43,6 @@ struct ExactRay {
   // edges in mode all) is the same on a transformed object and on its world-space twin.
   // Empty: this space's own axes (a world ray).
   std::optional<std::array<std::array<mpq_class, 3>, 3>> world_axes;
-  // The double ray these rationals denote exactly, when the ray was made from one
-  // (exact_ray): a mesh culls its BVH with it in double (the conservative slab test),
-  // as cheaply as the other tiers, instead of on an enclosure of the rationals.
-  std::optional<Ray> doubles;
 };
 [[nodiscard]] ExactRay exact_ray(const Ray& r);
 

@@ -67,10 +67,6 @@ void walk(const Mesh& m, const LazyRay& r, const double& tmax, F&& f) {
 }
 template <class F>
 void walk(const Mesh& m, const exact::ExactRay& r, const double& tmax, F&& f) {
-  if (r.doubles) {  // a world ray: the double walk, as the Ray overload
-    detail::walk_conservative(m, *r.doubles, tmax, f);
-    return;
-  }
   Vec3d olo, ohi, dlo, dhi;
   for (int i = 0; i < 3; ++i) {
     olo[i] = below(r.origin[std::size_t(i)]);

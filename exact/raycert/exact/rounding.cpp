@@ -143,7 +143,6 @@ ExactRay exact_ray(const Ray& r) {
   }
   e.tmin = mpq_class(r.tmin);
   if (!std::isinf(r.tmax)) e.tmax = mpq_class(r.tmax);
-  e.doubles = r;
   return e;
 }
 }  // namespace raycert::exact

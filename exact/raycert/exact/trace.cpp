@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 
 #include "raycert/exact/certified.h"
@@ -73,28 +74,24 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
   return e->hit;
 }
 
-// exact mode all: each event's point from its exact t on the world ray, its normal from
-// its exact normal by (M⁻¹)ᵀ (an event without an exact normal would carry none)
+// exact mode all: each event's point from its exact t on the world ray, its normal (when
+// asked for) from its exact normal by (M⁻¹)ᵀ; every shape gives both for every event
 Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q) {
   const exact::ExactInverse inv = exact::exact_inverse(*o.transform);
   const exact::ExactRay er = exact::to_object(inv, r);
   std::vector<exact::QuadNum> ts;
   std::vector<std::array<exact::QuadNum, 3>> normals;
-  Crossings x = std::visit([&](const auto& s) { return exact::crossings(s, er, q, &ts, &normals); }, o.shape);
+  const bool normal = q.wants(out::normal);
+  Crossings x = std::visit([&](const auto& s) { return exact::crossings(s, er, q, &ts, normal ? &normals : nullptr); },
+                           o.shape);
+  assert(ts.size() == x.events.size() && (!normal || normals.size() == x.events.size()));
   for (std::size_t k = 0; k < x.events.size(); ++k) {
     Hit& h = x.events[k].hit;
     if (q.wants(out::point)) {
       h.point = exact::point_on(r, ts[k]);
       h.has |= out::point;
     }
-    if (q.wants(out::normal)) {
-      if (k < normals.size()) {
-        h.normal = exact::unit_of(exact::normal_to_world(inv, normals[k]));
-      } else {
-        h.normal = Vec3d{};
-        h.has &= ~out::normal;
-      }
-    }
+    if (normal) h.normal = exact::unit_of(exact::normal_to_world(inv, normals[k]));
   }
   return x;
 }

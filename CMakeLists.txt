@@ -57,6 +57,8 @@ add_library(raycert STATIC
   src/raycert/roots/polynomial.cpp
   src/raycert/intersect/quadric.cpp
   src/raycert/intersect/capped.cpp
+  src/raycert/shapes/polynomial_surface.cpp
+  src/raycert/intersect/polynomial_surface.cpp
   src/raycert/scene/scene_io.cpp
   src/raycert/scene/output_file.cpp
   src/raycert/scene/trace.cpp)
@@ -78,6 +80,9 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/capped_exact.cpp
   exact/raycert/exact/polygon_exact.cpp
   exact/raycert/exact/mesh_exact.cpp
+  exact/raycert/exact/algebraic.cpp
+  exact/raycert/exact/algebraic_roots.cpp
+  exact/raycert/exact/polynomial_surface_exact.cpp
   exact/raycert/exact/trace.cpp
   exact/raycert/exact/scene.cpp)
 add_library(raycert::exact ALIAS raycert_exact)
@@ -91,6 +96,7 @@ target_include_directories(raycert_exact PRIVATE ${MPFI_INCLUDE_DIR})
 target_compile_definitions(raycert_exact PRIVATE CGAL_USE_MPFI)
 # CGAL's interval filters need the rounding mode respected; keep the flag in exact/.
 set_source_files_properties(exact/raycert/exact/planar_exact.cpp exact/raycert/exact/polyhedral_exact.cpp
+                            exact/raycert/exact/algebraic_roots.cpp
                             PROPERTIES COMPILE_OPTIONS -frounding-math)
 
 # --- raycert_sets: the seeded ray sets and the family catalogue, one generator interface

@@ -43,7 +43,9 @@ enum raycert_shape_type {
   RAYCERT_QUADRIC,          /* the 16 entries of the symmetric Q, row-major (x·Q·xᵀ = 0) */
   RAYCERT_SPHERE,           /* cx cy cz radius */
   RAYCERT_CYLINDER,         /* zmin zmax (±inf: uncapped), the unit solid x² + y² ≤ 1 */
-  RAYCERT_CONE              /* zmin zmax, the unit double cone x² + y² ≤ z² */
+  RAYCERT_CONE,             /* zmin zmax, the unit double cone x² + y² ≤ z² */
+  RAYCERT_TORUS,            /* major minor, about z, centred at the origin */
+  RAYCERT_ALGEBRAIC         /* i j k a per term: Σ a·x^i·y^j·z^k = 0 */
 };
 
 typedef struct raycert_shape {

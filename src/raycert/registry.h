@@ -8,7 +8,8 @@
 //   name         the scene file's `type` (docs/formats.md); `raycert_shape.type_name`
 //   solid        a solid (enter/leave events, inside at tmin) or a surface (cross)
 //   family       which exact machinery answers it: rational (planar and polyhedral),
-//                quadratic field (quadrics), or a BVH of triangles (mesh)
+//                quadratic field (quadrics), real algebraic numbers (torus, algebraic
+//                surface: polynomials of degree above 2), or a BVH of triangles (mesh)
 //   plugin_type  the ABI's enum raycert_shape_type (src/raycert/plugin.h)
 //   plugin_params(s, out)   the ABI's parameters, in the order plugin.h documents
 //   write_json(s, w)        the fields after id and type, as the scene reader reads them
@@ -28,6 +29,7 @@
 
 #include "raycert/plugin.h"
 // Each shape's tiers (intersect/P.h, which includes its data, shapes/P.h).
+#include "raycert/intersect/algebraic.h"
 #include "raycert/intersect/box.h"
 #include "raycert/intersect/cone.h"
 #include "raycert/intersect/convex_polyhedron.h"
@@ -39,6 +41,7 @@
 #include "raycert/intersect/polygon.h"
 #include "raycert/intersect/quadric.h"
 #include "raycert/intersect/sphere.h"
+#include "raycert/intersect/torus.h"
 #include "raycert/intersect/triangle.h"
 
 namespace raycert {
@@ -61,7 +64,9 @@ struct TypeList {};
   X(Quadric)                      \
   X(Sphere)                       \
   X(Cylinder)                     \
-  X(Cone)
+  X(Cone)                         \
+  X(Torus)                        \
+  X(Algebraic)
 
 namespace detail {
 struct ListEnd;
@@ -78,7 +83,7 @@ struct DropEnd<TypeList<ListEnd, S...>> {
 using Shapes = detail::DropEnd<TypeList<detail::ListEnd RAYCERT_FOR_EACH_SHAPE(RAYCERT_COMMA_SHAPE)>>::type;
 #undef RAYCERT_COMMA_SHAPE
 
-enum class ShapeFamily { rational, quadratic_field, mesh };
+enum class ShapeFamily { rational, quadratic_field, algebraic, mesh };
 
 // Writes a scene object's fields as `, "key": value` with every double a hexfloat string
 // (scene_io.cpp defines the members; object_json uses it).
@@ -294,6 +299,35 @@ template <>
 struct ShapeTraits<Cone> : CappedTraits<Cone> {
   static constexpr std::string_view name = "cone";
   static constexpr int plugin_type = RAYCERT_CONE;
+};
+
+template <>
+struct ShapeTraits<Torus> {
+  static constexpr std::string_view name = "torus";
+  static constexpr bool solid = true;
+  static constexpr ShapeFamily family = ShapeFamily::algebraic;
+  static constexpr int plugin_type = RAYCERT_TORUS;
+  static void plugin_params(const Torus& s, std::vector<double>& p) { p.insert(p.end(), {s.major, s.minor}); }
+  static void write_json(const Torus& s, JsonFields& w) {
+    w.number("major", s.major);
+    w.number("minor", s.minor);
+  }
+};
+
+template <>
+struct ShapeTraits<Algebraic> {
+  static constexpr std::string_view name = "algebraic";
+  static constexpr bool solid = false;
+  static constexpr ShapeFamily family = ShapeFamily::algebraic;
+  static constexpr int plugin_type = RAYCERT_ALGEBRAIC;
+  static void plugin_params(const Algebraic& s, std::vector<double>& p) {
+    for (const AlgebraicTerm& t : s.terms) p.insert(p.end(), {double(t.i), double(t.j), double(t.k), t.a});
+  }
+  static void write_json(const Algebraic& s, JsonFields& w) {
+    std::vector<std::vector<double>> rows;
+    for (const AlgebraicTerm& t : s.terms) rows.push_back({double(t.i), double(t.j), double(t.k), t.a});
+    w.rows("terms", rows);
+  }
 };
 
 // --- derived from the list -------------------------------------------------------------

@@ -349,8 +349,24 @@ std::vector<BadScene> bad_scenes() {
        "\"0x1p", 1, "objects[0].d", "out of range"},
       {"json overflow", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 1e400})"), "1e400", 1,
        "objects[0].d", "number overflow"},
-      {"unsupported type", wrap(R"({"id": "s", "type": "torus", "major": 2, "minor": 1})"),
-       "\"torus\"", 1, "objects[0].type", "type 'torus' is not supported yet"},
+      {"unsupported type", wrap(R"({"id": "s", "type": "surface_of_revolution", "profile": []})"),
+       "\"surface_of_revolution\"", 1, "objects[0].type", "type 'surface_of_revolution' is not supported yet"},
+      {"torus minor negative", wrap(R"({"id": "s", "type": "torus", "major": 2, "minor": -1})"), "-1", 1,
+       "objects[0].minor", "positive"},
+      {"torus major missing", wrap(R"({"id": "s", "type": "torus", "minor": 1})"), "{\"id\": \"s\"", 1,
+       "objects[0]", "missing field 'major'"},
+      {"algebraic exponent not an integer", wrap(R"({"id": "a", "type": "algebraic", "terms": [[1.5, 0, 0, 1]]})"),
+       "1.5", 1, "objects[0].terms[0][0]", "exponent"},
+      {"algebraic exponent above 16", wrap(R"({"id": "a", "type": "algebraic", "terms": [[2, 0, 0, 1], [0, 17, 0, 1]]})"),
+       "17", 1, "objects[0].terms[1][1]", "exponent"},
+      {"algebraic term of 3", wrap(R"({"id": "a", "type": "algebraic", "terms": [[2, 0, 1]]})"), "[2, 0, 1]", 1,
+       "objects[0].terms[0]", "expected a term"},
+      {"algebraic repeated term", wrap(R"({"id": "a", "type": "algebraic", "terms": [[2, 0, 0, 1], [2, 0, 0, 3]]})"),
+       "[2, 0, 0, 3]", 1, "objects[0].terms[1]", "repeats"},
+      {"algebraic degree 17", wrap(R"({"id": "a", "type": "algebraic", "terms": [[9, 8, 0, 1]]})"), "[9, 8, 0, 1]", 1,
+       "objects[0].terms[0]", "degree above 16"},
+      {"algebraic constant", wrap(R"({"id": "a", "type": "algebraic", "terms": [[0, 0, 0, 1], [1, 0, 0, 0]]})"),
+       "[[0", 1, "objects[0].terms", "degree at least 1"},
       {"negative radius", wrap(R"({"id": "s", "type": "sphere", "center": [0, 0, 0], "radius": -1})"), "-1", 1,
        "objects[0].radius", "positive"},
       {"cylinder caps reversed", wrap(R"({"id": "c", "type": "cylinder", "zmin": 2, "zmax": 1})"), "1}", 1,
@@ -481,11 +497,11 @@ TEST(scene_io_json, PositionsCountLinesAndColumns) {
 
 TEST(scene_io_json, ErrorIsAnInputErrorWithTheLocatedPathAsField) {
   try {
-    (void)parse(wrap(R"({"id": "s", "type": "torus"})"));
+    (void)parse(wrap(R"({"id": "s", "type": "csg"})"));
     FAIL() << "no error";
   } catch (const InputError& e) {
-    const std::string text = wrap(R"({"id": "s", "type": "torus"})");
-    EXPECT_EQ(e.field(), "scene.json:" + pos_of(text, "\"torus\"") + ": objects[0].type");
+    const std::string text = wrap(R"({"id": "s", "type": "csg"})");
+    EXPECT_EQ(e.field(), "scene.json:" + pos_of(text, "\"csg\"") + ": objects[0].type");
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <mpfr.h>
 
+#include "raycert/exact/algebraic.h"
 #include "raycert/exact/rounding.h"
 
 namespace raycert::exact {
@@ -20,9 +21,10 @@ int sign_ab(const mpq_class& a, const mpq_class& b, const mpq_class& d) {
 
 }  // namespace
 
-int sign(const QuadNum& x) { return sign_ab(x.p, x.q, x.d); }
+int sign(const QuadNum& x) { return x.root ? sign_algebraic(x) : sign_ab(x.p, x.q, x.d); }
 
 int compare(const QuadNum& a, const QuadNum& b) {
+  if (a.root || b.root) return compare_algebraic(a, b);
   const mpq_class u = a.p - b.p;
   if (b.is_rational()) return sign_ab(u, a.q, a.d);
   if (a.is_rational()) return -sign_ab(-u, b.q, b.d);
@@ -39,9 +41,18 @@ int compare(const QuadNum& a, const QuadNum& b) {
 
 int compare(const QuadNum& a, const mpq_class& b) { return compare(a, QuadNum::rational(b)); }
 
-QuadNum affine(const mpq_class& a, const mpq_class& b, const QuadNum& x) { return {a + b * x.p, b * x.q, x.d}; }
+QuadNum affine(const mpq_class& a, const mpq_class& b, const QuadNum& x) {
+  if (x.root) {
+    QPoly c = scale(x.c, b);
+    if (c.empty()) c.resize(1);
+    c[0] += a;
+    return on_root(x.root, std::move(c));
+  }
+  return {a + b * x.p, b * x.q, x.d};
+}
 
 double nearest_double(const QuadNum& x) {
+  if (x.root) return nearest_double_algebraic(x);
   if (x.is_rational()) return nearest_double(x.p);
   const Enclose enclose = [&](long bits, mpq_class& lo, mpq_class& hi) {
     mpfr_t s_lo, s_hi, a, b;

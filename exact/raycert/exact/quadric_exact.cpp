@@ -9,6 +9,7 @@
 #include <cmath>
 
 
+#include "raycert/exact/algebraic.h"
 #include "raycert/exact/rounding.h"
 #include "raycert/exact/unit_impl.h"
 
@@ -76,6 +77,10 @@ QuadNum coord(const ExactRay& r, std::size_t i, const QuadNum& t) { return affin
 
 // x = p + q·√d at the precision of `out`, each step rounded to nearest; tmp is scratch.
 void set_mpfr(mpfr_t out, mpfr_t tmp, const QuadNum& x) {
+  if (x.root) {
+    approximate(out, x);
+    return;
+  }
   mpfr_set_q(out, x.d.get_mpq_t(), MPFR_RNDN);
   mpfr_sqrt(out, out, MPFR_RNDN);
   mpfr_set_q(tmp, x.q.get_mpq_t(), MPFR_RNDN);

@@ -2,6 +2,7 @@
 // and normals. No CGAL here: gmpxx is enough.
 
 #include "raycert/exact/exact.h"
+#include "raycert/exact/algebraic.h"
 #include "raycert/exact/rounding.h"
 
 namespace raycert::exact {
@@ -69,6 +70,20 @@ Vec3d point_on(const Ray& r, const mpq_class& t) {
 }
 
 std::array<QuadNum, 3> normal_to_world(const ExactInverse& t, const std::array<QuadNum, 3>& n) {
+  // polynomials in one algebraic root (or rationals): (M⁻¹)ᵀ acts on the coefficients
+  std::shared_ptr<const RealRoot> root;
+  for (const QuadNum& c : n)
+    if (c.root) root = c.root;
+  if (root) {
+    std::array<QuadNum, 3> w;
+    for (std::size_t i = 0; i < 3; ++i) {
+      QPoly g;
+      for (std::size_t j = 0; j < 3; ++j)
+        g = add(g, scale(n[j].root ? n[j].c : QPoly{n[j].p}, t.normal[3 * i + j]));
+      w[i] = on_root(root, std::move(g));
+    }
+    return w;
+  }
   // the components share one radicand d (or are rational): (M⁻¹)ᵀ acts on p and q apart
   mpq_class d = 0;
   for (const QuadNum& c : n)

@@ -401,7 +401,7 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
 
 // Types of DESIGN.md that this reader does not build yet.
 constexpr std::string_view unsupported_types[] = {
-    "torus", "algebraic",          "surface_of_revolution", "implicit",        "csg"};
+    "surface_of_revolution", "implicit", "csg"};
 // Scene types that are not a registry shape of their own: read into one.
 constexpr std::string_view alias_types[] = {"revolution_quadric"};
 
@@ -839,6 +839,40 @@ Object SceneReader::read_shape<Mesh>(const Node& n, const std::string& path, con
     tri.push_back(idx);
   }
   return make_object(id, shape(n, path, [&] { return make_mesh(vs, tri, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<Torus>(const Node& n, const std::string& path, const std::string& id) const {
+  only_fields(n, path, {"id", "type", "major", "minor", "transform"}, "a torus");
+  const double a = number(field(n, path, "major"), key_path(path, "major"));
+  const double b = number(field(n, path, "minor"), key_path(path, "minor"));
+  return make_object(id, shape(n, path, [&] { return make_torus(a, b, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<Algebraic>(const Node& n, const std::string& path, const std::string& id) const {
+  only_fields(n, path, {"id", "type", "terms", "transform"}, "an algebraic surface");
+  const Node& ts = field(n, path, "terms");
+  const std::string tpath = key_path(path, "terms");
+  if (ts.kind != Node::Kind::array || ts.items.empty())
+    fail(ts.pos, tpath, "expected a non-empty array of terms [i, j, k, a] (a·x^i·y^j·z^k), got " + describe(ts));
+  std::vector<AlgebraicTerm> terms;
+  for (std::size_t m = 0; m < ts.items.size(); ++m) {
+    const Node& e = ts.items[m];
+    const std::string ip = index_path(tpath, m);
+    if (e.kind != Node::Kind::array || e.items.size() != 4)
+      fail(e.pos, ip, "expected a term [i, j, k, a] (a·x^i·y^j·z^k), got " + describe(e));
+    int ex[3];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Node& x = e.items[k];
+      const double v = number(x, index_path(ip, k));
+      if (!(v >= 0) || v != std::floor(v) || v > 16)
+        fail(x.pos, index_path(ip, k), "expected an exponent (an integer from 0 to 16), got " + describe(x));
+      ex[k] = int(v);
+    }
+    terms.push_back({ex[0], ex[1], ex[2], number(e.items[3], index_path(ip, 3))});
+  }
+  return make_object(id, shape(n, path, [&] { return make_algebraic(terms, path); }));
 }
 
 template <>

@@ -1,0 +1,369 @@
+// Real algebraic numbers: polynomials over the rationals, isolating intervals, exact signs
+// and comparisons, correct rounding (algebraic.h). GMP and MPFR only; the roots come from
+// algebraic_roots.cpp (CGAL).
+#include "raycert/exact/algebraic.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include "raycert/exact/rounding.h"
+
+namespace raycert::exact {
+
+void trim(QPoly& p) {
+  while (!p.empty() && sgn(p.back()) == 0) p.pop_back();
+}
+
+int degree(const QPoly& p) {
+  for (int k = int(p.size()) - 1; k >= 0; --k)
+    if (sgn(p[std::size_t(k)]) != 0) return k;
+  return -1;
+}
+
+mpq_class eval(const QPoly& p, const mpq_class& x) {
+  mpq_class v = 0;
+  for (std::size_t k = p.size(); k-- > 0;) v = v * x + p[k];
+  return v;
+}
+
+QuadNum eval(const QPoly& p, const QuadNum& x) {
+  if (x.is_rational()) return QuadNum(eval(p, x.p));
+  // Horner in Q(√d): (A + B√d)(p + q√d) = (Ap + Bqd) + (Aq + Bp)√d
+  mpq_class A = 0, B = 0;
+  const mpq_class qd = x.q * x.d;
+  for (std::size_t k = p.size(); k-- > 0;) {
+    const mpq_class a = A * x.p + B * qd + p[k];
+    B = A * x.q + B * x.p;
+    A = a;
+  }
+  return {A, B, x.d};
+}
+
+QPoly derivative(const QPoly& p) {
+  QPoly d;
+  for (std::size_t k = 1; k < p.size(); ++k) d.push_back(p[k] * long(k));
+  trim(d);
+  return d;
+}
+
+QPoly add(const QPoly& a, const QPoly& b) {
+  QPoly r(std::max(a.size(), b.size()));
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    if (k < a.size()) r[k] += a[k];
+    if (k < b.size()) r[k] += b[k];
+  }
+  trim(r);
+  return r;
+}
+
+QPoly mul(const QPoly& a, const QPoly& b) {
+  if (a.empty() || b.empty()) return {};
+  QPoly r(a.size() + b.size() - 1);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+  trim(r);
+  return r;
+}
+
+QPoly scale(const QPoly& a, const mpq_class& s) {
+  QPoly r = a;
+  for (mpq_class& c : r) c *= s;
+  trim(r);
+  return r;
+}
+
+namespace {
+
+// a mod b (b ≠ 0)
+QPoly remainder(QPoly a, const QPoly& b) {
+  const int db = degree(b);
+  trim(a);
+  while (degree(a) >= db) {
+    const int da = degree(a);
+    const mpq_class f = a[std::size_t(da)] / b[std::size_t(db)];
+    for (int k = 0; k <= db; ++k) a[std::size_t(da - db + k)] -= f * b[std::size_t(k)];
+    trim(a);
+  }
+  return a;
+}
+
+// g(m + s) = Σ b_k s^k: the Taylor coefficients at m (synthetic division, exact)
+QPoly taylor_at(QPoly g, const mpq_class& m) {
+  const std::size_t n = g.size();
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    for (std::size_t k = n - 1; k > i; --k) g[k - 1] += m * g[k];
+  return g;
+}
+
+// An enclosure [lo, hi] of g over [r.lo, r.hi] from the Taylor expansion at the midpoint.
+void range_of(const QPoly& g, const RealRoot& r, mpq_class& lo, mpq_class& hi) {
+  const mpq_class m = (r.lo + r.hi) / 2, w = (r.hi - r.lo) / 2;
+  const QPoly b = taylor_at(g, m);
+  mpq_class bound = 0, wk = 1;
+  for (std::size_t k = 1; k < b.size(); ++k) {
+    wk *= w;
+    bound += abs(b[k]) * wk;
+  }
+  const mpq_class b0 = b.empty() ? mpq_class(0) : b[0];
+  lo = b0 - bound;
+  hi = b0 + bound;
+}
+
+// One bisection step; a rational root met exactly is returned.
+std::optional<mpq_class> bisect(RealRoot& r) {
+  const mpq_class m = (r.lo + r.hi) / 2;
+  const int s = sgn(eval(r.poly, m));
+  if (s == 0) return m;
+  if (s == r.sign_lo) r.lo = m;
+  else r.hi = m;
+  return std::nullopt;
+}
+
+bool narrow_enough(const RealRoot& r, long bits) {
+  mpq_class w = r.hi - r.lo;
+  mpq_class m = std::max(abs(r.lo), abs(r.hi));
+  mpq_div_2exp(m.get_mpq_t(), m.get_mpq_t(), static_cast<unsigned long>(bits));
+  return w <= m;
+}
+
+// Newton's iteration in MPFR from the midpoint, at bits + 32 bits; the result is kept
+// when P changes sign across [x − ε, x + ε] ⊂ (lo, hi), ε = 2^-(bits+2)·|x|.
+bool newton_step(RealRoot& r, long bits) {
+  const mpfr_prec_t prec = bits + 32;
+  mpfr_t x, v, dv, tmp, lo, hi;
+  mpfr_inits2(prec, x, v, dv, tmp, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  const mpq_class m = (r.lo + r.hi) / 2;
+  mpfr_set_q(x, m.get_mpq_t(), MPFR_RNDN);
+  mpfr_set_q(lo, r.lo.get_mpq_t(), MPFR_RNDU);
+  mpfr_set_q(hi, r.hi.get_mpq_t(), MPFR_RNDD);
+  bool ok = true;
+  for (int it = 0; it < 64 && ok; ++it) {
+    mpfr_set_zero(v, 1);
+    mpfr_set_zero(dv, 1);
+    for (std::size_t k = r.poly.size(); k-- > 0;) {
+      mpfr_mul(dv, dv, x, MPFR_RNDN);
+      mpfr_add(dv, dv, v, MPFR_RNDN);
+      mpfr_mul(v, v, x, MPFR_RNDN);
+      mpfr_set_q(tmp, r.poly[k].get_mpq_t(), MPFR_RNDN);
+      mpfr_add(v, v, tmp, MPFR_RNDN);
+    }
+    if (mpfr_zero_p(dv)) {
+      ok = false;
+      break;
+    }
+    mpfr_div(tmp, v, dv, MPFR_RNDN);
+    mpfr_sub(x, x, tmp, MPFR_RNDN);
+    if (!mpfr_number_p(x) || mpfr_less_p(x, lo) || mpfr_greater_p(x, hi)) ok = false;
+    // converged: the step is below 2^-(bits+8) relative
+    if (ok && (mpfr_zero_p(tmp) || mpfr_get_exp(tmp) < mpfr_get_exp(x) - bits - 8)) break;
+  }
+  bool kept = false;
+  if (ok && !mpfr_zero_p(x)) {
+    mpq_class c, e;
+    mpfr_get_q(c.get_mpq_t(), x);
+    e = abs(c);
+    mpq_div_2exp(e.get_mpq_t(), e.get_mpq_t(), static_cast<unsigned long>(bits + 2));
+    const mpq_class a = c - e, b = c + e;
+    if (a > r.lo && b < r.hi) {
+      const int sa = sgn(eval(r.poly, a)), sb = sgn(eval(r.poly, b));
+      if (sa == r.sign_lo && sb == -r.sign_lo) {
+        r.lo = a;
+        r.hi = b;
+        kept = true;
+      }
+    }
+  }
+  mpfr_clears(x, v, dv, tmp, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  return kept;
+}
+
+bool affine_form(const QuadNum& x) { return x.c.size() == 2; }
+
+// y = c0 + c1·θ as the root of P((y − c0)/c1) in c0 + c1·[lo, hi].
+RealRoot affine_root(const QuadNum& x) {
+  const RealRoot& r = *x.root;
+  const mpq_class& c0 = x.c[0];
+  const mpq_class& c1 = x.c[1];
+  // (y − c0)/c1 = (1/c1)·y − c0/c1
+  const QPoly lin = {-c0 / c1, 1 / c1};
+  QPoly q, pw = {1};
+  for (const mpq_class& a : r.poly) {
+    q = add(q, scale(pw, a));
+    pw = mul(pw, lin);
+  }
+  RealRoot y;
+  y.poly = std::move(q);
+  const mpq_class a = c0 + c1 * r.lo, b = c0 + c1 * r.hi;
+  if (sgn(c1) > 0) {
+    y.lo = a;
+    y.hi = b;
+    y.sign_lo = sgn(eval(y.poly, y.lo));
+  } else {
+    y.lo = b;
+    y.hi = a;
+    y.sign_lo = sgn(eval(y.poly, y.lo));
+  }
+  return y;
+}
+
+}  // namespace
+
+QPoly gcd(QPoly a, QPoly b) {
+  trim(a);
+  trim(b);
+  while (!b.empty()) {
+    QPoly r = remainder(std::move(a), b);
+    a = std::move(b);
+    b = std::move(r);
+  }
+  if (a.empty()) return a;
+  const mpq_class lead = a.back();
+  for (mpq_class& c : a) c /= lead;
+  return a;
+}
+
+std::shared_ptr<const RealRoot> make_root(QPoly poly, mpq_class lo, mpq_class hi) {
+  auto r = std::make_shared<RealRoot>();
+  trim(poly);
+  r->poly = std::move(poly);
+  r->lo = std::move(lo);
+  r->hi = std::move(hi);
+  r->sign_lo = sgn(eval(r->poly, r->lo));
+  if (r->sign_lo == 0 || sgn(eval(r->poly, r->hi)) != -r->sign_lo || !(r->lo < r->hi))
+    throw std::logic_error("make_root: the interval does not isolate a simple root");
+  return r;
+}
+
+void refine(RealRoot& r, long bits, std::optional<mpq_class>* exact) {
+  for (int round = 0; !narrow_enough(r, bits); ++round) {
+    if (round < 8 && newton_step(r, bits)) continue;
+    for (int k = 0; k < 4; ++k)
+      if (auto m = bisect(r)) {
+        if (exact) *exact = *m;
+        r.lo = *m;
+        r.hi = *m;
+        return;
+      }
+  }
+}
+
+int sign_at(const QPoly& g, const RealRoot& root) {
+  const int dg = degree(g);
+  if (dg < 0) return 0;
+  if (dg == 0) return sgn(g[0]);
+  RealRoot r = root;
+  bool zero_tested = false;
+  for (int it = 0;; ++it) {
+    mpq_class lo, hi;
+    range_of(g, r, lo, hi);
+    if (sgn(lo) > 0) return 1;
+    if (sgn(hi) < 0) return -1;
+    if (!zero_tested && it >= 2) {
+      zero_tested = true;
+      const QPoly G = gcd(r.poly, g);
+      if (degree(G) >= 1 && sgn(eval(G, r.lo)) * sgn(eval(G, r.hi)) < 0) return 0;
+    }
+    if (auto m = bisect(r)) return sgn(eval(g, *m));
+  }
+}
+
+int compare_root(const RealRoot& r, const QuadNum& x) {
+  if (compare(x, QuadNum(r.lo)) <= 0) return 1;
+  if (compare(x, QuadNum(r.hi)) >= 0) return -1;
+  const int s = sign(eval(r.poly, x));
+  if (s == 0) return 0;
+  return s == r.sign_lo ? 1 : -1;
+}
+
+int compare_roots(const RealRoot& a0, const RealRoot& b0) {
+  RealRoot a = a0, b = b0;
+  bool zero_tested = false;
+  for (int it = 0;; ++it) {
+    if (a.hi <= b.lo) return -1;
+    if (b.hi <= a.lo) return 1;
+    if (!zero_tested && it >= 2) {
+      zero_tested = true;
+      const QPoly G = gcd(a.poly, b.poly);
+      if (degree(G) >= 1) {
+        const mpq_class lo = std::max(a.lo, b.lo), hi = std::min(a.hi, b.hi);
+        // G divides both; its values at the ends (ends of a.poly's or b.poly's interval) are not 0
+        if (sgn(eval(G, lo)) * sgn(eval(G, hi)) < 0) return 0;
+      }
+    }
+    if (auto m = bisect(a)) return -compare_root(b, QuadNum(*m));
+    if (auto m = bisect(b)) return compare_root(a, QuadNum(*m));
+  }
+}
+
+QuadNum on_root(const std::shared_ptr<const RealRoot>& r, QPoly g) {
+  trim(g);
+  if (degree(g) <= 0) return QuadNum(g.empty() ? mpq_class(0) : g[0]);
+  QuadNum x;
+  x.root = r;
+  x.c = std::move(g);
+  return x;
+}
+
+int sign_algebraic(const QuadNum& x) { return sign_at(x.c, *x.root); }
+
+int compare_algebraic(const QuadNum& a, const QuadNum& b) {
+  if (a.root && b.root && a.root == b.root) return sign_at(add(a.c, scale(b.c, -1)), *a.root);
+  if (a.root && !b.root) {
+    if (b.is_rational()) {
+      QPoly g = a.c;
+      if (g.empty()) g.resize(1);
+      g[0] -= b.p;
+      return sign_at(g, *a.root);
+    }
+    if (!affine_form(a)) throw std::logic_error("compare: a polynomial in a root against a quadratic number");
+    // c0 + c1·θ − b = c1·(θ − (b − c0)/c1)
+    const mpq_class& c0 = a.c[0];
+    const mpq_class& c1 = a.c[1];
+    const QuadNum x((b.p - c0) / c1, b.q / c1, b.d);
+    return sgn(c1) * compare_root(*a.root, x);
+  }
+  if (!a.root) return -compare_algebraic(b, a);
+  if (!affine_form(a) || !affine_form(b)) throw std::logic_error("compare: polynomials in two different roots");
+  return compare_roots(affine_root(a), affine_root(b));
+}
+
+double nearest_double_algebraic(const QuadNum& x) {
+  if (sign_algebraic(x) == 0) return 0.0;
+  RealRoot r = *x.root;
+  const Enclose enclose = [&](long bits, mpq_class& lo, mpq_class& hi) {
+    for (long extra = 8;; extra *= 2) {
+      std::optional<mpq_class> exact;
+      refine(r, bits + extra, &exact);
+      if (exact) {
+        lo = hi = eval(x.c, *exact);
+        return;
+      }
+      range_of(x.c, r, lo, hi);
+      mpq_class m = std::max(abs(lo), abs(hi));
+      mpq_div_2exp(m.get_mpq_t(), m.get_mpq_t(), static_cast<unsigned long>(bits));
+      if (hi - lo <= m && sgn(lo) == sgn(hi)) return;
+    }
+  };
+  const CompareTo compare_to = [&](const mpq_class& m) { return compare_algebraic(x, QuadNum(m)); };
+  return nearest_double(enclose, compare_to);
+}
+
+void approximate(mpfr_t out, const QuadNum& x) {
+  RealRoot r = *x.root;
+  std::optional<mpq_class> exact;
+  refine(r, long(mpfr_get_prec(out)) + 16, &exact);
+  const mpq_class m = exact ? *exact : (r.lo + r.hi) / 2;
+  mpfr_t t, c;
+  mpfr_inits2(mpfr_get_prec(out), t, c, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_q(t, m.get_mpq_t(), MPFR_RNDN);
+  mpfr_set_zero(out, 1);
+  for (std::size_t k = x.c.size(); k-- > 0;) {
+    mpfr_mul(out, out, t, MPFR_RNDN);
+    mpfr_set_q(c, x.c[k].get_mpq_t(), MPFR_RNDN);
+    mpfr_add(out, out, c, MPFR_RNDN);
+  }
+  mpfr_clears(t, c, static_cast<mpfr_ptr>(nullptr));
+}
+
+}  // namespace raycert::exact

@@ -1,0 +1,544 @@
+// The tiers of the surfaces whose equation along the ray is a polynomial of degree above 2:
+// the torus (intersect/torus.h) and the algebraic surface (intersect/algebraic.h). fast's
+// algebraic surface, robust and the certified filter of both; the polynomial itself is
+// intersect/polynomial_along.h's, on each tier's number type.
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <vector>
+
+#include "raycert/core/dd.h"
+#include "raycert/core/fp_constants.h"
+#include "raycert/intersect/algebraic.h"
+#include "raycert/intersect/certified_detail.h"
+#include "raycert/intersect/torus.h"
+#include "raycert/roots/polynomial.h"
+
+namespace raycert {
+namespace {
+
+constexpr double u = fp::unit_roundoff;
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// x rounded down / up: the double below / above fl(x) bounds x, fl being within half an ulp
+double below(double x) { return std::isinf(x) ? x : std::nextafter(x, -inf); }
+double above(double x) { return std::isinf(x) ? x : std::nextafter(x, inf); }
+
+// The change of variable t = t0 + s: the torus moves the origin to the ray's point nearest
+// its centre; the algebraic surface keeps it (t0 = 0).
+double shift(const Torus&, const Vec3d& o, const Vec3d& d) {
+  const double t0 = -dot(o, d) / dot(d, d);
+  return std::isfinite(t0) ? t0 : 0.0;
+}
+double shift(const Algebraic&, const Vec3d&, const Vec3d&) { return 0.0; }
+
+int degree_of(const Torus&) { return 4; }
+int degree_of(const Algebraic& s) { return s.degree; }
+
+// The polynomial in s on number type N, origin o + t0·d formed in N.
+template <class N>
+void along(const Torus& s, const N (&o)[3], const N (&d)[3], std::vector<N>& c) {
+  N k[5];
+  torus_along(s, o, d, k);
+  c.assign(k, k + 5);
+}
+template <class N>
+void along(const Algebraic& s, const N (&o)[3], const N (&d)[3], std::vector<N>& c) {
+  algebraic_along(s.terms, s.degree, o, d, c);
+}
+
+// The outputs at a hit in double from the point (robust and certified promise no bound on
+// the normal and [u,v] beyond the point's).
+void shape_outputs(const Torus& s, const Vec3d& p, Query q, Hit& h) {
+  const double x[3] = {p.x, p.y, p.z};
+  if (q.wants(out::normal)) {
+    double g[3];
+    torus_gradient(s, x, g);
+    const double l = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    h.normal = {g[0] / l, g[1] / l, g[2] / l};
+    h.has |= out::normal;
+  }
+  if (q.wants(out::uv)) {
+    torus_uv(s, x, h.u, h.v);
+    h.has |= out::uv;
+  }
+}
+void shape_outputs(const Algebraic& s, const Vec3d& p, Query q, Hit& h) {
+  if (!q.wants(out::normal)) return;
+  const double x[3] = {p.x, p.y, p.z};
+  double g[3];
+  algebraic_gradient(s.terms, x, g);
+  const double l = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  h.normal = {g[0] / l, g[1] / l, g[2] / l};
+  h.has |= out::normal;
+}
+
+template <class S>
+constexpr bool is_solid = std::is_same_v<S, Torus>;
+
+}  // namespace
+
+// --- fast: the algebraic surface ------------------------------------------------------
+namespace fast {
+
+int algebraic_roots(const AlgebraicT<double>& s, const Ray& r, double* t, int* mult) {
+  const double o[3] = {r.origin.x, r.origin.y, r.origin.z}, d[3] = {r.dir.x, r.dir.y, r.dir.z};
+  std::vector<double> c;
+  algebraic_along(s.s.terms, s.s.degree, o, d, c);
+  if (std::all_of(c.begin(), c.end(), [](double x) { return x == 0; })) return -1;
+  const auto rr = roots::real_roots(c.data(), s.s.degree, r.tmin, r.tmax);
+  for (int k = 0; k < rr.n; ++k) {
+    t[k] = rr.t[k];
+    mult[k] = rr.mult[k];
+  }
+  return rr.n;
+}
+
+void algebraic_outputs(const AlgebraicT<double>& s, const Ray& r, Query q, Hit& h) {
+  if (!q.wants(out::point) && !q.wants(out::normal)) return;
+  const Vec3d p = r.origin + h.t * r.dir;
+  if (q.wants(out::point)) {
+    h.point = p;
+    h.has |= out::point;
+  }
+  shape_outputs(s.s, p, q, h);
+}
+
+std::optional<Hit> intersect(const AlgebraicT<double>& s, const Ray& r, Query q, long*) {
+  double t[2 * roots::max_degree];
+  int m[2 * roots::max_degree];
+  const int n = algebraic_roots(s, r, t, m);
+  if (n == 0) return std::nullopt;
+  Hit h;
+  h.t = n < 0 ? r.tmin : t[0];
+  h.degenerate = n < 0;
+  h.has = out::t;
+  algebraic_outputs(s, r, q, h);
+  return h;
+}
+
+Crossings crossings(const AlgebraicT<double>& s, const Ray& r, Query q) {
+  double t[2 * roots::max_degree];
+  int m[2 * roots::max_degree];
+  const int n = algebraic_roots(s, r, t, m);
+  if (n < 0) return single_crossing(intersect(s, r, q));
+  Crossings x;
+  for (int k = 0; k < n; ++k) {
+    Hit h;
+    h.t = t[k];
+    h.has = out::t;
+    algebraic_outputs(s, r, q, h);
+    x.events.push_back({h, m[k] % 2 == 0 ? EventKind::touch : EventKind::cross, -1});
+  }
+  return x;
+}
+
+}  // namespace fast
+
+// --- robust ---------------------------------------------------------------------------
+namespace robust {
+namespace {
+
+struct Solved {
+  double t0 = 0;
+  roots::Poly p;  // the polynomial in s with its bounds
+  roots::PolyRoots<2 * roots::max_degree> rr;
+  bool zero = false;  // the polynomial is exactly 0: the ray lies in the surface
+};
+
+template <class S>
+Solved solve(const S& s, const Ray& r) {
+  Solved out;
+  out.t0 = shift(s, r.origin, r.dir);
+  const RunErr t0{out.t0, 0};
+  RunErr o[3], d[3];
+  for (int i = 0; i < 3; ++i) {
+    d[i] = {r.dir[i], 0};
+    o[i] = RunErr{r.origin[i], 0} + t0 * d[i];
+  }
+  std::vector<RunErr> c;
+  along(s, o, d, c);
+  const int n = degree_of(s);
+  double a[roots::max_degree + 1], e[roots::max_degree + 1];
+  bool zero = true;
+  for (int k = 0; k <= n; ++k) {
+    a[k] = c[std::size_t(k)].v;
+    e[k] = c[std::size_t(k)].e;
+    zero = zero && a[k] == 0 && e[k] == 0;
+  }
+  out.zero = zero;
+  if (zero) return out;
+  out.p.d = n;
+  std::copy(a, a + n + 1, out.p.a);
+  std::copy(e, e + n + 1, out.p.e);
+  out.rr = roots::real_roots(a, n, below(r.tmin - out.t0), above(r.tmax - out.t0), e);
+  return out;
+}
+
+Hit hit_at(double t, double err, const Ray& r, Query q) {
+  Hit h;
+  h.t = t;
+  h.t_err = err;
+  h.has = out::t;
+  if (q.wants(out::point) || q.wants(out::normal) || q.wants(out::uv)) {
+    double e = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double td = t * r.dir[i];
+      h.point[i] = r.origin[i] + td;
+      e = std::max(e, std::abs(r.dir[i]) * err + u * (std::abs(td) + std::abs(h.point[i])));
+    }
+    h.point_err = e * (1 + 8 * u);
+    if (q.wants(out::point)) h.has |= out::point;
+  }
+  return h;
+}
+
+// Root k of the solved polynomial as t with its bound: t = t0 + s rounded (u·|t| more).
+void root_t(const Solved& so, int k, double& t, double& err) {
+  t = so.t0 + so.rr.t[k];
+  err = (so.rr.err[k] + (so.t0 == 0 ? 0.0 : u * std::abs(t))) * (1 + 4 * u);
+}
+
+template <class S>
+std::optional<Hit> first(const S& s, const Ray& r, Query q) {
+  const Solved so = solve(s, r);
+  if (so.zero) {
+    Hit h = hit_at(r.tmin, 0, r, q);
+    h.degenerate = true;
+    shape_outputs(s, h.point, q, h);
+    return h;
+  }
+  for (int k = 0; k < so.rr.n; ++k) {
+    double t, err;
+    root_t(so, k, t, err);
+    if (!std::isfinite(err)) return std::nullopt;
+    if (t > r.tmax) return std::nullopt;
+    if (t - err < r.tmin) continue;  // conservative against tmin, as every robust tier
+    Hit h = hit_at(t, err, r, q);
+    shape_outputs(s, h.point, q, h);
+    return h;
+  }
+  return std::nullopt;
+}
+
+template <class S>
+Crossings all(const S& s, const Ray& r, Query q) {
+  const Solved so = solve(s, r);
+  Crossings x;
+  x.solid = is_solid<S>;
+  if (so.zero) return single_crossing(first(s, r, q));
+  // a solid's inside at tmin: T(P(tmin)) ≤ 0, at s = tmin − t0
+  if constexpr (is_solid<S>) x.inside_at_tmin = roots::evaluate(so.p, r.tmin - so.t0).v <= 0;
+  for (int k = 0; k < so.rr.n; ++k) {
+    double t, err;
+    root_t(so, k, t, err);
+    if (!std::isfinite(err) || t > r.tmax) break;
+    if (t - err < r.tmin) continue;
+    Hit h = hit_at(t, err, r, q);
+    shape_outputs(s, h.point, q, h);
+    // the kind from the signs of the polynomial at the bracket's ends (as certified and exact
+    // take it: the sign just below and just above the root)
+    const double before = roots::evaluate(so.p, so.rr.lo[k]).v, after = roots::evaluate(so.p, so.rr.hi[k]).v;
+    EventKind kind;
+    if ((before < 0) == (after < 0)) kind = EventKind::touch;
+    else if constexpr (is_solid<S>) kind = after < 0 ? EventKind::enter : EventKind::leave;
+    else kind = EventKind::cross;
+    x.events.push_back({h, kind, -1});
+  }
+  return x;
+}
+
+}  // namespace
+
+std::optional<Hit> intersect(const Torus& s, const Ray& r, Query q, long*) { return first(s, r, q); }
+std::optional<Hit> intersect(const Algebraic& s, const Ray& r, Query q, long*) { return first(s, r, q); }
+Crossings crossings(const Torus& s, const Ray& r, Query q) { return all(s, r, q); }
+Crossings crossings(const Algebraic& s, const Ray& r, Query q) { return all(s, r, q); }
+
+}  // namespace robust
+
+// --- certified ------------------------------------------------------------------------
+namespace certified {
+namespace {
+using detail::B;
+
+// Inputs for which every double-double quantity of a polynomial of total degree `deg` in
+// them stays inside [2^-750, 2^750] (fp_constants.h's headroom).
+bool in_range_for(double x, int deg) {
+  if (x == 0) return true;
+  if (!std::isfinite(x)) return false;
+  const int e = std::ilogb(x), lim = int(fp::certified_headroom) / (deg + 1);
+  return e >= -lim && e <= lim;
+}
+bool b_in_range_for(const B& x, int deg) { return in_range_for(x.v.hi, deg) && x.err <= std::ldexp(1.0, int(fp::certified_headroom) / (deg + 1)); }
+
+bool shape_in_range(const Torus& s) { return in_range_for(s.major, 5) && in_range_for(s.minor, 5); }
+bool shape_in_range(const Algebraic& s) {
+  for (const AlgebraicTerm& t : s.terms)
+    if (!in_range_for(t.a, 1)) return false;
+  return true;
+}
+int range_degree(const Torus&) { return 5; }
+int range_degree(const Algebraic& s) { return s.degree + 1; }
+
+template <class S>
+bool ray_ok(const S& s, const Ray& r) {
+  const int g = range_degree(s);
+  for (int i = 0; i < 3; ++i)
+    if (!in_range_for(r.origin[i], g) || !in_range_for(r.dir[i], g)) return false;
+  return in_range_for(r.tmin, g) && (std::isinf(r.tmax) || in_range_for(r.tmax, g));
+}
+template <class S>
+bool ray_ok(const S& s, const BRay& r) {
+  const int g = range_degree(s);
+  for (int i = 0; i < 3; ++i)
+    if (!b_in_range_for(r.o[i], g) || !b_in_range_for(r.d[i], g)) return false;
+  return in_range_for(r.tmin, g) && (std::isinf(r.tmax) || in_range_for(r.tmax, g));
+}
+
+Vec3d hi_origin(const Ray& r) { return r.origin; }
+Vec3d hi_dir(const Ray& r) { return r.dir; }
+Vec3d hi_origin(const BRay& r) { return {r.o.x.v.hi, r.o.y.v.hi, r.o.z.v.hi}; }
+Vec3d hi_dir(const BRay& r) { return {r.d.x.v.hi, r.d.y.v.hi, r.d.z.v.hi}; }
+
+// One root along the ray, decided: t enclosed in double-double, the sign of the polynomial
+// just below and just above it (equal: a touch).
+struct CRoot {
+  B t;
+  int before = 0, after = 0;
+  int mult = 1;
+};
+
+struct CSolved {
+  bool decided = false;
+  bool zero = false;  // exactly 0: the ray lies in the surface
+  std::vector<B> c;   // the polynomial in s, bounded
+  double t0 = 0;
+  int n = 0;
+  CRoot root[2 * roots::max_degree];
+};
+
+B horner(const std::vector<B>& c, const B& x) {
+  B acc = c.back();
+  for (std::size_t k = c.size() - 1; k-- > 0;) acc = acc * x + c[k];
+  return acc;
+}
+
+// |s* − x| ≤ |p(x)| / min|p'| over the hull of x and the bracket (the mean value theorem);
+// ∞ when p' may vanish there.
+double newton_bound(const roots::Poly& p, const B& px, double x, double lo, double hi) {
+  const double L = std::min(lo, x), H = std::max(hi, x);
+  const double cc = L / 2 + H / 2;
+  const double w = above(std::max(cc - L, H - cc)) * (1 + 4 * u);
+  const roots::Poly dp = roots::derivative(p);
+  const roots::PolyEval ev = roots::evaluate(dp, cc);
+  double m2 = 0, pw = 1;
+  const double r = (std::abs(cc) + w) * (1 + 2 * u);
+  for (int i = 2; i <= p.d; ++i) {
+    m2 += double(i) * double(i - 1) * (std::abs(p.a[i]) + p.e[i]) * pw;
+    pw *= r;
+  }
+  m2 *= 1 + 8 * roots::max_degree * u;
+  const double m = (std::abs(ev.v) - ev.b - m2 * w * (1 + 4 * u)) * (1 - 8 * u);
+  if (!(m > 0) || !std::isfinite(m)) return inf;
+  const double num = (std::abs(px.v.hi) + std::abs(px.v.lo) + px.err) * (1 + 4 * u);
+  return num / m * (1 + 4 * u);
+}
+
+// The roots in [tmin, tmax] (only the first when `first_only`), decided, or not.
+template <class S, class R>
+void solve(const S& s, const R& r, bool first_only, CSolved& out) {
+  out.decided = false;
+  if (!shape_in_range(s) || !ray_ok(s, r)) return;
+  const Vec3d ho = hi_origin(r), hd = hi_dir(r);
+  out.t0 = shift(s, ho, hd);
+  if (!in_range_for(out.t0, range_degree(s))) out.t0 = 0;
+  const B t0 = B::exact(out.t0);
+  B o[3], d[3];
+  const detail::BV ov = detail::origin_of(r), dv = detail::dir_of(r);
+  for (int i = 0; i < 3; ++i) {
+    d[i] = dv[i];
+    o[i] = ov[i] + t0 * d[i];
+  }
+  along(s, o, d, out.c);
+  const int n = degree_of(s);
+  roots::Poly p;
+  p.d = n;
+  bool zero = true;
+  for (int k = 0; k <= n; ++k) {
+    const B& ck = out.c[std::size_t(k)];
+    p.a[k] = ck.v.hi;
+    p.e[k] = ((std::abs(ck.v.lo) + ck.err) * (1 + 4 * u)) + (ck.err == 0 && ck.v.lo == 0 ? 0.0 : 0x1p-1074);
+    if (!std::isfinite(p.a[k]) || !std::isfinite(p.e[k])) return;
+    zero = zero && ck.is_exact_zero();
+  }
+  if (zero) {
+    out.zero = true;
+    out.decided = true;
+    return;
+  }
+  const auto rr = roots::real_roots(p.a, n, below(r.tmin - out.t0), above(r.tmax - out.t0), p.e);
+  if (rr.gave_up) return;
+  out.n = 0;
+  for (int k = 0; k < rr.n; ++k) {
+    if (rr.cluster[k]) return;  // a near-multiple root the doubles cannot resolve
+    CRoot cr;
+    if (rr.mult[k] > 1 || (rr.lo[k] == rr.hi[k] && horner(out.c, B::exact(rr.t[k])).is_exact_zero())) {
+      // an exact root at a double s_k: t = t0 + s_k exactly (two doubles' sum in double-double)
+      const double sk = rr.t[k];
+      cr.mult = rr.mult[k];
+      cr.t = t0 + B::exact(sk);
+      if (sk == 0) {
+        // s^m divides p: the signs around 0 are those of c_m (after) and (−1)^m·c_m (before)
+        const int sm = out.c[std::size_t(cr.mult)].sign();
+        if (sm == 0) return;
+        cr.after = sm;
+        cr.before = cr.mult % 2 == 0 ? sm : -sm;
+      } else {
+        if (cr.mult != 1) return;
+        const int sd = roots::evaluate(roots::derivative(p), sk).sign();
+        if (sd == 0) return;
+        cr.after = sd;
+        cr.before = -sd;
+      }
+    } else {
+      // Newton in double-double from the solver's root, then the mean-value bound
+      DD x{rr.t[k], 0.0};
+      for (int it = 0; it < 2; ++it) {
+        const B px = horner(out.c, B::exact(x));
+        const roots::PolyEval ev = roots::evaluate(p, x.hi);
+        if (ev.dv == 0 || !std::isfinite(ev.dv)) break;
+        x = dd_add(x, DD{-(px.v.hi + px.v.lo) / ev.dv, 0.0});
+      }
+      const B px = horner(out.c, B::exact(x));
+      const double delta = newton_bound(p, px, x.hi, rr.lo[k], rr.hi[k]);
+      if (!std::isfinite(delta)) return;
+      cr.t = t0 + B{x, delta};
+      const int sl = roots::evaluate(p, rr.lo[k]).sign(), sh = roots::evaluate(p, rr.hi[k]).sign();
+      if (sl == 0 || sh == 0 || sl == sh) return;
+      cr.before = sl;
+      cr.after = sh;
+    }
+    if (!std::isfinite(cr.t.err)) return;
+    detail::Conditions cond;
+    detail::check_range(cr.t, r, cond);
+    if (cond.undecided) return;
+    if (cond.failed) continue;
+    out.root[out.n++] = cr;
+    if (first_only) break;
+  }
+  out.decided = true;
+}
+
+// A miss of the torus decided in plain double before any double-double: the ray's line
+// passes farther than a + b from the centre (|P0 × p1|² > |p1|²(a + b)², the errors bounded as
+// for the sphere: each component of the computed cross product within 2u·F·Dm·(1 + 4u) +
+// 2^-1070 of the exact one, F, Dm the largest |P0_i|, |p1_i|), or it runs parallel to the
+// slab |z| ≤ b outside it.
+bool torus_clear_miss(const Torus& s, const Ray& r) {
+  if (r.dir.z == 0 && std::abs(r.origin.z) > s.minor) return true;
+  const Vec3d w = cross(r.origin, r.dir);
+  const double F = std::max({std::abs(r.origin.x), std::abs(r.origin.y), std::abs(r.origin.z)});
+  const double Dm = std::max({std::abs(r.dir.x), std::abs(r.dir.y), std::abs(r.dir.z)});
+  const double ew = 4 * u * F * Dm * (1 + 8 * u) + 0x1p-1070;
+  double lo = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double a = std::abs(w[i]) - ew;
+    if (a > 0) lo += a * a;
+  }
+  const double R = above(s.major + s.minor);
+  const double hi = dot(r.dir, r.dir) * (R * R);
+  return std::isfinite(lo) && std::isfinite(hi) && lo * (1 - 8 * u) > hi * (1 + 8 * u);
+}
+
+template <class R>
+bool point_outputs(const R& r, const B& t, Query q, Hit& h) {
+  return detail::round_outputs(t, r, q, h);
+}
+
+// The hit at a decided root: t and the point rounded (else undecided), the normal and
+// [u,v] in double from the point.
+template <class S, class R>
+bool finish(const S& s, const R& r, const B& t, Query q, Hit& h) {
+  Query qp = q;
+  if (q.wants(out::normal) || q.wants(out::uv)) qp.outputs |= out::point;
+  if (!point_outputs(r, t, qp, h)) return false;
+  if (q.wants(out::normal) || q.wants(out::uv)) {
+    Vec3d p;
+    for (int i = 0; i < 3; ++i) p[i] = detail::point_coord(r, t, i).v.hi;
+    shape_outputs(s, p, q, h);
+    if (!q.wants(out::point)) h.has &= ~out::point;
+  }
+  return true;
+}
+
+template <class S, class R>
+Filtered first_filter(const S& s, const R& r, Query q) {
+  if constexpr (std::is_same_v<S, Torus> && std::is_same_v<R, Ray>)
+    if (ray_ok(s, r) && torus_clear_miss(s, r)) return {Verdict::miss, {}};
+  CSolved so;
+  solve(s, r, true, so);
+  if (!so.decided) return {};
+  if (so.zero) {
+    Filtered f;
+    if (!finish(s, r, B::exact(r.tmin), q, f.hit)) return {};
+    f.hit.degenerate = true;
+    f.t = B::exact(r.tmin);
+    f.verdict = Verdict::hit;
+    return f;
+  }
+  if (so.n == 0) return {Verdict::miss, {}};
+  if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+  Filtered f;
+  const CRoot& cr = so.root[0];
+  if (!finish(s, r, cr.t, q, f.hit)) return {};
+  f.hit.tangent = cr.mult > 1;
+  f.t = cr.t;
+  f.verdict = Verdict::hit;
+  return f;
+}
+
+template <class S>
+std::optional<Crossings> all_filter(const S& s, const Ray& r, Query q) {
+  CSolved so;
+  solve(s, r, false, so);
+  if (!so.decided) return std::nullopt;
+  if (so.zero) {
+    const Filtered f = first_filter(s, r, q);
+    if (f.verdict != Verdict::hit) return std::nullopt;
+    return single_crossing(f.hit);
+  }
+  Crossings x;
+  x.solid = is_solid<S>;
+  if constexpr (is_solid<S>) {
+    const B p0 = horner(so.c, B::exact(r.tmin) - B::exact(so.t0));
+    const int sg = p0.is_exact_zero() ? -1 : p0.sign();
+    if (sg == 0) return std::nullopt;
+    x.inside_at_tmin = sg < 0;
+  }
+  for (int k = 0; k < so.n; ++k) {
+    const CRoot& cr = so.root[k];
+    Hit h;
+    if (!finish(s, r, cr.t, Query{Mode::all, q.outputs | out::t}, h)) return std::nullopt;
+    h.tangent = cr.mult > 1;
+    EventKind kind;
+    if (cr.before == cr.after) kind = EventKind::touch;
+    else if constexpr (is_solid<S>) kind = cr.after < 0 ? EventKind::enter : EventKind::leave;
+    else kind = EventKind::cross;
+    x.events.push_back({h, kind, -1});
+  }
+  return x;
+}
+
+}  // namespace
+
+Filtered filter(const Torus& s, const Ray& r, Query q, long*) { return first_filter(s, r, q); }
+Filtered filter(const Torus& s, const BRay& r, Query q, long*) { return first_filter(s, r, q); }
+Filtered filter(const Algebraic& s, const Ray& r, Query q, long*) { return first_filter(s, r, q); }
+Filtered filter(const Algebraic& s, const BRay& r, Query q, long*) { return first_filter(s, r, q); }
+FilteredCrossings filter_crossings(const Torus& s, const Ray& r, Query q) { return decided(all_filter(s, r, q)); }
+FilteredCrossings filter_crossings(const Algebraic& s, const Ray& r, Query q) { return decided(all_filter(s, r, q)); }
+
+}  // namespace certified
+
+}  // namespace raycert

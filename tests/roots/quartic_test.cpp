@@ -256,6 +256,13 @@ TEST(Quartic, RawSolversOnEasyCases) {
   const auto c = roots::quartic_1010(1, 0, 0, 0, 1);  // x⁴ + 1: no real roots
   EXPECT_EQ(c.nreal, 0);
   EXPECT_EQ(c.n, 4);
+  // a double complex pair, (x² + 15/16)²: the resolvent's largest root is double (the torus
+  // a = 1, b = 1/4 along its axis); Cardano's one real root alone gave four real roots ±0.968
+  for (const double w : {0.9375, 1.0, 2.25}) {
+    const auto p = roots::quartic_1010(1, 0, 2 * w, 0, w * w);
+    EXPECT_EQ(p.nreal, 0) << w;
+    for (int k = 0; k < p.n; ++k) EXPECT_NEAR(std::abs(p.im[k]), std::sqrt(w), 1e-7) << w;
+  }
 }
 
 }  // namespace

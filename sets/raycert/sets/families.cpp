@@ -5,6 +5,7 @@
 
 #include "raycert/sets/mesh_sets.h"
 #include "raycert/sets/planar_sets.h"
+#include "raycert/sets/polynomial_sets.h"
 #include "raycert/sets/quadric_sets.h"
 #include "raycert/sets/rng.h"
 
@@ -69,6 +70,13 @@ std::vector<Family> build() {
       if (q.name == "rim-apex" && k != QuadricKind::cylinder && k != QuadricKind::cone) continue;
       f.generators.push_back({q.name, [k, make = q.make](std::uint64_t s, long n) { return make(k, s, n); }});
     }
+    out.push_back(with_raw_bits(f));
+  }
+  for (PolyKind k : all_poly_kinds) {
+    Family f{poly_kind_name(k), {}};
+    for (const auto& p : poly_sets())
+      if (p.applies(k))
+        f.generators.push_back({p.name, [k, make = p.make](std::uint64_t s, long n) { return make(k, s, n); }});
     out.push_back(with_raw_bits(f));
   }
   Family mesh{"mesh", {}};

@@ -9,6 +9,9 @@
 //                 through-features (polyhedral_sets.h)
 //   quadrics      sphere, ellipsoid, hyperboloid, cylinder, cone, transformed cylinder:
 //                 uniform, tangent, far-origin, rim-apex (quadric_sets.h)
+//   tori and algebraic surfaces  torus (also scaled by 2^∓13, moved far away, spindle),
+//                 algebraic torus, cubic, degree 8: uniform, tangent, axis, hole,
+//                 in-surface, far-origin (polynomial_sets.h)
 //   mesh          a closed 192-triangle cube mesh: from-inside (rays exactly through its
 //                 vertices, edges and faces); a bumpy non-convex 192-triangle mesh:
 //                 to-mesh (mesh_sets.h)

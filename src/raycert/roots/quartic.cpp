@@ -25,7 +25,12 @@ double largest_cubic_root(double g, double h, double k) {
     x = -2 * std::sqrt(Q) * std::cos((th + 2 * std::numbers::pi) / 3) - g3;
   } else {
     const double S = -std::copysign(std::cbrt(std::abs(R) + std::sqrt(R2 - Q3)), R);
-    x = S + (S != 0 ? Q / S : 0.0) - g3;
+    const double T = S + (S != 0 ? Q / S : 0.0);
+    x = T - g3;
+    // R² = Q³: the other root −T/2 − g/3 is double (Cardano's one real root is then the
+    // simple one); near that, in rounding, it may be the largest real root (a biquadratic
+    // with a double complex pair, the torus along its axis), so it is taken when larger
+    if (R2 - Q3 <= 0x1p-24 * R2 && -T / 2 - g3 > x) x = -T / 2 - g3;
   }
   auto f = [&](double y) { return ((y + g) * y + h) * y + k; };
   double fx = f(x);

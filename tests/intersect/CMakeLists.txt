@@ -12,3 +12,6 @@ raycert_test(test_intersect_primitives
              SOURCES plane_test.cpp triangle_test.cpp parallelogram_test.cpp parallel_planes_test.cpp
                      convex_polyhedron_test.cpp box_test.cpp sphere_test.cpp cylinder_test.cpp cone_test.cpp
              LIBS raycert::exact)
+# The torus and the algebraic surface: typed four-tier tests, hard cases known by hand, and
+# every ray of their fuzz sets (certified against exact).
+raycert_test(test_intersect_polynomial SOURCES torus_test.cpp algebraic_test.cpp LIBS raycert::exact raycert_sets)

@@ -10,7 +10,9 @@
 // t. For a convex solid, or a surface the ray's line meets once, nothing is met before P:
 // the first hit is (t, P), independently of every tier. A known miss starts at P + s·n
 // and runs along n, leaving the supporting plane at P behind (a convex shape lies in
-// n·(X − P) ≤ 0; a plane, triangle or polygon in n·(X − P) = 0).
+// n·(X − P) ≤ 0; a plane, triangle or polygon in n·(X − P) = 0). A non-convex shape
+// qualifies at points of its convex hull's boundary (the torus's outer half), whose
+// tangent plane supports it.
 //
 // What each tier must do (capability flags of the tier types below):
 //   exact, certified  the hit, t and the point bit for bit; mode any hits; mode all
@@ -103,10 +105,13 @@ inline KnownRays known_rays(Rng& rng, const std::vector<SurfacePoint>& points, i
 
 // What mode all must give on a known hit in exact and certified: the number of events
 // (a convex solid: enter and leave; a family of planes: one per plane; a surface met once:
-// one) and the first one's kind.
+// one) and the first one's kind. at_least: count is a minimum and the number is even (a
+// non-convex solid met at a point of its convex hull, the torus: one or two passes
+// through the tube).
 struct AllEvents {
   std::size_t count;
   EventKind first;
+  bool at_least = false;
 };
 
 // The object's pose for the transformed variant: an axis permutation with power-of-two
@@ -136,7 +141,12 @@ void expect_known_rays(const Object& o, const KnownRays& k, AllEvents all_events
       for (int i = 0; i < 3; ++i) EXPECT_TRUE(same_bits(h->point[i], c.point[i])) << describe(c.ray);
       EXPECT_TRUE(intersect(o, c.ray, any, T::tier, &st)) << describe(c.ray);
       const Crossings x = crossings(o, c.ray, all, T::tier, &st);
-      ASSERT_EQ(x.events.size(), all_events.count) << describe(c.ray);
+      if (all_events.at_least) {
+        ASSERT_GE(x.events.size(), all_events.count) << describe(c.ray);
+        EXPECT_EQ(x.events.size() % 2, 0u) << describe(c.ray);
+      } else {
+        ASSERT_EQ(x.events.size(), all_events.count) << describe(c.ray);
+      }
       EXPECT_TRUE(same_bits(x.events.front().hit.t, c.t)) << describe(c.ray);
       EXPECT_EQ(int(x.events.front().kind), int(all_events.first)) << describe(c.ray);
       EXPECT_FALSE(x.inside_at_tmin) << describe(c.ray);

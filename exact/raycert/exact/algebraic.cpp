@@ -133,6 +133,11 @@ bool newton_step(RealRoot& r, long bits) {
   const mpfr_prec_t prec = bits + 32;
   mpfr_t x, v, dv, tmp, lo, hi;
   mpfr_inits2(prec, x, v, dv, tmp, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  std::vector<mpfr_t> a(r.poly.size());  // the coefficients, converted once
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    mpfr_init2(a[k], prec);
+    mpfr_set_q(a[k], r.poly[k].get_mpq_t(), MPFR_RNDN);
+  }
   const mpq_class m = (r.lo + r.hi) / 2;
   mpfr_set_q(x, m.get_mpq_t(), MPFR_RNDN);
   mpfr_set_q(lo, r.lo.get_mpq_t(), MPFR_RNDU);
@@ -141,12 +146,11 @@ bool newton_step(RealRoot& r, long bits) {
   for (int it = 0; it < 64 && ok; ++it) {
     mpfr_set_zero(v, 1);
     mpfr_set_zero(dv, 1);
-    for (std::size_t k = r.poly.size(); k-- > 0;) {
+    for (std::size_t k = a.size(); k-- > 0;) {
       mpfr_mul(dv, dv, x, MPFR_RNDN);
       mpfr_add(dv, dv, v, MPFR_RNDN);
       mpfr_mul(v, v, x, MPFR_RNDN);
-      mpfr_set_q(tmp, r.poly[k].get_mpq_t(), MPFR_RNDN);
-      mpfr_add(v, v, tmp, MPFR_RNDN);
+      mpfr_add(v, v, a[k], MPFR_RNDN);
     }
     if (mpfr_zero_p(dv)) {
       ok = false;
@@ -158,6 +162,7 @@ bool newton_step(RealRoot& r, long bits) {
     // converged: the step is below 2^-(bits+8) relative
     if (ok && (mpfr_zero_p(tmp) || mpfr_get_exp(tmp) < mpfr_get_exp(x) - bits - 8)) break;
   }
+  for (auto& c : a) mpfr_clear(c);
   bool kept = false;
   if (ok && !mpfr_zero_p(x)) {
     mpq_class c, e;

@@ -65,11 +65,8 @@ void box_of(PolyKind k, Vec3d& lo, Vec3d& hi) {
   lo = -1.0 * hi;
 }
 
-// object space → world (the far torus's shift)
-Ray to_world(PolyKind k, Ray r) {
-  if (k == PolyKind::torus_far) r.origin = r.origin + far_shift;
-  return r;
-}
+// object space → world: the far torus's shift (else 0)
+Vec3d shift_of(PolyKind k) { return k == PolyKind::torus_far ? far_shift : Vec3d{0, 0, 0}; }
 
 Vec3d in(Rng& rng, const Vec3d& lo, const Vec3d& hi) {
   Vec3d p;
@@ -92,14 +89,15 @@ ObjectSet build(PolyKind k, std::uint64_t seed, long n, F&& ray) {
   s.objects.push_back(object_of(k));
   Vec3d lo, hi;
   box_of(k, lo, hi);
-  for (long i = 0; i < n; ++i) s.items.push_back({0, to_world(k, ray(rng, lo, hi))});
+  const Vec3d shift = shift_of(k);
+  for (long i = 0; i < n; ++i) s.items.push_back({0, ray(rng, lo, hi, shift)});
   return s;
 }
 
-// A ray through P at t = 2 along d, its origin moved 0–4 ulp along N's largest component
-// (a third of the rays unmoved when `keep_exact`).
-Ray near(Rng& rng, const Vec3d& P, const Vec3d& N, const Vec3d& d, bool keep_exact) {
-  Vec3d org = P - 2.0 * d;
+// A ray through P (+ the world shift, exactly) at t = 2 along d, its origin moved 0–4 ulp
+// along N's largest component in world space (a third of the rays unmoved when `keep_exact`).
+Ray near(Rng& rng, const Vec3d& P, const Vec3d& N, const Vec3d& d, bool keep_exact, const Vec3d& shift) {
+  Vec3d org = (P - 2.0 * d) + shift;
   int big = 0;
   for (int i = 1; i < 3; ++i)
     if (std::abs(N[i]) > std::abs(N[big])) big = i;
@@ -119,39 +117,39 @@ Vec3d pythagorean(Rng& rng) {
   return v;
 }
 
-Ray torus_tangent(Rng& rng, double s) {
+Ray torus_tangent(Rng& rng, double s, const Vec3d& shift) {
   const Vec3d e = pythagorean(rng);  // |e| = 5
   const Vec3d along{-e.y, e.x, 0};   // the circle's tangent there
   const double w = rng.integer(-8, 8) / 8.0;
   switch (rng.integer(0, 3)) {
     case 0: {  // outer equator, radius 5: any tangent direction
       const Vec3d P = s * e;
-      return near(rng, P, P, s * Vec3d{along.x, along.y, 5 * w}, false);
+      return near(rng, P, P, s * Vec3d{along.x, along.y, 5 * w}, false, shift);
     }
     case 1: {  // inner equator, radius 5/2 (the outward normal points at the axis)
       const Vec3d P = (0.5 * s) * e;
-      return near(rng, P, -1.0 * P, s * Vec3d{along.x, along.y, 5 * w}, false);
+      return near(rng, P, -1.0 * P, s * Vec3d{along.x, along.y, 5 * w}, false, shift);
     }
     default: {  // top or bottom circle, radius 15/4: horizontal; along the circle a 4th-order contact
       const double z = rng.integer(0, 1) ? B : -B;
       const Vec3d P = s * Vec3d{0.75 * e.x, 0.75 * e.y, z};
       Vec3d d = along;
       if (rng.integer(0, 2) != 0) d = {rng.integer(-8, 8) / 4.0 + 0.125, rng.integer(-8, 8) / 4.0, 0};
-      return near(rng, P, Vec3d{0, 0, z}, s * d, true);
+      return near(rng, P, Vec3d{0, 0, z}, s * d, true, shift);
     }
   }
 }
 
-Ray cubic_tangent(Rng& rng) {
+Ray cubic_tangent(Rng& rng, const Vec3d& shift) {
   const double x = rng.integer(-4, 4) / 4.0, y = rng.integer(-4, 4) / 4.0;
   const Vec3d P{x, y, x * x * x - 3 * x * y * y};
   const Vec3d N{3 * x * x - 3 * y * y, -6 * x * y, -1};
   // tangent directions (1, 0, N.x) and (0, 1, N.y) combined with small dyadic weights
   const double a = rng.integer(-4, 4) / 4.0, b = rng.integer(-4, 4) / 4.0 + (a == 0 ? 0.25 : 0.0);
-  return near(rng, P, N, Vec3d{a, b, a * N.x + b * N.y}, true);
+  return near(rng, P, N, Vec3d{a, b, a * N.x + b * N.y}, true, shift);
 }
 
-Ray degree8_tangent(Rng& rng) {
+Ray degree8_tangent(Rng& rng, const Vec3d& shift) {
   Vec3d P{rng.integer(0, 1) ? 1.0 : -1.0, rng.integer(0, 1) ? 1.0 : -1.0, 0};
   Vec3d d{-P.y, P.x, rng.integer(-4, 4) / 4.0};
   if (rng.integer(0, 2) == 0) d = {0, 0, 1};  // the eighth-order contact
@@ -163,7 +161,7 @@ Ray degree8_tangent(Rng& rng) {
   };
   P = permute(P);
   d = permute(d);
-  return near(rng, P, P, d, true);
+  return near(rng, P, P, d, true, shift);
 }
 
 bool any(PolyKind) { return true; }
@@ -172,46 +170,46 @@ bool torus_only(PolyKind k) { return is_torus(k); }
 bool cubic_only(PolyKind k) { return k == PolyKind::cubic; }
 
 ObjectSet uniform(PolyKind k, std::uint64_t seed, long n) {
-  return build(k, seed, n, [](Rng& rng, const Vec3d& lo, const Vec3d& hi) {
+  return build(k, seed, n, [](Rng& rng, const Vec3d& lo, const Vec3d& hi, const Vec3d& shift) {
     const Vec3d o{rng.uniform(2 * lo.x, 2 * hi.x), rng.uniform(2 * lo.y, 2 * hi.y), rng.uniform(2 * lo.z, 2 * hi.z)};
-    return Ray{o, in(rng, lo, hi) - o};
+    return Ray{o + shift, in(rng, lo, hi) - o};
   });
 }
 
 ObjectSet tangent(PolyKind k, std::uint64_t seed, long n) {
   const double s = scale_of(k);
-  return build(k, seed, n, [k, s](Rng& rng, const Vec3d&, const Vec3d&) {
-    if (k == PolyKind::cubic) return cubic_tangent(rng);
-    if (k == PolyKind::degree8) return degree8_tangent(rng);
-    return torus_tangent(rng, s);
+  return build(k, seed, n, [k, s](Rng& rng, const Vec3d&, const Vec3d&, const Vec3d& shift) {
+    if (k == PolyKind::cubic) return cubic_tangent(rng, shift);
+    if (k == PolyKind::degree8) return degree8_tangent(rng, shift);
+    return torus_tangent(rng, s, shift);
   });
 }
 
 ObjectSet axis(PolyKind k, std::uint64_t seed, long n) {
   const double s = scale_of(k);
-  return build(k, seed, n, [s](Rng& rng, const Vec3d&, const Vec3d&) {
+  return build(k, seed, n, [s](Rng& rng, const Vec3d&, const Vec3d&, const Vec3d& shift) {
     auto tiny = [&] { return rng.integer(0, 2) == 0 ? 0.0 : std::ldexp(rng.integer(0, 1) ? 1.0 : -1.0, -rng.integer(1, 50)); };
     const double z0 = (rng.integer(0, 1) ? 1 : -1) * rng.integer(5, 10);
     const Vec3d o = s * Vec3d{5 * tiny(), 5 * tiny(), z0};
     const Vec3d d{tiny(), tiny(), z0 > 0 ? -1.0 : 1.0};
-    return Ray{o, d};
+    return Ray{o + shift, d};
   });
 }
 
 ObjectSet hole(PolyKind k, std::uint64_t seed, long n) {
   const double s = scale_of(k);
-  return build(k, seed, n, [s](Rng& rng, const Vec3d&, const Vec3d&) {
+  return build(k, seed, n, [s](Rng& rng, const Vec3d&, const Vec3d&, const Vec3d& shift) {
     const Vec3d e = pythagorean(rng);  // the inner equator point (a − b)·e/5 = e/2
     const int kk = rng.integer(1, 61);
     const double f = kk == 61 ? 1.0 : 1 - std::ldexp(1.0, -kk);  // 61: exactly on the equator (a touch)
     const Vec3d p = (0.5 * f * s) * e;
     const double z0 = (rng.integer(0, 1) ? 1 : -1) * 8 * s;
-    return Ray{{p.x, p.y, z0}, {0, 0, z0 > 0 ? -1.0 : 1.0}};
+    return Ray{Vec3d{p.x, p.y, z0} + shift, {0, 0, z0 > 0 ? -1.0 : 1.0}};
   });
 }
 
 ObjectSet in_surface(PolyKind k, std::uint64_t seed, long n) {
-  return build(k, seed, n, [](Rng& rng, const Vec3d&, const Vec3d&) {
+  return build(k, seed, n, [](Rng& rng, const Vec3d&, const Vec3d&, const Vec3d&) {
     // the line x = z = 0 lies in x³ − 3xy² − z = 0; a third of the rays 1 ulp beside it
     Vec3d o{0, rng.integer(-8, -2) / 4.0, 0};
     if (rng.integer(0, 2) == 0) o[rng.integer(0, 1) ? 0 : 2] = rng.integer(0, 1) ? 0x1p-1074 : 0x1p-60;
@@ -220,9 +218,9 @@ ObjectSet in_surface(PolyKind k, std::uint64_t seed, long n) {
 }
 
 ObjectSet far_origin(PolyKind k, std::uint64_t seed, long n) {
-  return build(k, seed, n, [](Rng& rng, const Vec3d& lo, const Vec3d& hi) {
+  return build(k, seed, n, [](Rng& rng, const Vec3d& lo, const Vec3d& hi, const Vec3d& shift) {
     const Vec3d o = std::pow(10.0, rng.uniform(3, 8)) * rng.direction();
-    return Ray{o, in(rng, lo, hi) - o};
+    return Ray{o + shift, in(rng, lo, hi) - o};
   });
 }
 

@@ -24,13 +24,13 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 double below(double x) { return std::isinf(x) ? x : std::nextafter(x, -inf); }
 double above(double x) { return std::isinf(x) ? x : std::nextafter(x, inf); }
 
-// The change of variable t = t0 + s: the torus moves the origin to the ray's point nearest
-// its centre; the algebraic surface keeps it (t0 = 0).
-double shift(const Torus&, const Vec3d& o, const Vec3d& d) {
+// The change of variable t = t0 + s: the origin moved to the ray's point nearest the
+// object-space origin (the torus's centre), so that the polynomial's coefficients are those
+// of a nearby origin whatever the ray's.
+double shift(const Vec3d& o, const Vec3d& d) {
   const double t0 = -dot(o, d) / dot(d, d);
   return std::isfinite(t0) ? t0 : 0.0;
 }
-double shift(const Algebraic&, const Vec3d&, const Vec3d&) { return 0.0; }
 
 int degree_of(const Torus&) { return 4; }
 int degree_of(const Algebraic& s) { return s.degree; }
@@ -82,16 +82,21 @@ constexpr bool is_solid = std::is_same_v<S, Torus>;
 namespace fast {
 
 int algebraic_roots(const AlgebraicT<double>& s, const Ray& r, double* t, int* mult) {
-  const double o[3] = {r.origin.x, r.origin.y, r.origin.z}, d[3] = {r.dir.x, r.dir.y, r.dir.z};
+  const double t0 = shift(r.origin, r.dir);
+  const double o[3] = {r.origin.x + t0 * r.dir.x, r.origin.y + t0 * r.dir.y, r.origin.z + t0 * r.dir.z},
+               d[3] = {r.dir.x, r.dir.y, r.dir.z};
   std::vector<double> c;
   algebraic_along(s.s.terms, s.s.degree, o, d, c);
   if (std::all_of(c.begin(), c.end(), [](double x) { return x == 0; })) return -1;
-  const auto rr = roots::real_roots(c.data(), s.s.degree, r.tmin, r.tmax);
+  const auto rr = roots::real_roots(c.data(), s.s.degree, r.tmin - t0, r.tmax - t0);
+  int n = 0;
   for (int k = 0; k < rr.n; ++k) {
-    t[k] = rr.t[k];
-    mult[k] = rr.mult[k];
+    const double tk = t0 + rr.t[k];
+    if (!in_range(tk, r.tmin, r.tmax)) continue;
+    mult[n] = rr.mult[k];
+    t[n++] = tk;
   }
-  return rr.n;
+  return n;
 }
 
 void algebraic_outputs(const AlgebraicT<double>& s, const Ray& r, Query q, Hit& h) {
@@ -149,7 +154,7 @@ struct Solved {
 template <class S>
 Solved solve(const S& s, const Ray& r) {
   Solved out;
-  out.t0 = shift(s, r.origin, r.dir);
+  out.t0 = shift(r.origin, r.dir);
   const RunErr t0{out.t0, 0};
   RunErr o[3], d[3];
   for (int i = 0; i < 3; ++i) {
@@ -351,7 +356,7 @@ void solve(const S& s, const R& r, bool first_only, CSolved& out) {
   out.decided = false;
   if (!shape_in_range(s) || !ray_ok(s, r)) return;
   const Vec3d ho = hi_origin(r), hd = hi_dir(r);
-  out.t0 = shift(s, ho, hd);
+  out.t0 = shift(ho, hd);
   if (!in_range_for(out.t0, range_degree(s))) out.t0 = 0;
   const B t0 = B::exact(out.t0);
   B o[3], d[3];

@@ -152,7 +152,11 @@ QuarticComplexRoots quartic_1010(double A, double B, double C, double D, double 
   double F[4];
   // γ·l₂ from the x¹ equation (γ > 0) or from the vanishing last pivot
   Factors fa{NAN, NAN, NAN, NAN}, fb;
-  if (g > 0) {
+  // −(c/2 − l₁l₃)/γ is 0/0 when d₂ vanishes within its rounding (a biquadratic, or c ≈ 0 by
+  // cancellation: the torus's quartic along a ray through the plane of its axis, where the
+  // noise in c made the relative residual prefer a double factor that is not one)
+  const bool g_reliable = -d2 > 16 * 0x1p-53 * (std::abs(b) + std::abs(phi) + l1 * l1);
+  if (g > 0 && g_reliable) {
     const double gl = -del / g;
     fa = {l1 + g, l3 + gl, l1 - g, l3 - gl};
   }
@@ -161,7 +165,7 @@ QuarticComplexRoots quartic_1010(double A, double B, double C, double D, double 
     fb = {l1 + g, l3 + gl, l1 - g, l3 - gl};
   }
   double ea = INFINITY, eb;
-  if (g > 0) {
+  if (g > 0 && g_reliable) {
     residual(fa, a, b, c, d, F);
     ea = size(F, a, b, c, d);
   }

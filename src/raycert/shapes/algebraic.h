@@ -1,8 +1,10 @@
 // Algebraic surface (SEED-NOTES §9): A(x, y, z) = Σ a_ijk·x^i·y^j·z^k = 0 of degree
 // d = max(i + j + k), a surface (in CSG the side A ≤ 0 is the inside). Along the ray
 // A*(t) = A(P0 + t·p1) is a polynomial of degree at most d, computed by exact substitution:
-// each (o_x + d_x·t)^i expanded by the binomial theorem, the products multiplied out. (Unlike
-// the torus, the origin is not moved: the surface has no centre.) Where A*(t) ≡ 0 the ray
+// each (o_x + d_x·t)^i expanded by the binomial theorem, the products multiplied out. As for
+// the torus, the floating tiers first move the origin to the ray's point nearest the
+// object-space origin (t = t0 + s), so that a far-away origin brings no coefficients of its
+// own size into the polynomial (exact needs no such move). Where A*(t) ≡ 0 the ray
 // lies in the surface: the hit is at tmin, degenerate. normal ∇A at the hit (not flipped).
 // Degree 1..16 (roots::max_degree).
 // Its tiers: intersect/algebraic.h; its exact twin: exact/raycert/exact/polynomial_surface_exact.cpp.

@@ -24,6 +24,8 @@
 //                       2 sphere   center, radius, flags (bit 0: pole, equator follow)
 //                       3 cylinder, 4 cone: flags (bit 0: zmin follows, else −inf;
 //                         bit 1: zmax follows, else +inf), then the given bounds
+//   torus       major, minor
+//   algebraic   count (1 + count%12 terms), each term i, j, k (bytes, each %9) and a
 //   transform   flags (bit 0: all 16 entries raw; else rows 0–2 raw, row 3 = 0 0 0 1)
 #pragma once
 
@@ -155,6 +157,29 @@ namespace raycert::fuzz {
       return make_cone(zmin, zmax);
     }
   }
+}
+
+// The torus: major and minor as raw doubles (any pattern; make_torus refuses the invalid).
+[[nodiscard]] inline Shape decode_torus(FuzzInput& in) {
+  const double a = in.raw_double(), b = in.raw_double();
+  return make_torus(a, b);
+}
+
+// The algebraic surface: a count byte (1 + count % 12 terms), each term three exponent bytes
+// (each % 9, so degrees up to 16 and beyond, which make_algebraic refuses above 16) and a raw
+// coefficient.
+[[nodiscard]] inline Shape decode_algebraic(FuzzInput& in) {
+  const int n = 1 + in.byte() % 12;
+  std::vector<AlgebraicTerm> terms;
+  for (int k = 0; k < n; ++k) {
+    AlgebraicTerm t;
+    t.i = in.byte() % 9;
+    t.j = in.byte() % 9;
+    t.k = in.byte() % 9;
+    t.a = in.raw_double();
+    terms.push_back(t);
+  }
+  return make_algebraic(std::move(terms));
 }
 
 [[nodiscard]] inline Transform decode_transform(FuzzInput& in) {

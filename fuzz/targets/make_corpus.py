@@ -119,6 +119,18 @@ def capped(kind, zmin=None, zmax=None):
     return out
 
 
+def torus(a, b):
+    return f64(a) + f64(b)
+
+
+def algebraic(terms):
+    """terms: (i, j, k, a), exponents 0..8."""
+    out = u8(len(terms) - 1)
+    for i, j, k, a in terms:
+        out += u8(i) + u8(j) + u8(k) + f64(a)
+    return out
+
+
 def transform(rows, raw_last_row=False):
     """rows: 3 rows of 4 (the last row 0 0 0 1 implied), or 4 rows with raw_last_row."""
     out = u8(1 if raw_last_row else 0)
@@ -136,7 +148,43 @@ SUB = 2.0 ** -1070  # subnormal
 SMALL = 2.0 ** -520  # its products are subnormal
 TINY = 5e-324       # the smallest subnormal
 
+ALGEBRAIC_TORUS = [(4, 0, 0, 1), (0, 4, 0, 1), (0, 0, 4, 1), (2, 2, 0, 2), (2, 0, 2, 2), (0, 2, 2, 2),
+                   (2, 0, 0, -2 * 15.625), (0, 2, 0, -2 * 15.625), (0, 0, 2, -2 * 15.625 + 4 * 3.75 ** 2),
+                   (0, 0, 0, 15.625 ** 2 - 4 * 3.75 ** 2 * 1.25 ** 2)]
+
 seeds = {
+    "torus": {
+        "equators_top_axis": torus(3.75, 1.25) + rays(
+            ((11, -2, 0), (-4, 3, 0)),        # tangent to the outer equator at (3, 4, 0)
+            ((8.25, -1.5, 1.25), (-3, 2.25, 0)),  # along the top circle: a fourth-order contact
+            ((9.5, -4, 0), (-4, 3, 0)),       # tangent to the inner equator from inside the tube
+            ((2.5, 0, 10), down),             # vertically onto the inner equator
+            ((0, 0, 10), down),               # down the axis, through the hole
+            ((-10, 0, 0), (1, 0, 0)),         # through the centre: four events
+            ((2.0 ** 50, 0, 0), (-1, 0, 0))),  # from 2^50 away
+        "spindle": torus(1.25, 3.75) + rays(
+            ((-10, 0, 0), (1, 0, 0)),
+            ((0, 0, 10), down),
+            ((0, 0, 0), (1, 1, 0))),          # from the lens, which is outside
+        "tiny_huge_bad": torus(2.0 ** -13 * 3.75, 2.0 ** -13 * 1.25) + rays(
+            ((-1, 0, 0), (1, 0, 0)),
+            ((2.0 ** -13 * 2.5, 0, 1), down)),
+    },
+    "algebraic": {
+        "torus_written_out": algebraic(ALGEBRAIC_TORUS) + rays(
+            ((11, -2, 0), (-4, 3, 0)),
+            ((8.25, -1.5, 1.25), (-3, 2.25, 0)),
+            ((0, 0, 10), down)),
+        "monkey_saddle_line": algebraic([(3, 0, 0, 1), (1, 2, 0, -3), (0, 0, 1, -1)]) + rays(
+            ((0, -2, 0), (0, 1, 0)),          # lies in the surface: degenerate
+            ((0, -2, 2.0 ** -60), (0, 1, 0)),
+            ((1, 1, 5), down)),
+        "degree8_contact": algebraic([(8, 0, 0, 1), (0, 8, 0, 1), (0, 0, 8, 1), (0, 0, 0, -2)]) + rays(
+            ((1, 1, -2), (0, 0, 1)),          # an eighth-order contact
+            ((0, 0, 0), (1, 0.5, 0.25)),
+            ((3, 3, 3), (-1, -1, -1))),
+        "degree_too_high": algebraic([(8, 8, 8, 1)]) + rays(((0, 0, 5), down),),
+    },
     "planar": {
         "triangle_inside_edge_vertex_miss": triangle((0, 0, 0), (4, 0, 0), (0, 4, 0)) + rays(
             ((1, 1, 4), (0, 0, -2)),        # inside, t = 2

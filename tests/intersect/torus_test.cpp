@@ -213,3 +213,39 @@ TEST(TorusSets, CertifiedRarelyFallsBackOnUniformRays) {
 
 }  // namespace
 }  // namespace raycert
+
+namespace raycert {
+namespace {
+
+// Rays a few ulp beside a tangent (two roots 10^-8 apart, or none): the filter's brackets
+// from the double-double coefficients separate many without the exact tier, and it always
+// answers as exact does. (Resolving the remaining clusters in double-double — two roots by
+// bisection, or none by convexity — was tried and decided 2 more rays in 6000 tangent ones:
+// what falls back is the exactly tangent rays, which no finite precision decides.)
+TEST(TorusHardCases, NearTangentsAreOftenDecidedInDoubleDouble) {
+  const Object o = make_object("t", make_torus(3.75, 1.25));
+  const Query q{Mode::first, out::t | out::point};
+  long near = 0, decided = 0;
+  for (int dir = 0; dir < 8; ++dir)
+    for (int k = -4; k <= 4; ++k) {
+      if (k == 0) continue;
+      // the outer equator at (3, 4, 0) in the tangent direction (−4, 3, w), not at the ray's
+      // nearest point to the centre once w ≠ 0; the origin moved k ulp along x
+      const double w = 0.25 * (dir + 1);
+      Ray r{{3 + 8, 4 - 6, -2 * w}, {-4, 3, w}};
+      for (int j = 0; j < std::abs(k); ++j) r.origin.x = std::nextafter(r.origin.x, k > 0 ? INFINITY : -INFINITY);
+      certified::Stats st;
+      const auto c = intersect(o, r, q, Tier::certified, &st);
+      const auto e = intersect(o, r, q, Tier::exact);
+      ASSERT_TRUE(test::same_hit(c, e, q.outputs)) << test::describe(r);
+      EXPECT_EQ(bool(e), k < 0) << test::describe(r);  // moved towards the centre: two close roots
+      ++near;
+      decided += st.fallbacks == 0;
+    }
+  RecordProperty("decided_of_64", std::to_string(decided));
+  std::printf("near-tangent rays decided without exact: %ld of %ld\n", decided, near);
+  EXPECT_GT(decided, near / 4);
+}
+
+}  // namespace
+}  // namespace raycert

@@ -350,75 +350,6 @@ double newton_bound(const roots::Poly& p, const B& px, double x, double lo, doub
   return num / m * (1 + 4 * u);
 }
 
-// A cluster [L, H] of the double solver holding at most two roots (Rolle: one critical
-// point of p there), resolved in double-double; false: undecided (the exact tier answers).
-// The signs at L and H must be certified and equal (0 or 2 roots). The critical point x
-// comes from Newton's iteration on p' in double-double.
-//   * p(x) of the other sign: two roots, one on each side of x, each enclosed by bisection
-//     in double-double between certified opposite signs;
-//   * p(x) of the same sign σ: no root, proved by convexity — σ·p'' > 0 over [L, H] (its
-//     value at the middle beyond its bound and max|p⁽³⁾|·w), so p lies above its tangent at
-//     x, σ·p(y) ≥ σ·p(x) − |p'(x)|·(H − L), which must stay positive.
-// This decides the near-tangent rays (a touch moved by a few ulp) that double alone leaves
-// as clusters; an exactly double root stays undecided unless it is at s = 0 (above).
-bool resolve_cluster(const std::vector<B>& c, const roots::Poly& p, double L, double H, const B& t0, CRoot (&out)[2],
-                     int& n) {
-  n = 0;
-  const int sL = horner(c, B::exact(L)).sign(), sH = horner(c, B::exact(H)).sign();
-  if (sL == 0 || sH == 0 || sL != sH) return false;
-  const int sigma = sL;
-  std::vector<B> dc;  // p', bounded
-  for (std::size_t k = 1; k < c.size(); ++k) dc.push_back(c[k] * double(k));
-  const roots::Poly p1 = roots::derivative(p), p2 = roots::derivative(p1);
-  DD x{L / 2 + H / 2, 0.0};
-  for (int it = 0; it < 8; ++it) {
-    const B d1 = horner(dc, B::exact(x));
-    const double d2 = roots::evaluate(p2, x.hi).v;
-    if (d2 == 0 || !std::isfinite(d2)) break;
-    const DD nx = dd_add(x, DD{-(d1.v.hi + d1.v.lo) / d2, 0.0});
-    if (!(nx.hi >= L && nx.hi <= H)) break;
-    x = nx;
-  }
-  const B pc = horner(c, B::exact(x));
-  const int sc = pc.sign();
-  if (sc == 0) return false;
-  if (sc == sigma) {
-    const double mid = L / 2 + H / 2, w = above(std::max(mid - L, H - mid)) * (1 + 4 * u);
-    const roots::PolyEval ev = roots::evaluate(p2, mid);
-    double m3 = 0, pw = 1;
-    const double r = (std::abs(mid) + w) * (1 + 2 * u);
-    for (int i = 3; i <= p.d; ++i) {
-      m3 += double(i) * double(i - 1) * double(i - 2) * (std::abs(p.a[i]) + p.e[i]) * pw;
-      pw *= r;
-    }
-    m3 *= 1 + 8 * roots::max_degree * u;
-    if (!((sigma * ev.v - ev.b - m3 * w * (1 + 4 * u)) * (1 - 8 * u) > 0)) return false;
-    const B d1 = horner(dc, B::exact(x));
-    const double slope = (std::abs(d1.v.hi) + std::abs(d1.v.lo) + d1.err) * (1 + 4 * u);
-    const double low = (std::abs(pc.v.hi) - std::abs(pc.v.lo) - pc.err) * (1 - 4 * u);
-    return low > slope * (H - L) * (1 + 4 * u);
-  }
-  for (int side = 0; side < 2; ++side) {
-    DD a = side == 0 ? DD{L, 0.0} : x, b = side == 0 ? x : DD{H, 0.0};
-    const int sa = side == 0 ? sigma : -sigma;
-    for (int it = 0; it < 140; ++it) {
-      const DD wd = dd_sub(b, a);
-      if (std::abs(wd.hi) <= 0x1p-104 * std::max(std::abs(a.hi), std::abs(b.hi))) break;
-      const DD m = dd_add(a, dd_mul(wd, 0.5));
-      const int sm = horner(c, B::exact(m)).sign();
-      if (sm == 0) return false;
-      if (sm == sa) a = m;
-      else b = m;
-    }
-    const DD wd = dd_sub(b, a);
-    CRoot& cr = out[n++];
-    cr.t = t0 + B{dd_add(a, dd_mul(wd, 0.5)), (std::abs(wd.hi) / 2 + std::abs(wd.lo)) * (1 + 4 * u) + 0x1p-1074};
-    cr.before = sa;
-    cr.after = -sa;
-  }
-  return true;
-}
-
 // The roots in [tmin, tmax] (only the first when `first_only`), decided, or not.
 template <class S, class R>
 void solve(const S& s, const R& r, bool first_only, CSolved& out) {
@@ -454,26 +385,8 @@ void solve(const S& s, const R& r, bool first_only, CSolved& out) {
   const auto rr = roots::real_roots(p.a, n, below(r.tmin - out.t0), above(r.tmax - out.t0), p.e);
   if (rr.gave_up) return;
   out.n = 0;
-  // a decided root kept when in [tmin, tmax]: false when its range test is undecided
-  auto keep = [&](const CRoot& cr) {
-    if (!std::isfinite(cr.t.err)) return false;
-    detail::Conditions cond;
-    detail::check_range(cr.t, r, cond);
-    if (cond.undecided) return false;
-    if (!cond.failed) out.root[out.n++] = cr;
-    return true;
-  };
   for (int k = 0; k < rr.n; ++k) {
-    if (first_only && out.n > 0) break;
-    if (rr.cluster[k]) {
-      // a near-multiple root the doubles cannot resolve: double-double may
-      CRoot two[2];
-      int m = 0;
-      if (rr.mult[k] != 2 || !resolve_cluster(out.c, p, rr.lo[k], rr.hi[k], t0, two, m)) return;
-      for (int j = 0; j < m; ++j)
-        if (!keep(two[j])) return;
-      continue;
-    }
+    if (rr.cluster[k]) return;  // a near-multiple root the doubles cannot resolve
     CRoot cr;
     if (rr.mult[k] > 1 || (rr.lo[k] == rr.hi[k] && horner(out.c, B::exact(rr.t[k])).is_exact_zero())) {
       // an exact root at a double s_k: t = t0 + s_k exactly (two doubles' sum in double-double)
@@ -511,7 +424,13 @@ void solve(const S& s, const R& r, bool first_only, CSolved& out) {
       cr.before = sl;
       cr.after = sh;
     }
-    if (!keep(cr)) return;
+    if (!std::isfinite(cr.t.err)) return;
+    detail::Conditions cond;
+    detail::check_range(cr.t, r, cond);
+    if (cond.undecided) return;
+    if (cond.failed) continue;
+    out.root[out.n++] = cr;
+    if (first_only) break;
   }
   out.decided = true;
 }

@@ -62,6 +62,13 @@ int run_trace(const TraceOptions& opt) {
   std::ifstream scene_file = open_input(opt.scene);
   const raycert::Scene scene = raycert::exact::read_scene(scene_file, opt.scene);
 
+  // DESIGN.md: a torus with minor > major is allowed but flagged as self-intersecting
+  for (const raycert::Object& o : scene.objects)
+    if (const auto* t = std::get_if<raycert::Torus>(&o.shape); t && t->self_intersecting())
+      std::cerr << "raycert: note: object '" << o.id
+                << "' is a spindle torus (minor > major): it passes through itself, and its solid is the set "
+                   "where the quartic is ≤ 0 (the lens where the tube overlaps itself is outside)\n";
+
   // nor may it be a file the scene reads (an OBJ mesh)
   raycert::refuse_output_equal_to_input(opt.out, scene.files, "--out");
   std::ifstream rays_file = open_input(opt.rays);

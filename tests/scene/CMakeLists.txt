@@ -28,10 +28,15 @@ if(TARGET raycert_cli)
               -DEXPECT_EXIT=0 -DEXPECT_STDOUT=${data}/expected_events.csv ${stderr_check} ${script})
   endforeach()
 
+  # A spindle torus (minor > major) is read, traced and flagged as self-intersecting.
+  add_test(NAME scene.cli_spindle_torus_flagged
+    COMMAND ${check} "-DARGS=trace|--scene|${data}/every_polynomial.json|--rays|${data}/every_polynomial.csv|--tier|fast"
+            -DEXPECT_EXIT=0 "-DEXPECT_STDERR=object 'spindle' is a spindle torus" ${script})
+
   # Every planar type, transforms and an OBJ mesh: every tier runs; certified writes
   # exactly what exact writes (points and t's; normals are "within a bound" in certified,
   # so they are compared in the gtest, not here).
-  foreach(every planar quadric)
+  foreach(every planar quadric polynomial)
   set(trace_every "trace|--scene|${data}/every_${every}.json|--rays|${data}/every_${every}.csv")
   foreach(mode first all)
     if(mode STREQUAL "all")

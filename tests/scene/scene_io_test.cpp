@@ -762,14 +762,14 @@ TEST(scene_io_write, EventsRows) {
 }
 
 
-// The CLI's every_planar and every_quadric scenes in the robust tier: on every ray where
+// The CLI's every_planar, every_quadric and every_polynomial scenes in the robust tier: on every ray where
 // robust and exact hit the same untransformed object, robust's t lies within its bound
 // t_err of exact's (plus exact's own rounding, half an ulp); and every tier answers every
 // ray (one answer per input row).
 #ifdef RAYCERT_SCENE_DATA
 TEST(scene_io_every, RobustTWithinItsBoundOfExact) {
   long compared = 0;
-  for (const char* name : {"every_planar", "every_quadric"}) {
+  for (const char* name : {"every_planar", "every_quadric", "every_polynomial"}) {
     const std::string dir = RAYCERT_SCENE_DATA;
     std::ifstream sf(dir + "/" + name + ".json");
     ASSERT_TRUE(sf) << name;

@@ -350,7 +350,14 @@ double nearest_double_algebraic(const QuadNum& x) {
       if (hi - lo <= m && sgn(lo) == sgn(hi)) return;
     }
   };
-  const CompareTo compare_to = [&](const mpq_class& m) { return compare_algebraic(x, QuadNum(m)); };
+  // against the interval enclose has narrowed: an affine c0 + c1·θ (t itself, a point's
+  // coordinate) by one sign of P at (m − c0)/c1, anything else by sign_at from there
+  const CompareTo compare_to = [&](const mpq_class& m) {
+    if (x.c.size() == 2) return sgn(x.c[1]) * compare_root(r, QuadNum((m - x.c[0]) / x.c[1]));
+    QPoly g = x.c;
+    g[0] -= m;
+    return sign_at(g, r);
+  };
   return nearest_double(enclose, compare_to);
 }
 

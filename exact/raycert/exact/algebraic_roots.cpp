@@ -65,13 +65,9 @@ ExactRoots real_roots_in(QPoly p, const mpq_class& lo, const std::optional<mpq_c
       if (cmp(a, Alg(to_gmpq(mid))) == CGAL::LARGER) rlo = mid;
       else rhi = mid;
     }
-    // narrowed to 64 bits now (Newton, so cheap), which also finds a root that is a
-    // rational the factor did not show (a dyadic point of a test, say)
-    RealRoot root = *make_root(std::move(f), std::move(rlo), std::move(rhi));
-    std::optional<mpq_class> exact;
-    refine(root, 64, &exact);
-    if (exact) out.t.emplace_back(*exact);
-    else out.t.push_back(on_root(std::make_shared<const RealRoot>(std::move(root)), QPoly{0, 1}));
+    // (not narrowed here: a first hit rounds one root, and refining every root at once cost
+    // a third of the exact tier's time on a torus)
+    out.t.push_back(on_root(make_root(std::move(f), std::move(rlo), std::move(rhi)), QPoly{0, 1}));
   }
   return out;
 }

@@ -310,6 +310,85 @@ QuadNum on_root(const std::shared_ptr<const RealRoot>& r, QPoly g) {
   return x;
 }
 
+QPoly characteristic(const QPoly& g0, const QPoly& P0) {
+  QPoly P = P0;
+  trim(P);
+  const int n = degree(P);
+  // M: column j = g·x^j mod P, in the basis 1, x, …, x^(n−1)
+  const std::size_t nn = std::size_t(n);
+  std::vector<std::vector<mpq_class>> M(nn, std::vector<mpq_class>(nn));
+  QPoly col = remainder(g0, P);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) M[std::size_t(i)][std::size_t(j)] = std::size_t(i) < col.size() ? col[std::size_t(i)] : mpq_class(0);
+    col = remainder(mul(col, QPoly{0, 1}), P);
+  }
+  // Faddeev–LeVerrier: M_1 = M, c_{n−1} = −tr M; M_k = M·(M_{k−1} + c_{n−k+1}·I), c_{n−k} = −tr(M_k)/k
+  QPoly c(std::size_t(n + 1));
+  c[std::size_t(n)] = 1;
+  std::vector<std::vector<mpq_class>> A = M;
+  for (int k = 1; k <= n; ++k) {
+    if (k > 1) {
+      std::vector<std::vector<mpq_class>> B = A;
+      for (int i = 0; i < n; ++i) B[std::size_t(i)][std::size_t(i)] += c[std::size_t(n - k + 1)];
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          mpq_class v = 0;
+          for (int l = 0; l < n; ++l) v += M[std::size_t(i)][std::size_t(l)] * B[std::size_t(l)][std::size_t(j)];
+          A[std::size_t(i)][std::size_t(j)] = v;
+        }
+    }
+    mpq_class tr = 0;
+    for (int i = 0; i < n; ++i) tr += A[std::size_t(i)][std::size_t(i)];
+    c[std::size_t(n - k)] = -tr / k;
+  }
+  return c;
+}
+
+QuadNum as_own_root(const QuadNum& x) {
+  if (!x.root) return x;
+  QPoly Q = characteristic(x.c, x.root->poly);
+  // the square-free part Q / gcd(Q, Q')
+  const QPoly G = gcd(Q, derivative(Q));
+  if (degree(G) > 0) {
+    // exact division by G
+    QPoly q, rem = Q;
+    const int dg = degree(G);
+    q.assign(std::size_t(degree(rem) - dg + 1), 0);
+    while (degree(rem) >= dg) {
+      const int dr = degree(rem);
+      const mpq_class f = rem[std::size_t(dr)] / G[std::size_t(dg)];
+      q[std::size_t(dr - dg)] = f;
+      for (int k = 0; k <= dg; ++k) rem[std::size_t(dr - dg + k)] -= f * G[std::size_t(k)];
+      trim(rem);
+    }
+    Q = q;
+  }
+  const std::vector<IsolatedRoot> iso = isolate_real_roots(Q);
+  RealRoot r = *x.root;
+  for (long bits = 16;; bits *= 2) {
+    std::optional<mpq_class> exact;
+    refine(r, bits, &exact);
+    mpq_class lo, hi;
+    if (exact) lo = hi = eval(x.c, *exact);
+    else range_of(x.c, r, lo, hi);
+    const IsolatedRoot* hit = nullptr;
+    int meets = 0;
+    for (const IsolatedRoot& j : iso)
+      if (!(j.hi < lo) && !(hi < j.lo)) {
+        ++meets;
+        hit = &j;
+      }
+    if (meets == 1) {
+      if (hit->lo == hit->hi) return QuadNum(hit->lo);
+      // x's own enclosure inside the open isolating interval, where Q changes sign (x is
+      // its only root there, simple): that interval isolates x
+      if (lo > hit->lo && hi < hit->hi && sgn(eval(Q, lo)) * sgn(eval(Q, hi)) < 0)
+        return on_root(make_root(Q, lo, hi), QPoly{0, 1});
+    }
+    if (meets == 0 || bits > (1L << 20)) throw std::logic_error("as_own_root: no isolating interval holds the number");
+  }
+}
+
 int sign_algebraic(const QuadNum& x) { return sign_at(x.c, *x.root); }
 
 int compare_algebraic(const QuadNum& a, const QuadNum& b) {
@@ -321,7 +400,7 @@ int compare_algebraic(const QuadNum& a, const QuadNum& b) {
       g[0] -= b.p;
       return sign_at(g, *a.root);
     }
-    if (!affine_form(a)) throw std::logic_error("compare: a polynomial in a root against a quadratic number");
+    if (!affine_form(a)) return compare_algebraic(as_own_root(a), b);
     // c0 + c1·θ − b = c1·(θ − (b − c0)/c1)
     const mpq_class& c0 = a.c[0];
     const mpq_class& c1 = a.c[1];
@@ -329,7 +408,8 @@ int compare_algebraic(const QuadNum& a, const QuadNum& b) {
     return sgn(c1) * compare_root(*a.root, x);
   }
   if (!a.root) return -compare_algebraic(b, a);
-  if (!affine_form(a) || !affine_form(b)) throw std::logic_error("compare: polynomials in two different roots");
+  if (!affine_form(a)) return compare_algebraic(as_own_root(a), b);
+  if (!affine_form(b)) return compare_algebraic(a, as_own_root(b));
   return compare_roots(affine_root(a), affine_root(b));
 }
 

@@ -84,6 +84,23 @@ struct ExactRoots {
 };
 [[nodiscard]] ExactRoots real_roots_in(QPoly p, const mpq_class& lo, const std::optional<mpq_class>& hi);
 
+// The characteristic polynomial of multiplication by g in Q[x]/(P) (P of degree n ≥ 1): a
+// monic polynomial of degree n whose roots are g(θ_i) over the roots θ_i of P, so g(θ) is
+// one of its real roots (Faddeev–LeVerrier, exact in rationals).
+[[nodiscard]] QPoly characteristic(const QPoly& g, const QPoly& P);
+
+// The real roots of a polynomial as rational isolating intervals (algebraic_roots.cpp,
+// CGAL): disjoint, increasing; lo = hi for a rational root.
+struct IsolatedRoot {
+  mpq_class lo, hi;
+};
+[[nodiscard]] std::vector<IsolatedRoot> isolate_real_roots(const QPoly& p);
+
+// x = g(θ) (x.root set, any degree) as a root of its own: the root of the square-free part
+// of characteristic(g, P) whose isolating interval holds it; a rational where it is one.
+// Two such numbers on different roots then compare as two roots (compare_roots).
+[[nodiscard]] QuadNum as_own_root(const QuadNum& x);
+
 // QuadNum's operations where x or y has a root (qfield.cpp dispatches here).
 [[nodiscard]] int sign_algebraic(const QuadNum& x);
 [[nodiscard]] int compare_algebraic(const QuadNum& a, const QuadNum& b);

@@ -72,4 +72,31 @@ ExactRoots real_roots_in(QPoly p, const mpq_class& lo, const std::optional<mpq_c
   return out;
 }
 
+std::vector<IsolatedRoot> isolate_real_roots(const QPoly& p0) {
+  QPoly p = p0;
+  trim(p);
+  std::vector<IsolatedRoot> out;
+  if (degree(p) < 1) return out;
+  mpz_class l = 1;
+  for (const mpq_class& c : p) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
+  std::vector<CGAL::Gmpz> z;
+  for (const mpq_class& c : p) {
+    const mpq_class v = c * l;
+    z.emplace_back(v.get_num_mpz_t());
+  }
+  static thread_local AK ak;
+  const AK::Polynomial_1 poly(z.begin(), z.end());
+  std::vector<std::pair<Alg, AK::Multiplicity_type>> roots;
+  ak.solve_1_object()(poly, std::back_inserter(roots));
+  for (auto& [a, m] : roots) {
+    if (a.is_rational()) {
+      const mpq_class q = to_mpq(a.rational());
+      out.push_back({q, q});
+    } else {
+      out.push_back({to_mpq(a.low()), to_mpq(a.high())});
+    }
+  }
+  return out;
+}
+
 }  // namespace raycert::exact

@@ -40,6 +40,7 @@
 #include "raycert/intersect/plane.h"
 #include "raycert/intersect/polygon.h"
 #include "raycert/intersect/quadric.h"
+#include "raycert/intersect/revolution.h"
 #include "raycert/intersect/sphere.h"
 #include "raycert/intersect/torus.h"
 #include "raycert/intersect/triangle.h"
@@ -66,7 +67,8 @@ struct TypeList {};
   X(Cylinder)                     \
   X(Cone)                         \
   X(Torus)                        \
-  X(Algebraic)
+  X(Algebraic)                    \
+  X(SurfaceOfRevolution)
 
 namespace detail {
 struct ListEnd;
@@ -327,6 +329,22 @@ struct ShapeTraits<Algebraic> {
     std::vector<std::vector<double>> rows;
     for (const AlgebraicTerm& t : s.terms) rows.push_back({double(t.i), double(t.j), double(t.k), t.a});
     w.rows("terms", rows);
+  }
+};
+
+template <>
+struct ShapeTraits<SurfaceOfRevolution> {
+  static constexpr std::string_view name = "surface_of_revolution";
+  static constexpr bool solid = false;
+  static constexpr ShapeFamily family = ShapeFamily::algebraic;
+  static constexpr int plugin_type = RAYCERT_SURFACE_OF_REVOLUTION;
+  static void plugin_params(const SurfaceOfRevolution& s, std::vector<double>& p) {
+    for (const auto& c : s.profile) p.insert(p.end(), {c[0], c[1]});
+  }
+  static void write_json(const SurfaceOfRevolution& s, JsonFields& w) {
+    std::vector<std::vector<double>> rows;
+    for (const auto& c : s.profile) rows.push_back({c[0], c[1]});
+    w.rows("profile", rows);
   }
 };
 

@@ -74,7 +74,7 @@ void refine(RealRoot& r, long bits, std::optional<mpq_class>* exact = nullptr);
 // θ refined to that precision (for normals and [u,v]: 256 bits, not a correct rounding).
 void approximate(mpfr_t out, const QuadNum& x);
 
-// The real roots of p in [lo, hi] (hi empty: +∞), increasing, each with its exact
+// The real roots of p in [lo, hi] (lo empty: −∞, hi empty: +∞), increasing, each with its exact
 // multiplicity: isolated by CGAL's Algebraic_kernel_d_1 (algebraic_roots.cpp), a rational
 // root as a rational, an irrational one as a root of its square-free factor. zero: p ≡ 0.
 struct ExactRoots {
@@ -82,7 +82,7 @@ struct ExactRoots {
   std::vector<int> mult;
   bool zero = false;
 };
-[[nodiscard]] ExactRoots real_roots_in(QPoly p, const mpq_class& lo, const std::optional<mpq_class>& hi);
+[[nodiscard]] ExactRoots real_roots_in(QPoly p, const std::optional<mpq_class>& lo, const std::optional<mpq_class>& hi);
 
 // The characteristic polynomial of multiplication by g in Q[x]/(P) (P of degree n ≥ 1): a
 // monic polynomial of degree n whose roots are g(θ_i) over the roots θ_i of P, so g(θ) is

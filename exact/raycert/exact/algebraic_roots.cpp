@@ -22,7 +22,7 @@ mpq_class to_mpq(const CGAL::Gmpq& q) { return mpq_class(q.mpq()); }
 
 }  // namespace
 
-ExactRoots real_roots_in(QPoly p, const mpq_class& lo, const std::optional<mpq_class>& hi) {
+ExactRoots real_roots_in(QPoly p, const std::optional<mpq_class>& lo, const std::optional<mpq_class>& hi) {
   ExactRoots out;
   trim(p);
   if (p.empty()) {
@@ -44,11 +44,11 @@ ExactRoots real_roots_in(QPoly p, const mpq_class& lo, const std::optional<mpq_c
   std::vector<std::pair<Alg, AK::Multiplicity_type>> roots;
   ak.solve_1_object()(poly, std::back_inserter(roots));
   const auto cmp = ak.compare_1_object();
-  const Alg alo(to_gmpq(lo));
-  std::optional<Alg> ahi;
+  std::optional<Alg> alo, ahi;
+  if (lo) alo = Alg(to_gmpq(*lo));
   if (hi) ahi = Alg(to_gmpq(*hi));
   for (auto& [a, m] : roots) {
-    if (cmp(a, alo) == CGAL::SMALLER) continue;
+    if (alo && cmp(a, *alo) == CGAL::SMALLER) continue;
     if (ahi && cmp(a, *ahi) == CGAL::LARGER) continue;
     out.mult.push_back(int(m));
     if (a.is_rational()) {

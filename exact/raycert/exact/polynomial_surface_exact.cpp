@@ -3,7 +3,9 @@
 // moved: nothing is lost in rationals), its real roots with exact multiplicities from
 // CGAL's Algebraic_kernel_d_1 (algebraic_roots.cpp), t and the point correctly rounded,
 // the normal the gradient at the exact point (a polynomial in the root) through 256-bit
-// MPFR, the torus's [u,v] from the point in 256-bit MPFR. And their certified tier.
+// MPFR, the torus's [u,v] from the point in 256-bit MPFR. The surface of revolution: each
+// piece's K*(s) exactly, its roots in [0, 1], t = (z(s) − z0)/z1 (or, horizontally, the t's of
+// ρ(t) = r(s)²). And their certified tier.
 #include <mpfr.h>
 
 #include <gmpxx.h>
@@ -12,6 +14,8 @@
 #include "raycert/exact/certified_impl.h"
 #include "raycert/exact/quadric_exact.h"
 #include "raycert/intersect/algebraic.h"
+#include "raycert/intersect/revolution.h"
+#include "raycert/exact/rounding.h"
 #include "raycert/intersect/torus.h"
 
 namespace raycert {
@@ -190,6 +194,213 @@ Crossings all_crossings(const S& s, const ExactRay& r, Query q, std::vector<Quad
   return x;
 }
 
+
+// --- the surface of revolution ---------------------------------------------------------
+QPoly bezier_q(const SurfaceOfRevolution& S, int k, int axis) {
+  mpq_class c[4];
+  bezier_power(S, k, axis, c);
+  QPoly p(c, c + 4);
+  trim(p);
+  return p;
+}
+
+QPoly minus_const(QPoly p, const mpq_class& c) {
+  if (p.empty()) p.resize(1);
+  p[0] -= c;
+  trim(p);
+  return p;
+}
+
+// The t's (increasing) where the ray's r² = ρ(t) = b·t² + 2e·t + f equals w: a quadratic
+// in Q when w is rational; else the real roots of χ_w(ρ(t)), χ_w the characteristic
+// polynomial of w, at which ρ is w exactly (the others belong to w's conjugates).
+std::vector<QuadNum> ts_where_rho_is(const RayConic<mpq_class>& q, const QuadNum& w) {
+  if (w.is_rational()) return solve_quadratic(q.b, q.e, q.f - w.p).t;
+  const QPoly chi = characteristic(w.c, w.root->poly);
+  const QPoly rho = {q.f, 2 * q.e, q.b};
+  QPoly composed;
+  for (std::size_t k = chi.size(); k-- > 0;) composed = add(mul(composed, rho), QPoly{chi[k]});
+  std::vector<QuadNum> out;
+  for (const QuadNum& t : real_roots_in(composed, std::nullopt, std::nullopt).t)
+    if (compare(at(rho, t), w) == 0) out.push_back(t);
+  return out;
+}
+
+struct RevEvent {
+  QuadNum t;
+  int piece;
+  QuadNum s;  // the profile parameter (for the normal and v)
+  bool touch = false, degenerate = false;
+};
+
+bool in_ray_range(const ExactRay& r, const QuadNum& t) { return compare(t, r.tmin) >= 0 && (!r.tmax || compare(t, *r.tmax) <= 0); }
+
+// The first t of {t : lo ≤ ρ(t) ≤ hi} ∩ [tmin, tmax], if any (a horizontal ray in the plane of
+// a horizontal piece, an annulus lo ≤ r² ≤ hi): ρ is a convex quadratic (b > 0), so the set is
+// [t1, t2] minus (t3, t4) with ρ(t1,2) = hi and ρ(t3,4) = lo.
+std::optional<QuadNum> first_in_annulus(const RayConic<mpq_class>& q, const QuadNum& lo, const QuadNum& hi,
+                                        const ExactRay& r) {
+  const std::vector<QuadNum> outer = ts_where_rho_is(q, hi), inner = ts_where_rho_is(q, lo);
+  if (outer.empty()) return std::nullopt;
+  const QuadNum& t1 = outer.front();
+  const QuadNum& t2 = outer.back();
+  std::vector<std::pair<QuadNum, QuadNum>> pieces;
+  if (inner.size() == 2) pieces = {{t1, inner[0]}, {inner[1], t2}};
+  else pieces = {{t1, t2}};
+  for (const auto& [a, b] : pieces) {
+    const QuadNum from = compare(a, r.tmin) >= 0 ? a : QuadNum(r.tmin);
+    if (compare(from, b) <= 0 && (!r.tmax || compare(from, *r.tmax) <= 0)) return from;
+  }
+  return std::nullopt;
+}
+
+std::vector<RevEvent> revolution_events(const SurfaceOfRevolution& S, const ExactRay& r) {
+  mpq_class o[3], d[3];
+  ray_of(r, o, d);
+  const RayConic<mpq_class> q = ray_conic(o, d);
+  std::vector<RevEvent> ev;
+  for (int k = 0; k < S.pieces(); ++k) {
+    const QPoly R = bezier_q(S, k, 0), Z = bezier_q(S, k, 1);
+    if (sgn(d[2]) != 0) {
+      mpq_class c7[7];
+      revolution_along(S, k, q, c7);
+      QPoly K(c7, c7 + 7);
+      trim(K);
+      const QPoly tz = scale(minus_const(Z, o[2]), 1 / d[2]);  // t(s) = (z(s) − z0)/z1
+      const ExactRoots roots = real_roots_in(K, mpq_class(0), mpq_class(1));
+      if (roots.zero) {
+        // the ray lies in the surface along this piece (a generator of a cone or cylinder
+        // piece): the first t of the overlap of t(s), s ∈ [0, 1], with [tmin, tmax]
+        QuadNum ta(eval(tz, 0)), tb(eval(tz, 1));
+        if (compare(ta, tb) > 0) std::swap(ta, tb);
+        const QuadNum from = compare(ta, r.tmin) >= 0 ? ta : QuadNum(r.tmin);
+        if (compare(from, tb) <= 0 && in_ray_range(r, from)) {
+          // its s from z(s) = z(t) on the piece, approximately (the normal only)
+          ev.push_back({from, k, QuadNum(mpq_class(1, 2)), true, true});
+        }
+        continue;
+      }
+      for (std::size_t j = 0; j < roots.t.size(); ++j) {
+        const QuadNum t = at(tz, roots.t[j]);
+        // on the axis (r(s) = 0, a pole) K* = …·r(s)² counts the one crossing twice
+        const int m = sign(at(R, roots.t[j])) == 0 ? roots.mult[j] / 2 : roots.mult[j];
+        if (in_ray_range(r, t)) ev.push_back({t, k, roots.t[j], m % 2 == 0, false});
+      }
+    } else {
+      // horizontal: z(s) = z0, then the circle of radius r(s) at the t's of ρ(t) = r(s)²
+      const ExactRoots roots = real_roots_in(minus_const(Z, o[2]), mpq_class(0), mpq_class(1));
+      if (roots.zero) {
+        // the piece is flat at z0 (an annulus between its smallest and largest r) and the ray
+        // lies in its plane
+        std::vector<QuadNum> rs = {QuadNum(eval(R, 0)), QuadNum(eval(R, 1))};
+        for (const QuadNum& c : real_roots_in(derivative(R), mpq_class(0), mpq_class(1)).t) rs.push_back(at(R, c));
+        QuadNum lo = rs[0], hi = rs[0];
+        for (const QuadNum& x : rs) {
+          if (compare(x, lo) < 0) lo = x;
+          if (compare(x, hi) > 0) hi = x;
+        }
+        const QPoly sq = {0, 0, 1};
+        if (auto t = first_in_annulus(q, at(sq, lo), at(sq, hi), r)) ev.push_back({*t, k, QuadNum(mpq_class(1, 2)), true, true});
+        continue;
+      }
+      for (std::size_t j = 0; j < roots.t.size(); ++j) {
+        const QuadNum w = at(mul(R, R), roots.t[j]);
+        const std::vector<QuadNum> ts = ts_where_rho_is(q, w);
+        for (const QuadNum& t : ts)
+          if (in_ray_range(r, t)) ev.push_back({t, k, roots.t[j], roots.mult[j] % 2 == 0 || ts.size() == 1, false});
+      }
+    }
+  }
+  std::sort(ev.begin(), ev.end(), [](const RevEvent& a, const RevEvent& b) { return compare(a.t, b.t) < 0; });
+  // one event per distinct t (a joint met from both of its pieces)
+  std::vector<RevEvent> out;
+  for (RevEvent& e : ev)
+    if (out.empty() || compare(out.back().t, e.t) != 0) out.push_back(std::move(e));
+  return out;
+}
+
+// x at 300 bits as a rational (an approximation: the normal and [u,v] are 256-bit MPFR values)
+mpq_class approx_q(const QuadNum& x) {
+  if (x.is_rational()) return x.p;
+  mpfr_t v, tmp;
+  mpfr_inits2(300, v, tmp, static_cast<mpfr_ptr>(nullptr));
+  set_mpfr(v, tmp, x);
+  mpq_class out;
+  mpfr_get_q(out.get_mpq_t(), v);
+  mpfr_clears(v, tmp, static_cast<mpfr_ptr>(nullptr));
+  return out;
+}
+
+ExactHit revolution_hit(const SurfaceOfRevolution& S, const ExactRay& r, Query q, const RevEvent& e) {
+  ExactHit out;
+  out.t = e.t;
+  Hit& h = out.hit;
+  h.t = nearest_double(e.t);
+  h.has = out::t;
+  h.tangent = e.touch && !e.degenerate;
+  h.degenerate = e.degenerate;
+  std::array<QuadNum, 3> p;
+  for (std::size_t i = 0; i < 3; ++i) p[i] = coord(r, i, e.t);
+  if (q.wants(out::point)) {
+    for (std::size_t i = 0; i < 3; ++i) h.point[int(i)] = nearest_double(p[i]);
+    h.has |= out::point;
+  }
+  if (q.wants(out::normal) || q.wants(out::uv)) {
+    // the normal (z'·x, z'·y, −r'·r) (revolution.h, times r ≥ 0): exactly, when t and s are
+    // one root's polynomials (or rational); from 300-bit values otherwise
+    const QPoly R = bezier_q(S, e.piece, 0), Z = bezier_q(S, e.piece, 1);
+    const QPoly dR = derivative(R), dZ = derivative(Z);
+    // each rational or a polynomial in one shared root (a quadratic irrational t, of a
+    // horizontal ray, takes the approximate path)
+    auto plain = [](const QuadNum& x) { return x.is_rational() || x.root; };
+    const bool one_root = plain(e.t) && plain(e.s) && (!e.t.root || !e.s.root || e.t.root == e.s.root);
+    if (q.wants(out::normal)) {
+      if (one_root && !e.degenerate) {
+        const QuadNum rr = at(R, e.s), drr = at(dR, e.s), dzz = at(dZ, e.s);
+        if (sign(rr) == 0) {
+          out.normal_exact = {QuadNum(0), QuadNum(0), sign(drr) > 0 ? QuadNum(-1) : QuadNum(1)};
+        } else {
+          // x, y as polynomials in the shared root
+          auto times = [](const QuadNum& a, const QuadNum& b) -> QuadNum {
+            if (a.is_rational() && b.is_rational()) return QuadNum(a.p * b.p);
+            const auto& root = a.root ? a.root : b.root;
+            const QPoly pa = a.root ? a.c : QPoly{a.p}, pb = b.root ? b.c : QPoly{b.p};
+            return on_root(root, mul(pa, pb));
+          };
+          out.normal_exact = {times(dzz, p[0]), times(dzz, p[1]), times(QuadNum(-1), times(drr, rr))};
+        }
+      } else {
+        const double s = nearest_double(e.s);
+        double pd[3] = {nearest_double(p[0]), nearest_double(p[1]), nearest_double(p[2])}, n[3];
+        revolution_normal(S, e.piece, s, pd, n);
+        out.normal_exact = {QuadNum(to_rational(n[0])), QuadNum(to_rational(n[1])), QuadNum(to_rational(n[2]))};
+      }
+      h.normal = unit_of(out.normal_exact);
+      h.has |= out::normal;
+    }
+    if (q.wants(out::uv)) {
+      mpfr_t x, y, a, pi2;
+      mpfr_inits2(256, x, y, a, pi2, static_cast<mpfr_ptr>(nullptr));
+      mpfr_set_q(x, approx_q(p[0]).get_mpq_t(), MPFR_RNDN);
+      mpfr_set_q(y, approx_q(p[1]).get_mpq_t(), MPFR_RNDN);
+      mpfr_atan2(a, y, x, MPFR_RNDN);
+      mpfr_const_pi(pi2, MPFR_RNDN);
+      mpfr_mul_2ui(pi2, pi2, 1, MPFR_RNDN);
+      mpfr_div(a, a, pi2, MPFR_RNDN);
+      if (mpfr_sgn(a) < 0) mpfr_add_ui(a, a, 1, MPFR_RNDN);
+      const double uu = mpfr_get_d(a, MPFR_RNDN);
+      h.u = uu >= 1 ? 0.0 : uu;
+      const mpq_class sv = approx_q(e.s) + e.piece;
+      mpfr_set_q(a, sv.get_mpq_t(), MPFR_RNDN);
+      mpfr_div_ui(a, a, static_cast<unsigned long>(S.pieces()), MPFR_RNDN);
+      h.v = mpfr_get_d(a, MPFR_RNDN);
+      h.has |= out::uv;
+      mpfr_clears(x, y, a, pi2, static_cast<mpfr_ptr>(nullptr));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<ExactHit> intersect_exact(const Torus& s, const ExactRay& r, Query q, long* prim) {
@@ -209,8 +420,27 @@ Crossings crossings(const Algebraic& s, const ExactRay& r, Query q, std::vector<
   return all_crossings(s, r, q, ts, normals);
 }
 
+std::optional<ExactHit> intersect_exact(const SurfaceOfRevolution& s, const ExactRay& r, Query q, long* prim) {
+  if (prim) *prim = -1;
+  const std::vector<RevEvent> ev = revolution_events(s, r);
+  if (ev.empty()) return std::nullopt;
+  return revolution_hit(s, r, q, ev.front());
+}
+Crossings crossings(const SurfaceOfRevolution& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
+                    std::vector<std::array<QuadNum, 3>>* normals) {
+  Crossings x;
+  for (const RevEvent& e : revolution_events(s, r)) {
+    ExactHit h = revolution_hit(s, r, q, e);
+    x.events.push_back({h.hit, e.touch ? EventKind::touch : EventKind::cross, -1});
+    if (ts) ts->push_back(e.t);
+    if (normals) normals->push_back(h.normal_exact);
+  }
+  return x;
+}
+
 }  // namespace raycert::exact
 
 // The certified tier: the filter, exact where it is undecided.
 RAYCERT_CERTIFIED_BY_FILTER(Torus)
 RAYCERT_CERTIFIED_BY_FILTER(Algebraic)
+RAYCERT_CERTIFIED_BY_FILTER(SurfaceOfRevolution)

@@ -12,6 +12,7 @@
 #include "raycert/core/dd.h"
 #include "raycert/core/fp_constants.h"
 #include "raycert/shapes/algebraic.h"
+#include "raycert/shapes/revolution.h"
 #include "raycert/shapes/torus.h"
 
 namespace raycert {
@@ -157,6 +158,85 @@ inline void algebraic_gradient(const std::vector<AlgebraicTerm>& terms, const do
     if (t.j > 0) g[1] += t.a * t.j * px * std::pow(x[1], t.j - 1) * pz;
     if (t.k > 0) g[2] += t.a * t.k * px * py * std::pow(x[2], t.k - 1);
   }
+}
+
+// Piece k of a surface of revolution in power form: r(s) = Σ r[i]·s^i, z(s) likewise
+// (revolution.h), from its Bézier control points.
+template <class N>
+void bezier_power(const SurfaceOfRevolution& s, int k, int axis, N (&out)[4]) {
+  const N p0 = constant<N>(s.control(k, 0)[std::size_t(axis)]), p1 = constant<N>(s.control(k, 1)[std::size_t(axis)]),
+          p2 = constant<N>(s.control(k, 2)[std::size_t(axis)]), p3 = constant<N>(s.control(k, 3)[std::size_t(axis)]);
+  const N three = constant<N>(3);
+  out[0] = p0;
+  out[1] = three * (p1 - p0);
+  out[2] = three * ((p0 - p1) - (p1 - p2));
+  out[3] = (p3 - p0) - three * (p2 - p1);
+}
+
+// The ray's rz curve a·r² + b·z² + c·z + d = 0 (revolution.h) and e, f: from o and d.
+template <class N>
+struct RayConic {
+  N a, b, c, d, e, f;
+};
+template <class N>
+RayConic<N> ray_conic(const N (&o)[3], const N (&d)[3]) {
+  RayConic<N> q;
+  q.e = o[0] * d[0] + o[1] * d[1];
+  q.f = o[0] * o[0] + o[1] * o[1];
+  q.b = d[0] * d[0] + d[1] * d[1];
+  q.a = -(d[2] * d[2]);
+  const N z1e = d[2] * q.e, z0b = o[2] * q.b;
+  q.c = constant<N>(2) * (z1e - z0b);
+  q.d = o[2] * (z0b - constant<N>(2) * z1e) + q.f * (d[2] * d[2]);
+  return q;
+}
+
+// K*(s) = a·r(s)² + b·z(s)² + c·z(s) + d for piece k: c7[0..6].
+template <class N>
+void revolution_along(const SurfaceOfRevolution& s, int k, const RayConic<N>& q, N (&c7)[7]) {
+  N r[4], z[4];
+  bezier_power(s, k, 0, r);
+  bezier_power(s, k, 1, z);
+  for (N& x : c7) x = constant<N>(0);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) c7[i + j] = c7[i + j] + (q.a * r[i] * r[j] + q.b * z[i] * z[j]);
+  for (int i = 0; i < 4; ++i) c7[i] = c7[i] + q.c * z[i];
+  c7[0] = c7[0] + q.d;
+}
+
+// The profile's point and tangent at s on piece k, in double.
+inline void profile_at(const SurfaceOfRevolution& s, int k, double t, double& r, double& z, double& dr, double& dz) {
+  double R[4], Z[4];
+  bezier_power(s, k, 0, R);
+  bezier_power(s, k, 1, Z);
+  r = ((R[3] * t + R[2]) * t + R[1]) * t + R[0];
+  z = ((Z[3] * t + Z[2]) * t + Z[1]) * t + Z[0];
+  dr = (3 * R[3] * t + 2 * R[2]) * t + R[1];
+  dz = (3 * Z[3] * t + 2 * Z[2]) * t + Z[1];
+}
+
+// The surface's unit normal at the point p of piece k at s (revolution.h), and its [u,v].
+inline void revolution_normal(const SurfaceOfRevolution& s, int k, double t, const double (&p)[3], double (&n)[3]) {
+  double r, z, dr, dz;
+  profile_at(s, k, t, r, z, dr, dz);
+  const double rho = std::hypot(p[0], p[1]);
+  if (rho > 0) {
+    n[0] = dz * p[0] / rho;
+    n[1] = dz * p[1] / rho;
+    n[2] = -dr;
+  } else {
+    n[0] = n[1] = 0;
+    n[2] = dr > 0 ? -1.0 : 1.0;
+  }
+  const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (double& x : n) x = l > 0 ? x / l : 0.0;
+}
+inline void revolution_uv(const SurfaceOfRevolution& s, int k, double t, const double (&p)[3], double& u, double& v) {
+  constexpr double two_pi = 6.283185307179586476925286766559;
+  double f = std::atan2(p[1], p[0]) / two_pi;
+  if (f < 0) f += 1;
+  u = f >= 1 ? 0.0 : f;
+  v = (k + t) / s.pieces();
 }
 
 // The torus's outward gradient ∇T/4 at a point, and its [u,v] (torus.h).

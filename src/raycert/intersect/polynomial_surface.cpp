@@ -11,8 +11,10 @@
 #include "raycert/core/fp_constants.h"
 #include "raycert/intersect/algebraic.h"
 #include "raycert/intersect/certified_detail.h"
+#include "raycert/intersect/revolution.h"
 #include "raycert/intersect/torus.h"
 #include "raycert/roots/polynomial.h"
+#include "raycert/roots/quadratic.h"
 
 namespace raycert {
 namespace {
@@ -260,6 +262,155 @@ std::optional<Hit> intersect(const Algebraic& s, const Ray& r, Query q, long*) {
 Crossings crossings(const Torus& s, const Ray& r, Query q) { return all(s, r, q); }
 Crossings crossings(const Algebraic& s, const Ray& r, Query q) { return all(s, r, q); }
 
+}  // namespace robust
+
+// --- the surface of revolution: fast and robust ----------------------------------------
+namespace {
+
+// One root of one piece along the ray: t with its bound, the piece and s, and whether it
+// touches (a root of even multiplicity, or a horizontal ray's double t).
+struct RevRoot {
+  double t, err;
+  int piece;
+  double s;
+  bool touch;
+};
+
+// The roots of every piece in [tmin, tmax], increasing; `bounded` takes the coefficients'
+// rounding into account (robust), else they are taken as exact (fast). A root within its
+// bound of a joint is kept on one piece only.
+std::vector<RevRoot> revolution_roots(const SurfaceOfRevolution& S, const Ray& r, bool bounded) {
+  std::vector<RevRoot> out;
+  const double t0 = shift(r.origin, r.dir);
+  RunErr o[3], d[3];
+  for (int i = 0; i < 3; ++i) {
+    d[i] = {r.dir[i], 0};
+    o[i] = RunErr{r.origin[i], 0} + RunErr{t0, 0} * d[i];
+  }
+  const RayConic<RunErr> q = ray_conic(o, d);
+  const double z1 = r.dir.z;
+  for (int k = 0; k < S.pieces(); ++k) {
+    RunErr Z[4], R[4];
+    bezier_power(S, k, 1, Z);
+    bezier_power(S, k, 0, R);
+    double a[7], e[7];
+    int deg;
+    if (z1 != 0) {
+      RunErr c7[7];
+      revolution_along(S, k, q, c7);
+      for (int i = 0; i < 7; ++i) {
+        a[i] = c7[i].v;
+        e[i] = bounded ? c7[i].e : 0.0;
+      }
+      deg = 6;
+    } else {
+      // horizontal: z(s) = z0
+      for (int i = 0; i < 4; ++i) {
+        const RunErr c = i == 0 ? Z[0] - o[2] : Z[i];
+        a[i] = c.v;
+        e[i] = bounded ? c.e : 0.0;
+      }
+      deg = 3;
+    }
+    bool zero = true;
+    for (int i = 0; i <= deg; ++i) zero = zero && a[i] == 0 && e[i] == 0;
+    if (zero) continue;  // the ray lies in the surface along this piece: robust does not report it
+    const auto rr = roots::real_roots(a, deg, 0.0, 1.0, bounded ? e : nullptr);
+    for (int j = 0; j < rr.n; ++j) {
+      const double sj = rr.t[j], es = rr.err[j];
+      double pr, pz, dr, dz;
+      profile_at(S, k, sj, pr, pz, dr, dz);
+      const double ev = bounded ? 8 * u * (std::abs(pz) + 4 * (std::abs(Z[3].v) + std::abs(Z[2].v) + std::abs(Z[1].v) + std::abs(Z[0].v))) : 0.0;
+      if (z1 != 0) {
+        // t' = (z(s) − z0')/z1; |Δz| ≤ max|z'|·|Δs| + the evaluation's rounding
+        const double dzmax = std::abs(dz) + 6 * (std::abs(Z[3].v) + std::abs(Z[2].v)) * es;
+        const double tp = (pz - o[2].v) / z1;
+        const double t = t0 + tp;
+        const double err = bounded ? ((dzmax * es + ev + o[2].e + u * std::abs(pz - o[2].v)) / std::abs(z1) +
+                                      u * (std::abs(tp) + std::abs(t))) * (1 + 8 * u)
+                                   : 0.0;
+        // on the axis (a pole) K* = …·r(s)² counts the one crossing twice
+        const bool pole = std::abs(pr) <= 0x1p-40 * (std::abs(R[0].v) + std::abs(R[1].v) + std::abs(R[2].v) + std::abs(R[3].v));
+        const int m = pole && rr.mult[j] % 2 == 0 ? rr.mult[j] / 2 : rr.mult[j];
+        out.push_back({t, err, k, sj, m % 2 == 0});
+      } else {
+        // b·t'² + 2e·t' + f − r(s)² = 0, r(s)² known to within 2|r|·|Δr| + …
+        const double drmax = std::abs(dr) + 6 * (std::abs(R[3].v) + std::abs(R[2].v)) * es;
+        const double er2 = bounded ? (2 * std::abs(pr) * (drmax * es + ev) + 4 * u * pr * pr) * (1 + 8 * u) : 0.0;
+        const RunErr C = q.f - RunErr{pr * pr, er2};
+        const roots::QuadraticRoots qr = roots::solve(q.b.v, q.e.v, C.v, bounded ? q.b.e : 0, bounded ? q.e.e : 0,
+                                                      bounded ? C.e : 0);
+        for (int m = 0; m < qr.n; ++m) {
+          const double t = t0 + qr.t[m];
+          out.push_back({t, bounded ? (qr.err[m] + u * std::abs(t)) * (1 + 4 * u) : 0.0, k, sj,
+                         qr.near_tangent || rr.mult[j] % 2 == 0});
+        }
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const RevRoot& x, const RevRoot& y) { return x.t < y.t; });
+  // a joint met from both pieces: s near 1 on piece k and near 0 on piece k + 1, the same t
+  std::vector<RevRoot> kept;
+  for (const RevRoot& x : out) {
+    if (!kept.empty()) {
+      const RevRoot& p = kept.back();
+      const bool joint = std::abs(p.piece - x.piece) == 1 && (std::min(p.s, x.s) < 1e-6) && (std::max(p.s, x.s) > 1 - 1e-6);
+      if (joint && std::abs(p.t - x.t) <= p.err + x.err + 1e-9 * (1 + std::abs(x.t))) continue;
+    }
+    kept.push_back(x);
+  }
+  std::vector<RevRoot> in;
+  for (const RevRoot& x : kept)
+    if ((bounded ? x.t - x.err >= r.tmin : x.t >= r.tmin) && x.t <= r.tmax && std::isfinite(x.err)) in.push_back(x);
+  return in;
+}
+
+Hit revolution_hit(const SurfaceOfRevolution& S, const Ray& r, Query q, const RevRoot& x) {
+  Hit h = robust::hit_at(x.t, x.err, r, q);
+  if (q.wants(out::normal) || q.wants(out::uv)) {
+    const double p[3] = {h.point.x, h.point.y, h.point.z};
+    if (q.wants(out::normal)) {
+      double n[3];
+      revolution_normal(S, x.piece, x.s, p, n);
+      h.normal = {n[0], n[1], n[2]};
+      h.has |= out::normal;
+    }
+    if (q.wants(out::uv)) {
+      revolution_uv(S, x.piece, x.s, p, h.u, h.v);
+      h.has |= out::uv;
+    }
+  }
+  return h;
+}
+
+Crossings revolution_crossings(const SurfaceOfRevolution& S, const Ray& r, Query q, bool bounded) {
+  Crossings x;
+  for (const RevRoot& rt : revolution_roots(S, r, bounded))
+    x.events.push_back({revolution_hit(S, r, q, rt), rt.touch ? EventKind::touch : EventKind::cross, -1});
+  return x;
+}
+
+}  // namespace
+
+namespace fast {
+std::optional<Hit> intersect(const RevolutionT<double>& s, const Ray& r, Query q, long*) {
+  const auto roots = revolution_roots(s.s, r, false);
+  if (roots.empty()) return std::nullopt;
+  Hit h = revolution_hit(s.s, r, q, roots.front());
+  h.t_err = 0;
+  h.point_err = 0;
+  return h;
+}
+Crossings crossings(const RevolutionT<double>& s, const Ray& r, Query q) { return revolution_crossings(s.s, r, q, false); }
+}  // namespace fast
+
+namespace robust {
+std::optional<Hit> intersect(const SurfaceOfRevolution& s, const Ray& r, Query q, long*) {
+  const auto roots = revolution_roots(s, r, true);
+  if (roots.empty()) return std::nullopt;
+  return revolution_hit(s, r, q, roots.front());
+}
+Crossings crossings(const SurfaceOfRevolution& s, const Ray& r, Query q) { return revolution_crossings(s, r, q, true); }
 }  // namespace robust
 
 // --- certified ------------------------------------------------------------------------
@@ -535,6 +686,135 @@ std::optional<Crossings> all_filter(const S& s, const Ray& r, Query q) {
   return x;
 }
 
+
+// --- the surface of revolution ---------------------------------------------------------
+struct RevC {
+  B t;
+  int piece;
+  double s;
+};
+
+bool revolution_in_range(const SurfaceOfRevolution& S) {
+  for (const auto& p : S.profile)
+    if (!in_range_for(p[0], 8) || !in_range_for(p[1], 8)) return false;
+  return true;
+}
+
+// Every root in [tmin, tmax], decided and ordered, or false (the exact tier answers).
+template <class R>
+bool revolution_solve(const SurfaceOfRevolution& S, const R& r, bool first_only, std::vector<RevC>& out) {
+  out.clear();
+  if (!revolution_in_range(S)) return false;
+  for (int i = 0; i < 3; ++i)
+    if (!in_range_for(hi_origin(r)[i], 8) || !in_range_for(hi_dir(r)[i], 8)) return false;
+  if (!in_range_for(r.tmin, 8) || (!std::isinf(r.tmax) && !in_range_for(r.tmax, 8))) return false;
+  const double t0 = shift(hi_origin(r), hi_dir(r));
+  const B t0b = B::exact(in_range_for(t0, 8) ? t0 : 0.0);
+  const detail::BV ov = detail::origin_of(r), dv = detail::dir_of(r);
+  B o[3], d[3];
+  for (int i = 0; i < 3; ++i) {
+    d[i] = dv[i];
+    o[i] = ov[i] + t0b * d[i];
+  }
+  if (d[2].sign() == 0) return false;  // horizontal, or not known not to be: exact
+  const RayConic<B> q = ray_conic(o, d);
+  for (int k = 0; k < S.pieces(); ++k) {
+    B c7[7];
+    revolution_along(S, k, q, c7);
+    std::vector<B> c(c7, c7 + 7);
+    roots::Poly p;
+    p.d = 6;
+    bool zero = true;
+    for (int i = 0; i <= 6; ++i) {
+      p.a[i] = c7[i].v.hi;
+      p.e[i] = ((std::abs(c7[i].v.lo) + c7[i].err) * (1 + 4 * u)) + (c7[i].err == 0 && c7[i].v.lo == 0 ? 0.0 : 0x1p-1074);
+      if (!std::isfinite(p.a[i]) || !std::isfinite(p.e[i])) return false;
+      zero = zero && c7[i].is_exact_zero();
+    }
+    if (zero) return false;  // the ray lies in the surface along this piece
+    const auto rr = roots::real_roots(p.a, 6, -0x1p-20, 1 + 0x1p-20, p.e);
+    if (rr.gave_up) return false;
+    B Z[4];
+    bezier_power(S, k, 1, Z);
+    const std::vector<B> zc(Z, Z + 4);
+    for (int j = 0; j < rr.n; ++j) {
+      if (rr.cluster[j] || rr.mult[j] > 1 || rr.lo[j] == rr.hi[j]) return false;
+      DD x{rr.t[j], 0.0};
+      for (int it = 0; it < 2; ++it) {
+        const B px = horner(c, B::exact(x));
+        const roots::PolyEval ev = roots::evaluate(p, x.hi);
+        if (ev.dv == 0 || !std::isfinite(ev.dv)) break;
+        x = dd_add(x, DD{-(px.v.hi + px.v.lo) / ev.dv, 0.0});
+      }
+      const double delta = newton_bound(p, horner(c, B::exact(x)), x.hi, rr.lo[j], rr.hi[j]);
+      if (!std::isfinite(delta)) return false;
+      const B sB{x, delta};
+      const int above0 = sB.sign(), below1 = (B::exact(1.0) - sB).sign();
+      if (above0 == 0 || below1 == 0) return false;  // at a joint or an end: exact decides
+      if (above0 < 0 || below1 < 0) continue;        // outside the piece
+      const B t = t0b + (horner(zc, sB) - o[2]) / d[2];
+      if (!std::isfinite(t.err)) return false;
+      detail::Conditions cond;
+      detail::check_range(t, r, cond);
+      if (cond.undecided) return false;
+      if (!cond.failed) out.push_back({t, k, x.hi});
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const RevC& a, const RevC& b) { return a.t.v.hi < b.t.v.hi; });
+  for (std::size_t j = 1; j < out.size(); ++j)
+    if ((out[j].t - out[j - 1].t).sign() <= 0) return false;  // an order the enclosures do not decide
+  if (first_only && out.size() > 1) out.resize(1);
+  return true;
+}
+
+template <class R>
+bool revolution_finish(const SurfaceOfRevolution& S, const R& r, const RevC& c, Query q, Hit& h) {
+  Query qp = q;
+  if (q.wants(out::normal) || q.wants(out::uv)) qp.outputs |= out::point;
+  if (!point_outputs(r, c.t, qp, h)) return false;
+  if (q.wants(out::normal) || q.wants(out::uv)) {
+    double p[3];
+    for (int i = 0; i < 3; ++i) p[i] = detail::point_coord(r, c.t, i).v.hi;
+    if (q.wants(out::normal)) {
+      double n[3];
+      revolution_normal(S, c.piece, c.s, p, n);
+      h.normal = {n[0], n[1], n[2]};
+      h.has |= out::normal;
+    }
+    if (q.wants(out::uv)) {
+      revolution_uv(S, c.piece, c.s, p, h.u, h.v);
+      h.has |= out::uv;
+    }
+    if (!q.wants(out::point)) h.has &= ~out::point;
+  }
+  return true;
+}
+
+template <class R>
+Filtered revolution_first(const SurfaceOfRevolution& S, const R& r, Query q) {
+  std::vector<RevC> roots;
+  if (!revolution_solve(S, r, true, roots)) return {};
+  if (roots.empty()) return {Verdict::miss, {}};
+  if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+  Filtered f;
+  if (!revolution_finish(S, r, roots[0], q, f.hit)) return {};
+  f.t = roots[0].t;
+  f.verdict = Verdict::hit;
+  return f;
+}
+
+std::optional<Crossings> revolution_all(const SurfaceOfRevolution& S, const Ray& r, Query q) {
+  std::vector<RevC> roots;
+  if (!revolution_solve(S, r, false, roots)) return std::nullopt;
+  Crossings x;
+  for (const RevC& c : roots) {
+    Hit h;
+    if (!revolution_finish(S, r, c, Query{Mode::all, q.outputs | out::t}, h)) return std::nullopt;
+    x.events.push_back({h, EventKind::cross, -1});
+  }
+  return x;
+}
+
 }  // namespace
 
 Filtered filter(const Torus& s, const Ray& r, Query q, long*) { return first_filter(s, r, q); }
@@ -543,6 +823,11 @@ Filtered filter(const Algebraic& s, const Ray& r, Query q, long*) { return first
 Filtered filter(const Algebraic& s, const BRay& r, Query q, long*) { return first_filter(s, r, q); }
 FilteredCrossings filter_crossings(const Torus& s, const Ray& r, Query q) { return decided(all_filter(s, r, q)); }
 FilteredCrossings filter_crossings(const Algebraic& s, const Ray& r, Query q) { return decided(all_filter(s, r, q)); }
+Filtered filter(const SurfaceOfRevolution& s, const Ray& r, Query q, long*) { return revolution_first(s, r, q); }
+Filtered filter(const SurfaceOfRevolution& s, const BRay& r, Query q, long*) { return revolution_first(s, r, q); }
+FilteredCrossings filter_crossings(const SurfaceOfRevolution& s, const Ray& r, Query q) {
+  return decided(revolution_all(s, r, q));
+}
 
 }  // namespace certified
 

@@ -401,7 +401,7 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
 
 // Types of DESIGN.md that this reader does not build yet.
 constexpr std::string_view unsupported_types[] = {
-    "surface_of_revolution", "implicit", "csg"};
+    "implicit", "csg"};
 // Scene types that are not a registry shape of their own: read into one.
 constexpr std::string_view alias_types[] = {"revolution_quadric"};
 
@@ -873,6 +873,24 @@ Object SceneReader::read_shape<Algebraic>(const Node& n, const std::string& path
     terms.push_back({ex[0], ex[1], ex[2], number(e.items[3], index_path(ip, 3))});
   }
   return make_object(id, shape(n, path, [&] { return make_algebraic(terms, path); }));
+}
+
+template <>
+Object SceneReader::read_shape<SurfaceOfRevolution>(const Node& n, const std::string& path, const std::string& id) const {
+  only_fields(n, path, {"id", "type", "profile", "transform"}, "a surface_of_revolution");
+  const Node& ps = field(n, path, "profile");
+  const std::string ppath = key_path(path, "profile");
+  if (ps.kind != Node::Kind::array || ps.items.empty())
+    fail(ps.pos, ppath, "expected an array of Bézier control points [r, z], got " + describe(ps));
+  std::vector<std::array<double, 2>> pts;
+  for (std::size_t i = 0; i < ps.items.size(); ++i) {
+    const Node& e = ps.items[i];
+    const std::string ip = index_path(ppath, i);
+    if (e.kind != Node::Kind::array || e.items.size() != 2)
+      fail(e.pos, ip, "expected a control point [r, z], got " + describe(e));
+    pts.push_back({number(e.items[0], index_path(ip, 0)), number(e.items[1], index_path(ip, 1))});
+  }
+  return make_object(id, shape(n, path, [&] { return make_surface_of_revolution(pts, path); }));
 }
 
 template <>

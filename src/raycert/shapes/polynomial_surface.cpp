@@ -1,10 +1,11 @@
-// Constructors of the torus and the algebraic surface.
+// Constructors of the torus, the algebraic surface and the surface of revolution.
 #include <cmath>
 #include <set>
 #include <tuple>
 
 #include "raycert/core/error.h"
 #include "raycert/shapes/algebraic.h"
+#include "raycert/shapes/revolution.h"
 #include "raycert/shapes/torus.h"
 
 namespace raycert {
@@ -40,6 +41,25 @@ Algebraic make_algebraic(std::vector<AlgebraicTerm> terms, const std::string& fi
   }
   if (!nonconstant) throw InputError(field + ".terms", "needs a non-zero term of degree at least 1");
   s.terms = std::move(terms);
+  return s;
+}
+
+SurfaceOfRevolution make_surface_of_revolution(std::vector<std::array<double, 2>> profile, const std::string& field) {
+  const std::string f = field + ".profile";
+  if (profile.size() < 4 || (profile.size() - 1) % 3 != 0)
+    throw InputError(f, "needs 3n + 1 control points [r, z] (n ≥ 1 cubic Bézier pieces), got " +
+                            std::to_string(profile.size()));
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const std::string fi = f + "[" + std::to_string(i) + "]";
+    for (const double x : profile[i])
+      if (!std::isfinite(x) || std::abs(x) > 0x1p200) throw InputError(fi, "coordinates must be finite, within ±2^200");
+    if (profile[i][0] < 0) throw InputError(fi, "r must not be negative (the profile lies in the half-plane r ≥ 0)");
+  }
+  for (std::size_t k = 0; k + 3 < profile.size(); k += 3)
+    if (profile[k] == profile[k + 1] && profile[k] == profile[k + 2] && profile[k] == profile[k + 3])
+      throw InputError(f + "[" + std::to_string(k) + "]", "a piece whose four control points coincide");
+  SurfaceOfRevolution s;
+  s.profile = std::move(profile);
   return s;
 }
 

@@ -14,5 +14,5 @@ raycert_test(test_intersect_primitives
              LIBS raycert::exact)
 # The torus and the algebraic surface: typed four-tier tests, hard cases known by hand, and
 # every ray of their fuzz sets (certified against exact).
-raycert_test(test_intersect_polynomial SOURCES torus_test.cpp algebraic_test.cpp algebraic_number_test.cpp
+raycert_test(test_intersect_polynomial SOURCES torus_test.cpp algebraic_test.cpp algebraic_number_test.cpp revolution_test.cpp
              LIBS raycert::exact raycert_sets)

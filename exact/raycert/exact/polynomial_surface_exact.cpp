@@ -254,6 +254,31 @@ std::optional<QuadNum> first_in_annulus(const RayConic<mpq_class>& q, const Quad
   return std::nullopt;
 }
 
+// A ray through the joint of pieces k and k + 1 (the control point P_3k+3, at radius r_j): in
+// the rz plane it crosses the profile there iff the two pieces leave the joint on opposite
+// sides of the ray's direction D = (dr/dt, z1) — their directions A (back along piece k) and
+// B (along piece k + 1) towards the first control point distinct from the joint (a Bézier's
+// end tangent, also where the end is stationary). r·dr/dt = e + b·t (exact), so the sides
+// are the signs of (e + b·t)·A_z − z1·r_j·A_r. On the axis (r_j = 0) it crosses.
+bool joint_crosses(const SurfaceOfRevolution& S, const RayConic<mpq_class>& q, const mpq_class& z1, int k,
+                   const QuadNum& t) {
+  const auto& J = S.control(k + 1, 0);
+  if (J[0] == 0) return true;
+  auto away = [&](int first, int step) {  // the first control point distinct from the joint
+    for (int i = 1; i <= 3; ++i) {
+      const auto& c = S.profile[std::size_t(first + step * i)];
+      if (c != J) return std::array<mpq_class, 2>{mpq_class(c[0]) - J[0], mpq_class(c[1]) - J[1]};
+    }
+    return std::array<mpq_class, 2>{0, 0};
+  };
+  const int j = 3 * (k + 1);
+  const auto A = away(j, -1), B = away(j, 1);
+  const QuadNum rdr = affine(q.e, q.b, t);  // e + b·t
+  const mpq_class rj = J[0];
+  auto side = [&](const std::array<mpq_class, 2>& v) { return sign(affine(-z1 * rj * v[0], v[1], rdr)); };
+  return side(A) * side(B) < 0;
+}
+
 std::vector<RevEvent> revolution_events(const SurfaceOfRevolution& S, const ExactRay& r) {
   mpq_class o[3], d[3];
   ray_of(r, o, d);
@@ -311,11 +336,20 @@ std::vector<RevEvent> revolution_events(const SurfaceOfRevolution& S, const Exac
       }
     }
   }
-  std::sort(ev.begin(), ev.end(), [](const RevEvent& a, const RevEvent& b) { return compare(a.t, b.t) < 0; });
-  // one event per distinct t (a joint met from both of its pieces)
+  std::stable_sort(ev.begin(), ev.end(), [](const RevEvent& a, const RevEvent& b) { return compare(a.t, b.t) < 0; });
+  // one event per distinct t; a joint met from both of its pieces is one event, whose kind
+  // the joint rule decides
   std::vector<RevEvent> out;
-  for (RevEvent& e : ev)
-    if (out.empty() || compare(out.back().t, e.t) != 0) out.push_back(std::move(e));
+  for (RevEvent& e : ev) {
+    if (!out.empty() && compare(out.back().t, e.t) == 0) {
+      RevEvent& p = out.back();
+      const int lo = std::min(p.piece, e.piece);
+      if (std::abs(p.piece - e.piece) == 1 && !p.degenerate && !e.degenerate) p.touch = !joint_crosses(S, q, d[2], lo, p.t);
+      else p.touch = p.touch || e.touch;
+      continue;
+    }
+    out.push_back(std::move(e));
+  }
   return out;
 }
 

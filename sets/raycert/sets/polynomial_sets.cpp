@@ -51,6 +51,9 @@ Object object_of(PolyKind k) {
       return make_object("monkey saddle", make_algebraic({{3, 0, 0, 1}, {1, 2, 0, -3}, {0, 0, 1, -1}}));
     case PolyKind::degree8:
       return make_object("degree 8", make_algebraic({{8, 0, 0, 1}, {0, 8, 0, 1}, {0, 0, 8, 1}, {0, 0, 0, -2}}));
+    case PolyKind::capsule: return make_object("capsule", make_surface_of_revolution({{0, -1}, {1.5, -1}, {1.5, 1}, {0, 1}}));
+    case PolyKind::vase:
+      return make_object("vase", make_surface_of_revolution({{0, 0}, {0.5, 0}, {1, 0}, {1, 0}, {0.5, 1}, {0.5, 2}, {1, 3}}));
   }
   return make_object("torus", make_torus(A, B));
 }
@@ -61,6 +64,12 @@ void box_of(PolyKind k, Vec3d& lo, Vec3d& hi) {
   if (is_torus(k)) hi = {(A + B) * s, (A + B) * s, B * s};
   else if (k == PolyKind::spindle_torus) hi = {A + B, A + B, A};
   else if (k == PolyKind::cubic) hi = {1.5, 1.5, 3};
+  else if (k == PolyKind::capsule) hi = {1.5, 1.5, 1};
+  else if (k == PolyKind::vase) {
+    lo = {-1, -1, 0};
+    hi = {1, 1, 3};
+    return;
+  }
   else hi = {1.2, 1.2, 1.2};
   lo = -1.0 * hi;
 }
@@ -167,6 +176,26 @@ Ray degree8_tangent(Rng& rng, const Vec3d& shift) {
 bool any(PolyKind) { return true; }
 bool tangent_applies(PolyKind k) { return k != PolyKind::spindle_torus; }
 bool torus_only(PolyKind k) { return is_torus(k); }
+bool revolution(PolyKind k) { return k == PolyKind::capsule || k == PolyKind::vase; }
+bool axis_applies(PolyKind k) { return is_torus(k) || revolution(k); }
+bool vase_only(PolyKind k) { return k == PolyKind::vase; }
+
+// A ray tangent to a surface of revolution at a dyadic point of its profile: the profile
+// point (r, z) and tangent (r', z') at s = 1/4, 1/2, 3/4 of one piece, turned to a horizontal
+// axis direction ê; the direction α·(circle) + β·(meridian), both in the tangent plane.
+Ray revolution_tangent(Rng& rng, PolyKind k) {
+  // (r, z, r', z') at s = 1/4, 1/2, 3/4 (capsule; the vase's wall piece)
+  static const double capsule_pts[3][4] = {{0.84375, -0.6875, 2.25, 2.25}, {1.125, 0, 0, 3}, {0.84375, 0.6875, -2.25, 2.25}};
+  static const double vase_pts[3][4] = {{0.71875, 0.75, -0.75, 3}, {0.625, 1.5, 0, 3}, {0.71875, 2.25, 0.75, 3}};
+  const auto& q = (k == PolyKind::capsule ? capsule_pts : vase_pts)[rng.integer(0, 2)];
+  const int axis = rng.integer(0, 3);
+  const Vec3d e = axis == 0 ? Vec3d{1, 0, 0} : axis == 1 ? Vec3d{-1, 0, 0} : axis == 2 ? Vec3d{0, 1, 0} : Vec3d{0, -1, 0};
+  const Vec3d P{q[0] * e.x, q[0] * e.y, q[1]};
+  const Vec3d circle{-e.y, e.x, 0}, meridian{q[2] * e.x, q[2] * e.y, q[3]};
+  const double a = rng.integer(0, 4) / 4.0, b = rng.integer(0, 4) / 4.0 + (a == 0 ? 0.25 : 0.0);
+  const Vec3d N{q[3] * e.x, q[3] * e.y, -q[2]};
+  return near(rng, P, N, a * circle + b * meridian, true, Vec3d{0, 0, 0});
+}
 bool cubic_only(PolyKind k) { return k == PolyKind::cubic; }
 
 ObjectSet uniform(PolyKind k, std::uint64_t seed, long n) {
@@ -181,6 +210,7 @@ ObjectSet tangent(PolyKind k, std::uint64_t seed, long n) {
   return build(k, seed, n, [k, s](Rng& rng, const Vec3d&, const Vec3d&, const Vec3d& shift) {
     if (k == PolyKind::cubic) return cubic_tangent(rng, shift);
     if (k == PolyKind::degree8) return degree8_tangent(rng, shift);
+    if (revolution(k)) return revolution_tangent(rng, k);
     return torus_tangent(rng, s, shift);
   });
 }
@@ -217,6 +247,19 @@ ObjectSet in_surface(PolyKind k, std::uint64_t seed, long n) {
   });
 }
 
+ObjectSet cusp(PolyKind k, std::uint64_t seed, long n) {
+  return build(k, seed, n, [](Rng& rng, const Vec3d&, const Vec3d&, const Vec3d&) {
+    // through (ê, 0) at t = 2, ê a horizontal axis direction; a third of the rays 2^-40 beside
+    const int axis = rng.integer(0, 3);
+    Vec3d T = axis == 0 ? Vec3d{1, 0, 0} : axis == 1 ? Vec3d{-1, 0, 0} : axis == 2 ? Vec3d{0, 1, 0} : Vec3d{0, -1, 0};
+    if (rng.integer(0, 2) == 0) T[rng.integer(0, 2)] += (rng.integer(0, 1) ? 1 : -1) * 0x1p-40;
+    Vec3d d;
+    do d = {rng.integer(-8, 8) / 8.0, rng.integer(-8, 8) / 8.0, rng.integer(-8, 8) / 8.0};
+    while (d == Vec3d{0, 0, 0});
+    return Ray{T - 2.0 * d, d};
+  });
+}
+
 ObjectSet far_origin(PolyKind k, std::uint64_t seed, long n) {
   return build(k, seed, n, [](Rng& rng, const Vec3d& lo, const Vec3d& hi, const Vec3d& shift) {
     const Vec3d o = std::pow(10.0, rng.uniform(3, 8)) * rng.direction();
@@ -236,14 +279,17 @@ const char* poly_kind_name(PolyKind k) {
     case PolyKind::algebraic_torus: return "algebraic torus";
     case PolyKind::cubic: return "cubic";
     case PolyKind::degree8: return "degree 8";
+    case PolyKind::capsule: return "capsule";
+    case PolyKind::vase: return "vase";
   }
   return "?";
 }
 
 const std::vector<NamedPolySet>& poly_sets() {
   static const std::vector<NamedPolySet> s = {{"uniform", uniform, any},          {"tangent", tangent, tangent_applies},
-                                               {"axis", axis, torus_only},         {"hole", hole, torus_only},
-                                               {"in-surface", in_surface, cubic_only}, {"far-origin", far_origin, any}};
+                                               {"axis", axis, axis_applies},       {"hole", hole, torus_only},
+                                               {"in-surface", in_surface, cubic_only}, {"cusp", cusp, vase_only},
+                                               {"far-origin", far_origin, any}};
   return s;
 }
 

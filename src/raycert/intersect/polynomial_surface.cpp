@@ -298,9 +298,11 @@ std::vector<RevRoot> revolution_roots(const SurfaceOfRevolution& S, const Ray& r
     if (z1 != 0) {
       RunErr c7[7];
       revolution_along(S, k, q, c7);
+      // fast: a nominal 4u·|a_i| instead of the bound, so that a pole's double root (every ray
+      // through a pole has one) is found as a cluster rather than lost as a complex pair
       for (int i = 0; i < 7; ++i) {
         a[i] = c7[i].v;
-        e[i] = bounded ? c7[i].e : 0.0;
+        e[i] = bounded ? c7[i].e : 4 * u * std::abs(c7[i].v);
       }
       deg = 6;
     } else {
@@ -308,16 +310,20 @@ std::vector<RevRoot> revolution_roots(const SurfaceOfRevolution& S, const Ray& r
       for (int i = 0; i < 4; ++i) {
         const RunErr c = i == 0 ? Z[0] - o[2] : Z[i];
         a[i] = c.v;
-        e[i] = bounded ? c.e : 0.0;
+        e[i] = bounded ? c.e : 4 * u * std::abs(c.v);
       }
       deg = 3;
     }
     bool zero = true;
     for (int i = 0; i <= deg; ++i) zero = zero && a[i] == 0 && e[i] == 0;
     if (zero) continue;  // the ray lies in the surface along this piece: robust does not report it
-    const auto rr = roots::real_roots(a, deg, 0.0, 1.0, bounded ? e : nullptr);
+    // a root at a joint or an end (s = 0 or 1, often a double root: a pole) is found in a
+    // slightly wider range, then kept where s lies in [0, 1] within its bound
+    const auto rr = roots::real_roots(a, deg, -0x1p-20, 1 + 0x1p-20, e);
     for (int j = 0; j < rr.n; ++j) {
-      const double sj = rr.t[j], es = rr.err[j];
+      const double es = rr.err[j];
+      if (bounded && (rr.t[j] + es < 0 || rr.t[j] - es > 1)) continue;
+      const double sj = std::clamp(rr.t[j], 0.0, 1.0);
       double pr, pz, dr, dz;
       profile_at(S, k, sj, pr, pz, dr, dz);
       const double ev = bounded ? 8 * u * (std::abs(pz) + 4 * (std::abs(Z[3].v) + std::abs(Z[2].v) + std::abs(Z[1].v) + std::abs(Z[0].v))) : 0.0;
@@ -355,7 +361,30 @@ std::vector<RevRoot> revolution_roots(const SurfaceOfRevolution& S, const Ray& r
     if (!kept.empty()) {
       const RevRoot& p = kept.back();
       const bool joint = std::abs(p.piece - x.piece) == 1 && (std::min(p.s, x.s) < 1e-6) && (std::max(p.s, x.s) > 1 - 1e-6);
-      if (joint && std::abs(p.t - x.t) <= p.err + x.err + 1e-9 * (1 + std::abs(x.t))) continue;
+      if (joint && std::abs(p.t - x.t) <= p.err + x.err + 1e-9 * (1 + std::abs(x.t))) {
+        // one event; it crosses iff the pieces leave the joint on opposite sides of the ray's
+        // rz direction (the exact tier's joint rule, in double)
+        const int k = std::min(p.piece, x.piece);
+        const auto& J = S.control(k + 1, 0);
+        bool crosses = true;
+        if (J[0] != 0) {
+          auto away = [&](int step) {
+            for (int i = 1; i <= 3; ++i) {
+              const auto& c = S.profile[std::size_t(3 * (k + 1) + step * i)];
+              if (c != J) return std::array<double, 2>{c[0] - J[0], c[1] - J[1]};
+            }
+            return std::array<double, 2>{0, 0};
+          };
+          const double rdr = q.e.v + q.b.v * (x.t - t0);
+          auto side = [&](const std::array<double, 2>& v) {
+            const double w = rdr * v[1] - z1 * J[0] * v[0];
+            return w > 0 ? 1 : (w < 0 ? -1 : 0);
+          };
+          crosses = side(away(-1)) * side(away(1)) < 0;
+        }
+        kept.back().touch = !crosses;
+        continue;
+      }
     }
     kept.push_back(x);
   }

@@ -25,6 +25,8 @@
 //                       3 cylinder, 4 cone: flags (bit 0: zmin follows, else −inf;
 //                         bit 1: zmax follows, else +inf), then the given bounds
 //   torus       major, minor
+//   revolution  count (n = 1 + count%4 pieces), flags (bit 0: grid coordinates, a signed byte
+//               /4 each, else raw doubles), 3n + 1 points (r, z)
 //   algebraic   count (1 + count%12 terms), each term i, j, k (bytes, each %9) and a
 //   transform   flags (bit 0: all 16 entries raw; else rows 0–2 raw, row 3 = 0 0 0 1)
 #pragma once
@@ -180,6 +182,20 @@ namespace raycert::fuzz {
     terms.push_back(t);
   }
   return make_algebraic(std::move(terms));
+}
+
+// The surface of revolution: a count byte (n = 1 + count%4 pieces), a flags byte (bit 0: grid
+// coordinates, one signed byte each /4, else raw doubles), then 3n + 1 points (r, z).
+[[nodiscard]] inline Shape decode_revolution(FuzzInput& in) {
+  const int n = 1 + in.byte() % 4;
+  const bool grid = in.byte() & 1u;
+  std::vector<std::array<double, 2>> pts;
+  for (int i = 0; i < 3 * n + 1; ++i) {
+    const double r = grid ? in.grid() / 4 : in.raw_double();
+    const double z = grid ? in.grid() / 4 : in.raw_double();
+    pts.push_back({r, z});
+  }
+  return make_surface_of_revolution(std::move(pts));
 }
 
 [[nodiscard]] inline Transform decode_transform(FuzzInput& in) {

@@ -44,6 +44,7 @@ class FuzzInput {
   // A coordinate on the integer grid −128 … 127 (one signed byte): shared edges and
   // vertices that rays from the seeds hit exactly.
   [[nodiscard]] Vec3d grid_vec3() { return {grid(), grid(), grid()}; }
+  [[nodiscard]] double grid() { return static_cast<std::int8_t>(byte()); }
 
   [[nodiscard]] Ray ray() {
     const std::uint8_t control = byte();
@@ -56,8 +57,6 @@ class FuzzInput {
   }
 
  private:
-  double grid() { return static_cast<std::int8_t>(byte()); }
-
   const std::uint8_t* data_;
   std::size_t size_;
   std::size_t pos_ = 0;

@@ -131,6 +131,15 @@ def algebraic(terms):
     return out
 
 
+def surface_of_revolution(points, grid=False):
+    """points: 3n + 1 (r, z); grid: signed bytes /4."""
+    n = (len(points) - 1) // 3
+    out = u8(n - 1) + u8(1 if grid else 0)
+    for r, z in points:
+        out += (u8(int(r * 4)) + u8(int(z * 4))) if grid else (f64(r) + f64(z))
+    return out
+
+
 def transform(rows, raw_last_row=False):
     """rows: 3 rows of 4 (the last row 0 0 0 1 implied), or 4 rows with raw_last_row."""
     out = u8(1 if raw_last_row else 0)
@@ -169,6 +178,20 @@ seeds = {
         "tiny_huge_bad": torus(2.0 ** -13 * 3.75, 2.0 ** -13 * 1.25) + rays(
             ((-1, 0, 0), (1, 0, 0)),
             ((2.0 ** -13 * 2.5, 0, 1), down)),
+    },
+    "revolution": {
+        "capsule_poles_silhouette": surface_of_revolution([(0, -1), (1.5, -1), (1.5, 1), (0, 1)]) + rays(
+            ((0, 0, 5), down),                # through both poles
+            ((-5, 1.125, 0), (1, 0, 0)),      # the silhouette at the widest circle
+            ((-5, 0, 0), (1, 0, 0)),          # horizontally through the centre
+            ((-3.65625, 0, -5.1875), (2.25, 0, 2.25))),  # along the meridian at s = 1/4
+        "vase_cusp_rim": surface_of_revolution([(0, 0), (0.5, 0), (1, 0), (1, 0), (0.5, 1), (0.5, 2), (1, 3)]) + rays(
+            ((1, 0, 5), down),                # the rim, then the cusp joint (a touch)
+            ((2, 0, -1), (-0.5, 0, 0.5)),     # through the cusp edge
+            ((-5, 0, 0), (1, 0, 0))),         # in the plane of the flat bottom
+        "grid_can": surface_of_revolution([(1, 0), (1, 1), (1, 2), (1, 3)], grid=True) + rays(
+            ((1, 0, 5), down),                # lies in the cylinder
+            ((0, 0, 5), down)),
     },
     "algebraic": {
         "torus_written_out": algebraic(ALGEBRAIC_TORUS) + rays(

@@ -408,6 +408,25 @@ int compare_algebraic(const QuadNum& a, const QuadNum& b) {
     return sgn(c1) * compare_root(*a.root, x);
   }
   if (!a.root) return -compare_algebraic(b, a);
+  if (!affine_form(a) || !affine_form(b)) {
+    // first by enclosures (each polynomial's Taylor range over its root's narrowed
+    // interval): distinct values separate after a few rounds; only a tie, or values closer
+    // than 2^-200 relative, takes the characteristic polynomial
+    RealRoot ra = *a.root, rb = *b.root;
+    for (long bits = 32; bits <= 256; bits *= 2) {
+      std::optional<mpq_class> ea, eb;
+      refine(ra, bits, &ea);
+      refine(rb, bits, &eb);
+      mpq_class alo, ahi, blo, bhi;
+      if (ea) alo = ahi = eval(a.c, *ea);
+      else range_of(a.c, ra, alo, ahi);
+      if (eb) blo = bhi = eval(b.c, *eb);
+      else range_of(b.c, rb, blo, bhi);
+      if (ahi < blo) return -1;
+      if (bhi < alo) return 1;
+      if (ea && eb) return cmp(alo, blo);
+    }
+  }
   if (!affine_form(a)) return compare_algebraic(as_own_root(a), b);
   if (!affine_form(b)) return compare_algebraic(a, as_own_root(b));
   return compare_roots(affine_root(a), affine_root(b));

@@ -300,8 +300,11 @@ std::vector<RevEvent> revolution_events(const SurfaceOfRevolution& S, const Exac
         if (compare(ta, tb) > 0) std::swap(ta, tb);
         const QuadNum from = compare(ta, r.tmin) >= 0 ? ta : QuadNum(r.tmin);
         if (compare(from, tb) <= 0 && in_ray_range(r, from)) {
-          // its s from z(s) = z(t) on the piece, approximately (the normal only)
-          ev.push_back({from, k, QuadNum(mpq_class(1, 2)), true, true});
+          // its s: the root of z(s) = z0 + z1·t in [0, 1] (t is rational here)
+          QuadNum s(mpq_class(1, 2));
+          const ExactRoots sr = real_roots_in(minus_const(Z, o[2] + d[2] * from.p), mpq_class(0), mpq_class(1));
+          if (!sr.t.empty()) s = sr.t.front();
+          ev.push_back({from, k, s, true, true});
         }
         continue;
       }
@@ -325,6 +328,7 @@ std::vector<RevEvent> revolution_events(const SurfaceOfRevolution& S, const Exac
           if (compare(x, hi) > 0) hi = x;
         }
         const QPoly sq = {0, 0, 1};
+        // (its s is not needed for the normal, (0, 0, ∓1) on a flat piece; v is the piece's middle)
         if (auto t = first_in_annulus(q, at(sq, lo), at(sq, hi), r)) ev.push_back({*t, k, QuadNum(mpq_class(1, 2)), true, true});
         continue;
       }

@@ -461,20 +461,39 @@ double nearest_double_algebraic(const QuadNum& x) {
 }
 
 void approximate(mpfr_t out, const QuadNum& x) {
-  RealRoot r = *x.root;
-  std::optional<mpq_class> exact;
-  refine(r, long(mpfr_get_prec(out)) + 16, &exact);
-  const mpq_class m = exact ? *exact : (r.lo + r.hi) / 2;
-  mpfr_t t, c;
-  mpfr_inits2(mpfr_get_prec(out), t, c, static_cast<mpfr_ptr>(nullptr));
-  mpfr_set_q(t, m.get_mpq_t(), MPFR_RNDN);
-  mpfr_set_zero(out, 1);
-  for (std::size_t k = x.c.size(); k-- > 0;) {
-    mpfr_mul(out, out, t, MPFR_RNDN);
-    mpfr_set_q(c, x.c[k].get_mpq_t(), MPFR_RNDN);
-    mpfr_add(out, out, c, MPFR_RNDN);
+  // exactly 0 (sign_at decides it), else Horner at a working precision p raised until the
+  // cancellation it suffers (the sum of the terms' magnitudes against the value) leaves the
+  // output's precision intact: coefficients far larger than the value (a far-away origin's
+  // 2^3000 cancelling to a unit normal's components) need p well above 256
+  if (sign_at(x.c, *x.root) == 0) {
+    mpfr_set_zero(out, 1);
+    return;
   }
-  mpfr_clears(t, c, static_cast<mpfr_ptr>(nullptr));
+  const mpfr_prec_t target = mpfr_get_prec(out);
+  RealRoot r = *x.root;
+  for (mpfr_prec_t p = target + 64;; p *= 2) {
+    std::optional<mpq_class> exact;
+    refine(r, long(p) + 16, &exact);
+    const mpq_class m = exact ? *exact : (r.lo + r.hi) / 2;
+    mpfr_t t, c, v, mag, am;
+    mpfr_inits2(p, t, c, v, mag, am, static_cast<mpfr_ptr>(nullptr));
+    mpfr_set_q(t, m.get_mpq_t(), MPFR_RNDN);
+    mpfr_abs(am, t, MPFR_RNDN);
+    mpfr_set_zero(v, 1);
+    mpfr_set_zero(mag, 1);
+    for (std::size_t k = x.c.size(); k-- > 0;) {
+      mpfr_mul(v, v, t, MPFR_RNDN);
+      mpfr_set_q(c, x.c[k].get_mpq_t(), MPFR_RNDN);
+      mpfr_add(v, v, c, MPFR_RNDN);
+      mpfr_mul(mag, mag, am, MPFR_RNDN);
+      mpfr_abs(c, c, MPFR_RNDN);
+      mpfr_add(mag, mag, c, MPFR_RNDN);
+    }
+    const bool enough = !mpfr_zero_p(v) && mpfr_get_exp(mag) - mpfr_get_exp(v) < long(p) - long(target) - 16;
+    if (enough || p > (mpfr_prec_t(1) << 22)) mpfr_set(out, v, MPFR_RNDN);
+    mpfr_clears(t, c, v, mag, am, static_cast<mpfr_ptr>(nullptr));
+    if (enough || p > (mpfr_prec_t(1) << 22)) return;
+  }
 }
 
 }  // namespace raycert::exact

@@ -249,3 +249,29 @@ TEST(TorusHardCases, NearTangentsAreOftenDecidedInDoubleDouble) {
 
 }  // namespace
 }  // namespace raycert
+
+namespace raycert {
+namespace {
+
+// A ray from 2^996 away: exact's normal comes from the gradient polynomial in the root, whose
+// coefficients are about 2^3000 and cancel to the unit normal's size — it must still be the
+// unit normal at the point (before, 256-bit Horner gave NaN), and [u,v] the point's angles.
+TEST(TorusHardCases, NormalAndUvFromAFarAwayOriginAreThePointsOwn) {
+  const Object o = make_object("t", make_torus(3.75, 1.25));
+  const Ray r{{0x1.9af93c3571ce8p+1, 0x1.7e43c8800759cp+996, -0.0}, {-0x1.23d605bcca0e5p+2, -0x1p+1000, 0x1.263fad7981eccp-2}};
+  const auto h = intersect(o, r, Query{Mode::first, out::t | out::point | out::normal | out::uv}, Tier::exact);
+  ASSERT_TRUE(h);
+  const double x[3] = {h->point.x, h->point.y, h->point.z};
+  double g[3], u, v;
+  torus_gradient(make_torus(3.75, 1.25), x, g);
+  torus_uv(make_torus(3.75, 1.25), x, u, v);
+  const double l = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  EXPECT_NEAR(h->normal.x, g[0] / l, 1e-9);
+  EXPECT_NEAR(h->normal.y, g[1] / l, 1e-9);
+  EXPECT_NEAR(h->normal.z, g[2] / l, 1e-9);
+  EXPECT_NEAR(h->u, u, 1e-9);
+  EXPECT_NEAR(h->v, v, 1e-9);
+}
+
+}  // namespace
+}  // namespace raycert

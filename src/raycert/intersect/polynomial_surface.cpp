@@ -323,9 +323,11 @@ std::vector<RevRoot> revolution_roots(const SurfaceOfRevolution& S, const Ray& r
     for (int j = 0; j < rr.n; ++j) {
       const double es = rr.err[j];
       if (bounded && (rr.t[j] + es < 0 || rr.t[j] - es > 1)) continue;
+      // t from the root itself (a root just outside [0, 1] is the adjacent piece's hit, within
+      // the bound: clamping s would move t by more than the bound); s clamped for the normal
       const double sj = std::clamp(rr.t[j], 0.0, 1.0);
       double pr, pz, dr, dz;
-      profile_at(S, k, sj, pr, pz, dr, dz);
+      profile_at(S, k, rr.t[j], pr, pz, dr, dz);
       const double ev = bounded ? 8 * u * (std::abs(pz) + 4 * (std::abs(Z[3].v) + std::abs(Z[2].v) + std::abs(Z[1].v) + std::abs(Z[0].v))) : 0.0;
       if (z1 != 0) {
         // t' = (z(s) − z0')/z1; |Δz| ≤ max|z'|·|Δs| + the evaluation's rounding

@@ -332,11 +332,46 @@ std::vector<RevRoot> revolution_roots(const SurfaceOfRevolution& S, const Ray& r
       if (z1 != 0) {
         // t' = (z(s) − z0')/z1; |Δz| ≤ max|z'|·|Δs| + the evaluation's rounding
         const double dzmax = std::abs(dz) + 6 * (std::abs(Z[3].v) + std::abs(Z[2].v)) * es;
-        const double tp = (pz - o[2].v) / z1;
-        const double t = t0 + tp;
-        const double err = bounded ? ((dzmax * es + ev + o[2].e + u * std::abs(pz - o[2].v)) / std::abs(z1) +
-                                      u * (std::abs(tp) + std::abs(t))) * (1 + 8 * u)
-                                   : 0.0;
+        double tp = (pz - o[2].v) / z1;
+        double t = t0 + tp;
+        double err = bounded ? ((dzmax * es + ev + o[2].e + u * std::abs(pz - o[2].v)) / std::abs(z1) +
+                                u * (std::abs(tp) + std::abs(t))) * (1 + 8 * u)
+                             : 0.0;
+        // Through z the error is amplified by 1/|z1|: a ray close to horizontal is better
+        // served by r, the root of b·t'² + 2e·t' + f − r(s)² = 0 on the same side (both
+        // contain the exact t, so robust keeps the root whose bound meets the z-interval and
+        // is smaller); fast takes the nearer root when |dr/dt| exceeds |z1|.
+        if (std::abs(pr) > 0) {
+          const double drmax = std::abs(dr) + 6 * (std::abs(R[3].v) + std::abs(R[2].v)) * es;
+          const double er2 = bounded ? (2 * std::abs(pr) * (drmax * es + ev) + 4 * u * pr * pr) * (1 + 8 * u) : 0.0;
+          const RunErr C = q.f - RunErr{pr * pr, er2};
+          const roots::QuadraticRoots qr = roots::solve(q.b.v, q.e.v, C.v, bounded ? q.b.e : 0, bounded ? q.e.e : 0,
+                                                        bounded ? C.e : 0);
+          const double drdt = std::abs(q.b.v * tp + q.e.v) / std::abs(pr);
+          if (!bounded) {
+            if (drdt > std::abs(z1) && qr.n > 0) {
+              int best = 0;
+              for (int m2 = 1; m2 < qr.n; ++m2)
+                if (std::abs(t0 + qr.t[m2] - t) < std::abs(t0 + qr.t[best] - t)) best = m2;
+              t = t0 + qr.t[best];
+            }
+          } else {
+            int meets = 0;
+            double tr = 0, er = 0;
+            for (int m2 = 0; m2 < qr.n; ++m2) {
+              const double c = t0 + qr.t[m2], ec = (qr.err[m2] + u * std::abs(c)) * (1 + 4 * u);
+              if (std::isfinite(ec) && std::abs(c - t) <= ec + err) {
+                ++meets;
+                tr = c;
+                er = ec;
+              }
+            }
+            if (meets == 1 && er < err) {
+              t = tr;
+              err = er;
+            }
+          }
+        }
         // on the axis (a pole) K* = …·r(s)² counts the one crossing twice
         const bool pole = std::abs(pr) <= 0x1p-40 * (std::abs(R[0].v) + std::abs(R[1].v) + std::abs(R[2].v) + std::abs(R[3].v));
         const int m = pole && rr.mult[j] % 2 == 0 ? rr.mult[j] / 2 : rr.mult[j];

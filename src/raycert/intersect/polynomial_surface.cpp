@@ -75,6 +75,27 @@ void shape_outputs(const Algebraic& s, const Vec3d& p, Query q, Hit& h) {
   h.has |= out::normal;
 }
 
+// A miss of the torus decided in plain double before anything else (robust, certified): the ray's line
+// passes farther than a + b from the centre (|P0 × p1|² > |p1|²(a + b)², the errors bounded as
+// for the sphere: each component of the computed cross product within 2u·F·Dm·(1 + 4u) +
+// 2^-1070 of the exact one, F, Dm the largest |P0_i|, |p1_i|), or it runs parallel to the
+// slab |z| ≤ b outside it.
+bool torus_clear_miss(const Torus& s, const Ray& r) {
+  if (r.dir.z == 0 && std::abs(r.origin.z) > s.minor) return true;
+  const Vec3d w = cross(r.origin, r.dir);
+  const double F = std::max({std::abs(r.origin.x), std::abs(r.origin.y), std::abs(r.origin.z)});
+  const double Dm = std::max({std::abs(r.dir.x), std::abs(r.dir.y), std::abs(r.dir.z)});
+  const double ew = 4 * u * F * Dm * (1 + 8 * u) + 0x1p-1070;
+  double lo = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double a = std::abs(w[i]) - ew;
+    if (a > 0) lo += a * a;
+  }
+  const double R = above(s.major + s.minor);
+  const double hi = dot(r.dir, r.dir) * (R * R);
+  return std::isfinite(lo) && std::isfinite(hi) && lo * (1 - 8 * u) > hi * (1 + 8 * u);
+}
+
 template <class S>
 constexpr bool is_solid = std::is_same_v<S, Torus>;
 
@@ -208,6 +229,8 @@ void root_t(const Solved& so, int k, double& t, double& err) {
 
 template <class S>
 std::optional<Hit> first(const S& s, const Ray& r, Query q) {
+  if constexpr (std::is_same_v<S, Torus>)
+    if (torus_clear_miss(s, r)) return std::nullopt;  // a miss costs no polynomial
   const Solved so = solve(s, r);
   if (so.zero) {
     Hit h = hit_at(r.tmin, 0, r, q);
@@ -650,27 +673,6 @@ void solve(const S& s, const R& r, bool first_only, CSolved& out) {
     if (first_only) break;
   }
   out.decided = true;
-}
-
-// A miss of the torus decided in plain double before any double-double: the ray's line
-// passes farther than a + b from the centre (|P0 × p1|² > |p1|²(a + b)², the errors bounded as
-// for the sphere: each component of the computed cross product within 2u·F·Dm·(1 + 4u) +
-// 2^-1070 of the exact one, F, Dm the largest |P0_i|, |p1_i|), or it runs parallel to the
-// slab |z| ≤ b outside it.
-bool torus_clear_miss(const Torus& s, const Ray& r) {
-  if (r.dir.z == 0 && std::abs(r.origin.z) > s.minor) return true;
-  const Vec3d w = cross(r.origin, r.dir);
-  const double F = std::max({std::abs(r.origin.x), std::abs(r.origin.y), std::abs(r.origin.z)});
-  const double Dm = std::max({std::abs(r.dir.x), std::abs(r.dir.y), std::abs(r.dir.z)});
-  const double ew = 4 * u * F * Dm * (1 + 8 * u) + 0x1p-1070;
-  double lo = 0;
-  for (int i = 0; i < 3; ++i) {
-    const double a = std::abs(w[i]) - ew;
-    if (a > 0) lo += a * a;
-  }
-  const double R = above(s.major + s.minor);
-  const double hi = dot(r.dir, r.dir) * (R * R);
-  return std::isfinite(lo) && std::isfinite(hi) && lo * (1 - 8 * u) > hi * (1 + 8 * u);
 }
 
 template <class R>

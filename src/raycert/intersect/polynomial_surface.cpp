@@ -51,20 +51,7 @@ void along(const Algebraic& s, const N (&o)[3], const N (&d)[3], std::vector<N>&
 
 // The outputs at a hit in double from the point (robust and certified promise no bound on
 // the normal and [u,v] beyond the point's).
-void shape_outputs(const Torus& s, const Vec3d& p, Query q, Hit& h) {
-  const double x[3] = {p.x, p.y, p.z};
-  if (q.wants(out::normal)) {
-    double g[3];
-    torus_gradient(s, x, g);
-    const double l = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-    h.normal = {g[0] / l, g[1] / l, g[2] / l};
-    h.has |= out::normal;
-  }
-  if (q.wants(out::uv)) {
-    torus_uv(s, x, h.u, h.v);
-    h.has |= out::uv;
-  }
-}
+void shape_outputs(const Torus& s, const Vec3d& p, Query q, Hit& h) { torus_normal_uv(s, p, q, h); }
 void shape_outputs(const Algebraic& s, const Vec3d& p, Query q, Hit& h) {
   if (!q.wants(out::normal)) return;
   const double x[3] = {p.x, p.y, p.z};

@@ -71,14 +71,10 @@ struct TorusFrame {
   return f.slo <= f.shi;
 }
 
-// The outputs at t (point, normal, [u,v]) in double.
-inline void torus_outputs(const Torus& s, const Ray& r, Query q, Hit& h) {
-  if (!q.wants(out::point) && !q.wants(out::normal) && !q.wants(out::uv)) return;
-  const Vec3d p = r.origin + h.t * r.dir;
-  if (q.wants(out::point)) {
-    h.point = p;
-    h.has |= out::point;
-  }
+}  // namespace fast
+
+// The unit normal and [u,v] at a point of the torus, in double (every floating tier's).
+inline void torus_normal_uv(const Torus& s, const Vec3d& p, Query q, Hit& h) {
   const double x[3] = {p.x, p.y, p.z};
   if (q.wants(out::normal)) {
     double g[3];
@@ -91,6 +87,19 @@ inline void torus_outputs(const Torus& s, const Ray& r, Query q, Hit& h) {
     torus_uv(s, x, h.u, h.v);
     h.has |= out::uv;
   }
+}
+
+namespace fast {
+
+// The outputs at t (point, normal, [u,v]) in double.
+inline void torus_outputs(const Torus& s, const Ray& r, Query q, Hit& h) {
+  if (!q.wants(out::point) && !q.wants(out::normal) && !q.wants(out::uv)) return;
+  const Vec3d p = r.origin + h.t * r.dir;
+  if (q.wants(out::point)) {
+    h.point = p;
+    h.has |= out::point;
+  }
+  torus_normal_uv(s, p, q, h);
 }
 
 // The real roots t in [tmin, tmax] (within the clip), increasing; n of them.

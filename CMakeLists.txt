@@ -59,6 +59,9 @@ add_library(raycert STATIC
   src/raycert/intersect/capped.cpp
   src/raycert/shapes/polynomial_surface.cpp
   src/raycert/intersect/polynomial_surface.cpp
+  src/raycert/shapes/expr.cpp
+  src/raycert/shapes/implicit.cpp
+  src/raycert/intersect/implicit.cpp
   src/raycert/scene/scene_io.cpp
   src/raycert/scene/output_file.cpp
   src/raycert/scene/trace.cpp)
@@ -83,6 +86,7 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/algebraic.cpp
   exact/raycert/exact/algebraic_roots.cpp
   exact/raycert/exact/polynomial_surface_exact.cpp
+  exact/raycert/exact/implicit_exact.cpp
   exact/raycert/exact/trace.cpp
   exact/raycert/exact/scene.cpp)
 add_library(raycert::exact ALIAS raycert_exact)

@@ -46,7 +46,8 @@ enum raycert_shape_type {
   RAYCERT_CONE,             /* zmin zmax, the unit double cone x² + y² ≤ z² */
   RAYCERT_TORUS,            /* major minor, about z, centred at the origin */
   RAYCERT_ALGEBRAIC,        /* i j k a per term: Σ a·x^i·y^j·z^k = 0 */
-  RAYCERT_SURFACE_OF_REVOLUTION /* r z per Bézier control point (3n + 1), about z */
+  RAYCERT_SURFACE_OF_REVOLUTION, /* r z per Bézier control point (3n + 1), about z */
+  RAYCERT_IMPLICIT              /* min x y z, max x y z, step; the formula is in `json` ("expr", "params") */
 };
 
 typedef struct raycert_shape {

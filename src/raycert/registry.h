@@ -9,7 +9,8 @@
 //   solid        a solid (enter/leave events, inside at tmin) or a surface (cross)
 //   family       which exact machinery answers it: rational (planar and polyhedral),
 //                quadratic field (quadrics), real algebraic numbers (torus, algebraic
-//                surface: polynomials of degree above 2), or a BVH of triangles (mesh)
+//                surface: polynomials of degree above 2), a BVH of triangles (mesh), or
+//                MPFI interval search (implicit surfaces; exact algebraic where F is a polynomial)
 //   plugin_type  the ABI's enum raycert_shape_type (src/raycert/plugin.h)
 //   plugin_params(s, out)   the ABI's parameters, in the order plugin.h documents
 //   write_json(s, w)        the fields after id and type, as the scene reader reads them
@@ -21,6 +22,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -33,6 +35,7 @@
 #include "raycert/intersect/box.h"
 #include "raycert/intersect/cone.h"
 #include "raycert/intersect/convex_polyhedron.h"
+#include "raycert/intersect/implicit.h"
 #include "raycert/intersect/cylinder.h"
 #include "raycert/intersect/mesh.h"
 #include "raycert/intersect/parallel_planes.h"
@@ -68,7 +71,8 @@ struct TypeList {};
   X(Cone)                         \
   X(Torus)                        \
   X(Algebraic)                    \
-  X(SurfaceOfRevolution)
+  X(SurfaceOfRevolution)          \
+  X(Implicit)
 
 namespace detail {
 struct ListEnd;
@@ -85,7 +89,7 @@ struct DropEnd<TypeList<ListEnd, S...>> {
 using Shapes = detail::DropEnd<TypeList<detail::ListEnd RAYCERT_FOR_EACH_SHAPE(RAYCERT_COMMA_SHAPE)>>::type;
 #undef RAYCERT_COMMA_SHAPE
 
-enum class ShapeFamily { rational, quadratic_field, algebraic, mesh };
+enum class ShapeFamily { rational, quadratic_field, algebraic, mesh, implicit };
 
 // Writes a scene object's fields as `, "key": value` with every double a hexfloat string
 // (scene_io.cpp defines the members; object_json uses it).
@@ -99,6 +103,11 @@ class JsonFields {
   // an array of arrays of numbers: [[a, b, c, d], …]
   void rows(std::string_view key, const std::vector<std::vector<double>>& rows);
   void index_triples(std::string_view key, const std::vector<std::array<std::uint32_t, 3>>& t);
+  void text(std::string_view key, const std::string& s);  // a JSON string
+  // an object of named numbers: {"a": x, …}
+  void named_numbers(std::string_view key, const std::map<std::string, double>& xs);
+  // an object of fields written by `inner` ({"min": …, "max": …})
+  void vec_pair(std::string_view key, std::string_view k1, const Vec3d& a, std::string_view k2, const Vec3d& b);
 
  private:
   void key(std::string_view k);
@@ -345,6 +354,25 @@ struct ShapeTraits<SurfaceOfRevolution> {
     std::vector<std::vector<double>> rows;
     for (const auto& c : s.profile) rows.push_back({c[0], c[1]});
     w.rows("profile", rows);
+  }
+};
+
+template <>
+struct ShapeTraits<Implicit> {
+  static constexpr std::string_view name = "implicit";
+  static constexpr bool solid = false;
+  static constexpr ShapeFamily family = ShapeFamily::implicit;
+  static constexpr int plugin_type = RAYCERT_IMPLICIT;
+  static void plugin_params(const Implicit& s, std::vector<double>& p) {
+    detail::push(p, s.lo);
+    detail::push(p, s.hi);
+    p.push_back(s.step);
+  }
+  static void write_json(const Implicit& s, JsonFields& w) {
+    w.text("expr", s.expr);
+    if (!s.params.empty()) w.named_numbers("params", s.params);
+    w.vec_pair("bounds", "min", s.lo, "max", s.hi);
+    w.number("step", s.step);
   }
 };
 

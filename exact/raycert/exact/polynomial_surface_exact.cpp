@@ -13,7 +13,9 @@
 #include "raycert/exact/algebraic.h"
 #include "raycert/exact/certified_impl.h"
 #include "raycert/exact/quadric_exact.h"
+#include "raycert/exact/implicit_exact.h"
 #include "raycert/intersect/algebraic.h"
+#include "raycert/intersect/implicit.h"
 #include "raycert/intersect/revolution.h"
 #include "raycert/exact/rounding.h"
 #include "raycert/intersect/torus.h"
@@ -77,6 +79,55 @@ std::array<QPoly, 3> gradient(const Algebraic& s, const ExactRay& r) {
     g[std::size_t(axis)] = std::move(c);
   }
   return g;
+}
+
+// A polynomial implicit formula (Expr::polynomial()) evaluated on polynomials in t with
+// rational coefficients: expr.h's eval on this type gives F*(t) exactly, and on Dual of it
+// the gradient along the ray. Only + − * ^n and division by a constant occur in such a
+// formula; the other operations are never reached (the parser's degree says so).
+struct TPoly {
+  QPoly p;
+  TPoly() = default;
+  TPoly(double c) : p{mpq_class(c)} { trim(p); }  // NOLINT(google-explicit-constructor)
+  explicit TPoly(QPoly q) : p(std::move(q)) { trim(p); }
+};
+TPoly operator+(const TPoly& a, const TPoly& b) { return TPoly(add(a.p, b.p)); }
+TPoly operator-(const TPoly& a) { return TPoly(scale(a.p, mpq_class(-1))); }
+TPoly operator-(const TPoly& a, const TPoly& b) { return a + (-b); }
+TPoly operator*(const TPoly& a, const TPoly& b) { return TPoly(mul(a.p, b.p)); }
+TPoly operator/(const TPoly& a, const TPoly& b) {
+  if (b.p.size() > 1) throw std::logic_error("implicit: division by a non-constant in a polynomial formula");
+  if (b.p.empty()) throw PolynomialDividesByZero{};
+  return TPoly(scale(a.p, 1 / b.p[0]));
+}
+TPoly ipow(const TPoly& x, int n) {
+  if (n < 0) throw std::logic_error("implicit: a negative power in a polynomial formula");
+  return ipow_by_squaring(x, n);
+}
+[[noreturn]] TPoly not_polynomial() { throw std::logic_error("implicit: a function in a polynomial formula"); }
+TPoly sin(const TPoly&) { not_polynomial(); }
+TPoly cos(const TPoly&) { not_polynomial(); }
+TPoly tan(const TPoly&) { not_polynomial(); }
+TPoly exp(const TPoly&) { not_polynomial(); }
+TPoly log(const TPoly&) { not_polynomial(); }
+TPoly sqrt(const TPoly&) { not_polynomial(); }
+TPoly abs(const TPoly&) { not_polynomial(); }
+TPoly sign_of(const TPoly&) { not_polynomial(); }
+TPoly pow(const TPoly&, const TPoly&) { not_polynomial(); }
+
+QPoly along(const Implicit& s, const ExactRay& r) {
+  std::vector<TPoly> scratch;
+  const TPoly f = eval(*s.f, TPoly(QPoly{r.origin[0], r.dir[0]}), TPoly(QPoly{r.origin[1], r.dir[1]}),
+                       TPoly(QPoly{r.origin[2], r.dir[2]}), scratch);
+  return f.p;
+}
+std::array<QPoly, 3> gradient(const Implicit& s, const ExactRay& r) {
+  using D = Dual<TPoly, 3>;
+  std::vector<D> scratch;
+  std::array<D, 3> x;
+  for (std::size_t i = 0; i < 3; ++i) x[i] = D::variable(TPoly(QPoly{r.origin[i], r.dir[i]}), int(i));
+  const D g = eval(*s.f, x[0], x[1], x[2], scratch);
+  return {g.d[0].p, g.d[1].p, g.d[2].p};
 }
 
 // g(t) for t a rational or a root (t = θ itself, as real_roots_in gives it)
@@ -456,6 +507,14 @@ Crossings crossings(const Torus& s, const ExactRay& r, Query q, std::vector<Quad
 Crossings crossings(const Algebraic& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,
                     std::vector<std::array<QuadNum, 3>>* normals) {
   return all_crossings(s, r, q, ts, normals);
+}
+
+std::optional<ExactHit> implicit_polynomial_first(const Implicit& s, const ExactRay& clipped, Query q) {
+  return first_hit(s, clipped, q);
+}
+Crossings implicit_polynomial_crossings(const Implicit& s, const ExactRay& clipped, Query q, std::vector<QuadNum>* ts,
+                                        std::vector<std::array<QuadNum, 3>>* normals) {
+  return all_crossings(s, clipped, q, ts, normals);
 }
 
 std::optional<ExactHit> intersect_exact(const SurfaceOfRevolution& s, const ExactRay& r, Query q, long* prim) {

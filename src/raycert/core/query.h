@@ -33,6 +33,10 @@ struct HitT {
   bool degenerate = false;  // the ray lies in the surface: t is the first t of the overlap
   bool boundary = false;    // exact/certified only: the hit lies exactly on an edge or vertex
   bool tangent = false;     // exact/certified only: a double root, the ray touches the surface
+  // implicit surfaces only: a possible root in [t − t_err, t + t_err] that the tier could
+  // not resolve (a tangency of a transcendental F, roots too close to separate, the work
+  // limit), with no root before it; never counted as agreement (docs/guarantees.md)
+  bool undecided = false;
   double t_err = 0;         // robust: |t − t_exact| ≤ t_err; certified: 0 (t is the nearest double)
   double point_err = 0;     // robust/certified: max-norm bound on the point's error
 };

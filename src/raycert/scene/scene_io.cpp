@@ -401,7 +401,7 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
 
 // Types of DESIGN.md that this reader does not build yet.
 constexpr std::string_view unsupported_types[] = {
-    "implicit", "csg"};
+    "csg"};
 // Scene types that are not a registry shape of their own: read into one.
 constexpr std::string_view alias_types[] = {"revolution_quadric"};
 
@@ -876,6 +876,31 @@ Object SceneReader::read_shape<Algebraic>(const Node& n, const std::string& path
 }
 
 template <>
+Object SceneReader::read_shape<Implicit>(const Node& n, const std::string& path, const std::string& id) const {
+  only_fields(n, path, {"id", "type", "expr", "params", "bounds", "step", "transform"}, "an implicit surface");
+  const Node& e = string_field(n, path, "expr");
+  std::map<std::string, double> params;
+  if (const Member* m = find(n, "params")) {
+    const std::string ppath = key_path(path, "params");
+    if (m->value.kind != Node::Kind::object)
+      fail(m->value.pos, ppath, "expected an object of named numbers {\"a\": 0.5, …}, got " + describe(m->value));
+    for (const Member& p : m->value.members) params[p.key] = number(p.value, key_path(ppath, p.key));
+  }
+  const Node& b = field(n, path, "bounds");
+  const std::string bpath = key_path(path, "bounds");
+  if (b.kind != Node::Kind::object)
+    fail(b.pos, bpath, "expected the box {\"min\": [x, y, z], \"max\": [x, y, z]}, got " + describe(b));
+  only_fields(b, bpath, {"min", "max"}, "bounds");
+  const Vec3d lo = vec3_field(b, bpath, "min"), hi = vec3_field(b, bpath, "max");
+  double step = 0;
+  if (const Member* m = find(n, "step")) {
+    step = number(m->value, key_path(path, "step"));
+    if (!(step > 0)) fail(m->value.pos, key_path(path, "step"), "must be positive");
+  }
+  return make_object(id, shape(n, path, [&] { return make_implicit(e.text, params, lo, hi, step, path); }));
+}
+
+template <>
 Object SceneReader::read_shape<SurfaceOfRevolution>(const Node& n, const std::string& path, const std::string& id) const {
   only_fields(n, path, {"id", "type", "profile", "transform"}, "a surface_of_revolution");
   const Node& ps = field(n, path, "profile");
@@ -1242,6 +1267,24 @@ void JsonFields::rows(std::string_view k, const std::vector<std::vector<double>>
     out_ += "]";
   }
   out_ += "]";
+}
+void JsonFields::text(std::string_view k, const std::string& t) {
+  key(k);
+  out_ += quoted(t);
+}
+void JsonFields::named_numbers(std::string_view k, const std::map<std::string, double>& xs) {
+  key(k);
+  out_ += "{";
+  bool first = true;
+  for (const auto& [name, x] : xs) {
+    out_ += (first ? "" : ", ") + quoted(name) + ": " + hexfloat(x);
+    first = false;
+  }
+  out_ += "}";
+}
+void JsonFields::vec_pair(std::string_view k, std::string_view k1, const Vec3d& a, std::string_view k2, const Vec3d& b) {
+  key(k);
+  out_ += "{\"" + std::string(k1) + "\": " + vec_json(a) + ", \"" + std::string(k2) + "\": " + vec_json(b) + "}";
 }
 void JsonFields::index_triples(std::string_view k, const std::vector<std::array<std::uint32_t, 3>>& t) {
   key(k);

@@ -12,7 +12,7 @@ raycert_test(test_intersect_primitives
              SOURCES plane_test.cpp triangle_test.cpp parallelogram_test.cpp parallel_planes_test.cpp
                      convex_polyhedron_test.cpp box_test.cpp sphere_test.cpp cylinder_test.cpp cone_test.cpp
              LIBS raycert::exact)
-# The torus and the algebraic surface: typed four-tier tests, hard cases known by hand, and
+# The torus, the algebraic surface, the surface of revolution and the implicit surface: typed four-tier tests, hard cases known by hand, and
 # every ray of their fuzz sets (certified against exact).
-raycert_test(test_intersect_polynomial SOURCES torus_test.cpp algebraic_test.cpp algebraic_number_test.cpp revolution_test.cpp
+raycert_test(test_intersect_polynomial SOURCES torus_test.cpp algebraic_test.cpp algebraic_number_test.cpp revolution_test.cpp implicit_test.cpp
              LIBS raycert::exact raycert_sets)

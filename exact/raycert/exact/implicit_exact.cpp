@@ -3,7 +3,7 @@
 // exact: the ray clipped to the box and [tmin, tmax] in rationals. A polynomial formula
 // goes to the algebraic machinery (implicit_exact.h): exact roots, multiplicities, t
 // correctly rounded. Any other formula: implicit_search.h's search in MPFI intervals at
-// 128 bits (the t floor 2^-64 relative), again at 320 bits (floor 2^-160) when the first
+// 128 bits (the t floor 2^-64 relative), again at 320 bits (floor 2^-106) when the first
 // answer is not decided; each isolated root is then narrowed by interval Newton at growing
 // precision (up to 2048 bits) until its enclosure rounds to one double (t, and each point
 // coordinate asked for) and lies on one side of each clip end. What stays open is
@@ -52,6 +52,8 @@ struct MpfiOps {
   }
   [[nodiscard]] bool empty(const Mpfi& a) const { return a.is_empty(); }
   [[nodiscard]] bool has_zero(const Mpfi& a) const { return a.has_zero(); }
+  [[nodiscard]] bool positive(const Mpfi& a) const { return !a.is_empty() && mpfr_sgn(a.lo()) > 0; }
+  [[nodiscard]] bool unbounded(const Mpfi& a) const { return !a.is_empty() && (mpfr_inf_p(a.lo()) || mpfr_inf_p(a.hi())); }
   [[nodiscard]] Mpfi mid(const Mpfi& x) const {
     Mpfi m;
     mpfr_t c;
@@ -185,8 +187,8 @@ Narrowed narrow(const Implicit& s, const ExactRay& r, const ExactClip* c, Query 
     }
     ImplicitAlong<Mpfi> F(*s.f, mpfi3(r.origin), mpfi3(r.dir));
     for (int iter = 0; iter < 40; ++iter) {
-      const Dual<Mpfi, 1> b = F.both(X);
-      if (b.d[0].has_zero() || b.d[0].is_empty()) break;
+      const Dual<Mpfi, 1> b = F.both(X, ops);
+      if (b.d[0].has_zero() || b.d[0].is_empty() || !F.continuous) break;
       const Mpfi m = ops.mid(X);
       const Mpfi N = m - F.value(m) / b.d[0];
       const Mpfi Xn = ops.meet(X, N);
@@ -296,10 +298,11 @@ ExactHit unresolved_hit(const Implicit& s, const ExactRay& r, Query q, const Mpf
 // The hits of the MPFI search (mode first: the first), as ExactHits in increasing t.
 std::vector<ExactHit> transcendental_hits(const Implicit& s, const ExactRay& r, const ExactClip& c, Query q, Mode mode) {
   std::vector<ExactHit> hits;
-  for (const mpfr_prec_t p : {mpfr_prec_t(128), mpfr_prec_t(320)}) {
+  // (precision, t floor in bits): the second pass only where the first left the answer open
+  for (const auto& [p, floor_bits] : {std::pair<mpfr_prec_t, long>{128, 64}, std::pair<mpfr_prec_t, long>{320, 106}}) {
     hits.clear();
     const MpfiPrecision guard(p);
-    const MpfiOps ops{long(p / 2)};
+    const MpfiOps ops{floor_bits};
     ImplicitAlong<Mpfi> F(*s.f, mpfi3(r.origin), mpfi3(r.dir));
     const RootSearch<Mpfi> found = find_roots(F, ops, Mpfi(c.enter, c.exit), mode);
     bool open = false;  // an undecided answer that more precision might settle

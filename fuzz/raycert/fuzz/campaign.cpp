@@ -89,6 +89,10 @@ RayVerdict judge_against(const Reference& ref, const Answer& a) {
       return v;
     }
   }
+  if ((e && e->undecided) || (h && h->undecided)) {
+    v.cls = RayClass::undecided;
+    return v;
+  }
   if (h && e) {
     v.both_hit = true;
     v.t_ulp = ulp_distance(h->t, e->t);
@@ -181,6 +185,7 @@ const char* class_name(RayClass c) {
     case RayClass::error: return "error";
     case RayClass::degenerate: return "degenerate";
     case RayClass::rejected: return "rejected";
+    case RayClass::undecided: return "undecided";
   }
   return "?";
 }
@@ -201,6 +206,7 @@ std::pair<int, std::uint64_t> badness(const RayVerdict& v) {
     case RayClass::wrong_root_count: c = 6; break;
     case RayClass::wrong_first_root: c = 5; break;
     case RayClass::degenerate: c = v.degenerate_agree ? 0 : 4; break;
+    case RayClass::undecided: c = 1; break;
     case RayClass::agree:
     case RayClass::rejected: c = 0; break;
   }

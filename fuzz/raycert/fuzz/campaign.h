@@ -7,6 +7,8 @@
 //                     raycert::validate refuses it before any tier runs
 //   error             the subject raised an exception on a valid ray
 //   nan_inf           the subject's hit has a non-finite t or point
+//   undecided         exact's first answer, or the subject's, is an unresolved root of an
+//                     implicit surface (Hit::undecided): neither agreement nor disagreement
 //   degenerate        exactly degenerate for exact: the first hit on an edge or vertex,
 //                     tangent, or the ray lying in the surface, or a touch among its events
 //                     (`degenerate_agree` counts those where the subject's hit/miss agreed)
@@ -49,9 +51,10 @@ enum class RayClass : std::uint8_t {
   nan_inf,
   error,
   degenerate,
-  rejected
+  rejected,
+  undecided
 };
-inline constexpr int class_count = 9;
+inline constexpr int class_count = 10;
 [[nodiscard]] const char* class_name(RayClass c);
 [[nodiscard]] std::optional<RayClass> parse_class(const std::string& s);
 

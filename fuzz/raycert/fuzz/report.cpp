@@ -181,6 +181,8 @@ Results read_results_json(std::istream& in, const std::string& file) {
       std::uint64_t sum = 0;
       for (int c = 0; c < class_count; ++c) {
         const std::string name = class_name(RayClass(c));
+        // (results written before the class `undecided` existed have none)
+        if (RayClass(c) == RayClass::undecided && classes.is_object() && !classes.contains(name)) continue;
         s.classes[std::size_t(c)] = count_of(member(classes, name, file, f + ".classes"), file, f + ".classes." + name);
         sum += s.classes[std::size_t(c)];
         total[std::size_t(c)] += s.classes[std::size_t(c)];
@@ -204,6 +206,8 @@ Results read_results_json(std::istream& in, const std::string& file) {
     const json& counts = member(j, "counts", file, "");
     for (int c = 0; c < class_count; ++c) {
       const std::string name = class_name(RayClass(c));
+      if (RayClass(c) == RayClass::undecided && counts.is_object() && !counts.contains(name) && total[std::size_t(c)] == 0)
+        continue;
       if (count_of(member(counts, name, file, "counts"), file, "counts." + name) != total[std::size_t(c)])
         bad(file, "counts." + name, "is not the sum of the runs' " + name);
     }
@@ -268,22 +272,23 @@ void write_summary(const Results& r, std::ostream& out) {
   out << "# raycert fuzz — seed " << r.options.seed << ", " << r.options.rays << " rays per family and generator";
   if (r.options.shards > 1) out << ", shard " << r.options.shard << "/" << r.options.shards;
   out << "\n\nEach ray is judged against `exact`. `degenerate`: exactly on an edge, vertex or tangent, or lying in the "
-         "surface (in brackets: how many of them the subject classified as exact did). ulp: distance of `t` from "
+         "surface (in brackets: how many of them the subject classified as exact did). `undecided`: exact's answer, or the "
+         "subject's, is an unresolved root of an implicit surface (counted apart, never as agreement). ulp: distance of `t` from "
          "exact's correctly rounded `t` where both hit.\n\n";
   out << "| family | generator | subject | rays | agree | false hit | false miss | wrong roots | wrong first | nan/inf | "
-         "error | degenerate | rejected | p50 ulp | p99 ulp | p99.9 ulp | max ulp | max bits | max point ulp | max point distance | "
+         "error | degenerate | undecided | rejected | p50 ulp | p99 ulp | p99.9 ulp | max ulp | max bits | max point ulp | max point distance | "
          "max normal angle | fallbacks | ns/ray |\n";
-  out << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  out << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const RunStats& s : r.runs) {
     auto c = [&](RayClass k) { return (unsigned long long)s.classes[std::size_t(k)]; };
     const double judged = double(s.rays - s.classes[std::size_t(RayClass::rejected)]);
     std::snprintf(line, sizeof line,
-                  "| %s | %s | %s | %llu | %llu | %llu | %llu | %llu | %llu | %llu | %llu | %llu (%llu) | %llu | %llu | "
+                  "| %s | %s | %s | %llu | %llu | %llu | %llu | %llu | %llu | %llu | %llu | %llu (%llu) | %llu | %llu | %llu | "
                   "%llu | %llu | %llu | %.1f | %llu | %.2g | %.2g | %s | %.0f |\n",
                   s.family.c_str(), s.generator.c_str(), s.subject.c_str(), (unsigned long long)s.rays, c(RayClass::agree),
                   c(RayClass::false_hit), c(RayClass::false_miss), c(RayClass::wrong_root_count),
                   c(RayClass::wrong_first_root), c(RayClass::nan_inf), c(RayClass::error), c(RayClass::degenerate),
-                  (unsigned long long)s.degenerate_agree, c(RayClass::rejected),
+                  (unsigned long long)s.degenerate_agree, c(RayClass::undecided), c(RayClass::rejected),
                   (unsigned long long)s.t_ulp.percentile(0.5), (unsigned long long)s.t_ulp.percentile(0.99),
                   (unsigned long long)s.t_ulp.percentile(0.999), (unsigned long long)s.t_ulp.max,
                   std::log2(1.0 + double(s.t_ulp.max)), (unsigned long long)s.point_ulp.max, s.point_distance.max,

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "raycert/sets/implicit_sets.h"
 #include "raycert/sets/mesh_sets.h"
 #include "raycert/sets/planar_sets.h"
 #include "raycert/sets/polynomial_sets.h"
@@ -75,6 +76,13 @@ std::vector<Family> build() {
   for (PolyKind k : all_poly_kinds) {
     Family f{poly_kind_name(k), {}};
     for (const auto& p : poly_sets())
+      if (p.applies(k))
+        f.generators.push_back({p.name, [k, make = p.make](std::uint64_t s, long n) { return make(k, s, n); }});
+    out.push_back(with_raw_bits(f));
+  }
+  for (ImplicitKind k : all_implicit_kinds) {
+    Family f{implicit_kind_name(k), {}};
+    for (const auto& p : implicit_sets())
       if (p.applies(k))
         f.generators.push_back({p.name, [k, make = p.make](std::uint64_t s, long n) { return make(k, s, n); }});
     out.push_back(with_raw_bits(f));

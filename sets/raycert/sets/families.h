@@ -12,6 +12,8 @@
 //   tori and algebraic surfaces  torus (also scaled by 2^∓13, moved far away, spindle),
 //                 algebraic torus, cubic, degree 8: uniform, tangent, axis, hole,
 //                 in-surface, far-origin (polynomial_sets.h)
+//   implicit surfaces  the seed's example, a gyroid, twin sheets 2^-33 apart, the sphere as a
+//                 formula: uniform, grazing, close-roots (implicit_sets.h)
 //   mesh          a closed 192-triangle cube mesh: from-inside (rays exactly through its
 //                 vertices, edges and faces); a bumpy non-convex 192-triangle mesh:
 //                 to-mesh (mesh_sets.h)

@@ -413,6 +413,15 @@ inline Interval& operator/=(Interval& a, Interval b) { return a = a / b; }
 [[nodiscard]] inline Interval tan(Interval x) {
   using namespace interval_detail;
   if (x.is_empty()) return Interval::empty();
+  // Narrower than π/2 (1.5 < π/2): a pole p inside (lo, hi) puts lo in (p − π/2, p) and hi
+  // in (p, p + π/2), so tan(lo) > 0 > tan(hi); with no pole tan is increasing, tan(lo) ≤
+  // tan(hi). The libm's signs are right (its error is relative), so the test decides
+  // without the margin below, which would make every interval within it of a pole entire.
+  if (std::abs(x.lo) <= kTrigMax && std::abs(x.hi) <= kTrigMax && x.hi - x.lo < 1.5) {
+    const double a = std::tan(x.lo), b = std::tan(x.hi);
+    if (a <= b) return {libm_down(a), libm_up(b)};
+    return Interval::entire();  // a pole between (or libm noise on a tiny interval: entire is safe)
+  }
   if (!(std::abs(x.lo) <= kTrigMax && std::abs(x.hi) <= kTrigMax) || near_quarter_multiple(x.lo, x.hi, 1, 2))
     return Interval::entire();  // a pole (π/2 + kπ) inside or within the margin
   return {libm_down(std::tan(x.lo)), libm_up(std::tan(x.hi))};

@@ -41,6 +41,8 @@ struct IntervalSearchOps {
   [[nodiscard]] Interval meet(const Interval& a, const Interval& b) const { return raycert::intersect(a, b); }
   [[nodiscard]] bool empty(const Interval& a) const { return a.is_empty(); }
   [[nodiscard]] bool has_zero(const Interval& a) const { return a.contains_zero(); }
+  [[nodiscard]] bool positive(const Interval& a) const { return a.certainly_positive(); }
+  [[nodiscard]] bool unbounded(const Interval& a) const { return std::isinf(a.lo) || std::isinf(a.hi); }
   [[nodiscard]] Interval mid(const Interval& x) const;
   [[nodiscard]] bool splittable(const Interval& x) const;
   [[nodiscard]] std::pair<Interval, Interval> split(const Interval& x) const;

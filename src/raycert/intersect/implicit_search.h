@@ -1,16 +1,20 @@
 // Every root of F*(t) = F(O + t·D) on a t interval, by interval Newton with bisection, on
 // any interval type I (Interval in robust and certified, MPFI at a given precision in
 // exact). Ops<I> (an object: it may carry a precision) supplies point(), hull(), meet(),
-// empty(), has_zero(), positive(), mid(), splittable(), split(), inside() (strictly inside
-// the interior) and, for messages, lo_d()/hi_d() (outward to doubles).
+// empty(), has_zero(), positive() (every point > 0), unbounded() (an infinite end), mid(),
+// splittable(), split(), inside() (strictly inside the interior), shrank(), near_floor(),
+// touch(), inflate() and overlap().
 //
 // The method (Moore; Hansen & Walster, "Global Optimization Using Interval Analysis", ch. 9;
 // the ε-inflation of Rump, Acta Numerica 19, 2010, §13):
 //   - X is dropped when F(X) excludes 0 (no root there), or is empty (F undefined on X);
-//   - where F'(X) excludes 0, F is monotone on X: the Newton operator
+//   - where F'(X) excludes 0 and F is smooth on X (ImplicitAlong::smooth_on: no pole, no
+//     domain boundary inside X), F is monotone on X: the Newton operator
 //     N(X) = m − F(m)/F'(X) encloses every root in X, so X ∩ N(X) = ∅ proves there is none,
 //     and N(X) ⊂ int X proves exactly one (a simple root); X ← X ∩ N(X) is repeated while it
 //     shrinks;
+//   - where Newton stalls on a monotone X, X is split only if F has a sign at its centre
+//     (else X is as narrow as F's evaluation allows: an unproved monotone piece);
 //   - otherwise X is split in two, left half first, so items come out in increasing t;
 //   - an X that cannot be split further (Ops::splittable: the floor of the type) and is not
 //     decided is an unresolved region: a possible tangency, or roots too close to separate;
@@ -59,11 +63,45 @@ struct ImplicitAlong {
   std::vector<I> scratch0;
   ImplicitAlong(const Expr& e, std::array<I, 3> origin, std::array<I, 3> dir)
       : f(e), o(std::move(origin)), d(std::move(dir)) {}
-  // F(O + T·D) and its t-derivative on T
-  Dual<I, 1> both(const I& T) {
+  // F(O + T·D) and its t-derivative on T; `continuous` says whether F is defined and
+  // continuously differentiable on all of T (see smooth_on)
+  template <class Ops>
+  Dual<I, 1> both(const I& T, const Ops& ops) {
     std::array<Dual<I, 1>, 3> x;
     for (std::size_t k = 0; k < 3; ++k) x[k] = Dual<I, 1>(I(o[k] + T * d[k]), {d[k]});
-    return eval(f, x[0], x[1], x[2], scratch1);
+    Dual<I, 1> r = eval(f, x[0], x[1], x[2], scratch1);
+    continuous = smooth_on(ops);
+    return r;
+  }
+  bool continuous = false;
+
+  // Whether every operation of the last `both` ran inside the open domain where it is
+  // smooth: no divisor that may be 0, no tan near a pole (an unbounded result), no sqrt,
+  // log or real power at an argument that may be ≤ 0. Interval Newton's proofs (a root, or
+  // none) rest on the mean value theorem, so they are taken only where this holds.
+  template <class Ops>
+  bool smooth_on(const Ops& ops) const {
+    for (std::size_t i = 0; i < f.nodes.size(); ++i) {
+      const ExprNode& n = f.nodes[i];
+      switch (n.op) {
+        case ExprOp::div:
+          if (ops.has_zero(scratch1[std::size_t(n.b)].v)) return false;
+          break;
+        case ExprOp::pow_int:
+          if (n.n < 0 && ops.has_zero(scratch1[std::size_t(n.a)].v)) return false;
+          break;
+        case ExprOp::tan:
+          if (ops.unbounded(scratch1[i].v)) return false;
+          break;
+        case ExprOp::sqrt:
+        case ExprOp::log:
+        case ExprOp::pow:
+          if (!ops.positive(scratch1[std::size_t(n.a)].v)) return false;
+          break;
+        default: break;
+      }
+    }
+    return true;
   }
   I value(const I& T) { return eval(f, I(o[0] + T * d[0]), I(o[1] + T * d[1]), I(o[2] + T * d[2]), scratch0); }
 };
@@ -88,8 +126,8 @@ NewtonResult newton(ImplicitAlong<I>& F, const Ops& ops, I& X, I dx, long& work,
     X = Xn;
     if (!shrank || !ops.splittable(X)) break;
     if (++work > limit) break;
-    const Dual<I, 1> b = F.both(X);  // a tighter F' on the narrower X
-    if (ops.has_zero(b.d[0])) break;  // cannot happen on a subset; kept for safety
+    const Dual<I, 1> b = F.both(X, ops);  // a tighter F' on the narrower X
+    if (ops.has_zero(b.d[0]) || !F.continuous) break;  // cannot happen on a subset; kept for safety
     dx = b.d[0];
   }
   return proved ? NewtonResult::proved : NewtonResult::stuck;
@@ -125,9 +163,9 @@ template <class I, class Ops>
       stack.clear();
       break;
     }
-    const Dual<I, 1> b = F.both(X);
+    const Dual<I, 1> b = F.both(X, ops);
     if (ops.empty(b.v) || !ops.has_zero(b.v)) continue;  // no root on X
-    if (!ops.has_zero(b.d[0])) {
+    if (!ops.has_zero(b.d[0]) && F.continuous) {
       I Y = X;
       const auto r = detail::newton(F, ops, Y, b.d[0], out.work, limit);
       if (r == detail::NewtonResult::none) continue;
@@ -135,12 +173,18 @@ template <class I, class Ops>
         pieces.push_back({Y, 0});
         continue;
       }
-      if (ops.splittable(Y) && !ops.near_floor(Y)) {
-        auto [l, h] = ops.split(Y);
+      // Newton stalled: split X only where F at the centre of Y has a sign (the halves
+      // can then be told apart); where it has none, the piece is as narrow as F's
+      // evaluation allows (a near-tangency, or a root on a split point) and stays an
+      // unproved piece. X, not the narrowed Y, is what is split or kept, so that unproved
+      // pieces tile the range and a run of them is found as one region.
+      if (ops.splittable(Y) && !ops.near_floor(Y) && !ops.has_zero(F.value(ops.mid(Y)))) {
+        ++out.work;
+        auto [l, h] = ops.split(X);
         stack.push_back(h);
         stack.push_back(l);
       } else {
-        pieces.push_back({Y, 1});
+        pieces.push_back({X, 1});
       }
       continue;
     }
@@ -170,9 +214,9 @@ template <class I, class Ops>
     bool resolved = false;
     if (monotone && !(out.work_limit && j == pieces.size())) {
       I Y = ops.inflate(H);
-      const Dual<I, 1> b = F.both(Y);
+      const Dual<I, 1> b = F.both(Y, ops);
       ++out.work;
-      if (!ops.empty(b.v) && !ops.has_zero(b.d[0])) {
+      if (!ops.empty(b.v) && !ops.has_zero(b.d[0]) && F.continuous) {
         const auto r = detail::newton(F, ops, Y, b.d[0], out.work, limit + 64);
         if (r == detail::NewtonResult::none) resolved = true;  // no root after all
         else if (r == detail::NewtonResult::proved) {

@@ -12,7 +12,7 @@ option(RAYCERT_BUILD_FUZZ_REPLAY "Build the fuzz targets' replay programs and th
 set(RAYCERT_FUZZING_ENGINE "" CACHE STRING
     "Link flags of an external fuzzing engine (e.g. -fsanitize=fuzzer); instead of RAYCERT_LIBFUZZER")
 
-set(raycert_fuzz_targets planar polygon polyhedral mesh quadric torus algebraic revolution transformed scene)
+set(raycert_fuzz_targets planar polygon polyhedral mesh quadric torus algebraic revolution transformed scene implicit_expr)
 set(raycert_corpus_dir ${PROJECT_SOURCE_DIR}/fuzz/corpus)
 
 # raycert_fuzz_executable(name source LINK_OPTIONS ...): a fuzz program over the exact tier.

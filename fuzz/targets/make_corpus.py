@@ -467,6 +467,21 @@ seeds["scene"] = {
     "truncated": SOLIDS_SCENE[:200],
 }
 
+# implicit_expr: formulas as text (params a = 1/2, c = 3/10)
+seeds["implicit_expr"] = {
+    "seed_example": b"(c - cos(a*x))*cos(z) + (y + a*sin(a*x))*sin(z) + cos(a*(x + z))",
+    "gyroid": b"sin(x)*cos(y) + sin(y)*cos(z) + sin(z)*cos(x)",
+    "sphere_polynomial": b"x^2 + y^2 + z^2 - 1",
+    "torus_polynomial": b"(x^2 + y^2 + z^2 - 15.625)^2 - 56.25*(1.5625 - z^2)",
+    "powers": b"-x^2 + 2^3^2*y^-2 + abs(z)^0.5 - x^(1/3)",
+    "poles_and_domains": b"tan(x) - log(y) + sqrt(z) / (x - x) + exp(1e3*x)",
+    "unclosed": b"sin(x + (y",
+    "unknown_name": b"sinh(x) + q",
+    "bad_number": b"1e999 + 0x1p3 + 1..2",
+    "deep": b"(" * 300 + b"x" + b")" * 300,
+    "binary": bytes(range(256)),
+}
+
 
 def main():
     for target, files in seeds.items():

@@ -1160,7 +1160,7 @@ void HitsWriter::write_hit(std::string_view ray, const Hit& h, std::string_view 
   const auto given = [&](unsigned o) { return (outputs_ & o) != 0 && (h.has & o) != 0; };
   row_.clear();
   append_csv_field(row_, ray);
-  row_ += ",1,";
+  row_ += h.undecided ? ",u," : ",1,";
   if (given(out::t)) append_double(row_, h.t);
   row_ += ',';
   append_csv_field(row_, object);

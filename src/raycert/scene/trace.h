@@ -71,7 +71,7 @@ template <class CrossingsFn>
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     const Crossings x = crossings_of(i);
     if (x.solid) out.inside_at_tmin.emplace_back(i, x.inside_at_tmin);
-    for (const Event& e : x.events) out.events.push_back({i, e.prim, e.hit, event_kind_name(e.kind)});
+    for (const Event& e : x.events) out.events.push_back({i, e.prim, e.hit, e.hit.undecided ? "undecided" : event_kind_name(e.kind)});
   }
   std::stable_sort(out.events.begin(), out.events.end(),
                    [](const SceneEvent& a, const SceneEvent& b) { return a.hit.t < b.hit.t; });

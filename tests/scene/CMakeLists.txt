@@ -36,7 +36,7 @@ if(TARGET raycert_cli)
   # Every planar type, transforms and an OBJ mesh: every tier runs; certified writes
   # exactly what exact writes (points and t's; normals are "within a bound" in certified,
   # so they are compared in the gtest, not here).
-  foreach(every planar quadric polynomial)
+  foreach(every planar quadric polynomial implicit)
   set(trace_every "trace|--scene|${data}/every_${every}.json|--rays|${data}/every_${every}.csv")
   foreach(mode first all)
     if(mode STREQUAL "all")

@@ -780,14 +780,14 @@ TEST(scene_io_write, EventsRows) {
 }
 
 
-// The CLI's every_planar, every_quadric and every_polynomial scenes in the robust tier: on every ray where
+// The CLI's every_planar, every_quadric, every_polynomial and every_implicit scenes in the robust tier: on every ray where
 // robust and exact hit the same untransformed object, robust's t lies within its bound
 // t_err of exact's (plus exact's own rounding, half an ulp); and every tier answers every
 // ray (one answer per input row).
 #ifdef RAYCERT_SCENE_DATA
 TEST(scene_io_every, RobustTWithinItsBoundOfExact) {
   long compared = 0;
-  for (const char* name : {"every_planar", "every_quadric", "every_polynomial"}) {
+  for (const char* name : {"every_planar", "every_quadric", "every_polynomial", "every_implicit"}) {
     const std::string dir = RAYCERT_SCENE_DATA;
     std::ifstream sf(dir + "/" + name + ".json");
     ASSERT_TRUE(sf) << name;
@@ -801,6 +801,7 @@ TEST(scene_io_every, RobustTWithinItsBoundOfExact) {
       const auto e = trace_first(scene, row.ray, Query{}, Tier::exact);
       const auto r = trace_first(scene, row.ray, Query{}, Tier::robust);
       if (!e || !r || e->object != r->object || scene.objects[e->object].transform) continue;
+      if (e->hit.undecided || r->hit.undecided) continue;  // an implicit surface's unresolved root: no t to compare
       const double half_ulp = (std::nextafter(std::abs(e->hit.t), INFINITY) - std::abs(e->hit.t)) / 2;
       EXPECT_LE(std::abs(r->hit.t - e->hit.t), r->hit.t_err + half_ulp)
           << name << " ray " << row.id << ": robust " << r->hit.t << " ± " << r->hit.t_err << ", exact " << e->hit.t;

@@ -431,7 +431,45 @@ Filtered filter(const Implicit& s, const Ray& r, Query q, long*) {
   return f;
 }
 
-Filtered filter(const Implicit&, const BRay&, Query, long*) { return {}; }
+// A transformed object's ray, known to within bounds: a miss is proved by the same search
+// with interval origin and direction (the exact mapped ray lies inside them); a hit is left
+// to exact (narrowing needs the exact ray).
+Filtered filter(const Implicit& s, const BRay& r, Query, long*) {
+  Filtered f;
+  const auto enclose = [](const Bounded& b) {
+    return Interval(b.v.hi) + (Interval(b.v.lo) + Interval(-b.err, b.err));
+  };
+  std::array<Interval, 3> o, d;
+  for (int k = 0; k < 3; ++k) {
+    o[std::size_t(k)] = enclose(r.o[k]);
+    d[std::size_t(k)] = enclose(r.d[k]);
+  }
+  Interval enter(r.tmin), exit(r.tmax);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Interval lo(s.lo[int(k)]), hi(s.hi[int(k)]);
+    if (d[k].contains_zero()) {
+      // no clip on this axis; a constant coordinate outside the slab is a miss
+      if (d[k].lo == 0 && d[k].hi == 0 && (o[k].hi < lo.lo || o[k].lo > hi.hi)) {
+        f.verdict = Verdict::miss;
+        return f;
+      }
+      continue;
+    }
+    Interval a = (lo - o[k]) / d[k], b = (hi - o[k]) / d[k];
+    if (d[k].hi < 0) std::swap(a, b);
+    enter = {std::max(enter.lo, a.lo), std::max(enter.hi, a.hi)};
+    exit = {std::min(exit.lo, b.lo), std::min(exit.hi, b.hi)};
+  }
+  if (enter.lo > exit.hi) {
+    f.verdict = Verdict::miss;
+    return f;
+  }
+  if (!std::isfinite(enter.lo) || !std::isfinite(exit.hi)) return f;
+  ImplicitAlong<Interval> F(*s.f, o, d);
+  const auto found = find_roots(F, IntervalSearchOps{}, Interval(enter.lo, exit.hi), Mode::first);
+  if (found.items.empty()) f.verdict = Verdict::miss;
+  return f;
+}
 
 FilteredCrossings filter_crossings(const Implicit& s, const Ray& r, Query q) {
   const auto c = implicit_detail::clip(s, r);

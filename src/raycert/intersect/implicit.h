@@ -102,8 +102,8 @@ namespace robust {
 }  // namespace robust
 
 namespace certified {
-// Defined in exact/ (they round through MPFI). A transformed implicit object's bounded ray
-// is left to exact (Verdict::undecided).
+// Defined in exact/ (they round through MPFI). On a transformed object's bounded ray the
+// filter proves misses only (the search with interval origin and direction); hits go to exact.
 [[nodiscard]] Filtered filter(const Implicit& s, const Ray& r, Query q, long* prim = nullptr);
 [[nodiscard]] Filtered filter(const Implicit& s, const BRay& r, Query q, long* prim = nullptr);
 [[nodiscard]] FilteredCrossings filter_crossings(const Implicit& s, const Ray& r, Query q);

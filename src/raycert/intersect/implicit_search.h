@@ -141,7 +141,8 @@ template <class I, class Ops>
 [[nodiscard]] RootSearch<I> find_roots(ImplicitAlong<I>& F, const Ops& ops, const I& range, Mode mode,
                                        long limit = implicit_work_limit) {
   struct Piece {
-    I enc;
+    I enc;   // where its roots are (narrowed by Newton)
+    I tile;  // the piece of the bisection it came from: tiles of neighbours touch
     int kind;  // 0 isolated, 1 stuck monotone, 2 unresolved
   };
   RootSearch<I> out;
@@ -158,7 +159,7 @@ template <class I, class Ops>
       // the rest of the range, from X on, is one unresolved region
       I rest = X;
       for (const I& s : stack) rest = ops.hull(rest, s);
-      pieces.push_back({rest, 2});
+      pieces.push_back({rest, rest, 2});
       out.work_limit = true;
       stack.clear();
       break;
@@ -170,21 +171,22 @@ template <class I, class Ops>
       const auto r = detail::newton(F, ops, Y, b.d[0], out.work, limit);
       if (r == detail::NewtonResult::none) continue;
       if (r == detail::NewtonResult::proved) {
-        pieces.push_back({Y, 0});
+        pieces.push_back({Y, X, 0});
         continue;
       }
       // Newton stalled: split X only where F at the centre of Y has a sign (the halves
       // can then be told apart); where it has none, the piece is as narrow as F's
       // evaluation allows (a near-tangency, or a root on a split point) and stays an
-      // unproved piece. X, not the narrowed Y, is what is split or kept, so that unproved
-      // pieces tile the range and a run of them is found as one region.
+      // unproved piece. X, not the narrowed Y, is what is split, and each piece keeps its
+      // tile X, so that pieces whose tiles touch are found as one run (a root on a split
+      // point leaves one narrow unproved piece on either side of it).
       if (ops.splittable(Y) && !ops.near_floor(Y) && !ops.has_zero(F.value(ops.mid(Y)))) {
         ++out.work;
         auto [l, h] = ops.split(X);
         stack.push_back(h);
         stack.push_back(l);
       } else {
-        pieces.push_back({X, 1});
+        pieces.push_back({Y, X, 1});
       }
       continue;
     }
@@ -193,7 +195,7 @@ template <class I, class Ops>
       stack.push_back(h);
       stack.push_back(l);
     } else {
-      pieces.push_back({X, 2});
+      pieces.push_back({X, X, 2});
     }
   }
   // Runs of unproved pieces that touch become one; a monotone run is tried once more.
@@ -203,11 +205,12 @@ template <class I, class Ops>
       ++i;
       continue;
     }
-    I H = pieces[i].enc;
+    I H = pieces[i].enc, T = pieces[i].tile;
     bool monotone = pieces[i].kind == 1;
     std::size_t j = i + 1;
-    while (j < pieces.size() && pieces[j].kind != 0 && ops.touch(H, pieces[j].enc)) {
+    while (j < pieces.size() && pieces[j].kind != 0 && ops.touch(T, pieces[j].tile)) {
       H = ops.hull(H, pieces[j].enc);
+      T = ops.hull(T, pieces[j].tile);
       monotone = monotone && pieces[j].kind == 1;
       ++j;
     }

@@ -28,6 +28,7 @@
 #include "raycert/core/error.h"
 #include "raycert/exact/scene.h"
 #include "raycert/exact/trace.h"
+#include "raycert/intersect/implicit_stats.h"
 #include "raycert/scene/output_file.h"
 #include "raycert/scene/scene_io.h"
 
@@ -106,6 +107,10 @@ int run_trace(const TraceOptions& opt) {
   out_file.commit();
   if (tier == raycert::Tier::certified)
     std::cerr << "certified: " << fell_back << " of " << rays << " rays fell back to exact\n";
+  if (const long n = raycert::implicit_work_limit_hits(); n > 0)
+    std::cerr << "raycert: note: the implicit surfaces' root search reached its work limit (" << raycert::implicit_work_limit
+              << " interval evaluations per ray) " << n
+              << " times; those answers are undecided (hit 'u', event kind 'undecided')\n";
   return exit_ok;
 }
 

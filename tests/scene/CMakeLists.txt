@@ -33,6 +33,12 @@ if(TARGET raycert_cli)
     COMMAND ${check} "-DARGS=trace|--scene|${data}/every_polynomial.json|--rays|${data}/every_polynomial.csv|--tier|fast"
             -DEXPECT_EXIT=0 "-DEXPECT_STDERR=object 'spindle' is a spindle torus" ${script})
 
+  # An implicit surface that is zero along the whole ray: the search ends at its work limit,
+  # the answer is undecided (hit u) and the command names the limit.
+  add_test(NAME scene.cli_implicit_work_limit_named
+    COMMAND ${check} "-DARGS=trace|--scene|${data}/work_limit.json|--rays|${data}/work_limit.csv|--tier|robust"
+            -DEXPECT_EXIT=0 "-DEXPECT_STDERR=reached its work limit .20000 interval evaluations per ray. 1 times" ${script})
+
   # Every planar type, transforms and an OBJ mesh: every tier runs; certified writes
   # exactly what exact writes (points and t's; normals are "within a bound" in certified,
   # so they are compared in the gtest, not here).

@@ -28,6 +28,7 @@
 #include "raycert/exact/implicit_exact.h"
 #include "raycert/exact/mpfi_num.h"
 #include "raycert/intersect/implicit.h"
+#include "raycert/intersect/implicit_stats.h"
 
 namespace raycert::exact {
 namespace {
@@ -305,6 +306,7 @@ std::vector<ExactHit> transcendental_hits(const Implicit& s, const ExactRay& r, 
     const MpfiOps ops{floor_bits};
     ImplicitAlong<Mpfi> F(*s.f, mpfi3(r.origin), mpfi3(r.dir));
     const RootSearch<Mpfi> found = find_roots(F, ops, Mpfi(c.enter, c.exit), mode);
+    if (found.work_limit) count_implicit_work_limit_hit();
     bool open = false;  // an undecided answer that more precision might settle
     for (const RootItem<Mpfi>& it : found.items) {
       if (!it.isolated) {

@@ -3,8 +3,11 @@
 #include "raycert/intersect/implicit.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+
+#include "raycert/intersect/implicit_stats.h"
 
 namespace raycert {
 
@@ -36,6 +39,12 @@ Interval IntervalSearchOps::inflate(const Interval& h) const {
   return {std::nextafter(h.lo - w, -INFINITY), std::nextafter(h.hi + w, INFINITY)};
 }
 
+namespace {
+std::atomic<long> work_limit_hits{0};
+}  // namespace
+long implicit_work_limit_hits() { return work_limit_hits.load(std::memory_order_relaxed); }
+void count_implicit_work_limit_hit() { work_limit_hits.fetch_add(1, std::memory_order_relaxed); }
+
 namespace implicit_detail {
 
 namespace {
@@ -66,7 +75,9 @@ Clip clip(const Implicit& s, const Ray& r) {
 
 RootSearch<Interval> search(const Implicit& s, const Ray& r, const Clip& c, Mode mode) {
   ImplicitAlong<Interval> F(*s.f, as_intervals(r.origin), as_intervals(r.dir));
-  return find_roots(F, IntervalSearchOps{}, c.range(), mode);
+  auto found = find_roots(F, IntervalSearchOps{}, c.range(), mode);
+  if (found.work_limit) count_implicit_work_limit_hit();
+  return found;
 }
 
 double polish(const Implicit& s, const Ray& r, const Interval& enc) {

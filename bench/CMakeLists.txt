@@ -13,6 +13,9 @@ add_executable(bench_quadric_sets bench_quadric_sets.cpp)
 target_link_libraries(bench_quadric_sets PRIVATE raycert::exact raycert_sets benchmark::benchmark)
 add_executable(bench_families bench_families.cpp)
 target_link_libraries(bench_families PRIVATE raycert::exact raycert_sets benchmark::benchmark)
+# robust's root enclosure widths on the implicit surfaces' fuzz sets (a table, not a timing)
+add_executable(implicit_enclosures implicit_enclosures.cpp)
+target_link_libraries(implicit_enclosures PRIVATE raycert::exact raycert_sets)
 # The root solvers against Ferrari and, when Eigen is installed, its companion matrix (Eigen
 # is used here only; without it the Eigen benchmarks are left out).
 find_package(Eigen3 3.3 NO_MODULE)

@@ -179,6 +179,37 @@ Narrowed narrow(const Implicit& s, const ExactRay& r, const ExactClip* c, Query 
                 mpfr_prec_t p_max = max_precision) {
   Narrowed out;
   const MpfiOps ops;
+  // the decisions on the current X: 1 decided, −1 outside the clip, 0 open
+  const auto decide = [&](mpfr_prec_t prec) {
+    bool ok = true;
+    if (c) {
+      if (cmp_q(X.hi(), c->enter) < 0 || cmp_q(X.lo(), c->exit) > 0) return -1;
+      ok = cmp_q(X.lo(), c->enter) >= 0 && cmp_q(X.hi(), c->exit) <= 0;
+    }
+    const double tl = mpfr_get_d(X.lo(), MPFR_RNDN), th = mpfr_get_d(X.hi(), MPFR_RNDN);
+    ok = ok && tl == th;
+    Vec3d P{};
+    if (ok && q.wants(out::point))
+      for (std::size_t k = 0; k < 3 && ok; ++k) {
+        const Mpfi pk = Mpfi(r.origin[k]) + X * Mpfi(r.dir[k]);
+        const double a = mpfr_get_d(pk.lo(), MPFR_RNDN), b = mpfr_get_d(pk.hi(), MPFR_RNDN);
+        ok = a == b;
+        P[int(k)] = a;
+      }
+    if (!ok) return 0;
+    out.decided = true;
+    out.t = tl;
+    out.point = P;
+    mpfr_t mid;
+    mpfr_init2(mid, prec);
+    mpfi_mid(mid, X.get());
+    mpfr_get_q(out.t_q.get_mpq_t(), mid);
+    mpfr_clear(mid);
+    return 1;
+  };
+  // certified (no clip given) stops at the first Newton step that decides; exact narrows
+  // on until Newton stalls, so that its rational t is the centre of a 2^-(p−8)-wide enclosure
+  const bool tight = c != nullptr;
   for (;;) {
     const MpfiPrecision guard(p);
     {  // X at this precision (outward)
@@ -197,36 +228,12 @@ Narrowed narrow(const Implicit& s, const ExactRay& r, const ExactClip* c, Query 
       const bool progress = ops.shrank(Xn, X);
       X = Xn;
       if (!progress) break;
+      if (!tight && decide(p) == 1) return out;
     }
-    // the decisions
-    bool ok = true;
-    if (c) {
-      const bool below = cmp_q(X.hi(), c->enter) < 0, above = cmp_q(X.lo(), c->exit) > 0;
-      if (below || above) {
-        out.outside = true;
-        return out;
-      }
-      ok = cmp_q(X.lo(), c->enter) >= 0 && cmp_q(X.hi(), c->exit) <= 0;
-    }
-    const double tl = mpfr_get_d(X.lo(), MPFR_RNDN), th = mpfr_get_d(X.hi(), MPFR_RNDN);
-    ok = ok && tl == th;
-    Vec3d P{};
-    if (ok && q.wants(out::point))
-      for (std::size_t k = 0; k < 3 && ok; ++k) {
-        const Mpfi pk = Mpfi(r.origin[k]) + X * Mpfi(r.dir[k]);
-        const double a = mpfr_get_d(pk.lo(), MPFR_RNDN), b = mpfr_get_d(pk.hi(), MPFR_RNDN);
-        ok = a == b;
-        P[int(k)] = a;
-      }
-    if (ok) {
-      out.decided = true;
-      out.t = tl;
-      out.point = P;
-      mpfr_t mid;
-      mpfr_init2(mid, p);
-      mpfi_mid(mid, X.get());
-      mpfr_get_q(out.t_q.get_mpq_t(), mid);
-      mpfr_clear(mid);
+    const int d = decide(p);
+    if (d == 1) return out;
+    if (d == -1) {
+      out.outside = true;
       return out;
     }
     if (p >= p_max) {

@@ -7,7 +7,8 @@
 //
 // The method (Moore; Hansen & Walster, "Global Optimization Using Interval Analysis", ch. 9;
 // the ε-inflation of Rump, Acta Numerica 19, 2010, §13):
-//   - X is dropped when F(X) excludes 0 (no root there), or is empty (F undefined on X);
+//   - X is dropped when F(X) excludes 0 (no root there), or is empty (F undefined on X), or,
+//     where F is smooth on X, when the mean-value form F(m) + F'(X)·(X − m) excludes 0;
 //   - where F'(X) excludes 0 and F is smooth on X (ImplicitAlong::smooth_on: no pole, no
 //     domain boundary inside X), F is monotone on X: the Newton operator
 //     N(X) = m − F(m)/F'(X) encloses every root in X, so X ∩ N(X) = ∅ proves there is none,
@@ -166,6 +167,15 @@ template <class I, class Ops>
     }
     const Dual<I, 1> b = F.both(X, ops);
     if (ops.empty(b.v) || !ops.has_zero(b.v)) continue;  // no root on X
+    // the mean-value form F(m) + F'(X)·(X − m) encloses F on X where F is smooth, and is far
+    // tighter than F(X) on narrow X (the natural extension overestimates a formula whose
+    // terms nearly cancel, e.g. along a grazing ray): no root where it excludes 0
+    if (F.continuous && ops.splittable(X)) {
+      const I fd = b.d[0];
+      const I m = ops.mid(X);
+      const I centred = F.value(m) + fd * (X - m);
+      if (!ops.has_zero(centred)) continue;
+    }
     if (!ops.has_zero(b.d[0]) && F.continuous) {
       I Y = X;
       const auto r = detail::newton(F, ops, Y, b.d[0], out.work, limit);

@@ -60,6 +60,7 @@ add_library(raycert STATIC
   src/raycert/shapes/polynomial_surface.cpp
   src/raycert/intersect/polynomial_surface.cpp
   src/raycert/shapes/expr.cpp
+  src/raycert/core/ball.cpp
   src/raycert/shapes/implicit.cpp
   src/raycert/intersect/implicit.cpp
   src/raycert/scene/scene_io.cpp

@@ -12,6 +12,7 @@
 #include "raycert/exact/certified.h"
 #include "raycert/exact/trace.h"
 #include "raycert/intersect/implicit.h"
+#include "raycert/intersect/implicit_stats.h"
 #include "raycert/scene/scene_io.h"
 #include "raycert/sets/families.h"
 #include "raycert/sets/implicit_sets.h"
@@ -353,6 +354,29 @@ TEST(Implicit, EveryFuzzSetCertifiedEqualsExact) {
   EXPECT_GT(rays, 200);
   EXPECT_GT(hits, 50);
   std::printf("implicit fuzz sets: %ld rays, %ld hits, %ld undecided\n", rays, hits, undecided);
+}
+
+// certified narrows an isolated root on double-double balls (core/ball.h); MPFI is the
+// exception. On the ordinary (uniform) rays of every implicit family the balls decide
+// nearly every one; the answers themselves are checked against exact above.
+TEST(Implicit, CertifiedNarrowsOnDoubleDoubleBalls) {
+  const Query q{Mode::first, out::t | out::point};
+  const ImplicitNarrowings before = implicit_narrowings();
+  for (const auto& fam : sets::families()) {
+    bool is_implicit = false;
+    for (auto k : sets::all_implicit_kinds) is_implicit = is_implicit || fam.name == sets::implicit_kind_name(k);
+    if (!is_implicit) continue;
+    for (const auto& gen : fam.generators) {
+      if (gen.name != "uniform") continue;
+      const sets::ObjectSet set = gen.make(7, 60);
+      for (const auto& it : set.items) (void)intersect(set.objects[it.object], it.ray, q, Tier::certified);
+    }
+  }
+  const ImplicitNarrowings after = implicit_narrowings();
+  const long balls = after.on_balls - before.on_balls, mpfi = after.in_mpfi - before.in_mpfi;
+  std::printf("certified narrowings: %ld on balls, %ld in MPFI\n", balls, mpfi);
+  EXPECT_GT(balls, 100);
+  EXPECT_LE(mpfi * 50, balls + mpfi);  // at most 2% in MPFI
 }
 
 }  // namespace

@@ -14,8 +14,9 @@
 //
 // certified: robust's search in double intervals (implicit.cpp); the first item, when it is
 // an isolated root certainly inside the clip, narrowed from its double enclosure by interval
-// Newton in 128-bit MPFI (two or three steps) until t and the point round to one double
-// each. Everything else goes to exact.
+// Newton on balls with a double-double centre (core/ball.h; two or three steps, about 100
+// bits) until t and the point round to one double each, or, where that stalls, in 128-bit
+// MPFI. Everything else goes to exact.
 #include <mpfi.h>
 #include <mpfr.h>
 
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "raycert/core/ball.h"
 #include "raycert/exact/certified_impl.h"
 #include "raycert/exact/implicit_exact.h"
 #include "raycert/exact/mpfi_num.h"
@@ -393,16 +395,86 @@ namespace {
 
 using exact::Mpfi;
 
+// What the smooth_on test asks of balls.
+struct BallOps {
+  [[nodiscard]] bool has_zero(const Ball& a) const { return a.sign() == 0; }
+  [[nodiscard]] bool positive(const Ball& a) const { return a.sign() > 0; }
+  [[nodiscard]] bool unbounded(const Ball& a) const { return a.is_whole(); }
+};
+
+struct Rounded {
+  double t = 0;
+  Vec3d point{};
+};
+
+// The double every point of b rounds to, if there is one.
+std::optional<double> rounds_to(const Ball& b) {
+  if (b.is_whole()) return std::nullopt;
+  const double lo = nearest(lower(b)), hi = nearest(upper(b));
+  if (lo != hi) return std::nullopt;
+  return lo;
+}
+
+// robust's enclosure of an isolated simple root, narrowed by interval Newton on balls with
+// a double-double centre (core/ball.h) until t, and the point when asked, round to one
+// double each; nothing when F' may vanish on it, F is not smooth on it, or Newton stalls
+// before that (then MPFI narrows it).
+std::optional<Rounded> narrow_on_balls(const Implicit& s, const Ray& r, Query q, const Interval& enc) {
+  std::array<Ball, 3> o, d;
+  for (int k = 0; k < 3; ++k) {
+    o[std::size_t(k)] = Ball(r.origin[k]);
+    d[std::size_t(k)] = Ball(r.dir[k]);
+  }
+  ImplicitAlong<Ball> F(*s.f, o, d);
+  const BallOps ops;
+  Ball X = ball_between(DD{enc.lo, 0}, DD{enc.hi, 0});
+  const auto decided = [&]() -> std::optional<Rounded> {
+    Rounded out;
+    const auto t = rounds_to(X);
+    if (!t) return std::nullopt;
+    out.t = *t;
+    if (q.wants(out::point))
+      for (std::size_t k = 0; k < 3; ++k) {
+        const auto p = rounds_to(o[k] + X * d[k]);
+        if (!p) return std::nullopt;
+        out.point[int(k)] = *p;
+      }
+    return out;
+  };
+  for (int iter = 0; iter < 8; ++iter) {
+    const Dual<Ball, 1> b = F.both(X, ops);
+    if (!F.continuous || ops.has_zero(b.d[0])) return std::nullopt;
+    const Ball m = centre(X);
+    const Ball N = m - F.value(m) / b.d[0];
+    bool empty = false;
+    const Ball Xn = meet(X, N, empty);
+    if (empty) return std::nullopt;  // (cannot happen: X holds the root)
+    const bool progress = Xn.b.err < 0.75 * X.b.err;
+    X = Xn;
+    if (auto out = decided()) return out;
+    if (!progress) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 // One decided hit from an isolated item inside the clip, or nothing (undecided).
 std::optional<Hit> decided_hit(const Implicit& s, const Ray& r, Query q, const implicit_detail::Clip& c,
                                const RootItem<Interval>& it) {
   if (!it.isolated || !c.certainly_inside(it.enc)) return std::nullopt;
-  // the enclosure narrowed by Newton in 128-bit MPFI until t and the point round
-  const exact::Narrowed n = [&] {
+  // the enclosure narrowed on double-double balls, else by Newton in 128-bit MPFI, until t
+  // and the point round
+  Rounded n;
+  auto b = narrow_on_balls(s, r, q, it.enc);
+  count_implicit_narrowing(b.has_value());
+  if (b) {
+    n = *b;
+  } else {
     const exact::MpfiPrecision guard(128);
-    return exact::narrow(s, exact::exact_ray(r), nullptr, q, Mpfi(mpq_class(it.enc.lo), mpq_class(it.enc.hi)), 128, 128);
-  }();
-  if (!n.decided) return std::nullopt;
+    const exact::Narrowed m =
+        exact::narrow(s, exact::exact_ray(r), nullptr, q, Mpfi(mpq_class(it.enc.lo), mpq_class(it.enc.hi)), 128, 128);
+    if (!m.decided) return std::nullopt;
+    n = {m.t, m.point};
+  }
   Hit h;
   h.t = n.t;
   h.has = out::t;

@@ -45,6 +45,16 @@ std::atomic<long> work_limit_hits{0};
 long implicit_work_limit_hits() { return work_limit_hits.load(std::memory_order_relaxed); }
 void count_implicit_work_limit_hit() { work_limit_hits.fetch_add(1, std::memory_order_relaxed); }
 
+namespace {
+std::atomic<long> ball_narrowings{0}, mpfi_narrowings{0};
+}  // namespace
+ImplicitNarrowings implicit_narrowings() {
+  return {ball_narrowings.load(std::memory_order_relaxed), mpfi_narrowings.load(std::memory_order_relaxed)};
+}
+void count_implicit_narrowing(bool on_balls) {
+  (on_balls ? ball_narrowings : mpfi_narrowings).fetch_add(1, std::memory_order_relaxed);
+}
+
 namespace implicit_detail {
 
 namespace {

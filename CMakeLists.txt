@@ -61,6 +61,7 @@ add_library(raycert STATIC
   src/raycert/intersect/polynomial_surface.cpp
   src/raycert/shapes/expr.cpp
   src/raycert/core/ball.cpp
+  src/raycert/csg/csg.cpp
   src/raycert/shapes/implicit.cpp
   src/raycert/intersect/implicit.cpp
   src/raycert/scene/scene_io.cpp

@@ -398,8 +398,10 @@ std::vector<BadScene> bad_scenes() {
        "not symmetric"},
       {"pole not orthogonal", wrap(R"({"id": "s", "type": "sphere", "center": [0, 0, 0], "radius": 1,
           "pole": [0, 0, 1], "equator": [1, 0, 1]})"), "[1, 0, 1]", 1, "objects[0].equator", "orthogonal"},
-      {"unsupported csg", wrap(R"({"id": "s", "type": "csg", "op": "union", "children": []})"), "\"csg\"", 1,
-       "objects[0].type", "type 'csg' is not supported yet"},
+      {"csg without children", wrap(R"({"id": "s", "type": "csg", "op": "union", "children": []})"), "[]", 1,
+       "objects[0].children", "expected a non-empty array of objects"},
+      {"csg of a surface", wrap(R"({"id": "s", "type": "csg", "op": "union", "children": [{"id": "p", "type": "triangle", "vertices": [[0,0,0],[1,0,0],[0,1,0]]}]})"), "\"triangle\"", 1,
+       "objects[0].children[0].type", "a csg child must be a solid"},
       {"unknown type", wrap(R"({"id": "s", "type": "blob"})"), "\"blob\"", 1, "objects[0].type",
        "unknown type 'blob'"},
       {"singular transform", wrap(R"({"id": "p", "type": "plane", "normal": [0, 0, 1], "d": 0,
@@ -515,11 +517,11 @@ TEST(scene_io_json, PositionsCountLinesAndColumns) {
 
 TEST(scene_io_json, ErrorIsAnInputErrorWithTheLocatedPathAsField) {
   try {
-    (void)parse(wrap(R"({"id": "s", "type": "csg"})"));
+    (void)parse(wrap(R"({"id": "s", "type": "nurbs"})"));
     FAIL() << "no error";
   } catch (const InputError& e) {
-    const std::string text = wrap(R"({"id": "s", "type": "csg"})");
-    EXPECT_EQ(e.field(), "scene.json:" + pos_of(text, "\"csg\"") + ": objects[0].type");
+    const std::string text = wrap(R"({"id": "s", "type": "nurbs"})");
+    EXPECT_EQ(e.field(), "scene.json:" + pos_of(text, "\"nurbs\"") + ": objects[0].type");
   }
 }
 

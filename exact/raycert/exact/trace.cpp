@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "raycert/csg/csg.h"
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
 #include "raycert/scene/dispatch_impl.h"
@@ -75,11 +76,13 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
 }
 
 // exact mode all: each event's point from its exact t on the world ray, its normal (when
-// asked for) from its exact normal by (M⁻¹)ᵀ; every shape gives both for every event
-Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q) {
+// asked for) from its exact normal by (M⁻¹)ᵀ; every shape gives both for every event.
+// `ts` (when given) receives each event's exact t.
+Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q, std::vector<exact::QuadNum>* ts_out = nullptr) {
   const exact::ExactInverse inv = exact::exact_inverse(*o.transform);
   const exact::ExactRay er = exact::to_object(inv, r);
-  std::vector<exact::QuadNum> ts;
+  std::vector<exact::QuadNum> local;
+  std::vector<exact::QuadNum>& ts = ts_out ? *ts_out : local;
   std::vector<std::array<exact::QuadNum, 3>> normals;
   const bool normal = q.wants(out::normal);
   Crossings x = std::visit([&](const auto& s) { return exact::crossings(s, er, q, &ts, normal ? &normals : nullptr); },
@@ -96,8 +99,104 @@ Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q) {
   return x;
 }
 
+// --- CSG ---------------------------------------------------------------------------------
+// exact: the children's exact events merged on their exact t's (csg.h), so coincident faces
+// group exactly. certified: the children's certified events (correctly rounded t's, the
+// same events as exact's) merged on the rounded t's when no two are equal, since then the
+// exact order is the rounded order and no two exact t's are equal; otherwise the whole CSG
+// goes to exact.
+struct ExactEvents {
+  Crossings x;
+  std::vector<exact::QuadNum> ts;  // each event's exact t
+};
+
+ExactEvents exact_events(const Object& o, const Ray& r, Query q) {
+  ExactEvents out;
+  if (!o.is_csg()) {
+    if (o.transform) {
+      out.x = exact_crossings_transformed(o, r, q, &out.ts);
+    } else {
+      const exact::ExactRay er = exact::exact_ray(r);
+      out.x = std::visit([&](const auto& s) { return exact::crossings(s, er, q, &out.ts); }, o.shape);
+    }
+    return out;
+  }
+  const Csg& c = *o.csg;
+  const Query cq = csg::child_query(q);
+  std::vector<Crossings> xs;
+  std::vector<exact::QuadNum> ts;  // in tag() order
+  std::vector<char> in;
+  for (std::size_t i = 0; i < c.children.size(); ++i) {
+    ExactEvents e = exact_events(c.children[i], r, cq);
+    if (csg::settles_empty(c.op, i, e.x)) {
+      out.x = csg::empty_crossings();
+      return out;
+    }
+    in.push_back(e.x.inside_at_tmin ? 1 : 0);
+    xs.push_back(std::move(e.x));
+    for (auto& t : e.ts) ts.push_back(std::move(t));
+  }
+  std::vector<csg::Tagged> tagged = csg::tag(c, xs);
+  std::vector<std::size_t> idx(tagged.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return exact::compare(ts[a], ts[b]) < 0; });
+  std::vector<csg::Tagged> sorted;
+  std::vector<std::size_t> group;
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    sorted.push_back(tagged[idx[k]]);
+    const bool same = k > 0 && exact::compare(ts[idx[k]], ts[idx[k - 1]]) == 0;
+    group.push_back(k == 0 ? 0 : group.back() + (same ? 0 : 1));
+  }
+  csg::Combined m = csg::combine(c.op, in, sorted, group);
+  out.x = std::move(m.x);
+  for (std::size_t f : m.from) out.ts.push_back(ts[idx[f]]);
+  return out;
+}
+
+Crossings certified_csg(const Object& o, const Ray& r, Query q, bool& fell_back) {
+  const Csg& c = *o.csg;
+  const Query cq = csg::child_query(q);
+  std::vector<Crossings> xs;
+  std::vector<char> in;
+  for (std::size_t i = 0; i < c.children.size(); ++i) {
+    const Object& ch = c.children[i];
+    Crossings x;
+    if (ch.is_csg()) {
+      x = certified_csg(ch, r, cq, fell_back);
+    } else {
+      certified::Stats st;
+      x = crossings(ch, r, cq, Tier::certified, &st);
+      fell_back = fell_back || st.fallbacks > 0;
+    }
+    if (csg::settles_empty(c.op, i, x)) return csg::empty_crossings();
+    in.push_back(x.inside_at_tmin ? 1 : 0);
+    xs.push_back(std::move(x));
+  }
+  const csg::Ordered ord = csg::order_by_t(csg::tag(c, xs));
+  const bool tie = ord.sorted.size() > 1 && ord.group.back() + 1 != ord.sorted.size();
+  bool undecided = false;
+  for (const csg::Tagged& t : ord.sorted) undecided = undecided || t.e.hit.undecided;
+  if (tie || undecided) {
+    fell_back = true;
+    return exact_events(o, r, q).x;
+  }
+  return csg::combine(c.op, in, ord.sorted, ord.group).x;
+}
+
+Crossings csg_crossings(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st) {
+  if (tier == Tier::exact) return exact_events(o, r, q).x;
+  bool fell_back = false;
+  Crossings x = certified_csg(o, r, q, fell_back);
+  if (st) {
+    ++st->rays;
+    if (fell_back) ++st->fallbacks;
+  }
+  return x;
+}
+
 // The exact t of object o's hit (o is known to be hit).
 exact::QuadNum exact_t(const Object& o, const Ray& r) {
+  if (o.is_csg()) return std::move(exact_events(o, r, Query{Mode::all, out::t}).ts.front());
   const exact::ExactRay er = o.transform ? exact::to_object(exact::exact_inverse(*o.transform), r) : exact::exact_ray(r);
   return std::visit(
       [&](const auto& s) { return std::move(exact::intersect_exact(s, er, Query{Mode::first, out::t})->t); }, o.shape);
@@ -108,6 +207,7 @@ exact::QuadNum exact_t(const Object& o, const Ray& r) {
 std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st, long* prim) {
   if (tier == Tier::fast || tier == Tier::robust) return floating::intersect(o, r, q, tier, prim);
   if (prim) *prim = -1;
+  if (o.is_csg()) return csg::first_hit(csg_crossings(o, r, q, tier, st), prim);
   if (!o.transform)
     return std::visit([&](const auto& s) { return tier_hit(s, r, q, tier, st, prim); }, o.shape);
   if (tier == Tier::certified) return certified_transformed(o, r, q, st, prim);
@@ -118,6 +218,7 @@ std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, 
 
 Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st) {
   if (tier == Tier::fast || tier == Tier::robust) return floating::crossings(o, r, q, tier);
+  if (o.is_csg()) return csg_crossings(o, r, q, tier, st);
   if (!o.transform) return std::visit([&](const auto& s) { return tier_crossings(s, r, q, tier, st); }, o.shape);
   // mode all on a transformed object: certified asks exact (a filter for the mapped ray's
   // event lists is not built yet), counted as a fallback

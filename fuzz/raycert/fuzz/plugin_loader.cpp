@@ -57,6 +57,7 @@ class Plugin {
   }
 
   [[nodiscard]] bool supports(const Object& o) const {
+    if (o.is_csg()) return false;  // the plug-in ABI describes primitives only
     Shape sh;
     describe(o, sh);
     return supports_(&sh.s) == 1;

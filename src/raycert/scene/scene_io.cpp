@@ -11,6 +11,8 @@
 #include <istream>
 #include <iterator>
 #include <limits>
+#include <map>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string_view>
@@ -400,13 +402,12 @@ class TreeBuilder final : public nlohmann::json::json_sax_t {
 // ======================================================================================
 
 // Types of DESIGN.md that this reader does not build yet.
-constexpr std::string_view unsupported_types[] = {
-    "csg"};
+constexpr std::string_view unsupported_types[] = {};
 // Scene types that are not a registry shape of their own: read into one.
 constexpr std::string_view alias_types[] = {"revolution_quadric"};
 
 bool supported_type(const std::string& t) {
-  bool known = false;
+  bool known = t == "csg";
   for_each_shape([&](auto type) { known = known || t == ShapeTraits<typename decltype(type)::type>::name; });
   for (const auto a : alias_types) known = known || t == a;
   return known;
@@ -415,6 +416,7 @@ bool supported_type(const std::string& t) {
 std::string supported_types() {
   std::string s = shape_names();
   for (const auto a : alias_types) s += ", " + std::string(a);
+  s += ", csg";
   return s;
 }
 
@@ -465,22 +467,13 @@ class SceneReader {
       fail(objects->value.pos, "objects", "expected an array of objects, got " + describe(objects->value));
 
     Scene scene;
-    std::unordered_set<std::string> seen;
     const auto& items = objects->value.items;
     scene.objects.reserve(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
       const std::string path = index_path("objects", i);
       const Node& n = items[i];
       if (n.kind != Node::Kind::object) fail(n.pos, path, "expected an object, got " + describe(n));
-      const Node& id = string_field(n, path, "id");
-      if (id.text.empty()) fail(id.pos, key_path(path, "id"), "empty id");
-      if (!seen.insert(id.text).second) {
-        std::size_t first = 0;
-        while (scene.objects[first].id != id.text) ++first;
-        fail(id.pos, key_path(path, "id"),
-             "duplicate id '" + shown(id.text) + "' (also " + index_path("objects", first) + ")");
-      }
-      scene.objects.push_back(object(n, path, id.text));
+      scene.objects.push_back(object(n, path, object_id(n, path), 0));
     }
     scene.files = std::move(files_);
     return scene;
@@ -549,7 +542,16 @@ class SceneReader {
     return vec3(field(obj, path, key), key_path(path, key));
   }
 
-  Object object(const Node& n, const std::string& path, const std::string& id) const {
+  // An object's id: a non-empty string, unique in the scene (CSG children included).
+  std::string object_id(const Node& n, const std::string& path) const {
+    const Node& id = string_field(n, path, "id");
+    if (id.text.empty()) fail(id.pos, key_path(path, "id"), "empty id");
+    const auto [it, fresh] = ids_.emplace(id.text, path);
+    if (!fresh) fail(id.pos, key_path(path, "id"), "duplicate id '" + shown(id.text) + "' (also " + it->second + ")");
+    return id.text;
+  }
+
+  Object object(const Node& n, const std::string& path, const std::string& id, int depth) const {
     const Node& type = string_field(n, path, "type");
     const std::string tpath = key_path(path, "type");
     const std::string& t = type.text;
@@ -560,9 +562,60 @@ class SceneReader {
     if (const Member* m = find(n, "transform")) {
       xf = transform(m->value, key_path(path, "transform"));
     }
+    if (t == "csg") return csg(n, path, id, depth, xf);
     Object o = shape_object(n, path, id, t);
     o.transform = xf;
     return o;
+  }
+
+  // {"type": "csg", "op": …, "children": [objects]}; the node's transform multiplies into
+  // every child's (M·M_child, rounded), so the children carry the whole transform.
+  Object csg(const Node& n, const std::string& path, const std::string& id, int depth,
+             const std::optional<Transform>& xf) const {
+    only_fields(n, path, {"id", "type", "op", "children", "transform"}, "a csg object");
+    if (depth >= max_csg_depth)
+      fail(n.pos, path, "csg nested deeper than " + std::to_string(max_csg_depth) + " levels");
+    const Node& op = string_field(n, path, "op");
+    CsgOp o{};
+    if (op.text == "union") o = CsgOp::union_;
+    else if (op.text == "intersection") o = CsgOp::intersection;
+    else if (op.text == "difference") o = CsgOp::difference;
+    else fail(op.pos, key_path(path, "op"), "unknown op '" + shown(op.text) + "' (union, intersection, difference)");
+    const std::string cpath = key_path(path, "children");
+    const Node& ch = field(n, path, "children");
+    if (ch.kind != Node::Kind::array || ch.items.empty())
+      fail(ch.pos, cpath, "expected a non-empty array of objects, got " + describe(ch));
+    std::vector<Object> children;
+    for (std::size_t i = 0; i < ch.items.size(); ++i) {
+      const Node& c = ch.items[i];
+      const std::string p = index_path(cpath, i);
+      if (c.kind != Node::Kind::object) fail(c.pos, p, "expected an object, got " + describe(c));
+      Object child = object(c, p, object_id(c, p), depth + 1);
+      if (!csg_operand(child))
+        fail(string_field(c, p, "type").pos, key_path(p, "type"),
+             std::string("a csg child must be a solid (") + csg_solid_names() + ") or csg, got " +
+                 object_type_name(child));
+      if (xf) {
+        try {
+          compose_into(child, *xf);
+        } catch (const InputError& e) {
+          fail(c.pos, p, std::string("with the transform of ") + path + ": " + e.what());
+        }
+      }
+      children.push_back(std::move(child));
+    }
+    return make_csg(id, o, std::move(children), path);
+  }
+
+  // child ← M·child (its transform, or each of its children's)
+  static void compose_into(Object& child, const Transform& M) {
+    if (child.is_csg()) {
+      auto c = std::make_shared<Csg>(*child.csg);
+      for (Object& g : c->children) compose_into(g, M);
+      child.csg = std::move(c);
+      return;
+    }
+    child.transform = child.transform ? compose(M, *child.transform) : M;
   }
 
   // A 4×4 row-major matrix: 16 numbers, or 4 rows of 4.
@@ -672,6 +725,7 @@ class SceneReader {
 
   const std::string& file_;
   const ShapeCheck& check_;
+  mutable std::map<std::string, std::string> ids_;  // id → the path that has it
   mutable std::vector<std::string> files_;  // OBJ files read, in order (the object readers are const)
 };
 
@@ -1296,6 +1350,12 @@ void JsonFields::index_triples(std::string_view k, const std::vector<std::array<
 }
 
 std::string object_json(const Object& o) {
+  if (o.is_csg()) {
+    std::string s = "{\"id\": " + quoted(o.id) + ", \"type\": \"csg\", \"op\": \"" + csg_op_name(o.csg->op) +
+                    "\", \"children\": [";
+    for (std::size_t i = 0; i < o.csg->children.size(); ++i) s += (i ? ", " : "") + object_json(o.csg->children[i]);
+    return s + "]}";
+  }
   std::string s = "{\"id\": " + quoted(o.id) + ", \"type\": \"" + shape_type_name(o.shape) + "\"";
   JsonFields w(s);
   std::visit([&](const auto& sh) { ShapeTraits<std::decay_t<decltype(sh)>>::write_json(sh, w); }, o.shape);

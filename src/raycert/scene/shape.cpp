@@ -40,6 +40,49 @@ Object make_object(std::string id, Shape shape, std::optional<Transform> transfo
   return o;
 }
 
+const char* csg_op_name(CsgOp op) {
+  switch (op) {
+    case CsgOp::union_: return "union";
+    case CsgOp::intersection: return "intersection";
+    case CsgOp::difference: return "difference";
+  }
+  return "?";
+}
+
+bool csg_operand(const Object& o) {
+  return o.is_csg() || std::visit([](const auto& sh) { return ShapeTraits<std::decay_t<decltype(sh)>>::solid; }, o.shape);
+}
+
+Object make_csg(std::string id, CsgOp op, std::vector<Object> children, const std::string& field) {
+  if (children.empty()) throw InputError(field + ".children", "a csg object needs at least one child");
+  auto c = std::make_shared<Csg>();
+  c->op = op;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    const Object& ch = children[i];
+    if (!csg_operand(ch))
+      throw InputError(field + ".children[" + std::to_string(i) + "]",
+                       std::string("a csg child must be a solid (") + csg_solid_names() + ") or csg, got " +
+                           shape_type_name(ch.shape));
+    c->leaves += ch.is_csg() ? ch.csg->leaves : 1;
+  }
+  c->children = std::move(children);
+  Object o;
+  o.id = std::move(id);
+  o.csg = std::move(c);
+  return o;
+}
+
+std::string csg_solid_names() {
+  std::string s;
+  for_each_shape([&](auto t) {
+    using S = typename decltype(t)::type;
+    if (ShapeTraits<S>::solid) s += std::string(s.empty() ? "" : ", ") + std::string(ShapeTraits<S>::name);
+  });
+  return s;
+}
+
+const char* object_type_name(const Object& o) { return o.is_csg() ? "csg" : shape_type_name(o.shape); }
+
 const char* event_kind_name(EventKind k) {
   switch (k) {
     case EventKind::enter: return "enter";

@@ -1,6 +1,7 @@
 // A scene object: one primitive of any supported type, its id, and its fast-tier data.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -41,14 +42,40 @@ inline constexpr Tier all_tiers[] = {Tier::fast, Tier::robust, Tier::certified, 
 
 [[nodiscard]] const char* shape_type_name(const Shape& s);
 
+// CSG (src/raycert/csg/csg.h): a regularised Boolean of solids. A difference takes its
+// first child minus the union of the others.
+enum class CsgOp { union_, intersection, difference };
+[[nodiscard]] const char* csg_op_name(CsgOp op);
+struct Csg;
+
 struct Object {
   std::string id;
   Shape shape;
   FastData fast;
   std::optional<Transform> transform;  // object → world; none: the identity
+  // a CSG object: its op and children (then `shape` and `transform` are unused: a CSG
+  // node's transform is multiplied into its children's when the scene is read)
+  std::shared_ptr<const Csg> csg;
+  [[nodiscard]] bool is_csg() const { return csg != nullptr; }
+};
+
+inline constexpr int max_csg_depth = 64;  // CSG inside CSG, levels
+
+struct Csg {
+  CsgOp op = CsgOp::union_;
+  std::vector<Object> children;  // solids or CSG objects
+  std::size_t leaves = 0;        // primitives below, depth first: a CSG event's prim
 };
 
 [[nodiscard]] Object make_object(std::string id, Shape shape, std::optional<Transform> transform = {});
+// Throws InputError naming `field` when a child is not a solid (nor CSG) or there is none.
+[[nodiscard]] Object make_csg(std::string id, CsgOp op, std::vector<Object> children,
+                              const std::string& field = "csg");
+// Whether o may be a CSG child (a solid or CSG), and the solids' names for messages.
+[[nodiscard]] bool csg_operand(const Object& o);
+[[nodiscard]] std::string csg_solid_names();
+// The scene file's type of o ("csg" for CSG).
+[[nodiscard]] const char* object_type_name(const Object& o);
 
 struct Scene {
   std::vector<Object> objects;

@@ -5,6 +5,7 @@
 
 #include "raycert/core/error.h"
 #include "raycert/core/fp_constants.h"
+#include "raycert/csg/csg.h"
 #include "raycert/intersect/parallelogram.h"
 #include "raycert/intersect/triangle.h"
 #include "raycert/scene/dispatch_impl.h"
@@ -46,11 +47,29 @@ void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
   if (h.has & out::normal) h.normal = normal_to_world(T, h.normal);
 }
 
+// A CSG object: its children's events merged (csg.h), equal t's being equal doubles.
+Crossings csg_crossings(const Object& o, const Ray& r, Query q, Tier tier) {
+  const Csg& c = *o.csg;
+  const Query cq = csg::child_query(q);
+  std::vector<Crossings> xs;
+  std::vector<char> in;
+  for (std::size_t i = 0; i < c.children.size(); ++i) {
+    Crossings x = crossings(c.children[i], r, cq, tier);
+    if (csg::settles_empty(c.op, i, x)) return csg::empty_crossings();
+    in.push_back(x.inside_at_tmin ? 1 : 0);
+    xs.push_back(std::move(x));
+  }
+  const csg::Ordered ord = csg::order_by_t(csg::tag(c, xs));
+  return csg::combine(c.op, in, ord.sorted, ord.group).x;
+}
+
 }  // namespace
 
 std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, long* prim) {
   require_floating(tier);
   if (prim) *prim = -1;
+  if (o.is_csg()) [[unlikely]]
+    return csg::first_hit(csg_crossings(o, r, q, tier), prim);
   // untransformed: straight to the shape (the hot path copies nothing)
   if (!o.transform) return std::visit([&](const auto& s) { return tier_hit(s, o.fast, r, q, tier, prim); }, o.shape);
   const Ray ro = to_object(*o.transform, r);
@@ -61,6 +80,7 @@ std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, 
 
 Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier) {
   require_floating(tier);
+  if (o.is_csg()) return csg_crossings(o, r, q, tier);
   if (!o.transform) return std::visit([&](const auto& s) { return tier_crossings(s, o.fast, r, q, tier); }, o.shape);
   const Ray ro = to_object(*o.transform, r);
   Crossings x = std::visit([&](const auto& s) { return tier_crossings(s, o.fast, ro, q, tier); }, o.shape);

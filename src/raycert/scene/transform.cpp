@@ -41,6 +41,17 @@ std::optional<int> exact_sign_det3(const Transform& t) {
 
 }  // namespace
 
+Transform compose(const Transform& outer, const Transform& inner) {
+  std::array<double, 16> m{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      CompensatedDot d;
+      for (int k = 0; k < 4; ++k) d.add(outer.a(i, k), inner.a(k, j));
+      m[std::size_t(4 * i + j)] = d.value();
+    }
+  return make_transform(m, "transform");
+}
+
 Transform make_transform(const std::array<double, 16>& m, const std::string& field) {
   Transform t;
   t.m = m;

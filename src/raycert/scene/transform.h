@@ -28,6 +28,12 @@ struct Transform {
 // entry, a last row other than 0 0 0 1, or a singular 3×3 part (decided exactly).
 [[nodiscard]] Transform make_transform(const std::array<double, 16>& m, const std::string& field = "transform");
 
+// outer·inner (inner applied first), each entry a compensated dot product (dd.h: as if
+// computed in twice the precision, then rounded):
+// a CSG node's transform carried into its children. Throws InputError as make_transform
+// when the product is singular or not finite.
+[[nodiscard]] Transform compose(const Transform& outer, const Transform& inner);
+
 // The world ray in object space, in doubles: origin M⁻¹·P0, direction M⁻¹₃·p1, same [tmin, tmax].
 [[nodiscard]] Ray to_object(const Transform& t, const Ray& r);
 

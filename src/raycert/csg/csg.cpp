@@ -1,0 +1,121 @@
+// The merge of csg.h.
+#include "raycert/csg/csg.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace raycert::csg {
+
+bool inside(CsgOp op, const std::vector<char>& in) {
+  switch (op) {
+    case CsgOp::union_: return std::any_of(in.begin(), in.end(), [](char b) { return b != 0; });
+    case CsgOp::intersection: return std::all_of(in.begin(), in.end(), [](char b) { return b != 0; });
+    case CsgOp::difference:
+      return !in.empty() && in[0] != 0 && std::none_of(in.begin() + 1, in.end(), [](char b) { return b != 0; });
+  }
+  return false;
+}
+
+namespace {
+
+Event from_child(CsgOp op, const Tagged& t, EventKind kind) {
+  Event e = t.e;
+  e.kind = kind;
+  if (op == CsgOp::difference && t.child > 0 && (e.hit.has & out::normal)) e.hit.normal = -e.hit.normal;
+  return e;
+}
+
+}  // namespace
+
+Combined combine(CsgOp op, const std::vector<char>& inside_at_tmin, const std::vector<Tagged>& sorted,
+                 const std::vector<std::size_t>& group) {
+  Combined out;
+  out.x.solid = true;
+  std::vector<char> state = inside_at_tmin;
+  bool cur = inside(op, state);
+  out.x.inside_at_tmin = cur;
+  std::vector<char> before;
+  for (std::size_t a = 0; a < sorted.size();) {
+    std::size_t b = a;
+    while (b < sorted.size() && group[b] == group[a]) ++b;
+    before = state;
+    for (std::size_t k = a; k < b; ++k) {
+      const Tagged& t = sorted[k];
+      if (t.e.kind == EventKind::enter) state[t.child] = 1;
+      else if (t.e.kind == EventKind::leave) state[t.child] = 0;
+    }
+    const bool after = inside(op, state);
+    if (after != cur) {
+      // the event of a child whose change alone flips the CSG, else of any child that changed
+      std::size_t pick = b;
+      for (std::size_t k = a; k < b && pick == b; ++k) {
+        const std::size_t c = sorted[k].child;
+        if (state[c] == before[c]) continue;
+        std::vector<char> one = before;
+        one[c] = state[c];
+        if (inside(op, one) != cur) pick = k;
+      }
+      for (std::size_t k = a; k < b && pick == b; ++k)
+        if (state[sorted[k].child] != before[sorted[k].child]) pick = k;
+      if (pick == b) pick = a;
+      out.x.events.push_back(from_child(op, sorted[pick], after ? EventKind::enter : EventKind::leave));
+      out.from.push_back(pick);
+    } else {
+      // a child met here without a change of its own: a touch of the CSG where flipping it
+      // would flip the CSG
+      for (std::size_t k = a; k < b; ++k) {
+        const std::size_t c = sorted[k].child;
+        if (state[c] != before[c]) continue;
+        std::vector<char> flip = state;
+        flip[c] = !flip[c];
+        if (inside(op, flip) != after) {
+          out.x.events.push_back(from_child(op, sorted[k], EventKind::touch));
+          out.from.push_back(k);
+          break;
+        }
+      }
+    }
+    cur = after;
+    a = b;
+  }
+  return out;
+}
+
+std::vector<Tagged> tag(const Csg& c, const std::vector<Crossings>& children) {
+  std::vector<Tagged> all;
+  std::size_t leaf = 0;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    const bool nested = c.children[i].is_csg();
+    for (const Event& e : children[i].events) {
+      Tagged t{i, e};
+      t.e.prim = long(leaf) + (nested ? e.prim : 0);
+      all.push_back(t);
+    }
+    leaf += nested ? c.children[i].csg->leaves : 1;
+  }
+  return all;
+}
+
+Ordered order_by_t(std::vector<Tagged> tagged) {
+  Ordered o;
+  o.index.resize(tagged.size());
+  std::iota(o.index.begin(), o.index.end(), std::size_t{0});
+  std::stable_sort(o.index.begin(), o.index.end(),
+                   [&](std::size_t a, std::size_t b) { return tagged[a].e.hit.t < tagged[b].e.hit.t; });
+  o.sorted.reserve(tagged.size());
+  o.group.reserve(tagged.size());
+  for (std::size_t k = 0; k < o.index.size(); ++k) {
+    o.sorted.push_back(tagged[o.index[k]]);
+    const bool same = k > 0 && o.sorted[k].e.hit.t == o.sorted[k - 1].e.hit.t;
+    o.group.push_back(k == 0 ? 0 : o.group[k - 1] + (same ? 0 : 1));
+  }
+  return o;
+}
+
+std::optional<Hit> first_hit(const Crossings& x, long* prim) {
+  if (x.events.empty()) return std::nullopt;
+  if (prim) *prim = x.events.front().prim;
+  return x.events.front().hit;
+}
+
+}  // namespace raycert::csg

@@ -77,6 +77,29 @@ if(TARGET raycert_cli)
   endforeach()
   endforeach()
 
+  # The CSG example a user starts from (examples/csg): certified writes what exact writes,
+  # in mode first (t, point) and mode all; fast answers every ray in order.
+  set(trace_csg "trace|--scene|${PROJECT_SOURCE_DIR}/examples/csg/drilled_block.json|--rays|${PROJECT_SOURCE_DIR}/examples/csg/rays.csv")
+  foreach(mode first all)
+    set(outs t)
+    if(mode STREQUAL "first")
+      set(outs t,point)
+    endif()
+    add_test(NAME scene.cli_csg_example_${mode}_exact
+      COMMAND ${check} "-DARGS=${trace_csg}|--tier|exact|--mode|${mode}|--outputs|${outs}|--out|${work}/csg_${mode}_exact.csv"
+              -DEXPECT_EXIT=0 ${script})
+    set_tests_properties(scene.cli_csg_example_${mode}_exact PROPERTIES FIXTURES_SETUP csg_${mode})
+    add_test(NAME scene.cli_csg_example_${mode}_certified
+      COMMAND ${check} "-DARGS=${trace_csg}|--tier|certified|--mode|${mode}|--outputs|${outs}|--out|${work}/csg_${mode}_certified.csv"
+              -DEXPECT_EXIT=0 -DOUT=${work}/csg_${mode}_certified.csv -DEXPECT_OUT=${work}/csg_${mode}_exact.csv
+              "-DEXPECT_STDERR=certified: [0-9]+ of 12 rays fell back to exact" ${script})
+    set_tests_properties(scene.cli_csg_example_${mode}_certified PROPERTIES FIXTURES_REQUIRED csg_${mode})
+  endforeach()
+  add_test(NAME scene.cli_csg_example_first_fast
+    COMMAND ${check} "-DARGS=${trace_csg}|--tier|fast|--outputs|t,point,normal|--out|${work}/csg_first_fast.csv"
+            -DEXPECT_EXIT=0 -DOUT=${work}/csg_first_fast.csv -DEXPECT_SAME_RAYS_AS=${work}/csg_first_exact.csv ${script})
+  set_tests_properties(scene.cli_csg_example_first_fast PROPERTIES FIXTURES_REQUIRED csg_first)
+
   add_test(NAME scene.cli_bad_scene
     COMMAND ${check} "-DARGS=trace|--scene|${data}/bad_scene.json|--rays|${data}/small.csv|--tier|exact"
             -DEXPECT_EXIT=2 "-DEXPECT_STDERR=bad_scene.json:6:30: objects\\[1\\]\\.vertices\\[1\\]: expected 3 numbers"

@@ -99,6 +99,42 @@ Crossings exact_crossings_transformed(const Object& o, const Ray& r, Query q, st
   return x;
 }
 
+// certified mode all on a transformed object: the shape's event filter on the ray mapped
+// by the bounded M⁻¹ where it has one (the capped cylinder and cone), each point rounded on
+// the world ray from the event's bounded t; every other shape, and anything undecided, goes
+// to exact_crossings_transformed (counted).
+Crossings certified_crossings_transformed(const Object& o, const Ray& r, Query q, certified::Stats* st) {
+  if (st) ++st->rays;
+  const certified::BRay br = to_object_bounded(*o.transform, r);
+  Query qo = q;
+  if (q.wants(out::point)) qo.outputs = (qo.outputs & ~out::point) | out::t;
+  std::optional<Crossings> got = std::visit(
+      [&](const auto& s) -> std::optional<Crossings> {
+        if constexpr (requires(std::vector<Bounded>* ts) { certified::filter_crossings(s, br, qo, ts); }) {
+          std::vector<Bounded> ts;
+          certified::FilteredCrossings f = certified::filter_crossings(s, br, qo, &ts);
+          if (!f.decided || ts.size() != f.crossings.events.size()) return std::nullopt;
+          for (std::size_t k = 0; k < ts.size(); ++k) {
+            Hit& h = f.crossings.events[k].hit;
+            if (q.wants(out::point)) {
+              for (int i = 0; i < 3; ++i)
+                if (!certified::decide_rounding(Bounded::exact(r.origin[i]) + ts[k] * r.dir[i], h.point[i]))
+                  return std::nullopt;
+              h.has |= out::point;
+            }
+            if (h.has & out::normal) h.normal = normal_to_world(*o.transform, h.normal);
+          }
+          return std::move(f.crossings);
+        } else {
+          return std::nullopt;
+        }
+      },
+      o.shape);
+  if (got) return std::move(*got);
+  if (st) ++st->fallbacks;
+  return exact_crossings_transformed(o, r, q);
+}
+
 // --- CSG ---------------------------------------------------------------------------------
 // exact: the children's exact events merged on their exact t's (csg.h), so coincident faces
 // group exactly. certified: the children's certified events (correctly rounded t's, the
@@ -220,12 +256,7 @@ Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier, certified
   if (tier == Tier::fast || tier == Tier::robust) return floating::crossings(o, r, q, tier);
   if (o.is_csg()) return csg_crossings(o, r, q, tier, st);
   if (!o.transform) return std::visit([&](const auto& s) { return tier_crossings(s, r, q, tier, st); }, o.shape);
-  // mode all on a transformed object: certified asks exact (a filter for the mapped ray's
-  // event lists is not built yet), counted as a fallback
-  if (tier == Tier::certified && st) {
-    ++st->rays;
-    ++st->fallbacks;
-  }
+  if (tier == Tier::certified) return certified_crossings_transformed(o, r, q, st);
   return exact_crossings_transformed(o, r, q);
 }
 

@@ -218,8 +218,8 @@ Filtered capped_filter(const S& s, const R& r, Query q) {
   return f;
 }
 
-template <class S>
-std::optional<Crossings> capped_crossings_filter(const S& s, const Ray& r, Query q) {
+template <class S, class R>
+std::optional<Crossings> capped_crossings_filter(const S& s, const R& r, Query q, std::vector<B>* ts = nullptr) {
   if (!detail::ray_in_range(r) || !in_certified_range(std::isinf(s.zmin) ? 0 : s.zmin) ||
       !in_certified_range(std::isinf(s.zmax) ? 0 : s.zmax))
     return std::nullopt;
@@ -231,6 +231,7 @@ std::optional<Crossings> capped_crossings_filter(const S& s, const Ray& r, Query
     Hit h;
     if (!certified_event_hit(s, r, Query{Mode::all, q.outputs | out::t}, e, h)) return std::nullopt;
     x.events.push_back({h, e.kind, -1});
+    if (ts) ts->push_back(e.t);
   }
   return x;
 }
@@ -246,6 +247,12 @@ FilteredCrossings filter_crossings(const Cylinder& s, const Ray& r, Query q) {
   return decided(capped_crossings_filter(s, r, q));
 }
 FilteredCrossings filter_crossings(const Cone& s, const Ray& r, Query q) { return decided(capped_crossings_filter(s, r, q)); }
+FilteredCrossings filter_crossings(const Cylinder& s, const BRay& r, Query q, std::vector<Bounded>* ts) {
+  return decided(capped_crossings_filter(s, r, q, ts));
+}
+FilteredCrossings filter_crossings(const Cone& s, const BRay& r, Query q, std::vector<Bounded>* ts) {
+  return decided(capped_crossings_filter(s, r, q, ts));
+}
 
 
 }  // namespace certified

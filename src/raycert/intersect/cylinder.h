@@ -48,6 +48,9 @@ namespace certified {
 [[nodiscard]] Filtered filter(const Cylinder& s, const BRay& r, Query q, long* prim = nullptr);
 // Mode all: every event decided, or undecided (the caller asks exact).
 [[nodiscard]] FilteredCrossings filter_crossings(const Cylinder& s, const Ray& r, Query q);
+// Mode all on a transformed object's ray: `ts` receives each event's bounded t (the point
+// on the world ray is the caller's; q must not ask for it).
+[[nodiscard]] FilteredCrossings filter_crossings(const Cylinder& s, const BRay& r, Query q, std::vector<Bounded>* ts);
 }  // namespace certified
 
 }  // namespace raycert

@@ -109,7 +109,7 @@ set_source_files_properties(exact/raycert/exact/planar_exact.cpp exact/raycert/e
 # (sets/raycert/sets/families.h), shared by tests, benchmarks and the fuzzer ----------------
 add_library(raycert_sets STATIC sets/raycert/sets/planar_sets.cpp sets/raycert/sets/mesh_sets.cpp
             sets/raycert/sets/polyhedral_sets.cpp sets/raycert/sets/quadric_sets.cpp sets/raycert/sets/polynomial_sets.cpp
-            sets/raycert/sets/implicit_sets.cpp
+            sets/raycert/sets/implicit_sets.cpp sets/raycert/sets/csg_sets.cpp
             sets/raycert/sets/families.cpp)
 target_include_directories(raycert_sets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sets>)
 target_link_libraries(raycert_sets PUBLIC raycert)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "raycert/sets/csg_sets.h"
 #include "raycert/sets/implicit_sets.h"
 #include "raycert/sets/mesh_sets.h"
 #include "raycert/sets/planar_sets.h"
@@ -83,6 +84,13 @@ std::vector<Family> build() {
   for (ImplicitKind k : all_implicit_kinds) {
     Family f{implicit_kind_name(k), {}};
     for (const auto& p : implicit_sets())
+      if (p.applies(k))
+        f.generators.push_back({p.name, [k, make = p.make](std::uint64_t s, long n) { return make(k, s, n); }});
+    out.push_back(with_raw_bits(f));
+  }
+  for (CsgKind k : all_csg_kinds) {
+    Family f{csg_kind_name(k), {}};
+    for (const auto& p : csg_sets())
       if (p.applies(k))
         f.generators.push_back({p.name, [k, make = p.make](std::uint64_t s, long n) { return make(k, s, n); }});
     out.push_back(with_raw_bits(f));

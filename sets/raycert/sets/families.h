@@ -14,6 +14,8 @@
 //                 in-surface, far-origin (polynomial_sets.h)
 //   implicit surfaces  the seed's example, a gyroid, twin sheets 2^-33 apart, the sphere as a
 //                 formula: uniform, grazing, close-roots (implicit_sets.h)
+//   CSG           a drilled block (20 primitives), boxes sharing a face: uniform, grazing,
+//                 through-faces (csg_sets.h)
 //   mesh          a closed 192-triangle cube mesh: from-inside (rays exactly through its
 //                 vertices, edges and faces); a bumpy non-convex 192-triangle mesh:
 //                 to-mesh (mesh_sets.h)

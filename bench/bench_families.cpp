@@ -1,6 +1,7 @@
 // ns per ray for every family of the fuzzer's ray sets (sets/raycert/sets/families.h) in
 // every tier, mode first, t only, through the scene-level raycert::intersect(Object, …):
-// one row per family × generator × tier. A primitive added to the families is measured
+// one row per family × generator × tier (and with the normal, rows …/normal, for the CSG
+// drilled block). A primitive added to the families is measured
 // here without an edit. Rays that the validator rejects (the raw-bits generator's NaN and
 // infinities) are left out, as the fuzzer leaves them out of its verdicts. Run:
 //   build/release/bench/bench_families --benchmark_filter='cylinder/uniform' --benchmark_min_time=0.1
@@ -43,10 +44,14 @@ const sets::ObjectSet& rays_of(const sets::Generator& g) {
   return it->second;
 }
 
-void run(benchmark::State& st, const sets::ObjectSet& s, Tier tier) {
+void run(benchmark::State& st, const sets::ObjectSet& s, Tier tier, unsigned outputs = out::t) {
   const std::size_t n = tier == Tier::exact ? std::min(exact_rays, s.items.size()) : s.items.size();
-  bench::run_object_set(st, s, n, tier, Query{Mode::first, out::t});
+  bench::run_object_set(st, s, n, tier, Query{Mode::first, outputs});
 }
+
+// Families measured also with the normal asked for (rows …/normal): the 20-primitive CSG,
+// where a normal is built per child event.
+bool with_normal_rows(const std::string& family) { return family == "drilled block"; }
 
 std::string row_name(std::string s) {
   std::replace(s.begin(), s.end(), ' ', '_');
@@ -59,6 +64,12 @@ const int registered = [] {
       for (Tier tier : {Tier::fast, Tier::robust, Tier::certified, Tier::exact})
         benchmark::RegisterBenchmark(row_name(f.name + "/" + g.name + "/" + tier_name(tier)).c_str(),
                                      [&g, tier](benchmark::State& st) { run(st, rays_of(g), tier); });
+  for (const sets::Family& f : sets::families())
+    if (with_normal_rows(f.name))
+      for (const sets::Generator& g : f.generators)
+        for (Tier tier : {Tier::fast, Tier::robust, Tier::certified, Tier::exact})
+          benchmark::RegisterBenchmark(row_name(f.name + "/" + g.name + "/" + tier_name(tier) + "/normal").c_str(),
+                                       [&g, tier](benchmark::State& st) { run(st, rays_of(g), tier, out::t | out::normal); });
   return 0;
 }();
 

@@ -66,7 +66,9 @@ add_library(raycert STATIC
   src/raycert/intersect/implicit.cpp
   src/raycert/scene/scene_io.cpp
   src/raycert/scene/output_file.cpp
-  src/raycert/scene/trace.cpp)
+  src/raycert/scene/trace.cpp
+  src/raycert/scene/bounds.cpp
+  src/raycert/scene/scene_index.cpp)
 add_library(raycert::raycert ALIAS raycert)
 target_include_directories(raycert PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>

@@ -25,3 +25,6 @@ if(Eigen3_FOUND)
   target_link_libraries(bench_roots PRIVATE Eigen3::Eigen)
   target_compile_definitions(bench_roots PRIVATE RAYCERT_BENCH_EIGEN)
 endif()
+# Many-object scenes through the scene's BVH: 10^2, 10^3, 10^4 spheres and boxes
+add_executable(bench_scene bench_scene.cpp)
+target_link_libraries(bench_scene PRIVATE raycert::exact raycert_sets benchmark::benchmark)

@@ -273,3 +273,99 @@ TEST(Csg, BadInputNamesTheField) {
 
 }  // namespace
 }  // namespace raycert
+
+namespace raycert {
+namespace {
+
+WorkCounts since(const WorkCounts& before) {
+  const WorkCounts& now = work_counts();
+  return {now.queries - before.queries, now.lists - before.lists, now.with_outputs - before.with_outputs};
+}
+
+// Compute only what the query asks for. 20 spheres on the x axis (centres 0, 3, …, 57,
+// radius 1), all on the ray. Without the scene's BVH: mode first with the normal asks each
+// sphere for t only and the winner once more for its normal (21 queries, 1 with outputs),
+// builds no event list; mode any stops at the first sphere; t alone asks for nothing more.
+// With the BVH (read_scene builds it for 8 objects or more) the boxes beyond the first hit
+// are not opened: at most a leaf's 4 spheres and the winner again.
+TEST(Work, ASceneWithoutCsgBuildsNoEventListAndOneNormal) {
+  std::string objects;
+  for (int k = 0; k < 20; ++k)
+    objects += std::string(k ? ", " : "") + R"({"id": "s)" + std::to_string(k) + R"(", "type": "sphere", "center": [)" +
+               std::to_string(3 * k) + ", 0, 0], \"radius\": 1}";
+  const Scene indexed = scene(objects);
+  ASSERT_TRUE(indexed.index);
+  Scene linear = indexed;
+  linear.index = nullptr;
+  const Ray r = ray({-5, 0, 0}, {1, 0, 0});
+  for (Tier tier : all_tiers)
+    for (const Scene* s : {static_cast<const Scene*>(&linear), &indexed}) {
+      const std::string name = std::string(tier_name(tier)) + (s == &linear ? " linear" : " indexed");
+      WorkCounts before = work_counts();
+      const auto h = trace_first(*s, r, Query{Mode::first, out::t | out::normal}, tier);
+      WorkCounts w = since(before);
+      ASSERT_TRUE(h) << name;
+      EXPECT_EQ(h->object, 0u) << name;
+      EXPECT_EQ(h->hit.normal, (Vec3d{-1, 0, 0})) << name;
+      if (s == &linear) EXPECT_EQ(w.queries, 21) << name;
+      else EXPECT_LE(w.queries, 5) << name;
+      EXPECT_EQ(w.with_outputs, 1) << name;
+      EXPECT_EQ(w.lists, 0) << name;
+      before = work_counts();
+      (void)trace_first(*s, r, Query{Mode::any, out::t}, tier);
+      EXPECT_EQ(since(before).queries, 1) << name;
+      before = work_counts();
+      (void)trace_first(*s, r, Query{Mode::first, out::t}, tier);
+      w = since(before);
+      if (s == &linear) EXPECT_EQ(w.queries, 20) << name;
+      else EXPECT_LE(w.queries, 4) << name;
+      EXPECT_EQ(w.with_outputs, 0) << name;
+    }
+}
+
+// Through the 20-primitive drilled block: mode first with the normal builds the children's
+// event lists with t only and one leaf's again for the normal; a ray that misses the
+// block is settled by the block (the difference's first child) without the 18 holes:
+// the lists are the union, the difference, the block and the sphere.
+TEST(Work, CsgBuildsOneNormalAndSkipsWhatIsSettled) {
+  const Scene s = scene(drilled(6));
+  const Ray hit = ray({-9, 0.1, 0.2}, {1, 0, 0}), miss = ray({-9, 4.5, -6}, {0, 0, 1});
+  for (Tier tier : all_tiers) {
+    const std::string name = tier_name(tier);
+    WorkCounts before = work_counts();
+    const auto h = trace_first(s, hit, Query{Mode::first, out::t | out::normal}, tier);
+    WorkCounts w = since(before);
+    ASSERT_TRUE(h) << name;
+    EXPECT_EQ(h->hit.t, 5) << name;  // the block's face x = −4
+    EXPECT_EQ(h->hit.normal, (Vec3d{-1, 0, 0})) << name;
+    EXPECT_EQ(w.with_outputs, 1) << name;
+    EXPECT_EQ(w.queries, 1) << name;
+    before = work_counts();
+    EXPECT_FALSE(trace_first(s, miss, Query{Mode::first, out::t | out::normal}, tier)) << name;
+    w = since(before);
+    EXPECT_EQ(w.lists, 4) << name;
+    EXPECT_EQ(w.with_outputs, 0) << name;
+  }
+}
+
+// A normal from a subtracted child comes back flipped through the leaf re-run: the ray
+// starts inside the hole along z at (−2.5, 2.5) and enters the block through the hole's
+// wall at t = 0.45; the cylinder's outward normal +y comes back as −y, the same as mode
+// all's first event.
+TEST(Work, DeferredNormalOfASubtractedChildIsFlipped) {
+  const Scene s = scene(drilled(6));
+  const Ray r = ray({-2.5, 2.5, 0.1}, {0, 1, 0});  // starts inside the hole along z at (−2.5, 2.5)
+  for (Tier tier : all_tiers) {
+    const auto first = trace_first(s, r, Query{Mode::first, out::t | out::normal}, tier);
+    const auto all = trace_all(s, r, Query{Mode::all, out::t | out::normal}, tier);
+    ASSERT_TRUE(first) << tier_name(tier);
+    ASSERT_FALSE(all.events.empty()) << tier_name(tier);
+    EXPECT_EQ(first->hit.t, all.events.front().hit.t) << tier_name(tier);
+    EXPECT_EQ(first->hit.normal, all.events.front().hit.normal) << tier_name(tier);
+    EXPECT_EQ(first->prim, all.events.front().prim) << tier_name(tier);
+    EXPECT_LT(first->hit.normal.y, 0) << tier_name(tier);  // out of the block, into the hole
+  }
+}
+
+}  // namespace
+}  // namespace raycert

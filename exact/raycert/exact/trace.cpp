@@ -143,10 +143,18 @@ Crossings certified_crossings_transformed(const Object& o, const Ray& r, Query q
 // goes to exact.
 struct ExactEvents {
   Crossings x;
-  std::vector<exact::QuadNum> ts;  // each event's exact t
+  std::vector<exact::QuadNum> ts;   // each event's exact t
+  std::vector<std::size_t> origin;  // where each event lies in its leaf's own event list
 };
 
+std::vector<std::size_t> identity_origin(std::size_t n) {
+  std::vector<std::size_t> o(n);
+  for (std::size_t k = 0; k < n; ++k) o[k] = k;
+  return o;
+}
+
 ExactEvents exact_events(const Object& o, const Ray& r, Query q) {
+  count_work(true, o.is_csg(), q);
   ExactEvents out;
   if (!o.is_csg()) {
     if (o.transform) {
@@ -155,12 +163,14 @@ ExactEvents exact_events(const Object& o, const Ray& r, Query q) {
       const exact::ExactRay er = exact::exact_ray(r);
       out.x = std::visit([&](const auto& s) { return exact::crossings(s, er, q, &out.ts); }, o.shape);
     }
+    out.origin = identity_origin(out.x.events.size());
     return out;
   }
   const Csg& c = *o.csg;
   const Query cq = csg::child_query(q);
   std::vector<Crossings> xs;
   std::vector<exact::QuadNum> ts;  // in tag() order
+  std::vector<std::size_t> origin;
   std::vector<char> in;
   for (std::size_t i = 0; i < c.children.size(); ++i) {
     ExactEvents e = exact_events(c.children[i], r, cq);
@@ -171,10 +181,10 @@ ExactEvents exact_events(const Object& o, const Ray& r, Query q) {
     in.push_back(e.x.inside_at_tmin ? 1 : 0);
     xs.push_back(std::move(e.x));
     for (auto& t : e.ts) ts.push_back(std::move(t));
+    origin.insert(origin.end(), e.origin.begin(), e.origin.end());
   }
   std::vector<csg::Tagged> tagged = csg::tag(c, xs);
-  std::vector<std::size_t> idx(tagged.size());
-  for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+  std::vector<std::size_t> idx = identity_origin(tagged.size());
   std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return exact::compare(ts[a], ts[b]) < 0; });
   std::vector<csg::Tagged> sorted;
   std::vector<std::size_t> group;
@@ -186,27 +196,37 @@ ExactEvents exact_events(const Object& o, const Ray& r, Query q) {
   csg::Combined m = csg::combine(c.op, in, sorted, group);
   out.x = std::move(m.x);
   for (std::size_t f : m.from) out.ts.push_back(ts[idx[f]]);
+  out.origin = csg::merged_origin(origin, idx, m.from);
   return out;
 }
 
-Crossings certified_csg(const Object& o, const Ray& r, Query q, bool& fell_back) {
+struct CertifiedEvents {
+  Crossings x;
+  std::vector<std::size_t> origin;
+};
+
+CertifiedEvents certified_csg(const Object& o, const Ray& r, Query q, bool& fell_back) {
+  count_work(true, true, q);
   const Csg& c = *o.csg;
   const Query cq = csg::child_query(q);
   std::vector<Crossings> xs;
+  std::vector<std::size_t> origin;
   std::vector<char> in;
   for (std::size_t i = 0; i < c.children.size(); ++i) {
     const Object& ch = c.children[i];
-    Crossings x;
+    CertifiedEvents e;
     if (ch.is_csg()) {
-      x = certified_csg(ch, r, cq, fell_back);
+      e = certified_csg(ch, r, cq, fell_back);
     } else {
       certified::Stats st;
-      x = crossings(ch, r, cq, Tier::certified, &st);
+      e.x = crossings(ch, r, cq, Tier::certified, &st);
+      e.origin = identity_origin(e.x.events.size());
       fell_back = fell_back || st.fallbacks > 0;
     }
-    if (csg::settles_empty(c.op, i, x)) return csg::empty_crossings();
-    in.push_back(x.inside_at_tmin ? 1 : 0);
-    xs.push_back(std::move(x));
+    if (csg::settles_empty(c.op, i, e.x)) return {csg::empty_crossings(), {}};
+    in.push_back(e.x.inside_at_tmin ? 1 : 0);
+    origin.insert(origin.end(), e.origin.begin(), e.origin.end());
+    xs.push_back(std::move(e.x));
   }
   const csg::Ordered ord = csg::order_by_t(csg::tag(c, xs));
   const bool tie = ord.sorted.size() > 1 && ord.group.back() + 1 != ord.sorted.size();
@@ -214,20 +234,56 @@ Crossings certified_csg(const Object& o, const Ray& r, Query q, bool& fell_back)
   for (const csg::Tagged& t : ord.sorted) undecided = undecided || t.e.hit.undecided;
   if (tie || undecided) {
     fell_back = true;
-    return exact_events(o, r, q).x;
+    ExactEvents e = exact_events(o, r, q);
+    return {std::move(e.x), std::move(e.origin)};
   }
-  return csg::combine(c.op, in, ord.sorted, ord.group).x;
+  csg::Combined m = csg::combine(c.op, in, ord.sorted, ord.group);
+  return {std::move(m.x), csg::merged_origin(origin, ord.index, m.from)};
+}
+
+// A CSG object's events in certified or exact; `fell_back` says whether certified asked exact.
+CertifiedEvents csg_events(const Object& o, const Ray& r, Query q, Tier tier, bool& fell_back) {
+  if (tier == Tier::exact) {
+    ExactEvents e = exact_events(o, r, q);
+    return {std::move(e.x), std::move(e.origin)};
+  }
+  return certified_csg(o, r, q, fell_back);
+}
+
+void count_csg(certified::Stats* st, Tier tier, bool fell_back) {
+  if (!st || tier != Tier::certified) return;
+  ++st->rays;
+  if (fell_back) ++st->fallbacks;
 }
 
 Crossings csg_crossings(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st) {
-  if (tier == Tier::exact) return exact_events(o, r, q).x;
   bool fell_back = false;
-  Crossings x = certified_csg(o, r, q, fell_back);
-  if (st) {
-    ++st->rays;
-    if (fell_back) ++st->fallbacks;
-  }
+  Crossings x = csg_events(o, r, q, tier, fell_back).x;
+  count_csg(st, tier, fell_back);
   return x;
+}
+
+// mode first and any: the children's events with t only; then the winning event's leaf
+// again with the outputs asked for (one normal per ray, not one per child event)
+std::optional<Hit> csg_first(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st, long* prim) {
+  bool fell_back = false;
+  const CertifiedEvents e = csg_events(o, r, Query{Mode::all, out::t}, tier, fell_back);
+  auto h = csg::first_hit(e.x, prim);
+  if (h && (q.outputs & ~out::t) != 0) {
+    const csg::Leaf leaf = csg::leaf_at(o, std::size_t(e.x.events.front().prim));
+    Crossings lx;
+    if (tier == Tier::exact) {
+      lx = exact_events(*leaf.object, r, csg::child_query(q)).x;
+    } else {
+      certified::Stats ls;
+      lx = crossings(*leaf.object, r, csg::child_query(q), Tier::certified, &ls);
+      fell_back = fell_back || ls.fallbacks > 0;
+    }
+    h = lx.events.at(e.origin.front()).hit;
+    if (leaf.flipped && (h->has & out::normal)) h->normal = -h->normal;
+  }
+  count_csg(st, tier, fell_back);
+  return h;
 }
 
 // The exact t of object o's hit (o is known to be hit).
@@ -243,7 +299,8 @@ exact::QuadNum exact_t(const Object& o, const Ray& r) {
 std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st, long* prim) {
   if (tier == Tier::fast || tier == Tier::robust) return floating::intersect(o, r, q, tier, prim);
   if (prim) *prim = -1;
-  if (o.is_csg()) return csg::first_hit(csg_crossings(o, r, q, tier, st), prim);
+  count_work(false, o.is_csg(), q);
+  if (o.is_csg()) return csg_first(o, r, q, tier, st, prim);
   if (!o.transform)
     return std::visit([&](const auto& s) { return tier_hit(s, r, q, tier, st, prim); }, o.shape);
   if (tier == Tier::certified) return certified_transformed(o, r, q, st, prim);
@@ -255,6 +312,7 @@ std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, 
 Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier, certified::Stats* st) {
   if (tier == Tier::fast || tier == Tier::robust) return floating::crossings(o, r, q, tier);
   if (o.is_csg()) return csg_crossings(o, r, q, tier, st);
+  count_work(true, false, q);
   if (!o.transform) return std::visit([&](const auto& s) { return tier_crossings(s, r, q, tier, st); }, o.shape);
   if (tier == Tier::certified) return certified_crossings_transformed(o, r, q, st);
   return exact_crossings_transformed(o, r, q);
@@ -264,15 +322,16 @@ std::optional<SceneHit> trace_first(const Scene& s, const Ray& r, Query q, Tier 
   if (tier == Tier::fast || tier == Tier::robust) return floating::trace_first(s, r, q, tier);
   // equal rounded t's: the exact t's decide
   return first_of(
-      s, q, [&](std::size_t i, long* prim) { return intersect(s.objects[i], r, q, tier, st, prim); },
+      s, r, q, [&](std::size_t i, Query qi, long* prim) { return intersect(s.objects[i], r, qi, tier, st, prim); },
       [&](std::size_t i, std::size_t j) {
-        return exact::compare(exact_t(s.objects[i], r), exact_t(s.objects[j], r)) < 0;
+        const int c = exact::compare(exact_t(s.objects[i], r), exact_t(s.objects[j], r));
+        return c < 0 || (c == 0 && i < j);
       });
 }
 
 SceneEvents trace_all(const Scene& s, const Ray& r, Query q, Tier tier, certified::Stats* st) {
   if (tier == Tier::fast || tier == Tier::robust) return floating::trace_all(s, r, q, tier);
-  return events_of(s, [&](std::size_t i) { return crossings(s.objects[i], r, q, tier, st); });
+  return events_of(s, r, [&](std::size_t i) { return crossings(s.objects[i], r, q, tier, st); });
 }
 
 }  // namespace raycert

@@ -112,6 +112,31 @@ Ordered order_by_t(std::vector<Tagged> tagged) {
   return o;
 }
 
+Leaf leaf_at(const Object& csg_object, std::size_t leaf) {
+  Leaf out{&csg_object, false};
+  while (out.object->is_csg()) {
+    const Csg& c = *out.object->csg;
+    std::size_t i = 0;
+    for (; i < c.children.size(); ++i) {
+      const std::size_t n = c.children[i].is_csg() ? c.children[i].csg->leaves : 1;
+      if (leaf < n) break;
+      leaf -= n;
+    }
+    if (i == c.children.size()) return {};  // (out of range: not a leaf of this object)
+    if (c.op == CsgOp::difference && i > 0) out.flipped = !out.flipped;
+    out.object = &c.children[i];
+  }
+  return out;
+}
+
+std::vector<std::size_t> merged_origin(const std::vector<std::size_t>& origin, const std::vector<std::size_t>& index,
+                                       const std::vector<std::size_t>& from) {
+  std::vector<std::size_t> out;
+  out.reserve(from.size());
+  for (std::size_t f : from) out.push_back(origin[index[f]]);
+  return out;
+}
+
 std::optional<Hit> first_hit(const Crossings& x, long* prim) {
   if (x.events.empty()) return std::nullopt;
   if (prim) *prim = x.events.front().prim;

@@ -75,6 +75,22 @@ struct Ordered {
 // mode first and any: the first event (the first boundary point at or after tmin).
 [[nodiscard]] std::optional<Hit> first_hit(const Crossings& x, long* prim);
 
+// The primitive numbered `leaf` under a CSG object (depth first), and whether an event of
+// it reaches the top with its normal flipped (it lies under an odd number of subtracted
+// children). Mode first asks its children for t only and this leaf again for the outputs.
+struct Leaf {
+  const Object* object = nullptr;
+  bool flipped = false;
+};
+[[nodiscard]] Leaf leaf_at(const Object& csg_object, std::size_t leaf);
+
+// Where each event of a merge came from in its leaf's own event list: `origin` gives it for
+// tag()'s elements (children in order, each child's events in order), `from` and the sort
+// permutation `index` pick the merge's.
+[[nodiscard]] std::vector<std::size_t> merged_origin(const std::vector<std::size_t>& origin,
+                                                     const std::vector<std::size_t>& index,
+                                                     const std::vector<std::size_t>& from);
+
 // The query the children are asked: mode all, with t.
 [[nodiscard]] inline Query child_query(Query q) { return Query{Mode::all, q.outputs | out::t}; }
 

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "raycert/core/error.h"
+#include "raycert/scene/scene_index.h"
 #include "raycert/shapes/parallelogram.h"
 #include "raycert/shapes/plane.h"
 #include "raycert/shapes/triangle.h"
@@ -476,6 +477,7 @@ class SceneReader {
       scene.objects.push_back(object(n, path, object_id(n, path), 0));
     }
     scene.files = std::move(files_);
+    if (scene.objects.size() >= scene_index_min_objects) index_scene(scene);
     return scene;
   }
 

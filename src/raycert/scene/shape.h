@@ -77,9 +77,15 @@ struct Csg {
 // The scene file's type of o ("csg" for CSG).
 [[nodiscard]] const char* object_type_name(const Object& o);
 
+struct SceneIndex;  // scene/scene_index.h
+
 struct Scene {
   std::vector<Object> objects;
   std::vector<std::string> files;  // the files read besides the scene itself (OBJ meshes)
+  // a BVH over the objects' world bounds (index_scene, scene/scene_index.h; read_scene builds
+  // it for 8 objects or more); none: every ray asks every object. Made after the last change
+  // to `objects`.
+  std::shared_ptr<const SceneIndex> index;
 };
 
 }  // namespace raycert

@@ -47,20 +47,50 @@ void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
   if (h.has & out::normal) h.normal = normal_to_world(T, h.normal);
 }
 
-// A CSG object: its children's events merged (csg.h), equal t's being equal doubles.
-Crossings csg_crossings(const Object& o, const Ray& r, Query q, Tier tier) {
+// A CSG object: its children's events merged (csg.h), equal t's being equal doubles;
+// origin[k]: where event k lies in its leaf's own event list.
+struct CsgEvents {
+  Crossings x;
+  std::vector<std::size_t> origin;
+};
+
+CsgEvents csg_events(const Object& o, const Ray& r, Query q, Tier tier) {
+  count_work(true, true, q);
   const Csg& c = *o.csg;
   const Query cq = csg::child_query(q);
   std::vector<Crossings> xs;
+  std::vector<std::size_t> origin;
   std::vector<char> in;
   for (std::size_t i = 0; i < c.children.size(); ++i) {
-    Crossings x = crossings(c.children[i], r, cq, tier);
-    if (csg::settles_empty(c.op, i, x)) return csg::empty_crossings();
-    in.push_back(x.inside_at_tmin ? 1 : 0);
-    xs.push_back(std::move(x));
+    const Object& ch = c.children[i];
+    CsgEvents e;
+    if (ch.is_csg()) {
+      e = csg_events(ch, r, cq, tier);
+    } else {
+      e.x = crossings(ch, r, cq, tier);
+      for (std::size_t k = 0; k < e.x.events.size(); ++k) e.origin.push_back(k);
+    }
+    if (csg::settles_empty(c.op, i, e.x)) return {csg::empty_crossings(), {}};
+    in.push_back(e.x.inside_at_tmin ? 1 : 0);
+    origin.insert(origin.end(), e.origin.begin(), e.origin.end());
+    xs.push_back(std::move(e.x));
   }
   const csg::Ordered ord = csg::order_by_t(csg::tag(c, xs));
-  return csg::combine(c.op, in, ord.sorted, ord.group).x;
+  csg::Combined m = csg::combine(c.op, in, ord.sorted, ord.group);
+  return {std::move(m.x), csg::merged_origin(origin, ord.index, m.from)};
+}
+
+// mode first and any: the children's events with t only; then the winning event's leaf
+// again with the outputs asked for (one normal per ray, not one per child event)
+std::optional<Hit> csg_first(const Object& o, const Ray& r, Query q, Tier tier, long* prim) {
+  const CsgEvents e = csg_events(o, r, Query{Mode::all, out::t}, tier);
+  auto h = csg::first_hit(e.x, prim);
+  if (!h || (q.outputs & ~out::t) == 0) return h;
+  const csg::Leaf leaf = csg::leaf_at(o, std::size_t(e.x.events.front().prim));
+  const Crossings lx = crossings(*leaf.object, r, csg::child_query(q), tier);
+  Hit full = lx.events.at(e.origin.front()).hit;
+  if (leaf.flipped && (full.has & out::normal)) full.normal = -full.normal;
+  return full;
 }
 
 }  // namespace
@@ -68,8 +98,9 @@ Crossings csg_crossings(const Object& o, const Ray& r, Query q, Tier tier) {
 std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, long* prim) {
   require_floating(tier);
   if (prim) *prim = -1;
+  count_work(false, o.is_csg(), q);
   if (o.is_csg()) [[unlikely]]
-    return csg::first_hit(csg_crossings(o, r, q, tier), prim);
+    return csg_first(o, r, q, tier, prim);
   // untransformed: straight to the shape (the hot path copies nothing)
   if (!o.transform) return std::visit([&](const auto& s) { return tier_hit(s, o.fast, r, q, tier, prim); }, o.shape);
   const Ray ro = to_object(*o.transform, r);
@@ -80,7 +111,8 @@ std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, 
 
 Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier) {
   require_floating(tier);
-  if (o.is_csg()) return csg_crossings(o, r, q, tier);
+  if (o.is_csg()) return csg_events(o, r, q, tier).x;
+  count_work(true, false, q);
   if (!o.transform) return std::visit([&](const auto& s) { return tier_crossings(s, o.fast, r, q, tier); }, o.shape);
   const Ray ro = to_object(*o.transform, r);
   Crossings x = std::visit([&](const auto& s) { return tier_crossings(s, o.fast, ro, q, tier); }, o.shape);
@@ -91,13 +123,20 @@ Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier) {
 std::optional<SceneHit> trace_first(const Scene& s, const Ray& r, Query q, Tier tier) {
   require_floating(tier);
   return first_of(
-      s, q, [&](std::size_t i, long* prim) { return intersect(s.objects[i], r, q, tier, prim); },
-      [](std::size_t, std::size_t) { return false; });  // equal t: the lower index keeps it
+      s, r, q, [&](std::size_t i, Query qi, long* prim) { return intersect(s.objects[i], r, qi, tier, prim); },
+      [](std::size_t i, std::size_t j) { return i < j; });  // equal t: the lower index
 }
 
 SceneEvents trace_all(const Scene& s, const Ray& r, Query q, Tier tier) {
   require_floating(tier);
-  return events_of(s, [&](std::size_t i) { return crossings(s.objects[i], r, q, tier); });
+  return events_of(s, r, [&](std::size_t i) { return crossings(s.objects[i], r, q, tier); });
 }
 
 }  // namespace raycert::floating
+
+namespace raycert {
+WorkCounts& work_counts() {
+  thread_local WorkCounts w;
+  return w;
+}
+}  // namespace raycert

@@ -40,6 +40,13 @@ struct Counted {
   friend Counted acos(Counted a) { ++op_counts.trig; using std::acos; return acos(a.v); }
   friend Counted sin(Counted a) { ++op_counts.trig; using std::sin; return sin(a.v); }
 
+  // whether the ray is [0, ∞): a property of the ray, not counted
+  friend bool usual_range(const Counted& lo, const Counted& hi) { return lo.v == 0 && std::isinf(hi.v) && hi.v > 0; }
+  // the range test of a quotient before the division: two range comparisons
+  friend bool nonnegative_quotient(const Counted& num, const Counted& den) {
+    op_counts.range_cmp += 2;
+    return den.v > 0 ? !(num.v < 0) : !(num.v > 0);
+  }
   // in_range for counted scalars: tally into range_cmp, same short-circuit as the generic one.
   friend bool in_range(const Counted& t, const Counted& lo, const Counted& hi) {
     ++op_counts.range_cmp;

@@ -45,4 +45,16 @@ template <class T>
   return !(t < lo) && !(hi < t);
 }
 
+// The usual ray, [0, ∞): a quotient's range test is then a sign test (below).
+template <class T>
+[[nodiscard]] constexpr bool usual_range(const T& lo, const T& hi) {
+  return lo == T(0) && hi == std::numeric_limits<T>::infinity();
+}
+// num/den ≥ 0 for den ≠ 0, decided without dividing (exactly: the signs decide it, and a
+// non-negative quotient rounds to a non-negative double).
+template <class T>
+[[nodiscard]] constexpr bool nonnegative_quotient(const T& num, const T& den) {
+  return den > T(0) ? !(num < T(0)) : !(num > T(0));
+}
+
 }  // namespace raycert

@@ -155,12 +155,13 @@ template <class T>
 [[nodiscard]] std::optional<HitT<T>> intersect_face(const MeshView<T>& s, std::uint32_t k, const RayT<T>& r,
                                                     Query q) {
   const FaceT<T>& f = s.faces[k];
-  const std::optional<T> t = plane_t(f.n, f.d, r);
+  bool ok = false;
+  const std::optional<T> t = plane_t_ranged(f.n, f.d, r, ok);
   if (!t) return std::nullopt;
   const int px = f.px(), py = f.py();
   const T dx = (r.origin[px] + *t * r.dir[px]) - f.v0x, dy = (r.origin[py] + *t * r.dir[py]) - f.v0y;
   return patch_at<true>(
-      *t, dx, dy, f.e1x, f.e1y, f.e2x, f.e2y, f.v_on_x(), [&] { return r.origin + *t * r.dir; },
+      *t, ok, dx, dy, f.e1x, f.e1y, f.e2x, f.e2y, [&] { return r.origin + *t * r.dir; },
       [&] {
         if (s.unit_normal) return s.unit_normal[k];
         return Vec3<T>(unit_normal_of(Vec3d(double(f.n.x), double(f.n.y), double(f.n.z))));

@@ -64,8 +64,16 @@ template <class T>
 [[nodiscard]] std::optional<HitT<T>> intersect(const PlaneT<T>& s, const RayT<T>& r, Query q, long* = nullptr) {
   const T den = dot(s.n, r.dir);
   if (den == T(0)) return std::nullopt;  // parallel: 2± 3*
-  const T t = -(dot(s.n, r.origin) + s.d) / den;
-  if (!in_range(t, r.tmin, r.tmax)) return std::nullopt;
+  const T num = -(dot(s.n, r.origin) + s.d);
+  T t;
+  if (usual_range(r.tmin, r.tmax)) {
+    // seed §1, the division deferred: a plane behind the origin costs 5± 6* and no division
+    if (!nonnegative_quotient(num, den)) return std::nullopt;
+    t = num / den;
+  } else {
+    t = num / den;
+    if (!in_range(t, r.tmin, r.tmax)) return std::nullopt;
+  }
   HitT<T> h;
   h.t = t;
   h.has = out::t;

@@ -28,6 +28,10 @@ namespace fast {
 template <class T>
 struct QuadricT {
   T q[4][4];
+  // the quadric of revolution in base position x² + y² + a·z² + b·z + c = 0 (SEED-NOTES §11:
+  // Q = diag(1, 1, a, c) with b/2 in q[2][3] = q[3][2], nothing else), met by its own formulas
+  bool revolution = false;
+  T ra{}, rhb{}, rc{};  // a, b/2, c
 };
 
 template <class T>
@@ -35,6 +39,18 @@ template <class T>
   QuadricT<T> p;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) p.q[i][j] = T(s.at(i, j));
+  bool rev = s.at(0, 0) == 1 && s.at(1, 1) == 1;
+  for (int i = 0; i < 4 && rev; ++i)
+    for (int j = 0; j < 4 && rev; ++j) {
+      const bool free = i == j || (i == 2 && j == 3) || (i == 3 && j == 2);
+      if (!free && s.at(i, j) != 0) rev = false;
+    }
+  if (rev) {
+    p.revolution = true;
+    p.ra = T(s.at(2, 2));
+    p.rhb = T(s.at(2, 3));
+    p.rc = T(s.at(3, 3));
+  }
   return p;
 }
 
@@ -52,37 +68,49 @@ template <class T>
   return false;
 }
 
+// The coefficients of a2·t² + 2B·t + a0 along the ray (the half-b form of SEED-NOTES §10:
+// a2 = p1ᵀQp1, B = p1ᵀQP0, a0 = P0ᵀQP0).
+//   general: QP0 (rows 0–3: 12* 12±), Q₃p1 (9* 6±), a2 = p1·Q₃p1 (3* 2±), B = p1·(QP0)₀₋₂
+//            (3* 2±), a0 = P0·(QP0)₀₋₂ + (QP0)₃ (3* 3±): 30* 25±
+//   revolution (§11): a2 = x1² + y1² + a·z1² (4* 2±), B = x0x1 + y0y1 + (a·z0 + b/2)·z1
+//            (4* 3±), a0 = x0² + y0² + (a·z0 + b)·z0 + c, with a·z0 shared and b = 2·(b/2)
+//            (3* 5±): 11* 10±
+template <class T>
+void quadric_coefficients(const QuadricT<T>& s, const RayT<T>& r, T& a2, T& B, T& a0) {
+  const T x0 = r.origin.x, y0 = r.origin.y, z0 = r.origin.z, x1 = r.dir.x, y1 = r.dir.y, z1 = r.dir.z;
+  if (s.revolution) {
+    const T az0 = s.ra * z0;
+    a2 = x1 * x1 + y1 * y1 + s.ra * (z1 * z1);
+    B = x0 * x1 + y0 * y1 + (az0 + s.rhb) * z1;
+    a0 = x0 * x0 + y0 * y0 + (az0 + (s.rhb + s.rhb)) * z0 + s.rc;
+    return;
+  }
+  T qo[4], qd[3];
+  for (int i = 0; i < 4; ++i) qo[i] = s.q[i][0] * x0 + s.q[i][1] * y0 + s.q[i][2] * z0 + s.q[i][3];
+  for (int i = 0; i < 3; ++i) qd[i] = s.q[i][0] * x1 + s.q[i][1] * y1 + s.q[i][2] * z1;
+  a2 = x1 * qd[0] + y1 * qd[1] + z1 * qd[2];
+  B = x1 * qo[0] + y1 * qo[1] + z1 * qo[2];
+  a0 = x0 * qo[0] + y0 * qo[1] + z0 * qo[2] + qo[3];
+}
+
 // The real roots along the ray, increasing; n = 1 for the linear case (a2 = 0) or a
-// double root (`touch`).
+// double root (`touch`). After the coefficients: disc = B² − a2·a0 (2* 1±), then a miss;
+// a hit adds √disc and (−B ∓ √disc)/a2 (2± 2/).
 template <class T>
 int quadric_roots(const QuadricT<T>& s, const RayT<T>& r, T (&t)[2], bool& touch) {
-  const T o[4] = {r.origin.x, r.origin.y, r.origin.z, T(1)};
-  const T d[3] = {r.dir.x, r.dir.y, r.dir.z};
-  T a2 = T(0), a1 = T(0), a0 = T(0);
-  for (int i = 0; i < 3; ++i) {
-    T qd = T(0), qo = T(0);
-    for (int j = 0; j < 3; ++j) qd = qd + s.q[i][j] * d[j];
-    for (int j = 0; j < 4; ++j) qo = qo + s.q[i][j] * o[j];
-    a2 = a2 + d[i] * qd;
-    a1 = a1 + d[i] * qo;
-  }
-  for (int i = 0; i < 4; ++i) {
-    T qo = T(0);
-    for (int j = 0; j < 4; ++j) qo = qo + s.q[i][j] * o[j];
-    a0 = a0 + o[i] * qo;
-  }
-  a1 = T(2) * a1;
+  T a2, B, a0;
+  quadric_coefficients(s, r, a2, B, a0);
   touch = false;
   if (a2 == T(0)) {
-    if (a1 == T(0)) return 0;
-    t[0] = -a0 / a1;
+    if (B == T(0)) return 0;
+    t[0] = -a0 / (B + B);
     return 1;
   }
-  const T disc = a1 * a1 - T(4) * a2 * a0;
+  const T disc = B * B - a2 * a0;
   if (disc < T(0)) return 0;
   using std::sqrt;
   const T sq = sqrt(disc);
-  T r0 = (-a1 - sq) / (T(2) * a2), r1 = (-a1 + sq) / (T(2) * a2);
+  T r0 = (-B - sq) / a2, r1 = (-B + sq) / a2;
   if (r1 < r0) std::swap(r0, r1);
   t[0] = r0;
   t[1] = r1;

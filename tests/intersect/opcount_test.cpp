@@ -203,6 +203,24 @@ TEST(OperationCounts, Sphere) {
   expect_counts({11, 7, 0, 1, 2}, "geometric hit");
 }
 
+// The sphere's [u,v] (§13) on a hit, after the hit's own count: the point 3± 3*, the unit
+// normal N = (P − C)·(1/R) 3± 3* 1/; then c = −N·P 2± 3*, clamped to [−1, 1] (2
+// comparisons), v = arccos(c)/π (arccos, 1/), sin(πv) (sin), the pole test (3
+// comparisons), (E·N)/sin(πv) 2± 3* 1/ clamped (2), θ = arccos(…)/(2π) (arccos, 1* 1/),
+// and the side (P × E)·N > 0 2± 3* and 1 comparison (here true: u = θ, no 1 − θ).
+// So [u,v] costs 12± 16* 4/, 8 comparisons and three trigonometric calls beyond the hit.
+TEST(OperationCounts, SphereUv) {
+  const auto sp = fast::prepare<C>(make_sphere({0.5, -0.25, 0.125}, 1.5));
+  op_counts = {};
+  const auto h = fast::intersect(sp, fast::convert<C>(Ray{{0.1, 0.2, -5}, {0.01, -0.02, 1}}),
+                                 Query{Mode::first, out::t | out::uv});
+  ASSERT_TRUE(h);
+  EXPECT_EQ(op_counts.trig, 3);
+  op_counts.trig = 0;
+  expect_sqrt(1, "hit");
+  expect_counts({13 + 12, 11 + 16, 2 + 4, 1 + 8, 2}, "hit with [u,v]");
+}
+
 // The general quadric (§10) in the half-b form a2·t² + 2B·t + a0: QP0 (4 rows, 3* 3±
 // each) 12* 12±, Q₃p1 (3 rows, 3* 2±) 9* 6±, a2 = p1·Q₃p1 3* 2±, B = p1·(QP0)₀₋₂ 3* 2±,
 // a0 = P0·(QP0)₀₋₂ + (QP0)₃ 3* 3±: 30* 25±; a2 = 0? (1 comparison); disc = B² − a2·a0 2* 1±;

@@ -1,6 +1,7 @@
 // The raycert command (docs/formats.md).
 //   raycert trace --scene S --rays R --tier fast|robust|certified|exact
 //                 [--mode first|any|all] [--outputs t,point,normal,uv] [--out FILE]
+//                 [--normals inverse-transpose|surface-vectors]
 //   raycert demo [--seed N] [--rays N]
 //   raycert fuzz [--seed N] [--rays N] [--threads N] [--shard i/N] [--family F]… [--generator G]…
 //                [--tiers fast,robust,certified] [--plugin lib.so] [--out-dir DIR] [--worst K]
@@ -38,7 +39,7 @@ constexpr int exit_ok = 0;
 constexpr int exit_bad_input = 2;
 
 struct TraceOptions {
-  std::string scene, rays, tier, mode = "first", outputs = "t", out;
+  std::string scene, rays, tier, mode = "first", outputs = "t", out, normals = "inverse-transpose";
 };
 
 std::ifstream open_input(const std::string& path) {
@@ -53,6 +54,9 @@ int run_trace(const TraceOptions& opt) {
   // Usage first, so that a typo fails before any file is read.
   const raycert::Tier tier = raycert::parse_tier(opt.tier);
   raycert::Query q{raycert::parse_mode(opt.mode), raycert::parse_outputs(opt.outputs)};
+  if (opt.normals == "surface-vectors") q.normal_map = raycert::NormalMap::surface_vectors;
+  else if (opt.normals != "inverse-transpose")
+    throw raycert::InputError("--normals", "unknown '" + opt.normals + "' (inverse-transpose, surface-vectors)");
   if (q.mode == raycert::Mode::all && (q.outputs & ~raycert::out::t) != 0)
     throw raycert::InputError("--outputs", "mode all writes events (ray,k,t,object,prim,kind): only 't' applies");
 
@@ -145,6 +149,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   trace_cmd->add_option("--outputs", trace.outputs, "Comma-separated: t, point, normal, uv")->capture_default_str();
   trace_cmd->add_option("--out", trace.out, "Output file (default: standard output)");
+  trace_cmd->add_option("--normals", trace.normals,
+                        "A transformed object's normal to world space: inverse-transpose ((M^-1)^T n) or "
+                        "surface-vectors (M nu x M nv)")
+      ->capture_default_str();
 
   raycert::cli::DemoOptions demo;
   CLI::App* demo_cmd = app.add_subcommand("demo", "Trace a built-in scene with hard rays in every tier");

@@ -285,6 +285,7 @@ struct ShapeTraits<Sphere> {
     w.number("radius", s.radius);
     w.vec("pole", s.pole);
     w.vec("equator", s.equator);
+    if (s.method == SphereMethod::geometric) w.text("method", "geometric");
   }
 };
 

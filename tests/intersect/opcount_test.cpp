@@ -12,6 +12,8 @@
 #include "raycert/intersect/sphere.h"
 #include "raycert/intersect/box.h"
 #include "raycert/intersect/convex_polyhedron.h"
+#include "raycert/intersect/cylinder.h"
+#include "raycert/intersect/cone.h"
 #include "raycert/intersect/parallel_planes.h"
 #include "raycert/intersect/triangle.h"
 #include "raycert/scene/transform.h"
@@ -219,6 +221,30 @@ TEST(OperationCounts, SphereUv) {
   op_counts.trig = 0;
   expect_sqrt(1, "hit");
   expect_counts({13 + 12, 11 + 16, 2 + 4, 1 + 8, 2}, "hit with [u,v]");
+}
+
+// The unit cylinder and cone (§14), the side's A, B, C: cylinder A = x1² + y1² 2* 1±,
+// B = x0x1 + y0y1 2* 1±, C = x0² + y0² − 1 2* 2±; the cone subtracts z1², z0z1, z0² instead
+// of 1: 3* 2± each. Then A = 0? (1 comparison), D = B² − A·C 2* 1±, D < 0? and A > 0? (2): a
+// ray missing the side costs the cylinder 5± 8*, the cone 7± 11*, three comparisons.
+// A hit on the infinite cylinder's side: after A = 0? and D < 0? (2), √D, (−B ∓ √D)/A
+// 2± 2/, the order of the roots and A's sign (2), the slab z: z1 = 0? and z1 > 0? (2) with
+// its ends ±∞·z1 (2*), and the clipped interval: 4 comparisons for its ends and their
+// surfaces, a > b?, a ≥ tmin?, t ≤ tmax? (3).
+TEST(OperationCounts, CylinderAndCone) {
+  const auto cyl = fast::prepare<C>(make_cylinder(-INFINITY, INFINITY));
+  const auto cone = fast::prepare<C>(make_cone(-INFINITY, INFINITY));
+  const auto miss = fast::convert<C>(Ray{{0, 5, 0}, {1, 0, 0}});
+  op_counts = {};
+  EXPECT_FALSE(fast::intersect(cyl, miss, Query{}));
+  expect_counts({5, 8, 0, 3, 0}, "cylinder miss");
+  op_counts = {};
+  EXPECT_FALSE(fast::intersect(cone, miss, Query{}));
+  expect_counts({7, 11, 0, 3, 0}, "cone miss");
+  op_counts = {};
+  EXPECT_TRUE(fast::intersect(cyl, fast::convert<C>(Ray{{-5, 0.2, 0.1}, {1, 0.01, -0.02}}), Query{}));
+  expect_sqrt(1, "cylinder hit");
+  expect_counts({5 + 2, 8 + 2, 2, 2 + 2 + 2 + 4 + 3, 0}, "cylinder hit");
 }
 
 // The general quadric (§10) in the half-b form a2·t² + 2B·t + a0: QP0 (4 rows, 3* 3±

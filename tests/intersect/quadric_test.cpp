@@ -372,3 +372,108 @@ TYPED_TEST(QuadricTiers, KnownHitsAndMisses) {
 
 }  // namespace
 }  // namespace raycert
+
+#include <sstream>
+
+#include "raycert/core/error.h"
+#include "raycert/scene/scene_io.h"
+
+namespace raycert {
+namespace {
+
+// "method": "geometric" in a scene file: fast solves the sphere by the seed's chord
+// construction on the direction made unit, so t means the same as for the given ray; the
+// answers agree with the algebraic method's and exact's within a few ulp, the field reads
+// back, and a bad value names the field.
+TEST(SphereMethod, GeometricFromTheSceneFile) {
+  const auto read = [](const std::string& method) {
+    std::istringstream in(R"({"raycert_scene": 1, "objects": [{"id": "s", "type": "sphere", "center": [0.5, -0.25, 2], "radius": 1.25)" +
+                          method + "}]}");
+    return read_scene(in, "s.json");
+  };
+  const Scene geo = read(R"(, "method": "geometric")"), alg = read("");
+  ASSERT_EQ(std::get<Sphere>(geo.objects[0].shape).method, SphereMethod::geometric);
+  EXPECT_NE(object_json(geo.objects[0]).find("\"method\": \"geometric\""), std::string::npos);
+  EXPECT_EQ(object_json(alg.objects[0]).find("method"), std::string::npos);
+  test::Rng rng(41);
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3d o = rng.in_box(-6, 6), target = rng.in_box(-1, 2.5);
+    const Ray r{o, rng.uniform(0.01, 100) * (target - o), 0, INFINITY};  // not unit
+    const Query q{Mode::first, out::t | out::normal};
+    const auto g = trace_first(geo, r, q, Tier::fast), a = trace_first(alg, r, q, Tier::fast),
+               e = trace_first(geo, r, q, Tier::exact);
+    ASSERT_EQ(g.has_value(), e.has_value()) << i;
+    ASSERT_EQ(a.has_value(), e.has_value()) << i;
+    if (!e) continue;
+    ++hits;
+    EXPECT_NEAR(g->hit.t, e->hit.t, 1e-12 * std::abs(e->hit.t)) << i;
+    EXPECT_NEAR(g->hit.normal.z, e->hit.normal.z, 1e-9) << i;
+  }
+  EXPECT_GT(hits, 500);
+  try {
+    (void)read(R"(, "method": "chord")");
+    FAIL() << "no error";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("objects[0].method"), std::string::npos) << err.what();
+  }
+}
+
+}  // namespace
+}  // namespace raycert
+
+namespace raycert {
+namespace {
+
+// atan2(|a × b|, a·b): accurate for small angles (acos of the cosine is not: its
+// resolution near 0 is about 1.5e-8)
+double angle(const Vec3d& a, const Vec3d& b) {
+  const Vec3d c = cross(a, b);
+  return std::atan2(std::sqrt(dot(c, c)), dot(a, b));
+}
+
+// SEED-NOTES §20: a normal back to world space by (M⁻¹)ᵀ or by M·nu × M·nv. Under a
+// non-uniform scale with shear, and with a reflection, the two maps of one object-space
+// normal agree within 1e-13 rad in every tier; certified's (whose object-space normal is
+// accurate) agree with exact's ((M⁻¹)ᵀ in rationals) within 1e-12; and the reflection keeps
+// the outward normal outward (det M < 0 flips the cross product back).
+TEST(NormalMap, SurfaceVectorsEqualTheNormalMatrixUnderScaleAndShear) {
+  const auto scene_with = [](const std::string& m) {
+    std::istringstream in(
+        R"({"raycert_scene": 1, "objects": [{"id": "s", "type": "sphere", "center": [0.5, 0, 0], "radius": 1, "transform": )" +
+        m + R"(}, {"id": "b", "type": "box", "min": [2, -1, -1], "max": [3, 1, 1], "transform": )" + m + "}]}");
+    return read_scene(in, "n.json");
+  };
+  for (const std::string m : {"[3, 0.7, 0, 1, 0, 0.25, 0.4, -2, 0.1, 0, 2, 0.5, 0, 0, 0, 1]",
+                              "[-3, 0.7, 0, 1, 0, 0.25, 0.4, -2, 0.1, 0, 2, 0.5, 0, 0, 0, 1]"}) {
+    const Scene s = scene_with(m);
+    test::Rng rng(m.size());
+    int hits = 0;
+    double worst_maps = 0, worst_certified = 0;
+    for (int i = 0; i < 1500; ++i) {
+      const Vec3d o = rng.in_box(-20, 20), target = rng.in_box(-6, 6);
+      const Ray r{o, target - o, 0, INFINITY};
+      Query a{Mode::first, out::t | out::normal}, b = a;
+      b.normal_map = NormalMap::surface_vectors;
+      const auto e = trace_first(s, r, a, Tier::exact);
+      if (!e) continue;
+      ++hits;
+      for (Tier tier : {Tier::fast, Tier::robust, Tier::certified}) {
+        const auto ha = trace_first(s, r, a, tier), hb = trace_first(s, r, b, tier);
+        ASSERT_TRUE(ha && hb);
+        ASSERT_EQ(ha->hit.t, hb->hit.t);  // only the normal's map differs
+        worst_maps = std::max(worst_maps, angle(ha->hit.normal, hb->hit.normal));
+        if (ha->object != e->object || ha->prim != e->prim) continue;
+        if (tier == Tier::certified)
+          worst_certified = std::max({worst_certified, angle(ha->hit.normal, e->hit.normal), angle(hb->hit.normal, e->hit.normal)});
+        EXPECT_GT(dot(hb->hit.normal, e->hit.normal), 0) << "outward stays outward: " << m;
+      }
+    }
+    EXPECT_GT(hits, 100) << m;
+    EXPECT_LT(worst_maps, 1e-13) << m;
+    EXPECT_LT(worst_certified, 1e-12) << m;
+  }
+}
+
+}  // namespace
+}  // namespace raycert

@@ -65,7 +65,7 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
       h.has |= out::point;
     }
     if (ok) {
-      if (h.has & out::normal) h.normal = normal_to_world(*o.transform, h.normal);
+      if (h.has & out::normal) h.normal = normal_to_world(*o.transform, h.normal, q.normal_map);
       return h;
     }
   }
@@ -122,7 +122,7 @@ Crossings certified_crossings_transformed(const Object& o, const Ray& r, Query q
                   return std::nullopt;
               h.has |= out::point;
             }
-            if (h.has & out::normal) h.normal = normal_to_world(*o.transform, h.normal);
+            if (h.has & out::normal) h.normal = normal_to_world(*o.transform, h.normal, q.normal_map);
           }
           return std::move(f.crossings);
         } else {

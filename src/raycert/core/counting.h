@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 namespace raycert {
 
@@ -39,6 +40,9 @@ struct Counted {
   friend Counted abs(Counted a) { using std::abs; return abs(a.v); }  // a sign clear, not counted
   friend Counted acos(Counted a) { ++op_counts.trig; using std::acos; return acos(a.v); }
   friend Counted sin(Counted a) { ++op_counts.trig; using std::sin; return sin(a.v); }
+  friend Counted atan2(Counted a, Counted b) { ++op_counts.trig; using std::atan2; return atan2(a.v, b.v); }
+  friend bool isinf(Counted a) { return std::isinf(a.v); }  // a class test, not counted
+  friend Counted nextafter(Counted a, Counted b) { return std::nextafter(a.v, b.v); }  // not arithmetic
 
   // whether the ray is [0, ∞): a property of the ray, not counted
   friend bool usual_range(const Counted& lo, const Counted& hi) { return lo.v == 0 && std::isinf(hi.v) && hi.v > 0; }
@@ -57,3 +61,8 @@ struct Counted {
 };
 
 }  // namespace raycert
+
+// Counted<T> has T's limits (infinity() and the rest as T, which converts), so that code
+// generic in the scalar (std::numeric_limits<T>::infinity()) counts as it runs.
+template <class T>
+struct std::numeric_limits<raycert::Counted<T>> : std::numeric_limits<T> {};

@@ -16,9 +16,17 @@ namespace out {
 inline constexpr unsigned t = 1u, point = 2u, normal = 4u, uv = 8u;
 }
 
+// How a transformed object's normal goes back to world space (SEED-NOTES §20): by the
+// normal matrix (M⁻¹)ᵀ, or by two surface vectors nu, nv of the object-space normal mapped
+// as vectors by M and crossed, n = M·nu × M·nv (times sign det M, so outward stays outward).
+// The two are the same direction in exact arithmetic (M·a × M·b = det M·(M⁻¹)ᵀ(a × b)), so
+// exact's normal does not depend on it; the floating tiers round differently.
+enum class NormalMap : std::uint8_t { inverse_transpose, surface_vectors };
+
 struct Query {
   Mode mode = Mode::first;
   unsigned outputs = out::t;
+  NormalMap normal_map = NormalMap::inverse_transpose;
   [[nodiscard]] constexpr bool wants(unsigned o) const { return (outputs & o) != 0; }
 };
 

@@ -127,7 +127,8 @@ void capped_normal_uv(T zmin, T zmax, bool cone, detail::Surf surf, const Vec3<T
     if (p.x != T(0) || p.y != T(0)) {
       h.u = atan2(p.y, p.x) / two_pi;
       if (h.u < T(0)) h.u = h.u + T(1);
-      if (!(h.u < T(1))) h.u = std::nextafter(T(1), T(0));
+      using std::nextafter;
+      if (!(h.u < T(1))) h.u = nextafter(T(1), T(0));
     }
     if (surf == Surf::lo || surf == Surf::hi) {
       using std::abs;

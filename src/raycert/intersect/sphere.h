@@ -25,6 +25,7 @@ struct SphereT {
   Vec3<T> center;
   T radius, r2;
   Vec3<T> pole, equator, pole_x_equator;  // unit, for [u,v]
+  bool geometric = false;                 // Sphere::method
 };
 
 template <class T>
@@ -32,8 +33,12 @@ template <class T>
   using std::sqrt;
   const Vec3<T> p(s.pole), e(s.equator);
   const Vec3<T> pu = (T(1) / sqrt(dot(p, p))) * p, eu = (T(1) / sqrt(dot(e, e))) * e;
-  return {Vec3<T>(s.center), T(s.radius), T(s.radius) * T(s.radius), pu, eu, cross(pu, eu)};
+  return {Vec3<T>(s.center), T(s.radius), T(s.radius) * T(s.radius), pu, eu, cross(pu, eu),
+          s.method == SphereMethod::geometric};
 }
+
+template <class T>
+[[nodiscard]] std::optional<HitT<T>> intersect_geometric(const SphereT<T>& s, const RayT<T>& r, Query q);
 
 // [u,v] on the sphere from the unit normal N (SEED-NOTES §13): v = arccos(−N·P)/π,
 // θ = arccos((E·N)/sin(πv))/(2π), u = θ if (P × E)·N > 0 else 1 − θ; u = 0 at the poles
@@ -76,9 +81,26 @@ void sphere_outputs(const SphereT<T>& s, const RayT<T>& r, Query q, HitT<T>& h) 
   }
 }
 
-// The algebraic solution, any direction.
+// The algebraic solution, any direction; or, for a sphere whose method is geometric, the
+// seed's geometric solution on the ray with its direction made unit (|p1| 2± 3* and a
+// square root, p1/|p1| 3* 1/, and t/|p1| 1/ on a hit, beyond §12's count), so that t
+// means the same as for the given ray.
 template <class T>
 [[nodiscard]] std::optional<HitT<T>> intersect(const SphereT<T>& s, const RayT<T>& r, Query q, long* = nullptr) {
+  if (s.geometric) {
+    using std::sqrt;
+    const T len = sqrt(dot(r.dir, r.dir));
+    const T inv = T(1) / len;
+    RayT<T> u = r;
+    u.dir = inv * r.dir;
+    u.tmin = r.tmin * len;
+    u.tmax = r.tmax * len;
+    auto h = intersect_geometric(s, u, Query{Mode::first, out::t});
+    if (!h) return h;
+    h->t = h->t / len;
+    sphere_outputs(s, r, q, *h);
+    return h;
+  }
   const Vec3<T> f = r.origin - s.center;
   const T A = dot(r.dir, r.dir), B = dot(f, r.dir), C = dot(f, f) - s.r2;
   const T disc = B * B - A * C;

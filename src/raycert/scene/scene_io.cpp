@@ -775,12 +775,23 @@ Object SceneReader::revolution_quadric(const Node& n, const std::string& path, c
 template <>
 Object SceneReader::read_shape<Sphere>(const Node& n, const std::string& path, const std::string& id) const {
   const std::string what = "a sphere";
-  only_fields(n, path, {"id", "type", "center", "radius", "pole", "equator", "transform"}, what);
+  only_fields(n, path, {"id", "type", "center", "radius", "pole", "equator", "method", "transform"}, what);
   const Vec3d c = vec3_field(n, path, "center");
   const double radius = number(field(n, path, "radius"), key_path(path, "radius"));
   const Vec3d pole = find(n, "pole") ? vec3_field(n, path, "pole") : Vec3d{0, 0, 1};
   const Vec3d equator = find(n, "equator") ? vec3_field(n, path, "equator") : Vec3d{1, 0, 0};
-  return make_object(id, shape(n, path, [&] { return make_sphere(c, radius, pole, equator, path); }));
+  SphereMethod method = SphereMethod::algebraic;
+  if (find(n, "method")) {
+    const Node& m = string_field(n, path, "method");
+    if (m.text == "geometric") method = SphereMethod::geometric;
+    else if (m.text != "algebraic")
+      fail(m.pos, key_path(path, "method"), "unknown method '" + shown(m.text) + "' (algebraic, geometric)");
+  }
+  return make_object(id, shape(n, path, [&] {
+                       Sphere sp = make_sphere(c, radius, pole, equator, path);
+                       sp.method = method;
+                       return sp;
+                     }));
 }
 
 std::pair<double, double> SceneReader::caps(const Node& n, const std::string& path, const std::string& what) const {

@@ -44,7 +44,7 @@ void to_world(const Transform& T, const Ray& r, Query q, Hit& h) {
     }
     h.point_err = e * (1 + 0x1p-50);
   }
-  if (h.has & out::normal) h.normal = normal_to_world(T, h.normal);
+  if (h.has & out::normal) h.normal = normal_to_world(T, h.normal, q.normal_map);
 }
 
 // A CSG object: its children's events merged (csg.h), equal t's being equal doubles;

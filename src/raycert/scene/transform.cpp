@@ -131,4 +131,30 @@ Vec3d normal_to_world(const Transform& t, const Vec3d& n) {
   return (1 / len) * w;
 }
 
+Vec3d normal_to_world(const Transform& t, const Vec3d& n, NormalMap map) {
+  if (map == NormalMap::inverse_transpose) return normal_to_world(t, n);
+  // nu = e_k × n for the axis e_k of n's smallest component, nv = n × nu: then
+  // nu × nv = |nu|²·n, along n
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(n[i]) < std::abs(n[k])) k = i;
+  Vec3d axis{0, 0, 0};
+  axis[k] = 1;
+  const Vec3d nu = cross(axis, n), nv = cross(n, nu);  // nu × nv = |nu|²·n, along n
+  const auto map_vector = [&](const Vec3d& v) {
+    Vec3d w;
+    for (int i = 0; i < 3; ++i) w[i] = t.a(i, 0) * v.x + t.a(i, 1) * v.y + t.a(i, 2) * v.z;
+    return w;
+  };
+  Vec3d w = cross(map_vector(nu), map_vector(nv));
+  // det M's sign: exact where TwoProduct is (make_transform refused 0), else in double
+  const auto sign = exact_sign_det3(t);
+  const double det = t.a(0, 0) * (t.a(1, 1) * t.a(2, 2) - t.a(1, 2) * t.a(2, 1)) -
+                     t.a(0, 1) * (t.a(1, 0) * t.a(2, 2) - t.a(1, 2) * t.a(2, 0)) +
+                     t.a(0, 2) * (t.a(1, 0) * t.a(2, 1) - t.a(1, 1) * t.a(2, 0));
+  if (sign ? *sign < 0 : det < 0) w = -w;
+  const double len = std::sqrt(dot(w, w));
+  return (1 / len) * w;
+}
+
 }  // namespace raycert

@@ -53,7 +53,10 @@ template <class T>
 // the exact mapped ray lies within the bounds.
 [[nodiscard]] certified::BRay to_object_bounded(const Transform& t, const Ray& r);
 
-// A normal back to world space: (M⁻¹)ᵀ·n, normalised.
+// A normal back to world space: (M⁻¹)ᵀ·n, normalised; or, by `map`, M·nu × M·nv for two
+// unit vectors nu, nv with nu × nv along n (nu across n's smallest component), times
+// sign det M, normalised (SEED-NOTES §20).
 [[nodiscard]] Vec3d normal_to_world(const Transform& t, const Vec3d& n);
+[[nodiscard]] Vec3d normal_to_world(const Transform& t, const Vec3d& n, NormalMap map);
 
 }  // namespace raycert

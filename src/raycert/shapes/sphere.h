@@ -11,10 +11,17 @@
 
 namespace raycert {
 
+// How the fast tier solves it (scene field `method`): the algebraic quadratic (SEED-NOTES
+// §11, the default) or the geometric chord construction (§12, on the direction made unit).
+// The other tiers solve the same sphere their own way (robust's discriminant is already the
+// geometric perpendicular-distance form); `method` changes nothing there.
+enum class SphereMethod { algebraic, geometric };
+
 struct Sphere {
   Vec3d center;
   double radius = 1;
   Vec3d pole{0, 0, 1}, equator{1, 0, 0};
+  SphereMethod method = SphereMethod::algebraic;
 };
 
 // Throws InputError naming `field`: a radius that is not positive and finite, NaN/Inf, a

@@ -96,10 +96,18 @@ const int registered = [] {
         benchmark::RegisterBenchmark((std::string(sets::kind_name(k)) + "/" + name + "/" + tier_name(t)).c_str(),
                                      tier_bench, p, t, Query{});
     }
-    // a miss costs less than a hit; a normal is built only when asked for
-    store.push_back(filtered(k, true));
+    // a miss costs less than a hit; a normal is built only when asked for. The two sets are
+    // cut to the same size, so that they touch the same amount of memory (each ray has its
+    // own shape: a set twice the other's size is slower per ray from the caches alone).
+    Prepared h = filtered(k, true), m = filtered(k, false);
+    const std::size_t n = std::min(h.cases.size(), m.cases.size());
+    for (Prepared* p : {&h, &m}) {
+      p->cases.resize(n);
+      p->objects.resize(n, p->objects.front());
+    }
+    store.push_back(std::move(h));
     const Prepared* hits = &store.back();
-    store.push_back(filtered(k, false));
+    store.push_back(std::move(m));
     const Prepared* misses = &store.back();
     for (Tier t : {Tier::fast, Tier::robust, Tier::certified}) {
       const std::string base = std::string(sets::kind_name(k)) + "/";

@@ -324,12 +324,16 @@ TEST(Work, ASceneWithoutCsgBuildsNoEventListAndOneNormal) {
 }
 
 // Through the 20-primitive drilled block: mode first with the normal builds the children's
-// event lists with t only and one leaf's again for the normal; a ray that misses the
-// block is settled by the block (the difference's first child) without the 18 holes:
-// the lists are the union, the difference, the block and the sphere.
+// event lists with t only and one leaf's again for the normal. A ray that misses the CSG's
+// box (the union's: [−4, 5.5]³) costs that box test and nothing else: one list, the union's,
+// ended by the box. A ray through the union's box beside the block (x = 5.3, along y, at
+// z = 2.6: outside the block, through the sphere's box but 1.91 from the sphere's centre in
+// xz) builds the union's list, the difference's (ended by its box, the block's) and the
+// sphere's: three, without the block or any of the 18 holes.
 TEST(Work, CsgBuildsOneNormalAndSkipsWhatIsSettled) {
   const Scene s = scene(drilled(6));
-  const Ray hit = ray({-9, 0.1, 0.2}, {1, 0, 0}), miss = ray({-9, 4.5, -6}, {0, 0, 1});
+  const Ray hit = ray({-9, 0.1, 0.2}, {1, 0, 0}), miss = ray({-9, 4.5, -6}, {0, 0, 1}),
+            beside = ray({5.3, -9, 2.6}, {0, 1, 0});
   for (Tier tier : all_tiers) {
     const std::string name = tier_name(tier);
     WorkCounts before = work_counts();
@@ -343,7 +347,12 @@ TEST(Work, CsgBuildsOneNormalAndSkipsWhatIsSettled) {
     before = work_counts();
     EXPECT_FALSE(trace_first(s, miss, Query{Mode::first, out::t | out::normal}, tier)) << name;
     w = since(before);
-    EXPECT_EQ(w.lists, 4) << name;
+    EXPECT_EQ(w.lists, 1) << name;
+    EXPECT_EQ(w.with_outputs, 0) << name;
+    before = work_counts();
+    EXPECT_FALSE(trace_first(s, beside, Query{Mode::first, out::t | out::normal}, tier)) << name;
+    w = since(before);
+    EXPECT_EQ(w.lists, 3) << name;
     EXPECT_EQ(w.with_outputs, 0) << name;
   }
 }

@@ -167,6 +167,10 @@ ExactEvents exact_events(const Object& o, const Ray& r, Query q) {
     return out;
   }
   const Csg& c = *o.csg;
+  if (!csg::may_meet(c, r)) {  // the box alone (conservative: exact cannot meet the CSG)
+    out.x = csg::empty_crossings();
+    return out;
+  }
   const Query cq = csg::child_query(q);
   std::vector<Crossings> xs;
   std::vector<exact::QuadNum> ts;  // in tag() order
@@ -208,6 +212,7 @@ struct CertifiedEvents {
 CertifiedEvents certified_csg(const Object& o, const Ray& r, Query q, bool& fell_back) {
   count_work(true, true, q);
   const Csg& c = *o.csg;
+  if (!csg::may_meet(c, r)) return {csg::empty_crossings(), {}};  // the box alone
   const Query cq = csg::child_query(q);
   std::vector<Crossings> xs;
   std::vector<std::size_t> origin;

@@ -2,7 +2,10 @@
 #include "raycert/csg/csg.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
+
+#include "raycert/accel/bvh.h"
 
 namespace raycert::csg {
 
@@ -110,6 +113,16 @@ Ordered order_by_t(std::vector<Tagged> tagged) {
     o.group.push_back(k == 0 ? 0 : o.group[k - 1] + (same ? 0 : 1));
   }
   return o;
+}
+
+bool may_meet(const Csg& c, const Ray& r) {
+  if (!c.bounded) return true;
+  const Aabb b{c.box_lo, c.box_hi};
+  const bool in_range = std::abs(b.lo.x) <= slab_range && std::abs(b.lo.y) <= slab_range &&
+                        std::abs(b.lo.z) <= slab_range && std::abs(b.hi.x) <= slab_range &&
+                        std::abs(b.hi.y) <= slab_range && std::abs(b.hi.z) <= slab_range;
+  double tnear = 0;
+  return slab_conservative(b, slab_ray(r, in_range), r.tmin, r.tmax, tnear);
 }
 
 Leaf leaf_at(const Object& csg_object, std::size_t leaf) {

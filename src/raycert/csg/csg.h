@@ -65,6 +65,10 @@ struct Ordered {
          !x.inside_at_tmin;
 }
 
+// Whether the ray may meet the CSG's box within [tmin, tmax] (the conservative slab test
+// of accel/bvh.h: never false when exact arithmetic says it does); true without a box.
+[[nodiscard]] bool may_meet(const Csg& c, const Ray& r);
+
 // The CSG's crossings when a child settled it empty.
 [[nodiscard]] inline Crossings empty_crossings() {
   Crossings x;

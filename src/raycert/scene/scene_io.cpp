@@ -614,6 +614,7 @@ class SceneReader {
     if (child.is_csg()) {
       auto c = std::make_shared<Csg>(*child.csg);
       for (Object& g : c->children) compose_into(g, M);
+      c->refresh_bounds();
       child.csg = std::move(c);
       return;
     }

@@ -1,6 +1,7 @@
 #include "raycert/scene/shape.h"
 
 #include "raycert/core/error.h"
+#include "raycert/scene/bounds.h"
 
 namespace raycert {
 
@@ -66,10 +67,22 @@ Object make_csg(std::string id, CsgOp op, std::vector<Object> children, const st
     c->leaves += ch.is_csg() ? ch.csg->leaves : 1;
   }
   c->children = std::move(children);
+  c->refresh_bounds();
   Object o;
   o.id = std::move(id);
   o.csg = std::move(c);
   return o;
+}
+
+void Csg::refresh_bounds() {
+  Object probe;
+  probe.csg = std::shared_ptr<const Csg>(this, [](const Csg*) {});  // a view of this node
+  const auto b = world_bounds(probe);
+  bounded = b.has_value();
+  if (b) {
+    box_lo = b->lo;
+    box_hi = b->hi;
+  }
 }
 
 std::string csg_solid_names() {

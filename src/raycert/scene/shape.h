@@ -65,6 +65,12 @@ struct Csg {
   CsgOp op = CsgOp::union_;
   std::vector<Object> children;  // solids or CSG objects
   std::size_t leaves = 0;        // primitives below, depth first: a CSG event's prim
+  // the world box every point of the CSG lies in (scene/bounds.h), when there is one: a ray
+  // that misses it is a miss without the children (make_csg sets it; refresh_bounds after
+  // changing the children)
+  bool bounded = false;
+  Vec3d box_lo{}, box_hi{};
+  void refresh_bounds();
 };
 
 [[nodiscard]] Object make_object(std::string id, Shape shape, std::optional<Transform> transform = {});

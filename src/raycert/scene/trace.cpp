@@ -57,6 +57,7 @@ struct CsgEvents {
 CsgEvents csg_events(const Object& o, const Ray& r, Query q, Tier tier) {
   count_work(true, true, q);
   const Csg& c = *o.csg;
+  if (!csg::may_meet(c, r)) return {csg::empty_crossings(), {}};  // the box alone
   const Query cq = csg::child_query(q);
   std::vector<Crossings> xs;
   std::vector<std::size_t> origin;

@@ -147,12 +147,6 @@ struct ExactEvents {
   std::vector<std::size_t> origin;  // where each event lies in its leaf's own event list
 };
 
-std::vector<std::size_t> identity_origin(std::size_t n) {
-  std::vector<std::size_t> o(n);
-  for (std::size_t k = 0; k < n; ++k) o[k] = k;
-  return o;
-}
-
 ExactEvents exact_events(const Object& o, const Ray& r, Query q) {
   count_work(true, o.is_csg(), q);
   ExactEvents out;
@@ -163,7 +157,7 @@ ExactEvents exact_events(const Object& o, const Ray& r, Query q) {
       const exact::ExactRay er = exact::exact_ray(r);
       out.x = std::visit([&](const auto& s) { return exact::crossings(s, er, q, &out.ts); }, o.shape);
     }
-    out.origin = identity_origin(out.x.events.size());
+    out.origin = csg::identity_origin(out.x.events.size());
     return out;
   }
   const Csg& c = *o.csg;
@@ -188,7 +182,7 @@ ExactEvents exact_events(const Object& o, const Ray& r, Query q) {
     origin.insert(origin.end(), e.origin.begin(), e.origin.end());
   }
   std::vector<csg::Tagged> tagged = csg::tag(c, xs);
-  std::vector<std::size_t> idx = identity_origin(tagged.size());
+  std::vector<std::size_t> idx = csg::identity_origin(tagged.size());
   std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return exact::compare(ts[a], ts[b]) < 0; });
   std::vector<csg::Tagged> sorted;
   std::vector<std::size_t> group;
@@ -214,26 +208,18 @@ CertifiedEvents certified_csg(const Object& o, const Ray& r, Query q, bool& fell
   const Csg& c = *o.csg;
   if (!csg::may_meet(c, r)) return {csg::empty_crossings(), {}};  // the box alone
   const Query cq = csg::child_query(q);
-  std::vector<Crossings> xs;
-  std::vector<std::size_t> origin;
-  std::vector<char> in;
-  for (std::size_t i = 0; i < c.children.size(); ++i) {
-    const Object& ch = c.children[i];
-    CertifiedEvents e;
+  csg::Gathered g = csg::gather(c, [&](const Object& ch) {
     if (ch.is_csg()) {
-      e = certified_csg(ch, r, cq, fell_back);
-    } else {
-      certified::Stats st;
-      e.x = crossings(ch, r, cq, Tier::certified, &st);
-      e.origin = identity_origin(e.x.events.size());
-      fell_back = fell_back || st.fallbacks > 0;
+      CertifiedEvents e = certified_csg(ch, r, cq, fell_back);
+      return std::pair{std::move(e.x), std::move(e.origin)};
     }
-    if (csg::settles_empty(c.op, i, e.x)) return {csg::empty_crossings(), {}};
-    in.push_back(e.x.inside_at_tmin ? 1 : 0);
-    origin.insert(origin.end(), e.origin.begin(), e.origin.end());
-    xs.push_back(std::move(e.x));
-  }
-  const csg::Ordered ord = csg::order_by_t(csg::tag(c, xs));
+    certified::Stats st;
+    Crossings x = crossings(ch, r, cq, Tier::certified, &st);
+    fell_back = fell_back || st.fallbacks > 0;
+    return std::pair{x, csg::identity_origin(x.events.size())};
+  });
+  if (g.settled_empty) return {csg::empty_crossings(), {}};
+  const csg::Ordered ord = csg::order_by_t(csg::tag(c, g.xs));
   const bool tie = ord.sorted.size() > 1 && ord.group.back() + 1 != ord.sorted.size();
   bool undecided = false;
   for (const csg::Tagged& t : ord.sorted) undecided = undecided || t.e.hit.undecided;
@@ -242,8 +228,8 @@ CertifiedEvents certified_csg(const Object& o, const Ray& r, Query q, bool& fell
     ExactEvents e = exact_events(o, r, q);
     return {std::move(e.x), std::move(e.origin)};
   }
-  csg::Combined m = csg::combine(c.op, in, ord.sorted, ord.group);
-  return {std::move(m.x), csg::merged_origin(origin, ord.index, m.from)};
+  csg::Combined m = csg::combine(c.op, g.in, ord.sorted, ord.group);
+  return {std::move(m.x), csg::merged_origin(g.origin, ord.index, m.from)};
 }
 
 // A CSG object's events in certified or exact; `fell_back` says whether certified asked exact.

@@ -46,6 +46,20 @@ Family with_raw_bits(Family f) {
   return f;
 }
 
+// One family per kind, with each named set that applies to it (a set: name, make(kind,
+// seed, n), applies(kind)), and raw-bits.
+template <class Kind, std::size_t N, class Set>
+void add_kinds(std::vector<Family>& out, const Kind (&kinds)[N], const std::vector<Set>& sets,
+               const char* (*name)(Kind)) {
+  for (Kind k : kinds) {
+    Family f{name(k), {}};
+    for (const auto& p : sets)
+      if (p.applies(k))
+        f.generators.push_back({p.name, [k, make = p.make](std::uint64_t s, long n) { return make(k, s, n); }});
+    out.push_back(with_raw_bits(f));
+  }
+}
+
 constexpr int mesh_cells = 4;  // 12·4² = 192 triangles
 
 std::vector<Family> build() {
@@ -74,27 +88,9 @@ std::vector<Family> build() {
     }
     out.push_back(with_raw_bits(f));
   }
-  for (PolyKind k : all_poly_kinds) {
-    Family f{poly_kind_name(k), {}};
-    for (const auto& p : poly_sets())
-      if (p.applies(k))
-        f.generators.push_back({p.name, [k, make = p.make](std::uint64_t s, long n) { return make(k, s, n); }});
-    out.push_back(with_raw_bits(f));
-  }
-  for (ImplicitKind k : all_implicit_kinds) {
-    Family f{implicit_kind_name(k), {}};
-    for (const auto& p : implicit_sets())
-      if (p.applies(k))
-        f.generators.push_back({p.name, [k, make = p.make](std::uint64_t s, long n) { return make(k, s, n); }});
-    out.push_back(with_raw_bits(f));
-  }
-  for (CsgKind k : all_csg_kinds) {
-    Family f{csg_kind_name(k), {}};
-    for (const auto& p : csg_sets())
-      if (p.applies(k))
-        f.generators.push_back({p.name, [k, make = p.make](std::uint64_t s, long n) { return make(k, s, n); }});
-    out.push_back(with_raw_bits(f));
-  }
+  add_kinds(out, all_poly_kinds, poly_sets(), poly_kind_name);
+  add_kinds(out, all_implicit_kinds, implicit_sets(), implicit_kind_name);
+  add_kinds(out, all_csg_kinds, csg_sets(), csg_kind_name);
   Family mesh{"mesh", {}};
   mesh.generators.push_back({"from-inside", [](std::uint64_t s, long n) {
                                ObjectSet o;

@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "raycert/core/query.h"
@@ -68,6 +69,38 @@ struct Ordered {
 // Whether the ray may meet the CSG's box within [tmin, tmax] (the conservative slab test
 // of accel/bvh.h: never false when exact arithmetic says it does); true without a box.
 [[nodiscard]] bool may_meet(const Csg& c, const Ray& r);
+
+// The children's event lists in order, each with `origin` (where each event lies in its
+// leaf's own list), stopping at a child that settles the CSG empty. `child(o)` gives
+// {Crossings, origin} for child object o.
+struct Gathered {
+  std::vector<Crossings> xs;
+  std::vector<std::size_t> origin;  // in tag() order
+  std::vector<char> in;             // inside at tmin, per child
+  bool settled_empty = false;
+};
+template <class ChildFn>
+[[nodiscard]] Gathered gather(const Csg& c, ChildFn&& child) {
+  Gathered g;
+  for (std::size_t i = 0; i < c.children.size(); ++i) {
+    auto [x, origin] = child(c.children[i]);
+    if (settles_empty(c.op, i, x)) {
+      g.settled_empty = true;
+      return g;
+    }
+    g.in.push_back(x.inside_at_tmin ? 1 : 0);
+    g.origin.insert(g.origin.end(), origin.begin(), origin.end());
+    g.xs.push_back(std::move(x));
+  }
+  return g;
+}
+
+// 0, 1, …, n − 1: a leaf's own events' origin.
+[[nodiscard]] inline std::vector<std::size_t> identity_origin(std::size_t n) {
+  std::vector<std::size_t> o(n);
+  for (std::size_t k = 0; k < n; ++k) o[k] = k;
+  return o;
+}
 
 // The CSG's crossings when a child settled it empty.
 [[nodiscard]] inline Crossings empty_crossings() {

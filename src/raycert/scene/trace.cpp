@@ -59,26 +59,18 @@ CsgEvents csg_events(const Object& o, const Ray& r, Query q, Tier tier) {
   const Csg& c = *o.csg;
   if (!csg::may_meet(c, r)) return {csg::empty_crossings(), {}};  // the box alone
   const Query cq = csg::child_query(q);
-  std::vector<Crossings> xs;
-  std::vector<std::size_t> origin;
-  std::vector<char> in;
-  for (std::size_t i = 0; i < c.children.size(); ++i) {
-    const Object& ch = c.children[i];
-    CsgEvents e;
+  csg::Gathered g = csg::gather(c, [&](const Object& ch) {
     if (ch.is_csg()) {
-      e = csg_events(ch, r, cq, tier);
-    } else {
-      e.x = crossings(ch, r, cq, tier);
-      for (std::size_t k = 0; k < e.x.events.size(); ++k) e.origin.push_back(k);
+      CsgEvents e = csg_events(ch, r, cq, tier);
+      return std::pair{std::move(e.x), std::move(e.origin)};
     }
-    if (csg::settles_empty(c.op, i, e.x)) return {csg::empty_crossings(), {}};
-    in.push_back(e.x.inside_at_tmin ? 1 : 0);
-    origin.insert(origin.end(), e.origin.begin(), e.origin.end());
-    xs.push_back(std::move(e.x));
-  }
-  const csg::Ordered ord = csg::order_by_t(csg::tag(c, xs));
-  csg::Combined m = csg::combine(c.op, in, ord.sorted, ord.group);
-  return {std::move(m.x), csg::merged_origin(origin, ord.index, m.from)};
+    Crossings x = crossings(ch, r, cq, tier);
+    return std::pair{x, csg::identity_origin(x.events.size())};
+  });
+  if (g.settled_empty) return {csg::empty_crossings(), {}};
+  const csg::Ordered ord = csg::order_by_t(csg::tag(c, g.xs));
+  csg::Combined m = csg::combine(c.op, g.in, ord.sorted, ord.group);
+  return {std::move(m.x), csg::merged_origin(g.origin, ord.index, m.from)};
 }
 
 // mode first and any: the children's events with t only; then the winning event's leaf

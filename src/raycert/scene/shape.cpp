@@ -28,7 +28,7 @@ const char* shape_type_name(const Shape& s) {
 }
 
 Object make_object(std::string id, Shape shape, std::optional<Transform> transform) {
-  Object o{std::move(id), std::move(shape), {}, std::move(transform)};
+  Object o{std::move(id), std::move(shape), {}, std::move(transform), nullptr};
   std::visit(
       [&](const auto& sh) {
         using S = std::decay_t<decltype(sh)>;

@@ -44,6 +44,19 @@ std::optional<exact::ExactHit> exact_transformed(const Object& o, const Ray& r, 
   return e;
 }
 
+// A certified hit of a transformed object in world space, from its bounded t: the point
+// (when asked) rounded on the world ray, the normal mapped back. False when a coordinate's
+// rounding is undecided.
+bool certified_to_world(const Object& o, const Ray& r, Query q, const Bounded& t, Hit& h) {
+  if (q.wants(out::point)) {
+    for (int i = 0; i < 3; ++i)
+      if (!certified::decide_rounding(Bounded::exact(r.origin[i]) + t * r.dir[i], h.point[i])) return false;
+    h.has |= out::point;
+  }
+  if (h.has & out::normal) h.normal = normal_to_world(*o.transform, h.normal, q.normal_map);
+  return true;
+}
+
 // certified: the double-double filter on the ray mapped by the bounded M⁻¹ (the exact
 // mapped ray lies within the bounds, so every decision the filter takes is the exact
 // one); the point is rounded on the world ray from the filter's bounded t. Whatever the
@@ -58,16 +71,7 @@ std::optional<Hit> certified_transformed(const Object& o, const Ray& r, Query q,
   if (f.verdict == certified::Verdict::miss) return std::nullopt;
   if (f.verdict == certified::Verdict::hit) {
     Hit h = f.hit;
-    bool ok = true;
-    if (q.wants(out::point)) {
-      for (int i = 0; i < 3 && ok; ++i)
-        ok = certified::decide_rounding(Bounded::exact(r.origin[i]) + f.t * r.dir[i], h.point[i]);
-      h.has |= out::point;
-    }
-    if (ok) {
-      if (h.has & out::normal) h.normal = normal_to_world(*o.transform, h.normal, q.normal_map);
-      return h;
-    }
+    if (certified_to_world(o, r, q, f.t, h)) return h;
   }
   if (st) ++st->fallbacks;
   auto e = exact_transformed(o, r, q, prim);
@@ -114,16 +118,8 @@ Crossings certified_crossings_transformed(const Object& o, const Ray& r, Query q
           std::vector<Bounded> ts;
           certified::FilteredCrossings f = certified::filter_crossings(s, br, qo, &ts);
           if (!f.decided || ts.size() != f.crossings.events.size()) return std::nullopt;
-          for (std::size_t k = 0; k < ts.size(); ++k) {
-            Hit& h = f.crossings.events[k].hit;
-            if (q.wants(out::point)) {
-              for (int i = 0; i < 3; ++i)
-                if (!certified::decide_rounding(Bounded::exact(r.origin[i]) + ts[k] * r.dir[i], h.point[i]))
-                  return std::nullopt;
-              h.has |= out::point;
-            }
-            if (h.has & out::normal) h.normal = normal_to_world(*o.transform, h.normal, q.normal_map);
-          }
+          for (std::size_t k = 0; k < ts.size(); ++k)
+            if (!certified_to_world(o, r, q, ts[k], f.crossings.events[k].hit)) return std::nullopt;
           return std::move(f.crossings);
         } else {
           return std::nullopt;
@@ -166,35 +162,22 @@ ExactEvents exact_events(const Object& o, const Ray& r, Query q) {
     return out;
   }
   const Query cq = csg::child_query(q);
-  std::vector<Crossings> xs;
   std::vector<exact::QuadNum> ts;  // in tag() order
-  std::vector<std::size_t> origin;
-  std::vector<char> in;
-  for (std::size_t i = 0; i < c.children.size(); ++i) {
-    ExactEvents e = exact_events(c.children[i], r, cq);
-    if (csg::settles_empty(c.op, i, e.x)) {
-      out.x = csg::empty_crossings();
-      return out;
-    }
-    in.push_back(e.x.inside_at_tmin ? 1 : 0);
-    xs.push_back(std::move(e.x));
+  csg::Gathered g = csg::gather(c, [&](const Object& ch) {
+    ExactEvents e = exact_events(ch, r, cq);
     for (auto& t : e.ts) ts.push_back(std::move(t));
-    origin.insert(origin.end(), e.origin.begin(), e.origin.end());
+    return std::pair{std::move(e.x), std::move(e.origin)};
+  });
+  if (g.settled_empty) {
+    out.x = csg::empty_crossings();
+    return out;
   }
-  std::vector<csg::Tagged> tagged = csg::tag(c, xs);
-  std::vector<std::size_t> idx = csg::identity_origin(tagged.size());
-  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return exact::compare(ts[a], ts[b]) < 0; });
-  std::vector<csg::Tagged> sorted;
-  std::vector<std::size_t> group;
-  for (std::size_t k = 0; k < idx.size(); ++k) {
-    sorted.push_back(tagged[idx[k]]);
-    const bool same = k > 0 && exact::compare(ts[idx[k]], ts[idx[k - 1]]) == 0;
-    group.push_back(k == 0 ? 0 : group.back() + (same ? 0 : 1));
-  }
-  csg::Combined m = csg::combine(c.op, in, sorted, group);
+  const csg::Ordered ord =
+      csg::order_by(csg::tag(c, g.xs), [&](std::size_t a, std::size_t b) { return exact::compare(ts[a], ts[b]); });
+  csg::Combined m = csg::combine(c.op, g.in, ord.sorted, ord.group);
   out.x = std::move(m.x);
-  for (std::size_t f : m.from) out.ts.push_back(ts[idx[f]]);
-  out.origin = csg::merged_origin(origin, idx, m.from);
+  for (std::size_t f : m.from) out.ts.push_back(ts[ord.index[f]]);
+  out.origin = csg::merged_origin(g.origin, ord.index, m.from);
   return out;
 }
 

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "raycert/accel/bvh.h"
 
@@ -100,19 +99,10 @@ std::vector<Tagged> tag(const Csg& c, const std::vector<Crossings>& children) {
 }
 
 Ordered order_by_t(std::vector<Tagged> tagged) {
-  Ordered o;
-  o.index.resize(tagged.size());
-  std::iota(o.index.begin(), o.index.end(), std::size_t{0});
-  std::stable_sort(o.index.begin(), o.index.end(),
-                   [&](std::size_t a, std::size_t b) { return tagged[a].e.hit.t < tagged[b].e.hit.t; });
-  o.sorted.reserve(tagged.size());
-  o.group.reserve(tagged.size());
-  for (std::size_t k = 0; k < o.index.size(); ++k) {
-    o.sorted.push_back(tagged[o.index[k]]);
-    const bool same = k > 0 && o.sorted[k].e.hit.t == o.sorted[k - 1].e.hit.t;
-    o.group.push_back(k == 0 ? 0 : o.group[k - 1] + (same ? 0 : 1));
-  }
-  return o;
+  return order_by(tagged, [&tagged](std::size_t a, std::size_t b) {
+    const double ta = tagged[a].e.hit.t, tb = tagged[b].e.hit.t;
+    return ta < tb ? -1 : (tb < ta ? 1 : 0);
+  });
 }
 
 bool may_meet(const Csg& c, const Ray& r) {

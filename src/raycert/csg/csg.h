@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstddef>
+#include <algorithm>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -56,6 +57,23 @@ struct Ordered {
   std::vector<std::size_t> group;
   std::vector<std::size_t> index;  // sorted[k] is tag()'s element index[k]
 };
+// `compare(a, b)`: the sign of t_a − t_b for tag()'s elements a, b (the tier's notion of
+// equal t: doubles in fast, robust and certified, exact values in exact).
+template <class Compare>
+[[nodiscard]] Ordered order_by(const std::vector<Tagged>& tagged, Compare&& compare) {
+  Ordered o;
+  o.index.resize(tagged.size());
+  for (std::size_t k = 0; k < o.index.size(); ++k) o.index[k] = k;
+  std::stable_sort(o.index.begin(), o.index.end(), [&](std::size_t a, std::size_t b) { return compare(a, b) < 0; });
+  o.sorted.reserve(tagged.size());
+  o.group.reserve(tagged.size());
+  for (std::size_t k = 0; k < o.index.size(); ++k) {
+    o.sorted.push_back(tagged[o.index[k]]);
+    const bool same = k > 0 && compare(o.index[k], o.index[k - 1]) == 0;
+    o.group.push_back(k == 0 ? 0 : o.group[k - 1] + (same ? 0 : 1));
+  }
+  return o;
+}
 [[nodiscard]] Ordered order_by_t(std::vector<Tagged> tagged);
 
 // A child that settles the CSG as empty on this ray whatever the others do: the first

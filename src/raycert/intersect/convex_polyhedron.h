@@ -55,16 +55,15 @@ template <class T>
   return s;
 }
 
-// One face's t on the ray clips [tin, tout]: entering when den < 0. False: empty.
+// One face's t on the ray clips [tin, tout]: entering when den < 0.
 template <class T>
-bool clip_face(Clip<T>& c, long k, const T& t, bool entering) {
+void clip_face(Clip<T>& c, long k, const T& t, bool entering) {
   if (entering) {
     if (!(t < c.tin)) { c.tin = t; c.kin = k; }
   } else if (!(c.tout < t)) {
     c.tout = t;
     c.kout = k;
   }
-  return true;
 }
 
 // A face alone costs 5± 6* 1/ (seed §1); a pair 6± 8* 1/ for both: den = n·p1, num = n·P0,

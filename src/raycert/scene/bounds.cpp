@@ -123,33 +123,34 @@ Aabb to_world(const Transform& T, const Aabb& b) {
 
 }  // namespace
 
-std::optional<Aabb> world_bounds(const Object& o) {
-  if (o.is_csg()) {
-    const Csg& c = *o.csg;
-    if (c.op == CsgOp::difference) return world_bounds(c.children.front());
-    std::optional<Aabb> acc;
-    for (std::size_t i = 0; i < c.children.size(); ++i) {
-      const auto b = world_bounds(c.children[i]);
-      if (c.op == CsgOp::union_) {
-        if (!b) return std::nullopt;
-        if (!acc) acc = b;
-        for (int k = 0; k < 3; ++k) {
-          acc->lo[k] = std::min(acc->lo[k], b->lo[k]);
-          acc->hi[k] = std::max(acc->hi[k], b->hi[k]);
-        }
-      } else if (b) {  // intersection: inside every bounded child's box
-        if (!acc) acc = b;
-        for (int k = 0; k < 3; ++k) {
-          acc->lo[k] = std::max(acc->lo[k], b->lo[k]);
-          acc->hi[k] = std::min(acc->hi[k], b->hi[k]);
-        }
+std::optional<Aabb> csg_bounds(const Csg& c) {
+  if (c.op == CsgOp::difference) return world_bounds(c.children.front());
+  std::optional<Aabb> acc;
+  for (std::size_t i = 0; i < c.children.size(); ++i) {
+    const auto b = world_bounds(c.children[i]);
+    if (c.op == CsgOp::union_) {
+      if (!b) return std::nullopt;
+      if (!acc) acc = b;
+      for (int k = 0; k < 3; ++k) {
+        acc->lo[k] = std::min(acc->lo[k], b->lo[k]);
+        acc->hi[k] = std::max(acc->hi[k], b->hi[k]);
+      }
+    } else if (b) {  // intersection: inside every bounded child's box
+      if (!acc) acc = b;
+      for (int k = 0; k < 3; ++k) {
+        acc->lo[k] = std::max(acc->lo[k], b->lo[k]);
+        acc->hi[k] = std::min(acc->hi[k], b->hi[k]);
       }
     }
-    if (acc && c.op == CsgOp::intersection)
-      for (int k = 0; k < 3; ++k)
-        if (acc->lo[k] > acc->hi[k]) acc->hi[k] = acc->lo[k];  // empty: a point box
-    return acc;
   }
+  if (acc && c.op == CsgOp::intersection)
+    for (int k = 0; k < 3; ++k)
+      if (acc->lo[k] > acc->hi[k]) acc->hi[k] = acc->lo[k];  // empty: a point box
+  return acc;
+}
+
+std::optional<Aabb> world_bounds(const Object& o) {
+  if (o.is_csg()) return csg_bounds(*o.csg);
   const auto b = std::visit([](const auto& s) { return object_bounds(s); }, o.shape);
   if (!b || !o.transform) return b;
   return finite(to_world(*o.transform, *b));

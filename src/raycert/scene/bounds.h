@@ -12,5 +12,8 @@
 namespace raycert {
 
 [[nodiscard]] std::optional<Aabb> world_bounds(const Object& o);
+// A CSG node's: a union's children's hull, an intersection's overlap, a difference's first
+// child's.
+[[nodiscard]] std::optional<Aabb> csg_bounds(const Csg& c);
 
 }  // namespace raycert

@@ -75,9 +75,7 @@ Object make_csg(std::string id, CsgOp op, std::vector<Object> children, const st
 }
 
 void Csg::refresh_bounds() {
-  Object probe;
-  probe.csg = std::shared_ptr<const Csg>(this, [](const Csg*) {});  // a view of this node
-  const auto b = world_bounds(probe);
+  const auto b = csg_bounds(*this);
   bounded = b.has_value();
   if (b) {
     box_lo = b->lo;

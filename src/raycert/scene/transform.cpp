@@ -149,10 +149,12 @@ Vec3d normal_to_world(const Transform& t, const Vec3d& n, NormalMap map) {
   Vec3d w = cross(map_vector(nu), map_vector(nv));
   // det M's sign: exact where TwoProduct is (make_transform refused 0), else in double
   const auto sign = exact_sign_det3(t);
-  const double det = t.a(0, 0) * (t.a(1, 1) * t.a(2, 2) - t.a(1, 2) * t.a(2, 1)) -
-                     t.a(0, 1) * (t.a(1, 0) * t.a(2, 2) - t.a(1, 2) * t.a(2, 0)) +
-                     t.a(0, 2) * (t.a(1, 0) * t.a(2, 1) - t.a(1, 1) * t.a(2, 0));
-  if (sign ? *sign < 0 : det < 0) w = -w;
+  const auto det = [&] {
+    return t.a(0, 0) * (t.a(1, 1) * t.a(2, 2) - t.a(1, 2) * t.a(2, 1)) -
+           t.a(0, 1) * (t.a(1, 0) * t.a(2, 2) - t.a(1, 2) * t.a(2, 0)) +
+           t.a(0, 2) * (t.a(1, 0) * t.a(2, 1) - t.a(1, 1) * t.a(2, 0));
+  };
+  if (sign ? *sign < 0 : det() < 0) w = -w;
   const double len = std::sqrt(dot(w, w));
   return (1 / len) * w;
 }

@@ -25,11 +25,7 @@ inline constexpr CsgKind all_csg_kinds[] = {CsgKind::drilled, CsgKind::shared};
 [[nodiscard]] const char* csg_kind_name(CsgKind k);
 [[nodiscard]] Object csg_object(CsgKind k);
 
-struct NamedCsgSet {
-  std::string name;
-  ObjectSet (*make)(CsgKind, std::uint64_t, long);
-  bool (*applies)(CsgKind);
-};
+using NamedCsgSet = NamedKindSet<CsgKind>;
 // uniform, grazing, through-faces (each where it applies).
 [[nodiscard]] const std::vector<NamedCsgSet>& csg_sets();
 

@@ -31,11 +31,7 @@ inline constexpr ImplicitKind all_implicit_kinds[] = {ImplicitKind::seed, Implic
 [[nodiscard]] const char* implicit_kind_name(ImplicitKind k);
 [[nodiscard]] Object implicit_object(ImplicitKind k);
 
-struct NamedImplicitSet {
-  std::string name;
-  ObjectSet (*make)(ImplicitKind, std::uint64_t, long);
-  bool (*applies)(ImplicitKind);
-};
+using NamedImplicitSet = NamedKindSet<ImplicitKind>;
 // uniform, grazing, close-roots (each where it applies).
 [[nodiscard]] const std::vector<NamedImplicitSet>& implicit_sets();
 

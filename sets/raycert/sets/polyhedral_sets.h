@@ -40,6 +40,15 @@ struct ObjectSet {
   std::vector<Item> items;
 };
 
+// A named ray set over a kind of shape (the polynomial, implicit and CSG catalogues):
+// make(kind, seed, n) builds it, applies(kind) says for which kinds it exists.
+template <class Kind>
+struct NamedKindSet {
+  std::string name;
+  ObjectSet (*make)(Kind, std::uint64_t, long);
+  bool (*applies)(Kind);
+};
+
 inline constexpr long rays_per_shape = 16;
 
 // Origins in [-3, 3]^3, aimed at a point of the shape's bounding box enlarged by 20%;

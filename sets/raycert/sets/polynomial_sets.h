@@ -47,11 +47,7 @@ inline constexpr PolyKind all_poly_kinds[] = {
     PolyKind::algebraic_torus, PolyKind::cubic,       PolyKind::degree8,     PolyKind::capsule,   PolyKind::vase};
 [[nodiscard]] const char* poly_kind_name(PolyKind k);
 
-struct NamedPolySet {
-  std::string name;
-  ObjectSet (*make)(PolyKind, std::uint64_t, long);
-  bool (*applies)(PolyKind);
-};
+using NamedPolySet = NamedKindSet<PolyKind>;
 // uniform, tangent, axis, hole, in-surface, cusp, far-origin (each where it applies).
 [[nodiscard]] const std::vector<NamedPolySet>& poly_sets();
 

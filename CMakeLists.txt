@@ -133,6 +133,12 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" raycert_bt)
 set_source_files_properties(fuzz/raycert/fuzz/report.cpp PROPERTIES COMPILE_DEFINITIONS
   "RAYCERT_COMMIT=\"${RAYCERT_COMMIT}\";RAYCERT_VERSION=\"${PROJECT_VERSION}\";RAYCERT_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";RAYCERT_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${raycert_bt}} -ffp-contract=off\"")
 
+# --- raycert_validate: judging another tracer's hits against exact (validate/) ------------
+add_library(raycert_validate STATIC validate/raycert/validate/validate.cpp validate/raycert/validate/hits_input.cpp
+            validate/raycert/validate/repro.cpp)
+target_include_directories(raycert_validate PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/validate>)
+target_link_libraries(raycert_validate PUBLIC raycert::exact PRIVATE nlohmann_json::nlohmann_json)
+
 # --- the command, tests, benchmarks ------------------------------------------------------
 if(RAYCERT_BUILD_CLI)
   add_subdirectory(cli)

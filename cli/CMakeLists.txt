@@ -1,9 +1,9 @@
 # The raycert command: build/<preset>/raycert.
 find_package(CLI11 REQUIRED)
 
-add_executable(raycert_cli main.cpp demo.cpp fuzz_cmd.cpp)
+add_executable(raycert_cli main.cpp demo.cpp fuzz_cmd.cpp validate_cmd.cpp)
 set_target_properties(raycert_cli PROPERTIES
   OUTPUT_NAME raycert
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(raycert_cli PRIVATE raycert::exact raycert_sets raycert_fuzz CLI11::CLI11)
+target_link_libraries(raycert_cli PRIVATE raycert::exact raycert_sets raycert_fuzz raycert_validate CLI11::CLI11)
 install(TARGETS raycert_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

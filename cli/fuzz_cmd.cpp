@@ -18,6 +18,8 @@
 #include "raycert/fuzz/plugin_loader.h"
 #include "raycert/fuzz/report.h"
 #include "raycert/scene/output_file.h"
+#include "raycert/validate/repro.h"
+#include "validate_cmd.h"
 
 namespace raycert::cli {
 namespace {
@@ -123,8 +125,20 @@ int run_fuzz(const FuzzOptions& opt) {
 int run_replay(const ReplayOptions& opt) {
   std::optional<fuzz::Subject> plugin;
   if (!opt.plugin.empty()) plugin = fuzz::load_plugin(opt.plugin);
-  long differ = 0, failed = 0, n = 0;
+  long differ = 0, failed = 0, n = 0, validate_files = 0;
+  bool validate_differ = false;
   for (const std::string& file : opt.files) {
+    {  // a validation reproducer file (raycert validate's) is re-judged on its own
+      auto peek = open_in(file);
+      std::string first;
+      while (std::getline(peek, first) && first.find_first_not_of(" \t\r") == std::string::npos) {
+      }
+      if (validation::is_validate_reproducer(first)) {
+        ++validate_files;
+        validate_differ |= replay_validate(file) != 0;
+        continue;
+      }
+    }
     auto in = open_in(file);
     for (const fuzz::Reproducer& rep : fuzz::read_reproducers(in, file)) {
       ++n;
@@ -174,14 +188,15 @@ int run_replay(const ReplayOptions& opt) {
                 << "\n";
     }
   }
+  if (validate_files > 0 && n == 0) return validate_differ ? 1 : 0;
   // a check that ran on nothing is an error, not a pass
   if (n == 0) throw InputError(opt.files.size() == 1 ? opt.files[0] : "replay", "no reproducer to replay (empty file?)");
   if (opt.regress) {
     std::cout << n << " reproducers, " << failed << " failed\n";
-    return failed == 0 ? 0 : 1;
+    return failed == 0 && !validate_differ ? 0 : 1;
   }
   std::cout << n << " reproducers, " << differ << " with different metrics\n";
-  return differ == 0 ? 0 : 1;
+  return differ == 0 && !validate_differ ? 0 : 1;
 }
 
 int run_merge(const MergeOptions& opt) {

@@ -5,9 +5,13 @@
 //   raycert demo [--seed N] [--rays N]
 //   raycert fuzz [--seed N] [--rays N] [--threads N] [--shard i/N] [--family F]… [--generator G]…
 //                [--tiers fast,robust,certified] [--plugin lib.so] [--out-dir DIR] [--worst K]
+//   raycert validate --scene S --rays R --hits H [--hits-format csv|embree]
+//                    [--precision float32|float64] [--against seen|given] [--tol-ulp N]
+//                    [--tol-angle DEG] [--tol-uv X] [--threads N] [--worst K] --out verdicts.csv
 //   raycert replay FILE… [--plugin lib.so] [--regress]
 //   raycert merge FILE… [--out merged.json]
-// Exit codes: 0 success; 1 the run worked and found disagreements (fuzz: certified or the
+// Exit codes: 0 success; 1 the run worked and found disagreements (validate: a verdict
+// that is not an agreement, or hits rows of no ray; fuzz: certified or the
 // plug-in against exact; replay: different metrics, or a failed regression); 2 bad usage
 // or bad input, with the message on stderr.
 #include <cerrno>
@@ -26,6 +30,7 @@
 
 #include "demo.h"
 #include "fuzz_cmd.h"
+#include "validate_cmd.h"
 #include "raycert/core/error.h"
 #include "raycert/exact/scene.h"
 #include "raycert/exact/trace.h"
@@ -181,6 +186,29 @@ int main(int argc, char** argv) {
   fuzz_cmd->add_option("--worst", fz.worst, "Reproducers kept per family, generator and subject")->capture_default_str()->check(CLI::Range(0, 1000000));
   fuzz_cmd->add_flag("--quiet", fz.quiet, "No progress line on stderr");
 
+  raycert::cli::ValidateOptions va;
+  CLI::App* validate_cmd =
+      app.add_subcommand("validate", "Judge another tracer's first hits ray by ray against the exact answer");
+  validate_cmd->add_option("--scene", va.scene, "Scene file (JSON), or a Wavefront OBJ mesh")->required();
+  validate_cmd->add_option("--rays", va.rays, "Rays file (CSV: ray,ox,oy,oz,dx,dy,dz,tmin,tmax)")->required();
+  validate_cmd->add_option("--hits", va.hits, "The other tracer's hits: a hits CSV, or binary records (--hits-format embree)")
+      ->required();
+  validate_cmd->add_option("--hits-format", va.hits_format,
+                           "csv, or embree: RTCRayHit records (float32) or their float64 twin, in the rays' order")
+      ->capture_default_str();
+  validate_cmd->add_option("--precision", va.precision, "The tracer's precision: float32 or float64")->capture_default_str();
+  validate_cmd->add_option("--against", va.against,
+                           "seen: exact answers for the inputs rounded to --precision; given: for the inputs as written")
+      ->capture_default_str();
+  validate_cmd->add_option("--tol-ulp", va.tol_ulp, "Tolerance on t and the point, in ulps of --precision")
+      ->capture_default_str();
+  validate_cmd->add_option("--tol-angle", va.tol_angle, "Tolerance on the normal, in degrees (default: 1024 ε radians)");
+  validate_cmd->add_option("--tol-uv", va.tol_uv, "Tolerance on u and v (default: 1024 ε)");
+  validate_cmd->add_option("--threads", va.threads, "Worker threads (0: all cores)")->capture_default_str()->check(CLI::Range(0, 4096));
+  validate_cmd->add_option("--worst", va.worst, "Worst rays shown and kept as reproducers")->capture_default_str()->check(CLI::Range(0, 1000000));
+  validate_cmd->add_option("--repro", va.repro, "The reproducers file (default: beside --out, NAME.repro.jsonl)");
+  validate_cmd->add_option("--out", va.out, "The verdicts CSV (one row per ray; - for standard output)")->required();
+
   raycert::cli::ReplayOptions rp;
   CLI::App* replay_cmd = app.add_subcommand("replay", "Re-run reproducer files (JSON lines) against exact");
   replay_cmd->add_option("files", rp.files, "Reproducer files")->required();
@@ -203,6 +231,7 @@ int main(int argc, char** argv) {
     if (*trace_cmd) return run_trace(trace);
     if (*demo_cmd) return raycert::cli::run_demo(demo);
     if (*fuzz_cmd) return raycert::cli::run_fuzz(fz);
+    if (*validate_cmd) return raycert::cli::run_validate(va);
     if (*replay_cmd) return raycert::cli::run_replay(rp);
     if (*merge_cmd) return raycert::cli::run_merge(mg);
   } catch (const raycert::InputError& e) {

@@ -176,19 +176,23 @@ Crossings poly_crossings(const ConvexPolyhedron& s, const QRay& r, Query q, std:
     return x;
   }
   auto in_range = [&](const Q& t) { return t >= tmin && le_tmax(t, r); };
+  // an event on two faces or more is on an edge or a vertex (boundary), as in poly_hit
   if (L.E && L.X && *L.E == *L.X) {
     if (in_range(*L.E)) {
       x.events.push_back({make_hit(*L.E, r, q, s.planes[std::size_t(L.kin)].n).hit, EventKind::touch, L.kin});
+      x.events.back().hit.boundary = true;
       if (ts_out) ts_out->push_back(mpq(*L.E));
     }
     return x;
   }
   if (L.E && in_range(*L.E)) {
     x.events.push_back({make_hit(*L.E, r, q, s.planes[std::size_t(L.kin)].n).hit, EventKind::enter, L.kin});
+    x.events.back().hit.boundary = L.nin > 1;
     if (ts_out) ts_out->push_back(mpq(*L.E));
   }
   if (L.X && in_range(*L.X)) {
     x.events.push_back({make_hit(*L.X, r, q, s.planes[std::size_t(L.kout)].n).hit, EventKind::leave, L.kout});
+    x.events.back().hit.boundary = L.nout > 1;
     if (ts_out) ts_out->push_back(mpq(*L.X));
   }
   return x;

@@ -5,10 +5,18 @@
 
 namespace raycert::exact {
 
-Scene read_scene(std::istream& in, const std::string& filename) {
-  return raycert::read_scene(in, filename, [](const Shape& s, const std::string& path) {
-    if (const auto* p = std::get_if<ConvexPolyhedron>(&s)) check_nonempty(*p, path);
-  });
+namespace {
+void check_shape(const Shape& s, const std::string& path) {
+  if (const auto* p = std::get_if<ConvexPolyhedron>(&s)) check_nonempty(*p, path);
+}
+}  // namespace
+
+Scene read_scene(std::istream& in, const std::string& filename, Precision precision) {
+  return raycert::read_scene(in, filename, check_shape, precision);
+}
+
+Scene scene_of_obj(const std::string& path, Precision precision) {
+  return raycert::scene_of_obj(path, check_shape, precision);
 }
 
 }  // namespace raycert::exact

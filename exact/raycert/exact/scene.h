@@ -8,12 +8,16 @@
 #include <istream>
 #include <string>
 
+#include "raycert/scene/scene_io.h"
 #include "raycert/scene/shape.h"
 
 namespace raycert::exact {
 
 // As raycert::read_scene, and every convex polyhedron non-empty (an InputError naming
 // `objects[k].planes` at the object's position otherwise).
-[[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename);
+// `precision` as raycert::read_scene's.
+[[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename, Precision precision = Precision::float64);
+// A scene of one mesh from an OBJ file (raycert::scene_of_obj).
+[[nodiscard]] Scene scene_of_obj(const std::string& path, Precision precision = Precision::float64);
 
 }  // namespace raycert::exact

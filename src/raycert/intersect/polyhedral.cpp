@@ -263,6 +263,10 @@ Hit certified_hit(const Extreme& e, const ConvexPolyhedron& s, const R& r, Query
   ok = false;
   h.t = e.rounded;
   h.has = out::t;
+  // the hit is on an edge or a vertex exactly when faces tie: when the filter cannot tell a
+  // tie from a near one, exact decides (so that `boundary` is exact, as in the exact tier)
+  if (!e.unique && !e.exact_tie) return h;
+  h.boundary = !e.unique;
   if (q.wants(out::point)) {
     if (!e.unique && !e.exact_tie) return h;  // the point needs the one exact t
     // on an axis-aligned face n_a·x_a + d = 0 the point's x_a is −d/n_a exactly: taken as
@@ -547,6 +551,7 @@ Filtered poly_filter(const ConvexPolyhedron& s, const R& r, Query q, long* prim)
     bool ok;
     f.hit = certified_hit(c->in, s, r, q, ok);
     if (!ok) return f;
+    f.hit.boundary = true;
     if (prim) *prim = c->in.k;
     f.verdict = Verdict::hit;
     f.t = c->in.t;
@@ -603,6 +608,7 @@ FilteredCrossings filter_crossings(const ConvexPolyhedron& s, const Ray& r, Quer
       bool ok;
       Event ev{certified_hit(c->in, s, r, q, ok), EventKind::touch, c->in.k};
       if (!ok) return f;
+      ev.hit.boundary = true;
       f.crossings.events.push_back(ev);
     }
     f.decided = true;

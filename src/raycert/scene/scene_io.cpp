@@ -449,7 +449,8 @@ bool numeric_string(std::string_view s) {
 
 class SceneReader {
  public:
-  SceneReader(const std::string& file, const ShapeCheck& check) : file_(file), check_(check) {}
+  SceneReader(const std::string& file, const ShapeCheck& check, Precision precision)
+      : file_(file), check_(check), float32_(precision == Precision::float32) {}
 
   Scene read(const Node& root) {
     if (root.kind != Node::Kind::object)
@@ -517,6 +518,11 @@ class SceneReader {
   }
 
   double number(const Node& n, const std::string& path) const {
+    const double v = number_as_written(n, path);
+    return float32_ ? double(static_cast<float>(v)) : v;  // to nearest, as a float tracer read it
+  }
+
+  double number_as_written(const Node& n, const std::string& path) const {
     if (n.kind == Node::Kind::number) return n.number;
     if (n.kind == Node::Kind::string && numeric_string(n.text)) {
       double v = 0;
@@ -728,6 +734,7 @@ class SceneReader {
 
   const std::string& file_;
   const ShapeCheck& check_;
+  bool float32_ = false;
   mutable std::map<std::string, std::string> ids_;  // id → the path that has it
   mutable std::vector<std::string> files_;  // OBJ files read, in order (the object readers are const)
 };
@@ -876,7 +883,8 @@ Object SceneReader::read_shape<Mesh>(const Node& n, const std::string& path, con
     if (f.is_relative()) f = std::filesystem::path(file_).parent_path() / f;
     try {
       files_.push_back(f.string());
-      Shape sh(read_obj(f.string()));  // moved, never copied: a large mesh is most of the memory
+      // moved, never copied: a large mesh is most of the memory
+      Shape sh(float32_ ? rounded_to_float(read_obj(f.string()), f.string()) : read_obj(f.string()));
       if (check_) check_(sh, path);
       return make_object(id, std::move(sh));
     } catch (const InputError& e) {
@@ -1053,7 +1061,7 @@ Object SceneReader::shape_object(const Node& n, const std::string& path, const s
 // Public: scene
 // ======================================================================================
 
-Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck& check) {
+Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck& check, Precision precision) {
   if (!in || in.rdbuf() == nullptr) throw InputError(filename, "cannot read the scene");
   Tracker tracker(in.rdbuf());
   TreeBuilder builder(tracker, filename);
@@ -1067,12 +1075,72 @@ Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck
     if (c != ' ' && c != '\t' && c != '\n' && c != '\r')
       throw InputError(location(filename, tracker.next_pos()), "unexpected content after the scene's JSON document");
   }
-  return SceneReader(filename, check).read(builder.root());
+  return SceneReader(filename, check, precision).read(builder.root());
+}
+
+Mesh rounded_to_float(Mesh m, const std::string& field) {
+  for (Vec3d& v : m.vertices)
+    for (int i = 0; i < 3; ++i) v[i] = double(static_cast<float>(v[i]));
+  return make_mesh(std::move(m.vertices), std::move(m.indices), field + " (rounded to float32)");
+}
+
+Scene scene_of_obj(const std::string& path, const ShapeCheck& check, Precision precision) {
+  Shape sh(precision == Precision::float32 ? rounded_to_float(read_obj(path), path) : read_obj(path));
+  if (check) check(sh, path);
+  Scene s;
+  s.objects.push_back(make_object("mesh", std::move(sh)));
+  return s;
 }
 
 // ======================================================================================
 // Public: rays
 // ======================================================================================
+
+std::string split_csv_row(std::string_view line, std::vector<std::string>& fields, std::size_t& count) {
+  // a field may be quoted ("a,b", "" for a quote) within the line
+  count = 0;
+  std::size_t i = 0;
+  const std::size_t n = line.size();
+  for (;;) {
+    if (fields.size() <= count) fields.emplace_back();
+    std::string& f = fields[count++];
+    f.clear();
+    if (i < n && line[i] == '"') {
+      for (++i;; ++i) {
+        if (i >= n) return "unterminated quoted field " + std::to_string(count);
+        if (line[i] == '"') {
+          if (i + 1 < n && line[i + 1] == '"') {
+            f += '"';
+            ++i;
+            continue;
+          }
+          ++i;
+          break;
+        }
+        f += line[i];
+      }
+      if (i < n && line[i] != ',') return "text after the closing quote of field " + std::to_string(count);
+    } else {
+      const std::size_t j = std::min(line.find(',', i), n);
+      f.assign(line, i, j - i);
+      i = j;
+    }
+    if (i >= n) break;
+    ++i;  // the comma
+  }
+  return {};
+}
+
+std::string read_csv_number(const std::string& s, double& out) {
+  switch (parse_double(s, out)) {
+    case NumberStatus::ok: return {};
+    case NumberStatus::out_of_range: return "out of range '" + shown(s) + "'";
+    case NumberStatus::invalid: break;
+  }
+  return "not a number '" + shown(s) + "'";
+}
+
+std::string shown_text(std::string_view s) { return shown(s); }
 
 namespace {
 constexpr std::string_view ray_columns[] = {"ray", "ox", "oy", "oz", "dx", "dy", "dz", "tmin", "tmax"};
@@ -1107,36 +1175,8 @@ bool RayReader::next(RayRow& row) {
   if (!read_line()) return false;
   if (buf_.empty()) fail("", "empty line; expected " + std::to_string(n_ray_columns) + " fields");
 
-  // Split into fields; a field may be quoted ("a,b", "" for a quote) within the line.
-  std::size_t count = 0, i = 0;
-  const std::size_t n = buf_.size();
-  for (;;) {
-    if (fields_.size() <= count) fields_.emplace_back();
-    std::string& f = fields_[count++];
-    f.clear();
-    if (i < n && buf_[i] == '"') {
-      for (++i;; ++i) {
-        if (i >= n) fail("", "unterminated quoted field " + std::to_string(count));
-        if (buf_[i] == '"') {
-          if (i + 1 < n && buf_[i + 1] == '"') {
-            f += '"';
-            ++i;
-            continue;
-          }
-          ++i;
-          break;
-        }
-        f += buf_[i];
-      }
-      if (i < n && buf_[i] != ',') fail("", "text after the closing quote of field " + std::to_string(count));
-    } else {
-      const std::size_t j = std::min(buf_.find(',', i), n);
-      f.assign(buf_, i, j - i);
-      i = j;
-    }
-    if (i >= n) break;
-    ++i;  // the comma
-  }
+  std::size_t count = 0;
+  if (const std::string err = split_csv_row(buf_, fields_, count); !err.empty()) fail("", err);
   if (count != n_ray_columns)
     fail("", "expected " + std::to_string(n_ray_columns) + " fields (" + std::string(header) + "), got " +
                  std::to_string(count));

@@ -32,7 +32,19 @@ namespace raycert {
 // exact linear program: read user scenes through exact::read_scene (raycert/exact/scene.h),
 // which passes that check.
 using ShapeCheck = std::function<void(const Shape&, const std::string& path)>;
-[[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck& check = {});
+// The precision a scene is read in: float32 rounds every number of the file (and every
+// vertex of an OBJ mesh it names) to the nearest float, as a float32 tracer saw the scene
+// (raycert validate --against seen); a shape that rounding makes invalid is an error
+// naming its field. Numbers inside an implicit surface's formula are not rounded.
+enum class Precision : unsigned char { float64, float32 };
+[[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck& check = {},
+                               Precision precision = Precision::float64);
+// A scene of one mesh, id `mesh`, from a Wavefront OBJ file (raycert validate takes one
+// directly); `check` and `precision` as above.
+[[nodiscard]] Scene scene_of_obj(const std::string& path, const ShapeCheck& check = {},
+                                 Precision precision = Precision::float64);
+// The mesh with every vertex coordinate rounded to float (make_mesh checks it again).
+[[nodiscard]] Mesh rounded_to_float(Mesh m, const std::string& field);
 
 // One object as the scene file writes it (id, type, parameters, transform), every number
 // a C99 hexfloat string ("0x1.8p+1", "inf", "-0x0p+0") so that it reads back to the same
@@ -70,6 +82,15 @@ class RayReader {
   std::string buf_;
   std::vector<std::string> fields_;
 };
+
+// The pieces of the CSV readers, for other readers of the same files (raycert validate):
+// splits one line into fields (RFC 4180 quoting within the line; `fields` is reused, `count`
+// set), returning an error message or ""; parses a number as the readers do (decimal, C99
+// hexfloat, inf, nan; no blanks), returning "not a number '…'" / "out of range '…'" or "";
+// and text from a file made safe to print inside quotes.
+[[nodiscard]] std::string split_csv_row(std::string_view line, std::vector<std::string>& fields, std::size_t& count);
+[[nodiscard]] std::string read_csv_number(const std::string& s, double& out);
+[[nodiscard]] std::string shown_text(std::string_view s);
 
 // --- writing ------------------------------------------------------------------------------
 // The shortest decimal that reads back (std::strtod) to exactly d; "-0", "inf", "-inf", "nan".

@@ -7,7 +7,8 @@
 //                [--tiers fast,robust,certified] [--plugin lib.so] [--out-dir DIR] [--worst K]
 //   raycert validate --scene S --rays R --hits H [--hits-format csv|embree]
 //                    [--precision float32|float64] [--against seen|given] [--tol-ulp N]
-//                    [--tol-angle DEG] [--tol-uv X] [--threads N] [--worst K] --out verdicts.csv
+//                    [--tol-angle DEG] [--tol-uv X] [--normal-sign oriented|any] [--threads N]
+//                    [--worst K] [--repro FILE] --out verdicts.csv
 //   raycert replay FILE… [--plugin lib.so] [--regress]
 //   raycert merge FILE… [--out merged.json]
 // Exit codes: 0 success; 1 the run worked and found disagreements (validate: a verdict
@@ -204,6 +205,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   validate_cmd->add_option("--tol-angle", va.tol_angle, "Tolerance on the normal, in degrees (default: 1024 ε radians)");
   validate_cmd->add_option("--tol-uv", va.tol_uv, "Tolerance on u and v (default: 1024 ε)");
+  validate_cmd->add_option("--normal-sign", va.normal_sign,
+                           "oriented: the normal must point as the shape's (outward, by winding); any: up to sign")
+      ->capture_default_str();
   validate_cmd->add_option("--threads", va.threads, "Worker threads (0: all cores)")->capture_default_str()->check(CLI::Range(0, 4096));
   validate_cmd->add_option("--worst", va.worst, "Worst rays shown and kept as reproducers")->capture_default_str()->check(CLI::Range(0, 1000000));
   validate_cmd->add_option("--repro", va.repro, "The reproducers file (default: beside --out, NAME.repro.jsonl)");

@@ -159,12 +159,14 @@ void print_summary(std::ostream& o, const validation::Summary& s, const validati
                    const std::vector<Worst>& worst, const std::string& repro_path, const Scene& sc) {
   const char* prec = validation::precision_name(vo.precision);
   o << "raycert validate: " << s.rays << " rays against " << scene << "; the other tracer judged in " << prec << ", ";
-  if (vo.precision == Precision::float64 || vo.against == validation::Against::given)
+  if (vo.precision == Precision::float64)
+    o << "exact answers for the inputs as written\n";
+  else if (vo.against == validation::Against::given)
     o << "exact answers for the inputs as written (--against given)\n";
   else
     o << "exact answers for the inputs rounded to " << prec << ", as the tracer saw them (--against seen)\n";
   o << "tolerances: t and point " << format_double(vo.tol_ulp) << " ulp (" << prec << "), normal "
-    << format_double(vo.angle_tolerance_deg()) << "°, [u,v] " << format_double(vo.uv_tolerance()) << "\n\n";
+    << format_double(vo.angle_tolerance_deg()) << "°" << (vo.normal_as_line ? " up to sign" : "") << ", [u,v] " << format_double(vo.uv_tolerance()) << "\n\n";
   o << "| verdict | rays | share |\n|---|---:|---:|\n";
   for (int v = 0; v < validation::verdict_count; ++v) {
     const long long n = s.counts[std::size_t(v)];
@@ -213,6 +215,9 @@ int run_validate(const ValidateOptions& opt) {
   vo.tol_ulp = opt.tol_ulp;
   if (opt.tol_angle >= 0) vo.tol_angle_deg = opt.tol_angle;
   if (opt.tol_uv >= 0) vo.tol_uv = opt.tol_uv;
+  if (opt.normal_sign != "oriented" && opt.normal_sign != "any")
+    throw InputError("--normal-sign", "unknown '" + opt.normal_sign + "' (oriented, any)");
+  vo.normal_as_line = opt.normal_sign == "any";
   if (opt.hits_format != "csv" && opt.hits_format != "embree")
     throw InputError("--hits-format", "unknown '" + opt.hits_format + "' (csv, embree)");
   const bool embree = opt.hits_format == "embree";

@@ -12,6 +12,7 @@ struct ValidateOptions {
   std::string precision = "float64", against = "seen";
   double tol_ulp = 4;
   double tol_angle = -1, tol_uv = -1;  // < 0: the precision's default
+  std::string normal_sign = "oriented";  // or "any"
   int threads = 0;                     // 0: all cores
   int worst = 10;
 };

@@ -6,6 +6,7 @@ add_subdirectory(intersect)
 add_subdirectory(roots)
 add_subdirectory(scene)
 add_subdirectory(fuzz)
+add_subdirectory(validate)
 
 # The installed package config works for a downstream project.
 add_test(NAME package_consumer

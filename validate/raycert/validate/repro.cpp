@@ -38,6 +38,7 @@ std::string reproducer_json(const Reproducer& r) {
   head["scene"] = r.scene;
   head["precision"] = precision_name(r.options.precision);
   head["against"] = against_name(r.options.against);
+  head["normal_sign"] = r.options.normal_as_line ? "any" : "oriented";
   head["ray_id"] = r.ray_id;
   head["verdict"] = verdict_name(r.verdict);
   std::string s = head.dump();
@@ -87,6 +88,7 @@ std::vector<Reproducer> read_reproducers(std::istream& in, const std::string& fi
       r.options.tol_ulp = read_number(j.at("tol_ulp"), where, "tol_ulp");
       r.options.tol_angle_deg = read_number(j.at("tol_angle_deg"), where, "tol_angle_deg");
       r.options.tol_uv = read_number(j.at("tol_uv"), where, "tol_uv");
+      r.options.normal_as_line = j.value("normal_sign", "oriented") == "any";
       r.ray_id = j.at("ray_id").get<std::string>();
       const std::string v = j.at("verdict").get<std::string>();
       int k = 0;

@@ -65,11 +65,11 @@ double ulp_at(double x, Precision p) {
   return std::nextafter(x, std::numeric_limits<double>::infinity()) - x;
 }
 
-// Angle between two directions taken as lines, in degrees: atan2(|a × b|, |a · b|), accurate
-// for small angles (an arccos of a dot product is not). A zero vector is 90°.
-double line_angle_deg(const Vec3d& a, const Vec3d& b) {
+// Angle between two directions in degrees, atan2(|a × b|, a · b): accurate for small angles
+// (an arccos of a dot product is not); as lines, up to sign (|a · b|). A zero vector is 90°.
+double angle_deg(const Vec3d& a, const Vec3d& b, bool as_line) {
   const Vec3d c = cross(a, b);
-  const double s = std::sqrt(dot(c, c)), d = std::abs(dot(a, b));
+  const double s = std::sqrt(dot(c, c)), d = as_line ? std::abs(dot(a, b)) : dot(a, b);
   if (s == 0 && d == 0) return 90;
   return std::atan2(s, d) * degrees_per_radian;
 }
@@ -165,7 +165,7 @@ void Judge::judge_outputs(const Ray& r, const Claim& c, const SceneHit& h, Judge
     }
   }
   if (c.normal && (h.hit.has & out::normal)) {
-    j.angle_deg = line_angle_deg(*c.normal, h.hit.normal);
+    j.angle_deg = angle_deg(*c.normal, h.hit.normal, opt_.normal_as_line);
     if (!(j.angle_deg <= opt_.angle_tolerance_deg())) {
       j.verdict = Verdict::normal_off;
       return;

@@ -19,8 +19,10 @@
 //   wrong_prim          the claim names another prim of the right object
 //   t_off               t more than tol_ulp ulps (in the tracer's precision) from exact's
 //   point_off           the point more than tol_ulp ulps of its scale from exact's
-//   normal_off          the normal more than tol_angle from exact's, as lines (tracers
-//                       differ in orienting it by winding or towards the ray)
+//   normal_off          the normal more than tol_angle from exact's (the shape's geometric
+//                       normal: outward on solids, by the winding (V1 − V0) × (V2 − V0) on
+//                       triangles); with `normal_as_line`, up to sign, for tracers that turn
+//                       it towards the ray
 //   uv_off              u or v more than tol_uv from exact's
 //   agree
 // Legitimate answers on a degenerate ray. Exact's events (mode all, one per contact, each
@@ -93,6 +95,7 @@ struct Options {
   double tol_ulp = 4;                                         // t and point, in the tracer's ulps
   double tol_angle_deg = std::numeric_limits<double>::quiet_NaN();  // NaN: the default below
   double tol_uv = std::numeric_limits<double>::quiet_NaN();         // NaN: the default below
+  bool normal_as_line = false;  // judge the normal up to sign
   // The defaults scale with the precision's ε: 1024ε radians and 1024ε in u and v
   // (float32: 0.007°, 1.2e-4; float64: 1.3e-11°, 2.3e-13).
   [[nodiscard]] double angle_tolerance_deg() const;

@@ -160,9 +160,10 @@ TEST(Validate, DegenerateRaysAcceptEveryLegitimateAnswerAndFlagLeaks) {
   const Ray edge{{0, 0, 0}, {1, 1, 0}, 0, INFINITY};
   EXPECT_EQ(judge.judge(edge, hit(1, 0, 7)).verdict, Verdict::degenerate_agree);
   EXPECT_EQ(judge.judge(edge, hit(1, 0, 10)).verdict, Verdict::degenerate_agree);
-  EXPECT_EQ(judge.judge(edge, hit(1, 0, 2)).verdict, Verdict::degenerate_differs);  // z = +1 does not hold it
+  EXPECT_EQ(judge.judge(edge, hit(1, 0, 2)).verdict, Verdict::wrong_prim);  // z = +1 does not hold it
   EXPECT_EQ(judge.judge(edge, miss).verdict, Verdict::degenerate_differs);           // a leak
-  EXPECT_EQ(judge.judge(edge, hit(step_ulps(1, 100), 0, 7)).verdict, Verdict::degenerate_differs);
+  EXPECT_EQ(judge.judge(edge, hit(step_ulps(1, 100), 0, 7)).verdict, Verdict::t_off);
+  EXPECT_EQ(judge.judge(edge, hit(step_ulps(1, 3), 0, 7)).verdict, Verdict::degenerate_agree);
   // From inside through the diagonal of the top face (triangles 2 and 3): a leak if missed.
   const Ray diagonal{{0, 0, 0}, {0.5, 0.5, 1}, 0, INFINITY};
   EXPECT_EQ(judge.judge(diagonal, hit(1, 0, 3)).verdict, Verdict::degenerate_agree);
@@ -177,7 +178,7 @@ TEST(Validate, DegenerateRaysAcceptEveryLegitimateAnswerAndFlagLeaks) {
   EXPECT_EQ(judge.judge(tangent, hit(5, 1)).verdict, Verdict::degenerate_agree);
   EXPECT_EQ(judge.judge(tangent, hit(15, 3)).verdict, Verdict::degenerate_agree);
   EXPECT_EQ(judge.judge(tangent, miss).verdict, Verdict::degenerate_differs);
-  EXPECT_EQ(judge.judge(tangent, hit(15, 1)).verdict, Verdict::degenerate_differs);  // the ball is not at 15
+  EXPECT_EQ(judge.judge(tangent, hit(15, 1)).verdict, Verdict::wrong_object);  // the ball is not at 15
   // Through the slab's edge x = 1, y = 4 from outside, crossing into it: boundary of a box.
   const Ray box_edge{{2, 3, 0}, {-1, 1, 0}, 0, INFINITY};
   EXPECT_EQ(judge.judge(box_edge, hit(1, 2)).verdict, Verdict::degenerate_agree);

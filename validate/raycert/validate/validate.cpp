@@ -242,9 +242,11 @@ Judgement Judge::judge(const Ray& given, const Claim& c) const {
   j.t_ulp = std::numeric_limits<double>::infinity();
   for (double t : legit)
     if (const double d = t_ulp(c.t, t); d < j.t_ulp) j.t_ulp = d, best_t = t;
-  if (!(j.t_ulp <= opt_.tol_ulp)) return done(Verdict::degenerate_differs);
-  if ((c.object || c.prim) && !meets_at(r, c.object.value_or(h->object), c.prim, best_t))
-    return done(Verdict::degenerate_differs);
+  // a legitimate classification with a t, object or prim beyond it is judged as on any ray
+  if (!(j.t_ulp <= opt_.tol_ulp)) return done(Verdict::t_off);
+  const std::size_t obj = c.object.value_or(h->object);
+  if (c.object && !meets_at(r, obj, std::nullopt, best_t)) return done(Verdict::wrong_object);
+  if (c.prim && is_mesh(scene_.objects[obj]) && !meets_at(r, obj, c.prim, best_t)) return done(Verdict::wrong_prim);
   return done(Verdict::degenerate_agree);
 }
 

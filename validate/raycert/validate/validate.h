@@ -11,8 +11,10 @@
 //                       precision, is not a valid ray)
 //   degenerate_agree,   the ray meets the scene exactly through an edge or a vertex,
 //   degenerate_differs  tangentially, lying in a surface, or at one t on two objects or
-//                       prims: several answers are legitimate (below), and the claim is one
-//                       of them or is not
+//                       prims: several answers are legitimate (below); the claim is one of
+//                       them, or it is a miss where the ray crosses the surface (a leak). A
+//                       hit there with its t, object or prim beyond every legitimate one is
+//                       t_off, wrong_object or wrong_prim, as on any ray
 //   false_hit           exact misses, the claim hits
 //   false_miss          exact hits, the claim misses
 //   wrong_object        the claim names another object, which the ray does not meet at t

@@ -152,6 +152,9 @@ endif()
 if(RAYCERT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+if(RAYCERT_BUILD_CLI)
+  add_subdirectory(examples/embree_check)  # after the tests: it registers one
+endif()
 add_subdirectory(fuzz/targets)
 
 # --- install and package config ------------------------------------------------------------

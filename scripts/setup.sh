@@ -8,6 +8,7 @@ packages=(
   libgtest-dev googletest libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev libpng-dev
   parallel python3
+  libembree-dev pybind11-dev python3-dev python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -15,6 +15,7 @@ endif()
 option(RAYCERT_BUILD_CLI "Build the raycert command" ${RAYCERT_TOP_LEVEL})
 option(RAYCERT_BUILD_TESTS "Build the tests" ${RAYCERT_TOP_LEVEL})
 option(RAYCERT_BUILD_BENCH "Build the benchmarks" ${RAYCERT_TOP_LEVEL})
+option(RAYCERT_BUILD_PYTHON "Build the Python module (when pybind11 is found)" ON)
 option(RAYCERT_NATIVE_FMA "Build with -march=x86-64-v3 so std::fma is one instruction" OFF)
 
 # Floating-point hygiene: the compiler never fuses on its own; FMA only through std::fma.
@@ -154,6 +155,9 @@ if(RAYCERT_BUILD_BENCH)
 endif()
 if(RAYCERT_BUILD_CLI)
   add_subdirectory(examples/embree_check)  # after the tests: it registers one
+endif()
+if(RAYCERT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 add_subdirectory(fuzz/targets)
 

@@ -28,3 +28,6 @@ endif()
 # Many-object scenes through the scene's BVH: 10^2, 10^3, 10^4 spheres and boxes
 add_executable(bench_scene bench_scene.cpp)
 target_link_libraries(bench_scene PRIVATE raycert::exact raycert_sets benchmark::benchmark)
+# raycert validate's judge on a 10^5-triangle mesh, against certified's first hit alone
+add_executable(bench_validate bench_validate.cpp)
+target_link_libraries(bench_validate PRIVATE raycert_validate raycert_sets benchmark::benchmark)

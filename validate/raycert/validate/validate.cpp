@@ -226,8 +226,16 @@ Judgement Judge::judge(const Ray& given, const Claim& c) const {
     }
   }
 
-  // A degenerate ray: the legitimate answers from exact's events, grouped by t.
-  const SceneEvents ev = trace_all(scene_, r, Query{Mode::all, out::t}, Tier::certified, &st);
+  // A degenerate ray: the legitimate answers from exact's events, grouped by t. The events
+  // up to the first hit come first (the ray cut just past it, so little is traversed): where
+  // that group has a crossing, nothing later is legitimate and the rest is not asked.
+  Ray upto = r;
+  upto.tmax = std::min(r.tmax, std::nextafter(h->hit.t, std::numeric_limits<double>::infinity()));
+  SceneEvents ev = trace_all(scene_, upto, Query{Mode::all, out::t}, Tier::certified, &st);
+  const bool crossing_first = std::any_of(ev.events.begin(), ev.events.end(), [](const SceneEvent& e) {
+    return std::string_view(e.kind) != "touch";
+  });
+  if (!crossing_first && upto.tmax < r.tmax) ev = trace_all(scene_, r, Query{Mode::all, out::t}, Tier::certified, &st);
   std::vector<double> legit;  // the t of every group up to the first with a crossing
   bool all_touch = true;
   for (std::size_t i = 0; i < ev.events.size() && all_touch;) {

@@ -1,5 +1,7 @@
 #include "raycert/fuzz/report.h"
 
+#include "raycert/scene/json_lines_detail.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -320,18 +322,7 @@ void write_reproducers(const Results& r, std::ostream& out) {
 
 std::vector<Reproducer> read_reproducers(std::istream& in, const std::string& file) {
   std::vector<Reproducer> out;
-  std::string text;
-  long line_no = 0;
-  while (std::getline(in, text)) {
-    ++line_no;
-    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = file + ":" + std::to_string(line_no);
-    json j;
-    try {
-      j = json::parse(text);
-    } catch (const json::exception& e) {
-      throw InputError(where, std::string("not a JSON line: ") + e.what());
-    }
+  detail::for_each_json_line(in, file, [&](const json& j, const std::string& where, long line_no) {
     Reproducer r;
     r.line = line_no;
     try {
@@ -357,7 +348,7 @@ std::vector<Reproducer> read_reproducers(std::istream& in, const std::string& fi
       throw InputError(where, std::string("malformed reproducer: ") + e.what());
     }
     out.push_back(std::move(r));
-  }
+  });
   return out;
 }
 

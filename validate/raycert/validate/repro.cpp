@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "raycert/core/error.h"
+#include "raycert/scene/json_lines_detail.h"
 
 namespace raycert::validation {
 
@@ -66,18 +67,7 @@ bool is_validate_reproducer(const std::string& first_line) {
 
 std::vector<Reproducer> read_reproducers(std::istream& in, const std::string& filename) {
   std::vector<Reproducer> out;
-  std::string text;
-  long line_no = 0;
-  while (std::getline(in, text)) {
-    ++line_no;
-    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = filename + ":" + std::to_string(line_no);
-    json j;
-    try {
-      j = json::parse(text);
-    } catch (const json::exception& e) {
-      throw InputError(where, std::string("not a JSON line: ") + e.what());
-    }
+  detail::for_each_json_line(in, filename, [&](const json& j, const std::string& where, long line_no) {
     Reproducer r;
     r.line = line_no;
     try {
@@ -119,7 +109,7 @@ std::vector<Reproducer> read_reproducers(std::istream& in, const std::string& fi
       throw InputError(where, std::string("malformed reproducer: ") + e.what());
     }
     out.push_back(std::move(r));
-  }
+  });
   return out;
 }
 

@@ -226,7 +226,19 @@ Judgement Judge::judge(const Ray& given, const Claim& c) const {
     }
   }
 
-  // A degenerate ray: the legitimate answers from exact's events, grouped by t. The events
+  // A degenerate ray. Exact's own first hit is always a legitimate answer: a hit at its t on
+  // its object, or on another object or triangle the ray meets there, needs nothing more.
+  if (c.hit) {
+    j.t_ulp = t_ulp(c.t, h->hit.t);
+    if (j.t_ulp <= opt_.tol_ulp) {
+      const std::size_t obj = c.object.value_or(h->object);
+      const bool same_object = obj == h->object, prim_judged = c.prim && is_mesh(scene_.objects[obj]);
+      const bool same_prim = !prim_judged || (same_object && *c.prim == h->prim);
+      if ((same_object && same_prim) || meets_at(r, obj, prim_judged ? c.prim : std::nullopt, h->hit.t))
+        return done(Verdict::degenerate_agree);
+    }
+  }
+  // Otherwise the legitimate answers from exact's events, grouped by t. The events
   // up to the first hit come first (the ray cut just past it, so little is traversed): where
   // that group has a crossing, nothing later is legitimate and the rest is not asked.
   Ray upto = r;

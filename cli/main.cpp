@@ -70,8 +70,7 @@ int run_trace(const TraceOptions& opt) {
   raycert::OutputFile out_file(opt.out.empty() ? "-" : opt.out, {opt.scene, opt.rays}, "--out");
   std::ostream* out = &out_file.stream();
 
-  std::ifstream scene_file = open_input(opt.scene);
-  const raycert::Scene scene = raycert::exact::read_scene(scene_file, opt.scene);
+  const raycert::Scene scene = raycert::cli::load_scene(opt.scene);  // JSON, or an OBJ mesh
 
   // DESIGN.md: a torus with minor > major is allowed but flagged as self-intersecting
   for (const raycert::Object& o : scene.objects)
@@ -148,7 +147,7 @@ int main(int argc, char** argv) {
 
   TraceOptions trace;
   CLI::App* trace_cmd = app.add_subcommand("trace", "Intersect every ray of a rays CSV with a scene");
-  trace_cmd->add_option("--scene", trace.scene, "Scene file (JSON)")->required();
+  trace_cmd->add_option("--scene", trace.scene, "Scene file (JSON), or a Wavefront OBJ mesh")->required();
   trace_cmd->add_option("--rays", trace.rays, "Rays file (CSV: ray,ox,oy,oz,dx,dy,dz,tmin,tmax)")->required();
   trace_cmd->add_option("--tier", trace.tier, "fast, robust, certified or exact")->required();
   trace_cmd->add_option("--mode", trace.mode, "first (nearest hit), any (occlusion) or all (events)")

@@ -43,19 +43,6 @@ std::ifstream open_file(const std::string& path, bool binary) {
   return f;
 }
 
-bool ends_with_nocase(const std::string& s, std::string_view suffix) {
-  if (s.size() < suffix.size()) return false;
-  for (std::size_t i = 0; i < suffix.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(s[s.size() - suffix.size() + i])) != suffix[i]) return false;
-  return true;
-}
-
-Scene load_scene(const std::string& path, Precision p) {
-  if (ends_with_nocase(path, ".obj")) return exact::scene_of_obj(path, p);
-  std::ifstream f = open_file(path, false);
-  return exact::read_scene(f, path, p);
-}
-
 // Hits rows by ray id: the next row in the file when it is this ray's (the usual case),
 // else rows read ahead wait in `pending` until their ray comes.
 class CsvClaims {
@@ -206,6 +193,21 @@ void print_summary(std::ostream& o, const validation::Summary& s, const validati
 }
 
 }  // namespace
+
+namespace {
+bool ends_with_nocase(const std::string& s, std::string_view suffix) {
+  if (s.size() < suffix.size()) return false;
+  for (std::size_t i = 0; i < suffix.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(s[s.size() - suffix.size() + i])) != suffix[i]) return false;
+  return true;
+}
+}  // namespace
+
+Scene load_scene(const std::string& path, Precision p) {
+  if (ends_with_nocase(path, ".obj")) return exact::scene_of_obj(path, p);
+  std::ifstream f = open_file(path, false);
+  return exact::read_scene(f, path, p);
+}
 
 int run_validate(const ValidateOptions& opt) {
   validation::Options vo;

@@ -113,10 +113,10 @@ sed 's/shuffled/injected/' vs.csv | cmp -s - vi.csv || fail "shuffled rows give 
 
 # 5. the OBJ mesh directly as the scene (object id "mesh"), prims judged
 awk -F, 'NR == 1 || ($1 ~ /^r[0-9]$/) { print }' rays.csv > cube_rays.csv
-"$raycert" trace --scene cube.obj --rays cube_rays.csv --tier exact --outputs t,normal --out cube_hits.csv 2> /dev/null ||
-  "$raycert" trace --scene scene.json --rays cube_rays.csv --tier exact --outputs t,normal --out cube_hits.csv
-sed 's/,cube,/,mesh,/' cube_hits.csv > cube_hits_mesh.csv
-"$raycert" validate --scene cube.obj --rays cube_rays.csv --hits cube_hits_mesh.csv --out vo.csv > /dev/null 2> eo.txt ||
+"$raycert" trace --scene cube.obj --rays cube_rays.csv --tier exact --outputs t,normal --out cube_hits.csv ||
+  fail "trace on an OBJ scene"
+grep -q ",mesh,[0-9]" cube_hits.csv || fail "an OBJ scene's object is not 'mesh' with prims: $(head -3 cube_hits.csv)"
+"$raycert" validate --scene cube.obj --rays cube_rays.csv --hits cube_hits.csv --out vo.csv > /dev/null 2> eo.txt ||
   fail "OBJ scene: exit $? $(cat eo.txt)"
 [ "$(rows vo.csv)" -eq 10 ] || fail "OBJ scene: 10 rows expected"
 

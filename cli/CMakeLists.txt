@@ -1,7 +1,7 @@
 # The raycert command: build/<preset>/raycert.
 find_package(CLI11 REQUIRED)
 
-add_executable(raycert_cli main.cpp demo.cpp fuzz_cmd.cpp validate_cmd.cpp)
+add_executable(raycert_cli main.cpp demo.cpp fuzz_cmd.cpp validate_cmd.cpp render_cmd.cpp costs_cmd.cpp)
 set_target_properties(raycert_cli PROPERTIES
   OUTPUT_NAME raycert
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

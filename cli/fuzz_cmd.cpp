@@ -109,14 +109,19 @@ int run_fuzz(const FuzzOptions& opt) {
   std::ostringstream md;
   fuzz::write_summary(r, md);
   write("summary.md", [&](std::ostream& f) { f << md.str(); });
-  const auto pngs = fuzz::write_histogram_pngs(r, dir);
-  std::cout << md.str();
+  const auto pngs = fuzz::write_histogram_plots(r, dir);
+  fuzz::write_compact_summary(r, std::cout);
   std::uint64_t bad = 0;
   for (const auto& s : r.runs)
     if (judged_strictly(s.subject)) bad += s.disagreements();
   std::cout << "\nwrote " << (dir / "results.json").string() << ", " << (dir / "repro.jsonl").string() << " ("
-            << r.worst.size() << " worst rays), " << (dir / "summary.md").string() << " and " << pngs.size()
-            << " histogram pictures (t's ulp error per subject: fast red, robust orange, certified green, plug-in blue)\n";
+            << r.worst.size() << " worst rays), " << (dir / "summary.md").string()
+            << " (every family × generator × subject, all columns) and ";
+  if (fuzz::gnuplot_available())
+    std::cout << pngs.size() << " plots of t's error per family and generator (PNG and SVG, with their .dat and .gp)\n";
+  else
+    std::cout << "the data and gnuplot scripts of the plots of t's error (no gnuplot on PATH: install gnuplot-nox, "
+                 "then run each .gp in its folder)\n";
   std::cout << "disagreements of certified" << (opt.plugin.empty() ? "" : " and the plug-in") << " with exact: " << bad
             << "\n";
   return bad == 0 ? 0 : 1;

@@ -9,6 +9,9 @@
 //                    [--precision float32|float64] [--against seen|given] [--tol-ulp N]
 //                    [--tol-angle DEG] [--tol-uv X] [--normal-sign oriented|any] [--threads N]
 //                    [--worst K] [--repro FILE] --out verdicts.csv
+//   raycert render --scene S --out img.png [--tier T] [--error-map] [--camera ex,ey,ez,tx,ty,tz,fov]
+//                  [--up x,y,z] [--size WxH] [--threads N] [--quiet]
+//   raycert costs [--quick] [--out docs/ACCURACY.md] [--pictures docs/pictures] [--family F]…
 //   raycert replay FILE… [--plugin lib.so] [--regress]
 //   raycert merge FILE… [--out merged.json]
 // Exit codes: 0 success; 1 the run worked and found disagreements (validate: a verdict
@@ -31,6 +34,8 @@
 
 #include "demo.h"
 #include "fuzz_cmd.h"
+#include "costs_cmd.h"
+#include "render_cmd.h"
 #include "validate_cmd.h"
 #include "raycert/core/error.h"
 #include "raycert/exact/scene.h"
@@ -212,6 +217,28 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("--repro", va.repro, "The reproducers file (default: beside --out, NAME.repro.jsonl)");
   validate_cmd->add_option("--out", va.out, "The verdicts CSV (one row per ray; - for standard output)")->required();
 
+  raycert::cli::RenderOptions rn;
+  CLI::App* render_cmd = app.add_subcommand("render", "A picture of a scene, or the heat map of a tier's error in t against exact");
+  render_cmd->add_option("--scene", rn.scene, "Scene file (JSON), or a Wavefront OBJ mesh")->required();
+  render_cmd->add_option("--out", rn.out, "The picture, NAME.png (NAME.svg, NAME.dat and NAME.gp are written beside it)")
+      ->required();
+  render_cmd->add_option("--tier", rn.tier, "fast, robust, certified or exact")->capture_default_str();
+  render_cmd->add_flag("--error-map", rn.error_map, "Bits of error of the tier's t against exact per pixel; misclassified pixels marked");
+  render_cmd->add_option("--camera", rn.camera, "Eye, target and vertical field of view: ex,ey,ez,tx,ty,tz,fov (default: framing the scene)");
+  render_cmd->add_option("--up", rn.up, "The camera's up direction")->capture_default_str();
+  render_cmd->add_option("--size", rn.size, "Width x height in pixels")->capture_default_str();
+  render_cmd->add_option("--threads", rn.threads, "Worker threads (0: all cores)")->capture_default_str()->check(CLI::Range(0, 4096));
+  render_cmd->add_flag("--quiet", rn.quiet, "No progress line on stderr");
+
+  raycert::cli::CostsOptions co;
+  CLI::App* costs_cmd = app.add_subcommand("costs", "What accuracy costs: ns per ray and error per primitive and tier, the table and its plot");
+  costs_cmd->add_flag("--quick", co.quick, "Short versions of the timings and the accuracy campaign");
+  costs_cmd->add_option("--out", co.out, "The Markdown table")->capture_default_str();
+  costs_cmd->add_option("--pictures", co.pictures, "Where the Pareto plot goes")->capture_default_str();
+  costs_cmd->add_option("--family", co.families, "Only these families (repeatable; default: all)");
+  costs_cmd->add_option("--threads", co.threads, "Threads of the accuracy campaign (timing is on one)")->capture_default_str()->check(CLI::Range(0, 4096));
+  costs_cmd->add_flag("--quiet", co.quiet, "No progress on stderr");
+
   raycert::cli::ReplayOptions rp;
   CLI::App* replay_cmd = app.add_subcommand("replay", "Re-run reproducer files (JSON lines) against exact");
   replay_cmd->add_option("files", rp.files, "Reproducer files")->required();
@@ -235,6 +262,12 @@ int main(int argc, char** argv) {
     if (*demo_cmd) return raycert::cli::run_demo(demo);
     if (*fuzz_cmd) return raycert::cli::run_fuzz(fz);
     if (*validate_cmd) return raycert::cli::run_validate(va);
+    if (*render_cmd) return raycert::cli::run_render(rn);
+    if (*costs_cmd) {
+      std::string cmd = "raycert";
+      for (int i = 1; i < argc; ++i) cmd += std::string(" ") + argv[i];
+      return raycert::cli::run_costs(co, cmd);
+    }
     if (*replay_cmd) return raycert::cli::run_replay(rp);
     if (*merge_cmd) return raycert::cli::run_merge(mg);
   } catch (const raycert::InputError& e) {

@@ -20,3 +20,8 @@ foreach(f IN LISTS regress_files)
   get_filename_component(n ${f} NAME_WE)
   add_test(NAME regress_${n} COMMAND raycert_cli replay --regress ${f})
 endforeach()
+
+# Pictures (render, plots with and without gnuplot) and the cost table.
+add_test(NAME pictures_and_costs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pictures.sh $<TARGET_FILE:raycert_cli>
+                                         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pictures)
+set_tests_properties(pictures_and_costs PROPERTIES TIMEOUT 600)

@@ -1,71 +1,143 @@
 #include "raycert/fuzz/plot.h"
 
-#include <png.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
-#include <algorithm>
-#include <array>
-#include <ostream>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "raycert/core/error.h"
 #include "raycert/scene/output_file.h"
 
 namespace raycert::fuzz {
+
+std::string gp_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') q += "''";
+    else if (c == '\n') q += ' ';
+    else q += c;
+  }
+  return q + "'";
+}
+
+std::string gp_lines(const std::vector<std::string>& lines) {
+  std::string q = "\"";
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i) q += "\\n";
+    for (char c : lines[i]) {
+      if (c == '"' || c == '\\') q += '\\';
+      q += c == '\n' ? ' ' : c;
+    }
+  }
+  return q + "\"";
+}
+
+bool gnuplot_available() {
+  static const bool found = [] {
+    const char* path = std::getenv("PATH");
+    if (!path) return false;
+    std::stringstream ss(path);
+    std::string dir;
+    while (std::getline(ss, dir, ':'))
+      if (!dir.empty() && ::access((dir + "/gnuplot").c_str(), X_OK) == 0) return true;
+    return false;
+  }();
+  return found;
+}
+
 namespace {
 
-constexpr int W = 720, H = 260, left = 40, right = 10, top = 12, bottom = 28;
-using RGB = std::array<unsigned char, 3>;
-
-struct Image {
-  std::vector<unsigned char> px = std::vector<unsigned char>(std::size_t(W * H * 3), 255);
-  void set(int x, int y, RGB c) {
-    if (x < 0 || y < 0 || x >= W || y >= H) return;
-    std::copy(c.begin(), c.end(), px.begin() + std::ptrdiff_t((y * W + x) * 3));
-  }
-  void hline(int x0, int x1, int y, RGB c) {
-    for (int x = std::min(x0, x1); x <= std::max(x0, x1); ++x) set(x, y, c);
-  }
-  void vline(int x, int y0, int y1, RGB c) {
-    for (int y = std::min(y0, y1); y <= std::max(y0, y1); ++y) set(x, y, c);
-  }
-};
-
-RGB colour(const std::string& subject) {
-  if (subject == "fast") return {214, 39, 40};
-  if (subject == "robust") return {255, 127, 14};
-  if (subject == "certified") return {44, 160, 44};
-  return {31, 119, 180};
+void write_file(const std::filesystem::path& p, const std::string& text) {
+  OutputFile f(p.string(), {}, p.string());
+  f.stream() << text;
+  f.commit();
 }
 
-int x_of(int bin) { return left + int(double(bin) * (W - left - right) / UlpHistogram::bins); }
-
-extern "C" void png_to_stream(png_structp png, png_bytep data, png_size_t n) {
-  static_cast<std::ostream*>(png_get_io_ptr(png))->write(reinterpret_cast<const char*>(data), std::streamsize(n));
-}
-extern "C" void png_flush_stream(png_structp png) { static_cast<std::ostream*>(png_get_io_ptr(png))->flush(); }
-
-// Through an OutputFile: a temporary file renamed into place once the picture is whole.
-void save(const Image& img, const std::filesystem::path& p) {
-  OutputFile file(p.string(), {}, p.string());
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  if (!png || !info || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw InputError(p.string(), "libpng failed to write");
+// Runs `gnuplot -e ASSIGN NAME.gp` in dir; returns "" or gnuplot's complaint.
+std::string run_gnuplot(const std::filesystem::path& dir, const std::string& assign, const std::string& script) {
+  const std::filesystem::path log = dir / (script + ".log." + std::to_string(::getpid()));
+  const pid_t pid = ::fork();
+  if (pid < 0) return "cannot start gnuplot (fork failed)";
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+      ::close(fd);
+    }
+    ::execlp("gnuplot", "gnuplot", "-e", assign.c_str(), script.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
   }
-  png_set_write_fn(png, &file.stream(), png_to_stream, png_flush_stream);
-  png_set_IHDR(png, info, W, H, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int y = 0; y < H; ++y) png_write_row(png, img.px.data() + std::ptrdiff_t(y * W * 3));
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  file.commit();
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::string msg;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    msg = ss.str().empty() ? "gnuplot failed (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")"
+                           : ss.str();
+  }
+  std::error_code ec;
+  std::filesystem::remove(log, ec);
+  return msg;
 }
 
 }  // namespace
 
-std::vector<std::filesystem::path> write_histogram_pngs(const Results& r, const std::filesystem::path& dir) {
+bool draw(const Plot& p) {
+  write_file(p.dir / (p.name + ".dat"), p.data);
+  std::ostringstream gp;
+  const std::string size = std::to_string(p.width) + "," + std::to_string(p.height);
+  gp << "# raycert: " << p.what << "\n"
+     << "# Redraw (and restyle) with: gnuplot " << p.name << ".gp, in this folder; it reads " << p.name
+     << ".dat and writes " << p.name << ".png and " << p.name << ".svg\n"
+     << "if (!exists(\"png\")) png = " << gp_quote(p.name + ".png") << "\n"
+     << "if (!exists(\"svg\")) svg = " << gp_quote(p.name + ".svg") << "\n"
+     << "set terminal pngcairo size " << size << " font 'DejaVu Sans,11' noenhanced\n"
+     << "set output png\n"
+     << p.commands << "\n"
+     << "set terminal svg size " << size << " font 'DejaVu Sans,11' noenhanced dynamic background rgb 'white'\n"
+     << "set output svg\n"
+     << p.commands << "\n"  // again, not replot: replot redraws only the last panel of a multiplot
+     << "unset output\n";
+  write_file(p.dir / (p.name + ".gp"), gp.str());
+  if (!gnuplot_available()) return false;
+  // drawn to temporary names, renamed into place when gnuplot has finished both
+  const std::string tag = ".tmp-" + std::to_string(::getpid());
+  const std::string png_tmp = p.name + ".png" + tag, svg_tmp = p.name + ".svg" + tag;
+  const std::string err = run_gnuplot(p.dir, "png=" + gp_quote(png_tmp) + "; svg=" + gp_quote(svg_tmp), p.name + ".gp");
+  std::error_code ec;
+  if (!err.empty()) {
+    std::filesystem::remove(p.dir / png_tmp, ec);
+    std::filesystem::remove(p.dir / svg_tmp, ec);
+    throw InputError((p.dir / (p.name + ".gp")).string(), "gnuplot: " + err);
+  }
+  std::filesystem::rename(p.dir / png_tmp, p.dir / (p.name + ".png"));
+  std::filesystem::rename(p.dir / svg_tmp, p.dir / (p.name + ".svg"));
+  return true;
+}
+
+namespace {
+
+const char* subject_colour(const std::string& subject) {
+  if (subject == "fast") return "#d62728";
+  if (subject == "robust") return "#ff7f0e";
+  if (subject == "certified") return "#2ca02c";
+  return "#1f77b4";
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> write_histogram_plots(const Results& r, const std::filesystem::path& dir) {
   std::map<std::pair<std::string, std::string>, std::vector<const RunStats*>> groups;
   for (const RunStats& s : r.runs) groups[{s.family, s.generator}].push_back(&s);
   std::vector<std::filesystem::path> out;
@@ -73,37 +145,48 @@ std::vector<std::filesystem::path> write_histogram_pngs(const Results& r, const 
     bool any = false;
     for (const RunStats* s : runs) any = any || s->t_ulp.n > 0;
     if (!any) continue;
-    Image img;
-    const RGB grid{225, 225, 225}, axis{90, 90, 90};
-    for (int k = 1; k <= 10; ++k) img.hline(left, W - right, top + (H - top - bottom) * (10 - k) / 10, grid);
-    img.hline(left, W - right, H - bottom, axis);
-    img.vline(left, top, H - bottom, axis);
-    // ticks at 0, 1, 16, 2^8, 2^16, 2^32, 2^48, 2^64 ulp (longer for the powers 2^16k)
-    for (const auto& [v, len] : {std::pair<std::uint64_t, int>{0, 4}, {1, 4}, {16, 6}, {256, 6}, {1ull << 16, 9},
-                                 {1ull << 32, 9}, {1ull << 48, 9}})
-      img.vline(x_of(UlpHistogram::bin_of(v)), H - bottom, H - bottom + len, axis);
-    img.vline(W - right, H - bottom, H - bottom + 9, axis);
+    // one block per subject: x = bits of error log2(1 + ulp) at each bin's lower edge, y =
+    // the share of the subject's hits with at most that error
+    std::ostringstream data, plot;
+    data << "# " << key.first << ", " << key.second << ": per subject, bits of error in t (log2(1 + ulp)) and the "
+         << "percentage of rays hit by both the subject and exact whose t is within that error\n";
+    plot << "plot ";
+    int block = 0;
     for (const RunStats* s : runs) {
       if (s->t_ulp.n == 0) continue;
-      const RGB c = colour(s->subject);
-      int prev_y = H - bottom;
+      data << "# " << s->subject << " (" << s->t_ulp.n << " rays)\n";
       std::uint64_t below = 0;
+      if (s->t_ulp.count[0] == 0) data << "0 0\n";
       for (int b = 0; b < UlpHistogram::bins; ++b) {
+        if (s->t_ulp.count[std::size_t(b)] == 0) continue;
         below += s->t_ulp.count[std::size_t(b)];
-        const double share = double(below) / double(s->t_ulp.n);
-        const int y = H - bottom - int(share * (H - top - bottom) + 0.5);
-        const int x0 = x_of(b), x1 = x_of(b + 1);
-        img.vline(x0, prev_y, y, c);
-        img.hline(x0, x1, y, c);
-        img.hline(x0, x1, y - 1, c);
-        prev_y = y;
+        const double bits = std::log2(1.0 + double(UlpAxis::lower_edge(b)));
+        data << bits << ' ' << 100.0 * double(below) / double(s->t_ulp.n) << "\n";
       }
+      data << "64 100\n\n\n";
+      plot << (block ? ", " : "") << "'" << "DATA" << "' index " << block << " using 1:2 with steps lw 2 lc rgb '"
+           << subject_colour(s->subject) << "' title " << gp_quote(s->subject + " (" + std::to_string(s->t_ulp.n) + " hits)");
+      ++block;
     }
-    std::string name = key.first + "-" + key.second + ".png";
+    std::string name = key.first + "-" + key.second;
     for (char& ch : name)
       if (ch == ' ' || ch == '/') ch = '_';
-    save(img, dir / name);
-    out.push_back(dir / name);
+    std::string cmd = plot.str();
+    for (std::size_t at; (at = cmd.find("'DATA'")) != std::string::npos;) cmd.replace(at, 6, gp_quote(name + ".dat"));
+    Plot p;
+    p.dir = dir;
+    p.name = name;
+    p.what = "the error of t against exact, " + key.first + " under " + key.second + " rays";
+    p.data = data.str();
+    p.commands = "set title " + gp_quote(key.first + " — " + key.second + " rays: how far t is from the correctly rounded exact t") +
+                 "\nset xlabel 'error in t, ulp (axis: bits of error, log2(1 + ulp))'\n"
+                 "set ylabel 'hits with t within that error (%)'\n"
+                 "set xrange [0:64]\nset yrange [0:102]\n"
+                 "set xtics ('0' 0, '1' 1, '15' 4, '255' 8, '2^16' 16, '2^24' 24, '2^32' 32, '2^48' 48, '2^64' 64)\n"
+                 "set ytics 0,10,100\nset grid xtics ytics lc rgb '#dddddd'\n"
+                 "set key right bottom box opaque\n" +
+                 cmd;
+    if (draw(p)) out.push_back(dir / (name + ".png"));
   }
   return out;
 }

@@ -301,6 +301,42 @@ void write_summary(const Results& r, std::ostream& out) {
   }
 }
 
+void write_compact_summary(const Results& r, std::ostream& out) {
+  // every generator of a family together, in the campaign's order
+  std::vector<RunStats> rows;
+  for (const RunStats& s : r.runs) {
+    auto it = std::find_if(rows.begin(), rows.end(),
+                           [&](const RunStats& x) { return x.family == s.family && x.subject == s.subject; });
+    if (it == rows.end()) {
+      rows.push_back(s);
+      rows.back().generator = "all";
+    } else {
+      it->merge(s);
+    }
+  }
+  out << "raycert fuzz — seed " << r.options.seed << ", " << r.options.rays
+      << " rays per family and generator, each judged against exact (every generator of a family in one row; "
+         "summary.md has each generator and every column)\n\n";
+  out << "| family | tier | rays | wrong | degenerate (as exact) | p99 ulp | max ulp | ns/ray | fallbacks |\n";
+  out << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  char line[512];
+  for (const RunStats& s : rows) {
+    const auto deg = (unsigned long long)s.classes[std::size_t(RayClass::degenerate)];
+    const double judged = double(s.rays - s.classes[std::size_t(RayClass::rejected)]);
+    std::string fb;
+    if (s.subject == "certified") {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.2g%%", judged > 0 ? 100.0 * double(s.fallbacks) / judged : 0.0);
+      fb = b;
+    }
+    std::snprintf(line, sizeof line, "| %s | %s | %llu | %llu | %llu (%llu) | %llu | %llu | %.0f | %s |\n", s.family.c_str(),
+                  s.subject.c_str(), (unsigned long long)s.rays, (unsigned long long)s.disagreements(), deg,
+                  (unsigned long long)s.degenerate_agree, (unsigned long long)s.t_ulp.percentile(0.99),
+                  (unsigned long long)s.t_ulp.max, judged > 0 ? 1e9 * s.seconds / judged : 0.0, fb.c_str());
+    out << line;
+  }
+}
+
 void write_reproducers(const Results& r, std::ostream& out) {
   for (const Worst& w : r.worst) {
     json j;

@@ -27,6 +27,10 @@ void write_results_json(const Results& r, std::ostream& out);
 [[nodiscard]] Results merge(const std::vector<Results>& parts);
 
 void write_summary(const Results& r, std::ostream& out);
+// The terminal's table: per family and subject (every generator together) the rays, the
+// wrong classifications, the degenerate rays classified as exact did, p99 and max ulp of
+// t, ns per ray and certified's fallback rate; the full table is summary.md's.
+void write_compact_summary(const Results& r, std::ostream& out);
 
 struct Reproducer {
   std::string family, generator, subject;

@@ -31,3 +31,17 @@ target_link_libraries(bench_scene PRIVATE raycert::exact raycert_sets benchmark:
 # raycert validate's judge on a 10^5-triangle mesh, against certified's first hit alone
 add_executable(bench_validate bench_validate.cpp)
 target_link_libraries(bench_validate PRIVATE raycert_validate raycert_sets benchmark::benchmark)
+# Peers in the same run: CGAL's Epick and Epeck, Embree 3 (default and robust), the fast tier
+# in float, long double, __float128 and QD's dd_real (Debian's libembree-dev and libqd-dev)
+find_package(embree 3 QUIET)
+find_library(RAYCERT_QD_LIBRARY qd)
+find_path(RAYCERT_QD_INCLUDE qd/dd_real.h)
+if(embree_FOUND AND RAYCERT_QD_LIBRARY AND RAYCERT_QD_INCLUDE)
+  add_executable(bench_peers bench_peers.cpp)
+  target_link_libraries(bench_peers PRIVATE raycert::exact raycert_sets benchmark::benchmark CGAL::CGAL embree
+                        ${RAYCERT_QD_LIBRARY})
+  target_include_directories(bench_peers PRIVATE ${RAYCERT_QD_INCLUDE})
+  set_source_files_properties(bench_peers.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
+else()
+  message(STATUS "raycert: bench_peers needs Embree 3 (libembree-dev) and QD (libqd-dev): not built")
+endif()

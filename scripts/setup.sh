@@ -9,7 +9,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libfmt-dev libpng-dev
   parallel python3
   libembree-dev pybind11-dev python3-dev python3-numpy
-  gnuplot-nox fonts-dejavu-core
+  gnuplot-nox fonts-dejavu-core libqd-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -16,7 +16,23 @@ option(RAYCERT_BUILD_CLI "Build the raycert command" ${RAYCERT_TOP_LEVEL})
 option(RAYCERT_BUILD_TESTS "Build the tests" ${RAYCERT_TOP_LEVEL})
 option(RAYCERT_BUILD_BENCH "Build the benchmarks" ${RAYCERT_TOP_LEVEL})
 option(RAYCERT_BUILD_PYTHON "Build the Python module (when pybind11 is found)" ON)
-option(RAYCERT_NATIVE_FMA "Build with -march=x86-64-v3 so std::fma is one instruction" OFF)
+# DESIGN.md: on when the build machine supports it (x86-64-v3: FMA, AVX2, BMI2, …), so that
+# std::fma in the error-free transformations is one instruction, not a call into libm: the
+# robust and certified tiers run 25–45 % faster (bench_peers, docs/ACCURACY.md). The results
+# are the same bit for bit (std::fma is correctly rounded either way, and -ffp-contract=off
+# keeps the compiler from fusing on its own); the binaries need such a CPU.
+set(raycert_fma_default OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING)
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -march=x86-64-v3)
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
+                        RAYCERT_CPU_HAS_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(RAYCERT_CPU_HAS_X86_64_V3)
+    set(raycert_fma_default ON)
+  endif()
+endif()
+option(RAYCERT_NATIVE_FMA "Build with -march=x86-64-v3 so std::fma is one instruction" ${raycert_fma_default})
 
 # Floating-point hygiene: the compiler never fuses on its own; FMA only through std::fma.
 add_compile_options(-ffp-contract=off -Wall -Wextra)

@@ -113,7 +113,7 @@ int run_fuzz(const FuzzOptions& opt) {
   fuzz::write_compact_summary(r, std::cout);
   std::uint64_t bad = 0;
   for (const auto& s : r.runs)
-    if (judged_strictly(s.subject)) bad += s.disagreements();
+    if (judged_strictly(s.subject)) bad += s.strict_disagreements();
   std::cout << "\nwrote " << (dir / "results.json").string() << ", " << (dir / "repro.jsonl").string() << " ("
             << r.worst.size() << " worst rays), " << (dir / "summary.md").string()
             << " (every family × generator × subject, all columns) and ";

@@ -66,6 +66,8 @@ TEST(Campaign, CertifiedNeverDisagreesAndEveryRayHasOneClass) {
     EXPECT_EQ(sum, s.rays) << what << ": the classes partition the rays";
     EXPECT_LE(s.degenerate_agree, s.classes[std::size_t(RayClass::degenerate)]) << what;
     if (s.subject == "certified") EXPECT_EQ(s.disagreements(), 0u) << what;
+    // certified's t is the correctly rounded one on every ray both hit, degenerate ones too
+    if (s.subject == "certified") EXPECT_EQ(s.t_differs(), 0u) << what;
     if (s.subject == "fast") fast_bad += s.disagreements();
     degenerate += s.classes[std::size_t(RayClass::degenerate)];
     rejected += s.classes[std::size_t(RayClass::rejected)];

@@ -98,6 +98,14 @@ struct RunStats {  // one family × subject × generator
   // rays the subject got wrong: every class but agree and rejected, and the degenerate
   // rays whose hit/miss differed from exact's
   [[nodiscard]] std::uint64_t disagreements() const;
+  // rays hit by both whose t differs from exact's correctly rounded t by one ulp or more,
+  // exactly degenerate rays (tangent double roots, edges) included: for certified, whose t
+  // is promised correctly rounded, each is a disagreement too
+  [[nodiscard]] std::uint64_t t_differs() const { return t_ulp.n - t_ulp.count[0]; }
+  // the disagreements a subject answers for: certified's t as well
+  [[nodiscard]] std::uint64_t strict_disagreements() const {
+    return disagreements() + (subject == "certified" ? t_differs() : 0);
+  }
 };
 
 // One of the worst rays of a run, to be written as a reproducer.

@@ -109,7 +109,8 @@ add_library(raycert_exact STATIC
   exact/raycert/exact/polynomial_surface_exact.cpp
   exact/raycert/exact/implicit_exact.cpp
   exact/raycert/exact/trace.cpp
-  exact/raycert/exact/scene.cpp)
+  exact/raycert/exact/scene.cpp
+  exact/raycert/exact/peers.cpp)
 add_library(raycert::exact ALIAS raycert_exact)
 set_target_properties(raycert_exact PROPERTIES EXPORT_NAME exact)
 target_include_directories(raycert_exact PUBLIC
@@ -121,7 +122,7 @@ target_include_directories(raycert_exact PRIVATE ${MPFI_INCLUDE_DIR})
 target_compile_definitions(raycert_exact PRIVATE CGAL_USE_MPFI)
 # CGAL's interval filters need the rounding mode respected; keep the flag in exact/.
 set_source_files_properties(exact/raycert/exact/planar_exact.cpp exact/raycert/exact/polyhedral_exact.cpp
-                            exact/raycert/exact/algebraic_roots.cpp
+                            exact/raycert/exact/algebraic_roots.cpp exact/raycert/exact/peers.cpp
                             PROPERTIES COMPILE_OPTIONS -frounding-math)
 
 # --- raycert_sets: the seeded ray sets and the family catalogue, one generator interface

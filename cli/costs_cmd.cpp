@@ -24,6 +24,7 @@
 #include <thread>
 
 #include "raycert/core/error.h"
+#include "raycert/exact/peers.h"
 #include "raycert/exact/trace.h"
 #include "raycert/fuzz/campaign.h"
 #include "raycert/fuzz/plot.h"
@@ -43,10 +44,22 @@ struct Timing {
 struct Row {
   std::string family;
   std::map<Tier, Timing> time;
+  std::map<std::string, Timing> peer_time;  // by peer name, where the peer supports the family
   std::map<std::string, fuzz::RunStats> acc;   // by subject, every generator merged
   std::map<std::string, fuzz::RunStats> gens;  // certified by generator (fallback targets)
   long uniform_rays = 0, hit_rays = 0;
 };
+
+// CGAL's own intersections, judged and timed beside our tiers (raycert/exact/peers.h)
+constexpr peers::Cgal cgal_peers[] = {peers::Cgal::epick, peers::Cgal::epeck};
+
+fuzz::Subject peer_subject(peers::Cgal k) {
+  fuzz::Subject s;
+  s.name = peers::peer_name(k);
+  s.call = [k](const Object& o, const Ray& r, Query) { return peers::first_hit(k, o, r); };
+  s.supports = [](const Object& o) { return peers::supports(o); };
+  return s;
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -68,6 +81,23 @@ double time_tier(const sets::ObjectSet& s, const std::vector<std::size_t>& items
     runs.push_back(1e9 * sec / double(items.size()));
   }
   if (sink < 0) std::cerr << "";  // keep the calls
+  return median(runs);
+}
+
+double time_peer(const sets::ObjectSet& s, const std::vector<std::size_t>& items, peers::Cgal k, int repeats) {
+  std::vector<std::size_t> ok;
+  for (std::size_t i : items)
+    if (peers::supports(s.objects[s.items[i].object])) ok.push_back(i);
+  if (ok.empty() || ok.size() < items.size()) return NAN;  // the family is not (all) the peer's
+  std::vector<double> runs;
+  long sink = 0;
+  for (int rep = 0; rep < repeats; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t i : ok) sink += peers::first_hit(k, s.objects[s.items[i].object], s.items[i].ray).has_value();
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    runs.push_back(1e9 * sec / double(ok.size()));
+  }
+  if (sink < 0) std::cerr << "";
   return median(runs);
 }
 
@@ -144,6 +174,10 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
           if (std::find(hits.begin(), hits.end(), i) != hits.end()) few_hits.push_back(i);
       row.time[t] = {time_tier(s, ex ? few : all, t, ex ? 1 : repeats), time_tier(s, ex ? few_hits : hits, t, ex ? 1 : repeats)};
     }
+    for (peers::Cgal k : cgal_peers) {
+      const Timing tm{time_peer(s, all, k, repeats), time_peer(s, hits, k, repeats)};
+      if (!std::isnan(tm.ns_uniform)) row.peer_time[peers::peer_name(k)] = tm;
+    }
     if (!opt.quiet) std::cerr << "\rcosts: timed " << f->name << "                " << std::flush;
     rows.push_back(std::move(row));
   }
@@ -157,12 +191,13 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
   fo.worst = 0;
   for (const sets::Family* f : chosen) fo.families.push_back(f->name);
   const fuzz::Results res =
-      fuzz::run_campaign(fo, {fuzz::tier_subject(Tier::fast), fuzz::tier_subject(Tier::robust), fuzz::tier_subject(Tier::certified)});
+      fuzz::run_campaign(fo, {fuzz::tier_subject(Tier::fast), fuzz::tier_subject(Tier::robust), fuzz::tier_subject(Tier::certified),
+                              peer_subject(peers::Cgal::epick), peer_subject(peers::Cgal::epeck)});
   for (const fuzz::RunStats& s : res.runs) {
     Row* row = nullptr;
     for (Row& r : rows)
       if (r.family == s.family) row = &r;
-    if (!row) continue;
+    if (!row || s.rays == 0) continue;  // a peer on a family it does not support
     auto [it, fresh] = row->acc.try_emplace(s.subject, s);
     if (!fresh) it->second.merge(s);
     if (s.subject == "certified") row->gens[s.generator] = s;
@@ -190,6 +225,9 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
      << acc_rays << " rays each: uniform, grazing, tangent, far-origin, through edges and vertices, … as the family has "
      << "them), where both hit. **wrong**: rays classified otherwise than exact (false hits and misses, wrong root "
      << "counts, exactly degenerate rays whose hit or miss differs). **fallbacks**: certified's rays sent to exact.\n"
+     << "- **cgal_epick, cgal_epeck**: CGAL's `intersection` of a `Ray_3` with a `Triangle_3`, `Plane_3` or "
+     << "`Iso_cuboid_3` in its Epick and Epeck kernels, `t` from the returned point as a CGAL user computes it "
+     << "(raycert/exact/peers.h), on the untransformed triangles, planes and boxes; judged by the same campaign.\n"
      << "- The Pareto plot per family: [" << pareto_link << "](" << pareto_link << ").\n\n";
   md << "| family | tier | ns/ray | × fast | ns/ray hits | × fast | p99 ulp | max ulp | wrong | fallbacks |\n"
      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -208,11 +246,24 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
         md << "0 | 0 | 0 |  |\n";  // exact is the reference
       }
     }
+    for (const auto& [name, tm] : r.peer_time) {
+      md << "| " << r.family << " | " << name << " | " << fmt(tm.ns_uniform) << " | "
+         << ratio(tm.ns_uniform, r.time.at(Tier::fast).ns_uniform) << " | " << fmt(tm.ns_hits) << " | "
+         << ratio(tm.ns_hits, r.time.at(Tier::fast).ns_hits) << " | ";
+      if (const auto it = r.acc.find(name); it != r.acc.end()) {
+        const fuzz::RunStats& st = it->second;
+        const std::uint64_t judged = st.rays - st.classes[std::size_t(fuzz::RayClass::rejected)];
+        md << st.t_ulp.percentile(0.99) << " | " << st.t_ulp.max << " | " << share(st.disagreements(), judged) << " |  |\n";
+      } else {
+        md << "– | – | – |  |\n";
+      }
+    }
   }
   // the targets
   md << "\n## Targets\n\n"
      << "| family | robust ÷ fast, uniform (≤ 2) | hits (≤ 3) | certified ÷ robust, uniform (≤ 1.5) | hits (≤ 3) | "
-        "certified fallbacks on uniform, far-origin, log-scales (< 0.1%) |\n|---|---|---|---|---|---|\n";
+        "certified fallbacks on uniform, far-origin, log-scales (< 0.1%) | exact rays/s (planar ≥ 10^5, quadrics ≥ 10^4) |\n"
+        "|---|---|---|---|---|---|---|\n";
   int met = 0, missed = 0;
   const auto judge = [&](double a, double b, double limit) {
     if (std::isnan(a) || std::isnan(b) || b <= 0) return std::string("–");
@@ -233,9 +284,39 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
       (ok ? met : missed) += 1;
       fb += std::string(fb.empty() ? "" : ", ") + g + " " + share(it->second.fallbacks, judged) + (ok ? "" : " **missed**");
     }
+    // exact's speed target by kind of family: planar shapes and quadrics
+    static const std::vector<std::string> planar = {"plane", "parallelogram", "triangle", "parallel_planes",
+                                                    "convex_polyhedron", "box", "polygon"};
+    static const std::vector<std::string> quadric = {"sphere", "ellipsoid", "hyperboloid", "cylinder", "cone"};
+    std::string ex;
+    const double ex_rate = 1e9 / r.time.at(Tier::exact).ns_uniform;
+    const double want = std::find(planar.begin(), planar.end(), r.family) != planar.end()     ? 1e5
+                        : std::find(quadric.begin(), quadric.end(), r.family) != quadric.end() ? 1e4
+                                                                                               : 0;
+    if (want > 0 && std::isfinite(ex_rate)) {
+      const bool ok = ex_rate >= want;
+      (ok ? met : missed) += 1;
+      ex = fmt(ex_rate, "%.3g") + (ok ? " met" : " **missed**");
+    } else if (std::isfinite(ex_rate)) {
+      ex = fmt(ex_rate, "%.3g");
+    }
     md << "| " << r.family << " | " << judge(ro.ns_uniform, fa.ns_uniform, 2) << " | " << judge(ro.ns_hits, fa.ns_hits, 3)
        << " | " << judge(ce.ns_uniform, ro.ns_uniform, 1.5) << " | " << judge(ce.ns_hits, ro.ns_hits, 3) << " | " << fb
-       << " |\n";
+       << " | " << ex << " |\n";
+  }
+  // the certified triangle's correctly rounded hit against CGAL's, on hits
+  for (const Row& r : rows) {
+    if (r.family != "triangle") continue;
+    const auto ep = r.peer_time.find("cgal_epeck"), ei = r.peer_time.find("cgal_epick");
+    if (ep == r.peer_time.end() || ei == r.peer_time.end()) continue;
+    const double ce = r.time.at(Tier::certified).ns_hits;
+    const bool faster = ce < ep->second.ns_hits, within = ce <= 4 * ei->second.ns_hits;
+    (faster ? met : missed) += 1;
+    (within ? met : missed) += 1;
+    md << "\nThe certified triangle's hit with a correctly rounded `t`, on hits: " << fmt(ce) << " ns against CGAL Epeck's "
+       << "`intersection` " << fmt(ep->second.ns_hits) << " ns (faster: " << (faster ? "met" : "**missed**") << ", "
+       << ratio(ce, ep->second.ns_hits) << ") and Epick's " << fmt(ei->second.ns_hits) << " ns (within 4×: "
+       << (within ? "met" : "**missed**") << ", " << ratio(ce, ei->second.ns_hits) << ").\n";
   }
   md << "\n" << met << " targets met, " << missed << " missed.\n";
 
@@ -255,6 +336,15 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
       }
       data << k++ << ' ' << fmt(r.time.at(t).ns_uniform, "%.6g") << ' ' << bits << ' ' << wrong << "\n";
     }
+    for (peers::Cgal pk : cgal_peers) {
+      const auto pt = r.peer_time.find(peers::peer_name(pk));
+      const auto pa = r.acc.find(peers::peer_name(pk));
+      if (pt == r.peer_time.end() || pa == r.acc.end()) continue;
+      const std::uint64_t judged = pa->second.rays - pa->second.classes[std::size_t(fuzz::RayClass::rejected)];
+      data << (pk == peers::Cgal::epick ? 4 : 5) << ' ' << fmt(pt->second.ns_uniform, "%.6g") << ' '
+           << std::log2(1.0 + double(pa->second.t_ulp.max)) << ' '
+           << (judged ? 100.0 * double(pa->second.disagreements()) / double(judged) : 0) << "\n";
+    }
     data << "\n\n";
   }
   const int n = int(rows.size()), cols = std::min(n, 4), prow = (n + cols - 1) / cols;
@@ -268,15 +358,18 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
   std::ostringstream c;
   c << "set multiplot layout " << prow << "," << cols << " title " +
            fuzz::gp_lines({"What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t",
-                           "red fast, orange robust, green certified, blue exact; a black ring: some rays misclassified"}) +
+                           "red fast, orange robust, green certified, blue exact; squares: CGAL Epick (purple), Epeck (brown); "
+                           "a black ring: some rays misclassified"}) +
            "\n"
     << "set logscale x\nset xrange [*:*]\nset yrange [-4:68]\nset ytics 0,16,64\nset grid lc rgb '#e5e5e5'\n"
     << "set xlabel 'ns per ray' offset 0,0.5\nset ylabel 'max bits of error' offset 1,0\nset key off\n"
-    << "set palette defined (0 '#d62728', 1 '#ff7f0e', 2 '#2ca02c', 3 '#1f77b4')\nset cbrange [0:3]\nunset colorbox\n";
+    << "set palette defined (0 '#d62728', 1 '#ff7f0e', 2 '#2ca02c', 3 '#1f77b4', 4 '#9467bd', 5 '#8c564b')\n"
+    << "set cbrange [0:5]\nunset colorbox\n";
   for (int i = 0; i < n; ++i)
     c << "set title " << fuzz::gp_quote(rows[std::size_t(i)].family) << "\n"
       << "plot " << fuzz::gp_quote("costs-pareto.dat") << " index " << i
-      << " using 2:3:1 with linespoints pt 7 ps 1.3 lc palette lw 1, '' index " << i
+      << " using 2:($1 < 4 ? $3 : 1/0):1 with linespoints pt 7 ps 1.3 lc palette lw 1, '' index " << i
+      << " using 2:($1 >= 4 ? $3 : 1/0):1 with points pt 5 ps 1.3 lc palette, '' index " << i
       << " using 2:($4 > 0 ? $3 : 1/0) with points pt 6 ps 2.4 lc rgb 'black'\n";
   c << "unset multiplot";
   p.commands = c.str();

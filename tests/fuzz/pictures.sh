@@ -53,6 +53,11 @@ grep -q "no gnuplot on PATH" out.txt || fail "no word about the missing gnuplot:
 grep -q "^| triangle | certified |" costs/ACCURACY.md || fail "no certified triangle row"
 grep -q "^| sphere | exact |" costs/ACCURACY.md || fail "no exact sphere row"
 grep -q "targets met" costs/ACCURACY.md || fail "no targets line"
+# the peers, timed and judged in the same run
+grep -q "^| triangle | cgal_epick |" costs/ACCURACY.md || fail "no CGAL Epick triangle row"
+grep -q "^| triangle | cgal_epeck |" costs/ACCURACY.md || fail "no CGAL Epeck triangle row"
+grep -q "^| sphere | cgal_" costs/ACCURACY.md && fail "a CGAL row for the sphere, which the peers do not support"
+grep -q "The certified triangle's hit with a correctly rounded" costs/ACCURACY.md || fail "no certified-against-CGAL line"
 cmp -s <(sed -n '/^| family | tier/,$p' costs/ACCURACY.md) <(sed -n '/^| family | tier/,/targets met/p' costs.txt) ||
   fail "the file's numbers are not the ones the command printed"
 # certified's error columns are zero: it is correctly rounded

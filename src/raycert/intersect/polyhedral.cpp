@@ -15,8 +15,27 @@ namespace raycert {
 using namespace detail;
 namespace {
 
-// N = −(n·P0 + d), D = n·p1 with n, d exact, both as compensated dot products.
+// The axis of n when n = ±e_i exactly (a box's faces, axis-aligned faces of a polyhedron),
+// else −1.
+int unit_axis(const Vec3d& n) {
+  for (int i = 0; i < 3; ++i)
+    if ((n[i] == 1 || n[i] == -1) && n[(i + 1) % 3] == 0 && n[(i + 2) % 3] == 0) return i;
+  return -1;
+}
+
+// N = −(n·P0 + d), D = n·p1 with n, d exact, both as compensated dot products; on a face
+// n = s·e_i directly: D = s·p1_i is exact and t = −fl(s·P0_i + d) / D takes two roundings,
+// so |t − t*| ≤ γ(2)·|t*| (Higham, Thm 2.2) — bounded here by γ(3)·|t|, plus 2^-1073 for a
+// quotient in the subnormal range. A third of the work of the dot products.
 TBound half_space_t(const Vec3d& n, double d, const Ray& r, double& den_out) {
+  if (const int i = unit_axis(n); i >= 0) {
+    const double sgn = n[i];
+    const double num = sgn * r.origin[i] + d, den = sgn * r.dir[i];
+    den_out = den;
+    const double t = -num / den;
+    if (!std::isfinite(t)) return {t, inf};
+    return {t, gamma(3) * std::abs(t) + 0x1p-1073};
+  }
   CompensatedDot num, den;
   for (int i = 0; i < 3; ++i) {
     num.add(n[i], r.origin[i]);
@@ -241,9 +260,16 @@ bool cfaces(const ConvexPolyhedron& s, const R& r, std::vector<CFace>& faces, bo
     const HalfSpace& h = s.planes[k];
     if (!vec_in_range(h.n) || !certified::in_certified_range(h.d)) return false;
     if (skip && (*skip)[k]) continue;  // cannot be the entry or the exit (stage 1)
-    const BV n = bv(h.n);
-    const B den = bdot(n, d);
-    const B num = bdot(n, o) + B::exact(h.d);
+    B den, num;
+    if (const int i = unit_axis(h.n); i >= 0) {  // n = ±e_i: no products but the sign
+      const double sg = h.n[i];
+      den = d[i] * sg;
+      num = o[i] * sg + B::exact(h.d);
+    } else {
+      const BV n = bv(h.n);
+      den = bdot(n, d);
+      num = bdot(n, o) + B::exact(h.d);
+    }
     if (den.is_exact_zero()) {
       const int sn = num.sign();
       if (sn > 0) { outside = true; return true; }
@@ -305,7 +331,9 @@ struct CInterval {
 
 template <class R>
 std::optional<CInterval> cinterval(const ConvexPolyhedron& s, const R& r) {
-  std::vector<CFace> faces;
+  // per thread, reused: no allocation per ray (cinterval calls nothing that reenters it)
+  thread_local std::vector<CFace> faces;
+  faces.clear();
   bool outside = false;
   CInterval c;
   if constexpr (std::is_same_v<R, Ray>) {

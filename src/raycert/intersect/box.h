@@ -1,6 +1,7 @@
 // Box (shapes/box.h) in the fast, robust and certified tiers. Three slab pairs sharing 1/p1_i (fast); the
 // other tiers take it as its six half-spaces (intersect/convex_polyhedron.h).
-// robust: t from compensated dot products with a bound (as the plane); no promise on
+// robust: t of each face with a bound: −(±P0_i + d)/(±p1_i), two roundings (polyhedral.cpp,
+// half_space_t); no promise on
 // classification. certified: double-double intervals for every t, exact fallback when an
 // order, a comparison with tmin/tmax or a rounding is undecided. The robust and
 // certified bodies, which parallel planes, the polyhedron and the box share, are

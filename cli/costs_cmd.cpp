@@ -373,10 +373,15 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
       << " using 2:($4 > 0 ? $3 : 1/0) with points pt 6 ps 2.4 lc rgb 'black'\n";
   c << "unset multiplot";
   p.commands = c.str();
-  const bool drawn = fuzz::draw(p);
-
+  // the table first: a failing gnuplot must not lose the run
   md_file.stream() << md.str();
   md_file.commit();
+  bool drawn = false;
+  try {
+    drawn = fuzz::draw(p);
+  } catch (const InputError& e) {
+    std::cerr << "raycert: the Pareto plot was not drawn: " << e.what() << "\n";
+  }
   std::cout << md.str();
   std::cout << "\nwrote " << opt.out << (drawn ? " and " + (std::filesystem::path(opt.pictures) / "costs-pareto.png").string() + " (.svg)"
                                               : " (no gnuplot on PATH: the plot's data and script are in " + opt.pictures + ")")

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -94,7 +95,10 @@ int run_render(const RenderOptions& opt) {
     const double dist = radius / std::tan(fov / 2 * M_PI / 180) * 0.95;
     eye = {target.x + from.x * dist, target.y + from.y * dist, target.z + from.z * dist};
   }
-  const Vec3d f = unit(Vec3d{target.x - eye.x, target.y - eye.y, target.z - eye.z});
+  const Vec3d view{target.x - eye.x, target.y - eye.y, target.z - eye.z};
+  if (!(dot(view, view) > 0) || !std::isfinite(dot(view, view)))
+    throw InputError("--camera", "the eye and the target must be distinct (and not too far apart to subtract)");
+  const Vec3d f = unit(view);
   Vec3d r = cross(f, up);
   if (!(dot(r, r) > 0)) throw InputError("--up", "parallel to the viewing direction");
   r = unit(r);
@@ -139,15 +143,28 @@ int run_render(const RenderOptions& opt) {
       const int done = ++rows_done;
       if (!opt.quiet && (done % std::max(1, h / 20) == 0 || done == h)) {
         std::lock_guard<std::mutex> lock(progress);
-        std::cerr << "\rrender: " << done << " of " << h << " rows" << (done == h ? "\n" : "") << std::flush;
+        std::cerr << "\rrender: " << done << " of " << h << " rows" << std::flush;
       }
     }
     fell += st.fallbacks;
   };
+  // an exception in a worker is carried to this thread, after every worker has ended
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
+  const auto guarded = [&](std::size_t k) {
+    try {
+      work();
+    } catch (...) {
+      errors[k] = std::current_exception();
+      next_row = h;  // the others stop at their next row
+    }
+  };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
+  for (int t = 1; t < threads; ++t) pool.emplace_back(guarded, std::size_t(t));
+  guarded(0);
   for (std::thread& t : pool) t.join();
+  if (!opt.quiet) std::cerr << "\n";
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 
   fuzz::Plot p;
   p.dir = dir;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <deque>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -233,6 +234,10 @@ int run_validate(const ValidateOptions& opt) {
   }
   std::optional<OutputFile> repro_file;
   if (!repro_path.empty() && repro_path != "-") {
+    // two new files are no inputs of each other: compare the paths themselves
+    std::error_code e1, e2;
+    if (opt.out != "-" && std::filesystem::weakly_canonical(repro_path, e1) == std::filesystem::weakly_canonical(opt.out, e2))
+      throw InputError("--repro", "'" + repro_path + "' is also the verdicts file (--out)");
     std::vector<std::string> all = inputs;
     all.push_back(opt.out);
     repro_file.emplace(repro_path, all, "--repro");
@@ -241,6 +246,7 @@ int run_validate(const ValidateOptions& opt) {
   const Precision scene_precision = vo.against == validation::Against::seen ? vo.precision : Precision::float64;
   const Scene scene = load_scene(opt.scene, scene_precision);
   refuse_output_equal_to_input(opt.out, scene.files, "--out");
+  if (repro_file) refuse_output_equal_to_input(repro_path, scene.files, "--repro");
   const validation::Judge judge(scene, vo);
 
   std::ifstream rays_file = open_file(opt.rays, false);
@@ -280,7 +286,8 @@ int run_validate(const ValidateOptions& opt) {
           const Ray& rr = *it.claim->record_ray;
           if (it.claim->claim && (rr.origin != seen.origin || rr.dir != seen.dir || rr.tmin != seen.tmin)) {
             it.claim->claim.reset();
-            it.claim->error = opt.hits + ": record " + std::to_string(it.claim->line) + ": its ray differs from " +
+            it.claim->error = opt.hits + ": record " + std::to_string(it.claim->line) + " (byte offset " +
+                              std::to_string(std::size_t(it.claim->line) * bin->record_size()) + "): its ray differs from " +
                               opt.rays + ":" + std::to_string(it.row.line) + " rounded to " +
                               validation::precision_name(vo.precision) + " (org, dir or tnear)";
           }
@@ -304,15 +311,29 @@ int run_validate(const ValidateOptions& opt) {
     if (stride == 1) {
       work(0);
     } else {
+      // an exception in a worker is carried to this thread, after every worker has ended
+      std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
+      const auto guarded = [&](std::size_t k) {
+        try {
+          work(k);
+        } catch (...) {
+          errors[k] = std::current_exception();
+        }
+      };
       std::vector<std::thread> pool;
-      for (int k = 1; k < threads; ++k) pool.emplace_back(work, std::size_t(k));
-      work(0);
+      for (int k = 1; k < threads; ++k) pool.emplace_back(guarded, std::size_t(k));
+      guarded(0);
       for (std::thread& t : pool) t.join();
+      for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
     }
     for (Item& it : batch) {
       const Judgement& j = it.j;
-      if (j.verdict == Verdict::malformed)
-        std::cerr << "raycert: " << (it.claim ? "" : opt.rays + ":" + std::to_string(it.row.line) + ": ") << j.note << "\n";
+      if (j.verdict == Verdict::malformed) {
+        // a hits row's own error names its file and line; the rest are about the ray
+        const bool row_error = it.claim && !it.claim->claim;
+        std::cerr << "raycert: " << (row_error ? "" : opt.rays + ":" + std::to_string(it.row.line) + ": ") << j.note << "\n";
+      }
       line.clear();
       append_csv_field(line, it.row.id);
       line += ',';
@@ -389,7 +410,8 @@ int run_validate(const ValidateOptions& opt) {
     }
     repro_file->commit();
   }
-  print_summary(std::cout, summary, vo, opt.scene, worst, repro_file ? repro_path : "", scene);
+  // the verdicts on standard output keep it to themselves: the summary goes to stderr then
+  print_summary(opt.out == "-" ? std::cerr : std::cout, summary, vo, opt.scene, worst, repro_file ? repro_path : "", scene);
   return summary.disagreements() == 0 && summary.extra == 0 ? 0 : 1;
 }
 

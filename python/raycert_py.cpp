@@ -13,7 +13,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cctype>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -40,7 +42,9 @@ struct PyScene {
 };
 
 std::shared_ptr<const Scene> read_any(const std::string& path, Precision p) {
-  const bool obj = path.size() >= 4 && (path.substr(path.size() - 4) == ".obj" || path.substr(path.size() - 4) == ".OBJ");
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const bool obj = ext == ".obj";
   if (obj) return std::make_shared<const Scene>(exact::scene_of_obj(path, p));
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path, "cannot open");
@@ -137,12 +141,21 @@ void parallel(std::size_t n, int threads, F&& f) {
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }
+  // an exception in a worker is rethrown here, after every worker has ended (never
+  // std::terminate, which would take the interpreter with it)
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(t));
   std::vector<std::thread> pool;
   for (int k = 0; k < t; ++k)
     pool.emplace_back([&, k] {
-      for (std::size_t i = std::size_t(k); i < n; i += std::size_t(t)) f(i);
+      try {
+        for (std::size_t i = std::size_t(k); i < n; i += std::size_t(t)) f(i);
+      } catch (...) {
+        errors[std::size_t(k)] = std::current_exception();
+      }
     });
   for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 py::array_t<double> nan_array(py::ssize_t n, py::ssize_t cols = 1) {
@@ -221,6 +234,10 @@ py::dict validate_arrays(PyScene& s, const py::handle& origins, const py::handle
   vo.tol_ulp = tol_ulp;
   if (!tol_angle.is_none()) vo.tol_angle_deg = tol_angle.cast<double>();
   if (!tol_uv.is_none()) vo.tol_uv = tol_uv.cast<double>();
+  if (!tol_angle.is_none() && !(vo.tol_angle_deg >= 0 && std::isfinite(vo.tol_angle_deg)))
+    throw py::value_error("tol_angle: must be a finite number ≥ 0 (degrees)");
+  if (!tol_uv.is_none() && !(vo.tol_uv >= 0 && std::isfinite(vo.tol_uv)))
+    throw py::value_error("tol_uv: must be a finite number ≥ 0");
   if (normal_sign != "oriented" && normal_sign != "any") throw py::value_error("normal_sign: 'oriented' or 'any'");
   vo.normal_as_line = normal_sign == "any";
   // the scene as the tracer saw it
@@ -228,7 +245,8 @@ py::dict validate_arrays(PyScene& s, const py::handle& origins, const py::handle
   std::shared_ptr<const Scene> scene = s.scene;
   if (want != s.precision) {
     if (want == Precision::float64)
-      throw py::value_error("the scene was loaded in float32: load it in float64 to judge against the inputs as given");
+      throw py::value_error("the scene was loaded in float32: judging a float64 tracer, or against='given', needs it "
+                            "loaded in float64");
     if (!s.rounded) s.rounded = read_any(s.path, Precision::float32);
     scene = s.rounded;
   }

@@ -16,3 +16,4 @@ raycert_test(test_intersect_primitives
 # every ray of their fuzz sets (certified against exact).
 raycert_test(test_intersect_polynomial SOURCES torus_test.cpp algebraic_test.cpp algebraic_number_test.cpp revolution_test.cpp implicit_test.cpp
              LIBS raycert::exact raycert_sets)
+raycert_test(test_peers SOURCES peers_test.cpp LIBS raycert::exact)

@@ -150,7 +150,7 @@ rc=$?
 "$raycert" validate --scene scene.json --rays rays.csv --hits misaligned.bin --hits-format embree --precision float32 \
   --out vm.csv > /dev/null 2> em.txt
 [ "$(verdict vm.csv r0)" = malformed ] || fail "a misaligned record is judged: $(verdict vm.csv r0)"
-grep -q "record 0: its ray differs from rays.csv:2" em.txt || fail "misaligned: $(cat em.txt)"
+grep -q "record 0 (byte offset 0): its ray differs from rays.csv:2" em.txt || fail "misaligned: $(cat em.txt)"
 head -c 100 hits.bin > truncated.bin
 "$raycert" validate --scene scene.json --rays rays.csv --hits truncated.bin --hits-format embree --precision float32 \
   --out vt.csv > /dev/null 2> et.txt
@@ -173,6 +173,16 @@ cmp -s keep.csv exact.csv || fail "the hits file was changed"
 expect2 "cube.obj" "$raycert" validate --scene scene.json --rays rays.csv --hits exact.csv --out cube.obj
 expect2 "--precision" "$raycert" validate --scene scene.json --rays rays.csv --hits exact.csv --precision half --out x.csv
 expect2 "unknown column 'colour'" "$raycert" validate --scene scene.json --rays rays.csv --hits <(echo "ray,hit,t,colour") --out x.csv
+
+expect2 "--repro" "$raycert" validate --scene scene.json --rays rays.csv --hits exact.csv --out same.csv --repro same.csv
+[ -e same.csv ] && fail "a refused run wrote same.csv"
+# the verdicts on standard output stay alone there (the summary goes to stderr)
+"$raycert" validate --scene scene.json --rays rays.csv --hits exact.csv --out - > stdout.csv 2> /dev/null || fail "--out -"
+[ "$(head -1 stdout.csv)" = "ray,verdict,hit,t,exact_hit,exact_t,exact_object,exact_prim,t_ulp,point_ulp,normal_deg,uv_err" ] &&
+  [ "$(wc -l < stdout.csv)" -eq 15 ] || fail "--out - mixed something into the verdicts: $(head -3 stdout.csv)"
+# blank lines at the end of a hits file are no rows
+{ cat exact.csv; printf '\n\n'; } > blank.csv
+"$raycert" validate --scene scene.json --rays rays.csv --hits blank.csv --out vbl.csv > /dev/null 2>&1 || fail "trailing blank lines"
 
 [ "$fails" -eq 0 ] && echo "validate_cli: all checks passed"
 exit "$fails"

@@ -52,8 +52,14 @@ std::optional<typename K::FT> first_t(const Object& o, const L& l, const typenam
     if (const auto* s = boost::get<typename K::Segment_3>(&*x)) {
       const auto t0 = t_of(s->source()), t1 = t_of(s->target());
       const auto lo = CGAL::min(t0, t1), hi = CGAL::max(t0, t1);
-      // the start strictly inside: the first boundary point is the exit
-      return lo == 0 && box.has_on_bounded_side(start) ? hi : lo;
+      // the start strictly inside: the first boundary point is the exit, if the segment
+      // reaches it (a finite tmax may end it inside the box: no boundary point, a miss)
+      if (lo == 0 && box.has_on_bounded_side(start)) {
+        const typename K::Point_3 at_hi = start + d * hi;
+        if (box.has_on_bounded_side(at_hi)) return std::nullopt;
+        return hi;
+      }
+      return lo;
     }
   }
   return std::nullopt;

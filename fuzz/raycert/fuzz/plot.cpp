@@ -1,6 +1,7 @@
 #include "raycert/fuzz/plot.h"
 
 #include <fcntl.h>
+#include <cerrno>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -61,7 +62,8 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
 
 // Runs `gnuplot -e ASSIGN NAME.gp` in dir; returns "" or gnuplot's complaint.
 std::string run_gnuplot(const std::filesystem::path& dir, const std::string& assign, const std::string& script) {
-  const std::filesystem::path log = dir / (script + ".log." + std::to_string(::getpid()));
+  // absolute: the child changes into dir before it opens the log
+  const std::filesystem::path log = std::filesystem::absolute(dir / (script + ".log." + std::to_string(::getpid())));
   const pid_t pid = ::fork();
   if (pid < 0) return "cannot start gnuplot (fork failed)";
   if (pid == 0) {
@@ -76,10 +78,13 @@ std::string run_gnuplot(const std::filesystem::path& dir, const std::string& ass
     ::_exit(127);
   }
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  pid_t w;
+  while ((w = ::waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
   }
   std::string msg;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (w < 0) {
+    msg = "cannot wait for gnuplot";
+  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::ifstream in(log);
     std::stringstream ss;
     ss << in.rdbuf();

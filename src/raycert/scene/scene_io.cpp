@@ -36,6 +36,14 @@ namespace {
 
 enum class NumberStatus { ok, invalid, out_of_range };
 
+// x rounded to the nearest float (as a double); beyond the largest float and its half ulp,
+// ±inf, said explicitly (a cast of a finite double out of float's range is undefined).
+double rounded_to_float(double x) {
+  constexpr double limit = 0x1.ffffffp+127;
+  if (std::isfinite(x) && std::abs(x) >= limit) return x > 0 ? INFINITY : -INFINITY;
+  return double(static_cast<float>(x));
+}
+
 // std::strtod on the whole of s (decimal, C99 hexfloat, inf, nan). No leading blanks:
 // strtod would skip them, we do not. Overflow to ±inf is out_of_range; underflow to a
 // subnormal or zero is the correctly rounded value and is accepted.
@@ -519,7 +527,7 @@ class SceneReader {
 
   double number(const Node& n, const std::string& path) const {
     const double v = number_as_written(n, path);
-    return float32_ ? double(static_cast<float>(v)) : v;  // to nearest, as a float tracer read it
+    return float32_ ? rounded_to_float(v) : v;  // to nearest, as a float tracer read it
   }
 
   double number_as_written(const Node& n, const std::string& path) const {
@@ -1080,7 +1088,7 @@ Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck
 
 Mesh rounded_to_float(Mesh m, const std::string& field) {
   for (Vec3d& v : m.vertices)
-    for (int i = 0; i < 3; ++i) v[i] = double(static_cast<float>(v[i]));
+    for (int i = 0; i < 3; ++i) v[i] = rounded_to_float(v[i]);
   return make_mesh(std::move(m.vertices), std::move(m.indices), field + " (rounded to float32)");
 }
 

@@ -48,12 +48,15 @@ HitsCsvReader::HitsCsvReader(std::istream& in, std::string filename, const Judge
 }
 
 bool HitsCsvReader::next(ClaimRow& row) {
-  if (!std::getline(in_, buf_)) {
-    if (in_.bad()) throw InputError(file_, "read error");
-    return false;
-  }
-  ++line_;
-  if (!buf_.empty() && buf_.back() == '\r') buf_.pop_back();
+  // blank lines (a trailing newline or two) carry no row
+  do {
+    if (!std::getline(in_, buf_)) {
+      if (in_.bad()) throw InputError(file_, "read error");
+      return false;
+    }
+    ++line_;
+    if (!buf_.empty() && buf_.back() == '\r') buf_.pop_back();
+  } while (buf_.empty());
   row = ClaimRow{};
   row.line = line_;
   const auto field = [&](Col c) -> const std::string& {
@@ -71,6 +74,7 @@ bool HitsCsvReader::next(ClaimRow& row) {
     const std::string& h = field(hit);
     if (h == "0") c.hit = false;
     else if (h == "1") c.hit = true;
+    else if (h == "u") throw RowError{"hit", "'u' (raycert's undecided root of an implicit surface) is no claim to judge"};
     else throw RowError{"hit", "expected 0 or 1, got '" + shown_text(h) + "'"};
     const auto number = [&](Col k) {
       double x = 0;

@@ -53,13 +53,21 @@ double epsilon_of(Precision p) {
 
 constexpr double degrees_per_radian = 57.295779513082320876798154814105;
 
-double to_precision(double x, Precision p) { return p == Precision::float32 ? double(static_cast<float>(x)) : x; }
+// x rounded to float: beyond the largest float (and its half ulp) it is ±inf, said
+// explicitly (a cast of a finite double out of float's range is undefined in C++)
+float to_float(double x) {
+  constexpr double limit = 0x1.ffffffp+127;  // FLT_MAX + half an ulp: rounds to ∞ from here
+  if (std::isfinite(x) && std::abs(x) >= limit) return x > 0 ? INFINITY : -INFINITY;
+  return static_cast<float>(x);
+}
+
+double to_precision(double x, Precision p) { return p == Precision::float32 ? double(to_float(x)) : x; }
 
 // The spacing of the tracer's numbers at |x| (the smallest subnormal at 0).
 double ulp_at(double x, Precision p) {
   x = std::abs(x);
   if (p == Precision::float32) {
-    const float f = static_cast<float>(x);
+    const float f = to_float(x);
     return double(std::nextafter(f, std::numeric_limits<float>::infinity())) - double(f);
   }
   return std::nextafter(x, std::numeric_limits<double>::infinity()) - x;
@@ -125,7 +133,7 @@ double Judge::t_ulp(double claimed, double exact) const {
   // The exact t is the correctly rounded double; rounded again to float it is the nearest
   // float except where the double is exactly halfway between two floats (docs/validate.md).
   if (opt_.precision == Precision::float32)
-    return double(ulp_distance(static_cast<float>(claimed), static_cast<float>(exact)));
+    return double(ulp_distance(to_float(claimed), to_float(exact)));
   return double(ulp_distance(claimed, exact));
 }
 

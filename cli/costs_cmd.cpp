@@ -66,17 +66,15 @@ double median(std::vector<double> v) {
   return v.empty() ? NAN : v[v.size() / 2];
 }
 
-// ns per ray of tier t over the items (t only, first hit), the median of `repeats` passes.
-double time_tier(const sets::ObjectSet& s, const std::vector<std::size_t>& items, Tier t, int repeats) {
+// ns per call of hit(i) over the items, the median of `repeats` passes (NaN for none).
+template <class Call>
+double median_ns(const std::vector<std::size_t>& items, int repeats, Call&& hit) {
   if (items.empty()) return NAN;
   std::vector<double> runs;
   long sink = 0;
   for (int k = 0; k < repeats; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    for (std::size_t i : items) {
-      certified::Stats st;
-      sink += intersect(s.objects[s.items[i].object], s.items[i].ray, Query{}, t, &st).has_value();
-    }
+    for (std::size_t i : items) sink += hit(i);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     runs.push_back(1e9 * sec / double(items.size()));
   }
@@ -84,21 +82,21 @@ double time_tier(const sets::ObjectSet& s, const std::vector<std::size_t>& items
   return median(runs);
 }
 
+// ns per ray of tier t over the items (t only, first hit).
+double time_tier(const sets::ObjectSet& s, const std::vector<std::size_t>& items, Tier t, int repeats) {
+  return median_ns(items, repeats, [&](std::size_t i) {
+    certified::Stats st;
+    return intersect(s.objects[s.items[i].object], s.items[i].ray, Query{}, t, &st).has_value();
+  });
+}
+
 double time_peer(const sets::ObjectSet& s, const std::vector<std::size_t>& items, peers::Cgal k, int repeats) {
   std::vector<std::size_t> ok;
   for (std::size_t i : items)
     if (peers::supports(s.objects[s.items[i].object])) ok.push_back(i);
   if (ok.empty() || ok.size() < items.size()) return NAN;  // the family is not (all) the peer's
-  std::vector<double> runs;
-  long sink = 0;
-  for (int rep = 0; rep < repeats; ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (std::size_t i : ok) sink += peers::first_hit(k, s.objects[s.items[i].object], s.items[i].ray).has_value();
-    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    runs.push_back(1e9 * sec / double(ok.size()));
-  }
-  if (sink < 0) std::cerr << "";
-  return median(runs);
+  return median_ns(ok, repeats,
+                   [&](std::size_t i) { return peers::first_hit(k, s.objects[s.items[i].object], s.items[i].ray).has_value(); });
 }
 
 std::string cpu_model() {
@@ -152,7 +150,9 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
     for (const sets::Generator& g : f->generators)
       if (g.name == "uniform") uni = &g;
     const sets::ObjectSet s = uni->make(0x5eed, time_rays);
-    std::vector<std::size_t> all, hits, few;
+    // every valid ray; those exact hits (certified's classification is exact's); exact's
+    // share: the first exact_rays of each
+    std::vector<std::size_t> all, hits, few, few_hits;
     for (std::size_t i = 0; i < s.items.size(); ++i) {
       try {
         validate(s.items[i].ray);
@@ -160,18 +160,17 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
         continue;
       }
       all.push_back(i);
-      if (long(few.size()) < exact_rays) few.push_back(i);
+      const bool hit = intersect(s.objects[s.items[i].object], s.items[i].ray, Query{}, Tier::certified).has_value();
+      if (hit) hits.push_back(i);
+      if (long(few.size()) < exact_rays) {
+        few.push_back(i);
+        if (hit) few_hits.push_back(i);
+      }
     }
-    for (std::size_t i : all)
-      if (intersect(s.objects[s.items[i].object], s.items[i].ray, Query{}, Tier::certified)) hits.push_back(i);
     row.uniform_rays = long(all.size());
     row.hit_rays = long(hits.size());
     for (Tier t : timed_tiers) {
       const bool ex = t == Tier::exact;
-      std::vector<std::size_t> few_hits;
-      if (ex)
-        for (std::size_t i : few)
-          if (std::find(hits.begin(), hits.end(), i) != hits.end()) few_hits.push_back(i);
       row.time[t] = {time_tier(s, ex ? few : all, t, ex ? 1 : repeats), time_tier(s, ex ? few_hits : hits, t, ex ? 1 : repeats)};
     }
     for (peers::Cgal k : cgal_peers) {
@@ -239,7 +238,7 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
          << ratio(tm.ns_hits, r.time.at(Tier::fast).ns_hits) << " | ";
       if (const auto it = r.acc.find(tier_name(t)); it != r.acc.end()) {
         const fuzz::RunStats& s = it->second;
-        const std::uint64_t judged = s.rays - s.classes[std::size_t(fuzz::RayClass::rejected)];
+        const std::uint64_t judged = s.judged();
         md << s.t_ulp.percentile(0.99) << " | " << s.t_ulp.max << " | " << share(s.disagreements(), judged) << " | "
            << (t == Tier::certified ? share(s.fallbacks, judged) : "") << " |\n";
       } else {
@@ -252,7 +251,7 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
          << ratio(tm.ns_hits, r.time.at(Tier::fast).ns_hits) << " | ";
       if (const auto it = r.acc.find(name); it != r.acc.end()) {
         const fuzz::RunStats& st = it->second;
-        const std::uint64_t judged = st.rays - st.classes[std::size_t(fuzz::RayClass::rejected)];
+        const std::uint64_t judged = st.judged();
         md << st.t_ulp.percentile(0.99) << " | " << st.t_ulp.max << " | " << share(st.disagreements(), judged) << " |  |\n";
       } else {
         md << "– | – | – |  |\n";
@@ -279,7 +278,7 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
     for (const char* g : {"uniform", "far-origin", "log-scales"}) {
       const auto it = r.gens.find(g);
       if (it == r.gens.end()) continue;
-      const std::uint64_t judged = it->second.rays - it->second.classes[std::size_t(fuzz::RayClass::rejected)];
+      const std::uint64_t judged = it->second.judged();
       const bool ok = judged == 0 || double(it->second.fallbacks) < 1e-3 * double(judged);
       (ok ? met : missed) += 1;
       fb += std::string(fb.empty() ? "" : ", ") + g + " " + share(it->second.fallbacks, judged) + (ok ? "" : " **missed**");
@@ -331,7 +330,7 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
       double bits = 0, wrong = 0;
       if (const auto it = r.acc.find(tier_name(t)); it != r.acc.end()) {
         bits = std::log2(1.0 + double(it->second.t_ulp.max));
-        const std::uint64_t judged = it->second.rays - it->second.classes[std::size_t(fuzz::RayClass::rejected)];
+        const std::uint64_t judged = it->second.judged();
         wrong = judged ? 100.0 * double(it->second.disagreements()) / double(judged) : 0;
       }
       data << k++ << ' ' << fmt(r.time.at(t).ns_uniform, "%.6g") << ' ' << bits << ' ' << wrong << "\n";
@@ -340,7 +339,7 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
       const auto pt = r.peer_time.find(peers::peer_name(pk));
       const auto pa = r.acc.find(peers::peer_name(pk));
       if (pt == r.peer_time.end() || pa == r.acc.end()) continue;
-      const std::uint64_t judged = pa->second.rays - pa->second.classes[std::size_t(fuzz::RayClass::rejected)];
+      const std::uint64_t judged = pa->second.judged();
       data << (pk == peers::Cgal::epick ? 4 : 5) << ' ' << fmt(pt->second.ns_uniform, "%.6g") << ' '
            << std::log2(1.0 + double(pa->second.t_ulp.max)) << ' '
            << (judged ? 100.0 * double(pa->second.disagreements()) / double(judged) : 0) << "\n";

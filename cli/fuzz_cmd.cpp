@@ -39,13 +39,6 @@ std::vector<std::string> split(const std::string& s) {
 // disagreements are what the user came for).
 bool judged_strictly(const std::string& subject) { return subject != "fast" && subject != "robust"; }
 
-std::ifstream open_in(const std::string& p) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(p, ec)) throw InputError(p, "is a directory");
-  std::ifstream f(p, std::ios::binary);
-  if (!f) throw InputError(p, std::string("cannot open: ") + std::strerror(errno));
-  return f;
-}
 
 }  // namespace
 
@@ -134,7 +127,7 @@ int run_replay(const ReplayOptions& opt) {
   bool validate_differ = false;
   for (const std::string& file : opt.files) {
     {  // a validation reproducer file (raycert validate's) is re-judged on its own
-      auto peek = open_in(file);
+      auto peek = open_input(file);
       std::string first;
       while (std::getline(peek, first) && first.find_first_not_of(" \t\r") == std::string::npos) {
       }
@@ -144,7 +137,7 @@ int run_replay(const ReplayOptions& opt) {
         continue;
       }
     }
-    auto in = open_in(file);
+    auto in = open_input(file);
     for (const fuzz::Reproducer& rep : fuzz::read_reproducers(in, file)) {
       ++n;
       const std::string where = file + ":" + std::to_string(rep.line);
@@ -209,7 +202,7 @@ int run_merge(const MergeOptions& opt) {
   OutputFile out(opt.out, opt.files, "--out");
   std::vector<fuzz::Results> parts;
   for (const std::string& f : opt.files) {
-    auto in = open_in(f);
+    auto in = open_input(f);
     parts.push_back(fuzz::read_results_json(in, f));
   }
   const fuzz::Results m = fuzz::merge(parts);

@@ -53,13 +53,6 @@ struct TraceOptions {
   std::string scene, rays, tier, mode = "first", outputs = "t", out, normals = "inverse-transpose";
 };
 
-std::ifstream open_input(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw raycert::InputError(path, "is a directory");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw raycert::InputError(path, std::string("cannot open: ") + std::strerror(errno));
-  return f;
-}
 
 int run_trace(const TraceOptions& opt) {
   // Usage first, so that a typo fails before any file is read.
@@ -75,7 +68,7 @@ int run_trace(const TraceOptions& opt) {
   raycert::OutputFile out_file(opt.out.empty() ? "-" : opt.out, {opt.scene, opt.rays}, "--out");
   std::ostream* out = &out_file.stream();
 
-  const raycert::Scene scene = raycert::cli::load_scene(opt.scene);  // JSON, or an OBJ mesh
+  const raycert::Scene scene = raycert::exact::read_scene_file(opt.scene);  // JSON, or an OBJ mesh
 
   // DESIGN.md: a torus with minor > major is allowed but flagged as self-intersecting
   for (const raycert::Object& o : scene.objects)
@@ -86,7 +79,7 @@ int run_trace(const TraceOptions& opt) {
 
   // nor may it be a file the scene reads (an OBJ mesh)
   raycert::refuse_output_equal_to_input(opt.out, scene.files, "--out");
-  std::ifstream rays_file = open_input(opt.rays);
+  std::ifstream rays_file = raycert::open_input(opt.rays);
 
   raycert::RayReader reader(rays_file, opt.rays);
   raycert::RayRow row;

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -20,13 +19,14 @@
 #include <vector>
 
 #include "raycert/core/error.h"
+#include "raycert/core/parallel.h"
 #include "raycert/core/ulp.h"
+#include "raycert/exact/scene.h"
 #include "raycert/exact/trace.h"
 #include "raycert/fuzz/plot.h"
 #include "raycert/scene/bounds.h"
 #include "raycert/scene/output_file.h"
 #include "raycert/scene/scene_io.h"
-#include "validate_cmd.h"
 
 namespace raycert::cli {
 namespace {
@@ -70,7 +70,7 @@ int run_render(const RenderOptions& opt) {
   std::vector<std::string> written;
   for (const char* ext : {".png", ".svg", ".dat", ".gp"}) written.push_back((dir / (name + ext)).string());
   for (const std::string& f : written) refuse_output_equal_to_input(f, {opt.scene}, "--out");
-  const Scene scene = load_scene(opt.scene);
+  const Scene scene = exact::read_scene_file(opt.scene);
   for (const std::string& f : written) refuse_output_equal_to_input(f, scene.files, "--out");
 
   // the camera: given, or framing the bounded objects from (1, −1.6, 0.9)
@@ -148,23 +148,20 @@ int run_render(const RenderOptions& opt) {
     }
     fell += st.fallbacks;
   };
-  // an exception in a worker is carried to this thread, after every worker has ended
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
-  const auto guarded = [&](std::size_t k) {
-    try {
-      work();
-    } catch (...) {
-      errors[k] = std::current_exception();
-      next_row = h;  // the others stop at their next row
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(guarded, std::size_t(t));
-  guarded(0);
-  for (std::thread& t : pool) t.join();
+  try {
+    run_on_threads(threads, [&](int) {
+      try {
+        work();
+      } catch (...) {
+        next_row = h;  // the others stop at their next row
+        throw;
+      }
+    });
+  } catch (...) {
+    if (!opt.quiet) std::cerr << "\n";
+    throw;
+  }
   if (!opt.quiet) std::cerr << "\n";
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
 
   fuzz::Plot p;
   p.dir = dir;

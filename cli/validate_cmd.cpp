@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstring>
 #include <deque>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,6 +19,7 @@
 #include <vector>
 
 #include "raycert/core/error.h"
+#include "raycert/core/parallel.h"
 #include "raycert/exact/scene.h"
 #include "raycert/scene/output_file.h"
 #include "raycert/scene/scene_io.h"
@@ -36,13 +36,6 @@ using validation::Verdict;
 
 constexpr std::size_t batch_size = 4096;
 
-std::ifstream open_file(const std::string& path, bool binary) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory");
-  std::ifstream f(path, binary ? std::ios::binary : std::ios::in);
-  if (!f) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
-  return f;
-}
 
 // Hits rows by ray id: the next row in the file when it is this ray's (the usual case),
 // else rows read ahead wait in `pending` until their ray comes.
@@ -195,21 +188,6 @@ void print_summary(std::ostream& o, const validation::Summary& s, const validati
 
 }  // namespace
 
-namespace {
-bool ends_with_nocase(const std::string& s, std::string_view suffix) {
-  if (s.size() < suffix.size()) return false;
-  for (std::size_t i = 0; i < suffix.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(s[s.size() - suffix.size() + i])) != suffix[i]) return false;
-  return true;
-}
-}  // namespace
-
-Scene load_scene(const std::string& path, Precision p) {
-  if (ends_with_nocase(path, ".obj")) return exact::scene_of_obj(path, p);
-  std::ifstream f = open_file(path, false);
-  return exact::read_scene(f, path, p);
-}
-
 int run_validate(const ValidateOptions& opt) {
   validation::Options vo;
   vo.precision = validation::parse_precision(opt.precision);
@@ -244,14 +222,14 @@ int run_validate(const ValidateOptions& opt) {
   }
 
   const Precision scene_precision = vo.against == validation::Against::seen ? vo.precision : Precision::float64;
-  const Scene scene = load_scene(opt.scene, scene_precision);
+  const Scene scene = exact::read_scene_file(opt.scene, scene_precision);
   refuse_output_equal_to_input(opt.out, scene.files, "--out");
   if (repro_file) refuse_output_equal_to_input(repro_path, scene.files, "--repro");
   const validation::Judge judge(scene, vo);
 
-  std::ifstream rays_file = open_file(opt.rays, false);
+  std::ifstream rays_file = open_input(opt.rays);
   RayReader rays(rays_file, opt.rays);
-  std::ifstream hits_file = open_file(opt.hits, embree);
+  std::ifstream hits_file = open_input(opt.hits);
   std::optional<validation::HitsCsvReader> csv;
   std::optional<validation::EmbreeHitsReader> bin;
   if (embree) bin.emplace(hits_file, opt.hits, vo.precision, judge);
@@ -308,25 +286,7 @@ int run_validate(const ValidateOptions& opt) {
         }
       }
     };
-    if (stride == 1) {
-      work(0);
-    } else {
-      // an exception in a worker is carried to this thread, after every worker has ended
-      std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
-      const auto guarded = [&](std::size_t k) {
-        try {
-          work(k);
-        } catch (...) {
-          errors[k] = std::current_exception();
-        }
-      };
-      std::vector<std::thread> pool;
-      for (int k = 1; k < threads; ++k) pool.emplace_back(guarded, std::size_t(k));
-      guarded(0);
-      for (std::thread& t : pool) t.join();
-      for (const std::exception_ptr& e : errors)
-        if (e) std::rethrow_exception(e);
-    }
+    run_on_threads(int(stride), [&](int k) { work(std::size_t(k)); });
     for (Item& it : batch) {
       const Judgement& j = it.j;
       if (j.verdict == Verdict::malformed) {
@@ -416,13 +376,13 @@ int run_validate(const ValidateOptions& opt) {
 }
 
 int replay_validate(const std::string& file) {
-  std::ifstream in = open_file(file, false);
+  std::ifstream in = open_input(file);
   long n = 0, differ = 0;
   for (const validation::Reproducer& r : validation::read_reproducers(in, file)) {
     ++n;
     const std::string where = file + ":" + std::to_string(r.line);
     const Precision sp = r.options.against == validation::Against::seen ? r.options.precision : Precision::float64;
-    const Scene scene = load_scene(r.scene, sp);
+    const Scene scene = exact::read_scene_file(r.scene, sp);
     const validation::Judge judge(scene, r.options);
     validation::Claim c = r.claim;
     if (!r.object_id.empty()) {

@@ -4,8 +4,6 @@
 
 #include <string>
 
-#include "raycert/scene/scene_io.h"
-
 namespace raycert::cli {
 
 struct ValidateOptions {
@@ -19,10 +17,6 @@ struct ValidateOptions {
   int worst = 10;
 };
 int run_validate(const ValidateOptions& opt);
-
-// A scene file (JSON), or a Wavefront OBJ file (by its extension) as a scene of one mesh,
-// id `mesh`, read with every check (raycert::exact::read_scene).
-[[nodiscard]] Scene load_scene(const std::string& path, Precision p = Precision::float64);
 
 // Re-judges the rays of a validation reproducer file; 0 when every verdict is the recorded one.
 int replay_validate(const std::string& file);

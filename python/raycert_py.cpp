@@ -15,7 +15,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <exception>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -25,6 +24,7 @@
 #include <vector>
 
 #include "raycert/core/error.h"
+#include "raycert/core/parallel.h"
 #include "raycert/exact/scene.h"
 #include "raycert/exact/trace.h"
 #include "raycert/validate/validate.h"
@@ -42,13 +42,7 @@ struct PyScene {
 };
 
 std::shared_ptr<const Scene> read_any(const std::string& path, Precision p) {
-  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  const bool obj = ext == ".obj";
-  if (obj) return std::make_shared<const Scene>(exact::scene_of_obj(path, p));
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, "cannot open");
-  return std::make_shared<const Scene>(exact::read_scene(f, path, p));
+  return std::make_shared<const Scene>(exact::read_scene_file(path, p));
 }
 
 PyScene load_scene(const std::string& path, const std::string& precision) {
@@ -141,21 +135,18 @@ void parallel(std::size_t n, int threads, F&& f) {
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }
-  // an exception in a worker is rethrown here, after every worker has ended (never
-  // std::terminate, which would take the interpreter with it)
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(t));
-  std::vector<std::thread> pool;
-  for (int k = 0; k < t; ++k)
-    pool.emplace_back([&, k] {
-      try {
-        for (std::size_t i = std::size_t(k); i < n; i += std::size_t(t)) f(i);
-      } catch (...) {
-        errors[std::size_t(k)] = std::current_exception();
-      }
-    });
-  for (std::thread& th : pool) th.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  // an exception in a worker is rethrown here (never std::terminate, which would take the
+  // interpreter with it)
+  run_on_threads(t, [&](int k) {
+    for (std::size_t i = std::size_t(k); i < n; i += std::size_t(t)) f(i);
+  });
+}
+
+// The verdicts' names, indexed by their codes (validate's `verdict` array).
+py::list verdict_names() {
+  py::list names;
+  for (int v = 0; v < validation::verdict_count; ++v) names.append(validation::verdict_name(validation::Verdict(v)));
+  return names;
 }
 
 py::array_t<double> nan_array(py::ssize_t n, py::ssize_t cols = 1) {
@@ -326,8 +317,6 @@ py::dict validate_arrays(PyScene& s, const py::handle& origins, const py::handle
     exact_prim.mutable_at(i) = j.exact ? j.exact->prim : -1;
     notes_out.append(j.note);
   }
-  py::list names;
-  for (int v = 0; v < validation::verdict_count; ++v) names.append(validation::verdict_name(validation::Verdict(v)));
   py::dict summary;
   for (int v = 0; v < validation::verdict_count; ++v)
     summary[validation::verdict_name(validation::Verdict(v))] = sum.counts[std::size_t(v)];
@@ -336,7 +325,7 @@ py::dict validate_arrays(PyScene& s, const py::handle& origins, const py::handle
   summary["fallbacks"] = sum.fell_back;
   py::dict out;
   out["verdict"] = verdict;
-  out["verdict_names"] = names;
+  out["verdict_names"] = verdict_names();
   out["t_ulp"] = t_ulp;
   out["point_ulp"] = point_ulp;
   out["normal_deg"] = angle;
@@ -381,7 +370,5 @@ PYBIND11_MODULE(raycert, m) {
         py::arg("normal_sign") = "oriented", py::arg("threads") = 0,
         "Judge another tracer's first hits against the exact answer: a dict of arrays (verdict codes index "
         "verdict_names) and a summary.");
-  py::list names;
-  for (int v = 0; v < validation::verdict_count; ++v) names.append(validation::verdict_name(validation::Verdict(v)));
-  m.attr("verdict_names") = names;
+  m.attr("verdict_names") = verdict_names();
 }

@@ -102,6 +102,8 @@ struct RunStats {  // one family × subject × generator
   // exactly degenerate rays (tangent double roots, edges) included: for certified, whose t
   // is promised correctly rounded, each is a disagreement too
   [[nodiscard]] std::uint64_t t_differs() const { return t_ulp.n - t_ulp.count[0]; }
+  // the rays a subject was asked: every ray but the invalid ones (rejected before any tier)
+  [[nodiscard]] std::uint64_t judged() const { return rays - classes[std::size_t(RayClass::rejected)]; }
   // the disagreements a subject answers for: certified's t as well
   [[nodiscard]] std::uint64_t strict_disagreements() const {
     return disagreements() + (subject == "certified" ? t_differs() : 0);

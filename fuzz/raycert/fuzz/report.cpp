@@ -283,7 +283,7 @@ void write_summary(const Results& r, std::ostream& out) {
   out << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const RunStats& s : r.runs) {
     auto c = [&](RayClass k) { return (unsigned long long)s.classes[std::size_t(k)]; };
-    const double judged = double(s.rays - s.classes[std::size_t(RayClass::rejected)]);
+    const double judged = double(s.judged());
     std::snprintf(line, sizeof line,
                   "| %s | %s | %s | %llu | %llu | %llu | %llu | %llu | %llu | %llu | %llu | %llu (%llu) | %llu | %llu | %llu | "
                   "%llu | %llu | %llu | %.1f | %llu | %.2g | %.2g | %s | %.0f |\n",
@@ -322,7 +322,7 @@ void write_compact_summary(const Results& r, std::ostream& out) {
   char line[512];
   for (const RunStats& s : rows) {
     const auto deg = (unsigned long long)s.classes[std::size_t(RayClass::degenerate)];
-    const double judged = double(s.rays - s.classes[std::size_t(RayClass::rejected)]);
+    const double judged = double(s.judged());
     std::string fb;
     if (s.subject == "certified") {
       char b[32];

@@ -33,6 +33,14 @@ template <class F>
   return oa > ob ? std::uint64_t(oa) - std::uint64_t(ob) : std::uint64_t(ob) - std::uint64_t(oa);
 }
 
+// x rounded to the nearest float; beyond the largest float and its half ulp, ±inf, said
+// explicitly (a cast of a finite double out of float's range is undefined in C++).
+[[nodiscard]] inline float to_float(double x) {
+  constexpr double limit = 0x1.ffffffp+127;  // FLT_MAX + half an ulp: rounds to ∞ from here
+  if (std::isfinite(x) && std::abs(x) >= limit) return x > 0 ? INFINITY : -INFINITY;
+  return static_cast<float>(x);
+}
+
 template <class F>
 [[nodiscard]] inline double bits_of_error(F computed, F exact) {
   const bool na = std::isnan(computed), nb = std::isnan(exact);

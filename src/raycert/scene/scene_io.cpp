@@ -5,6 +5,7 @@
 #include <array>
 #include <filesystem>
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "raycert/core/error.h"
+#include "raycert/core/ulp.h"
 #include "raycert/scene/scene_index.h"
 #include "raycert/shapes/parallelogram.h"
 #include "raycert/shapes/plane.h"
@@ -36,12 +38,14 @@ namespace {
 
 enum class NumberStatus { ok, invalid, out_of_range };
 
-// x rounded to the nearest float (as a double); beyond the largest float and its half ulp,
-// ±inf, said explicitly (a cast of a finite double out of float's range is undefined).
-double rounded_to_float(double x) {
-  constexpr double limit = 0x1.ffffffp+127;
-  if (std::isfinite(x) && std::abs(x) >= limit) return x > 0 ? INFINITY : -INFINITY;
-  return double(static_cast<float>(x));
+// An OBJ mesh in a precision: float32 rounds every vertex coordinate to the nearest float,
+// and make_mesh checks the rounded mesh again (a triangle may collapse).
+Mesh read_obj_in(const std::string& path, Precision precision) {
+  Mesh m = read_obj(path);
+  if (precision == Precision::float64) return m;
+  for (Vec3d& v : m.vertices)
+    for (int i = 0; i < 3; ++i) v[i] = double(to_float(v[i]));
+  return make_mesh(std::move(m.vertices), std::move(m.indices), path + " (rounded to float32)");
 }
 
 // std::strtod on the whole of s (decimal, C99 hexfloat, inf, nan). No leading blanks:
@@ -527,7 +531,7 @@ class SceneReader {
 
   double number(const Node& n, const std::string& path) const {
     const double v = number_as_written(n, path);
-    return float32_ ? rounded_to_float(v) : v;  // to nearest, as a float tracer read it
+    return float32_ ? double(to_float(v)) : v;  // to nearest, as a float tracer read it
   }
 
   double number_as_written(const Node& n, const std::string& path) const {
@@ -892,7 +896,7 @@ Object SceneReader::read_shape<Mesh>(const Node& n, const std::string& path, con
     try {
       files_.push_back(f.string());
       // moved, never copied: a large mesh is most of the memory
-      Shape sh(float32_ ? rounded_to_float(read_obj(f.string()), f.string()) : read_obj(f.string()));
+      Shape sh(read_obj_in(f.string(), float32_ ? Precision::float32 : Precision::float64));
       if (check_) check_(sh, path);
       return make_object(id, std::move(sh));
     } catch (const InputError& e) {
@@ -1086,14 +1090,16 @@ Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck
   return SceneReader(filename, check, precision).read(builder.root());
 }
 
-Mesh rounded_to_float(Mesh m, const std::string& field) {
-  for (Vec3d& v : m.vertices)
-    for (int i = 0; i < 3; ++i) v[i] = rounded_to_float(v[i]);
-  return make_mesh(std::move(m.vertices), std::move(m.indices), field + " (rounded to float32)");
+std::ifstream open_input(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  return f;
 }
 
 Scene scene_of_obj(const std::string& path, const ShapeCheck& check, Precision precision) {
-  Shape sh(precision == Precision::float32 ? rounded_to_float(read_obj(path), path) : read_obj(path));
+  Shape sh(read_obj_in(path, precision));
   if (check) check(sh, path);
   Scene s;
   s.objects.push_back(make_object("mesh", std::move(sh)));

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <fstream>
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -43,8 +44,9 @@ enum class Precision : unsigned char { float64, float32 };
 // directly); `check` and `precision` as above.
 [[nodiscard]] Scene scene_of_obj(const std::string& path, const ShapeCheck& check = {},
                                  Precision precision = Precision::float64);
-// The mesh with every vertex coordinate rounded to float (make_mesh checks it again).
-[[nodiscard]] Mesh rounded_to_float(Mesh m, const std::string& field);
+// A file a command reads, opened: an InputError naming it when it is a folder or cannot
+// be opened (with the system's reason).
+[[nodiscard]] std::ifstream open_input(const std::string& path);
 
 // One object as the scene file writes it (id, type, parameters, transform), every number
 // a C99 hexfloat string ("0x1.8p+1", "inf", "-0x0p+0") so that it reads back to the same

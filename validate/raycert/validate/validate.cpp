@@ -53,14 +53,6 @@ double epsilon_of(Precision p) {
 
 constexpr double degrees_per_radian = 57.295779513082320876798154814105;
 
-// x rounded to float: beyond the largest float (and its half ulp) it is ±inf, said
-// explicitly (a cast of a finite double out of float's range is undefined in C++)
-float to_float(double x) {
-  constexpr double limit = 0x1.ffffffp+127;  // FLT_MAX + half an ulp: rounds to ∞ from here
-  if (std::isfinite(x) && std::abs(x) >= limit) return x > 0 ? INFINITY : -INFINITY;
-  return static_cast<float>(x);
-}
-
 double to_precision(double x, Precision p) { return p == Precision::float32 ? double(to_float(x)) : x; }
 
 // The spacing of the tracer's numbers at |x| (the smallest subnormal at 0).

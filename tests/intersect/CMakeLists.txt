@@ -1,6 +1,6 @@
 raycert_test(test_intersect_fast SOURCES fast_test.cpp opcount_test.cpp LIBS raycert::raycert)
 raycert_test(test_intersect_tiers SOURCES exact_test.cpp robust_test.cpp certified_test.cpp bad_input_test.cpp
-                     polyhedral_test.cpp transform_test.cpp
+                     polyhedral_test.cpp transform_test.cpp far_origin_test.cpp
              LIBS raycert::exact raycert_sets)
 raycert_test(test_intersect_mesh SOURCES mesh_test.cpp bvh_test.cpp LIBS raycert::exact raycert_sets)
 raycert_test(test_intersect_polygon SOURCES polygon_test.cpp LIBS raycert::exact)

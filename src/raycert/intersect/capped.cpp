@@ -45,10 +45,12 @@ using detail::croots;
 namespace {
 
 // The side's set from bounded coefficients; empty optional: undecided.
+// With t0 ≠ 0, solved from the origin moved to P(t0) (detail::shifted_origin), the
+// roots moved back.
 template <class R, bool cone>
-std::optional<detail::SideSet<B>> side_set_b(const R& r) {
+std::optional<detail::SideSet<B>> side_set_b(const R& r, double t0) {
   using S = detail::SideSet<B>;
-  const BV o = detail::origin_of(r), d = detail::dir_of(r);
+  const BV o = detail::shifted_origin(r, t0), d = detail::dir_of(r);
   B A = d.x * d.x + d.y * d.y, Bc = o.x * d.x + o.y * d.y, C = o.x * o.x + o.y * o.y;
   if constexpr (cone) {
     A = A - d.z * d.z;
@@ -71,7 +73,7 @@ std::optional<detail::SideSet<B>> side_set_b(const R& r) {
     }
     const int sb = Bc.sign();
     if (sb == 0) return std::nullopt;
-    s.r0 = -C / (Bc * 2.0);
+    s.r0 = -C / (Bc * 2.0) + B::exact(t0);
     if (!std::isfinite(s.r0.err)) return std::nullopt;
     s.kind = sb > 0 ? S::below : S::above;
     return s;
@@ -81,6 +83,8 @@ std::optional<detail::SideSet<B>> side_set_b(const R& r) {
   B t[2];
   bool tangent;
   if (!croots(A, Bc, C, D, n, t, tangent)) return std::nullopt;
+  if (t0 != 0)
+    for (int k = 0; k < n; ++k) t[k] = t[k] + B::exact(t0);
   const bool up = A.sign() > 0;  // croots decided it
   if (n == 0) s.kind = up ? S::none : S::all;
   else if (n == 1) {
@@ -147,9 +151,22 @@ struct CertifiedKernel {
 };
 using CappedB = detail::Capped<CertifiedKernel>;
 
+// The vertex of the side's quadratic along the ray, in double (see detail::vertex_shift).
+template <class R, bool cone>
+double side_vertex_shift(const R& r) {
+  const BV o = detail::origin_of(r), d = detail::dir_of(r);
+  double a = d.x.v.hi * d.x.v.hi + d.y.v.hi * d.y.v.hi, b = o.x.v.hi * d.x.v.hi + o.y.v.hi * d.y.v.hi;
+  if constexpr (cone) {
+    a -= d.z.v.hi * d.z.v.hi;
+    b -= o.z.v.hi * d.z.v.hi;
+  }
+  return detail::vertex_shift(a, b);
+}
+
 template <class S, class R>
-auto certified_events(const S& s, const R& r, bool* inside) -> std::optional<detail::Few<detail::CEvent<B>, 6>> {
-  const auto side = side_set_b<R, is_cone<S>>(r);
+auto certified_events(const S& s, const R& r, bool* inside, double t0 = 0)
+    -> std::optional<detail::Few<detail::CEvent<B>, 6>> {
+  const auto side = side_set_b<R, is_cone<S>>(r, t0);
   if (!side) return std::nullopt;
   const auto slab = slab_set_b(s.zmin, s.zmax, r);
   if (!slab) return std::nullopt;
@@ -208,14 +225,20 @@ Filtered capped_filter(const S& s, const R& r, Query q) {
     return f;
   if constexpr (std::is_same_v<S, Cylinder> && std::is_same_v<R, Ray>)
     if (cylinder_clear_miss(r)) return {Verdict::miss, {}};  // a miss costs less than a hit
-  const auto ev = certified_events(s, r, nullptr);
-  if (!ev) return f;
-  if (ev->empty()) return {Verdict::miss, {}};
-  if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
-  if (!certified_event_hit(s, r, q, ev->front(), f.hit)) return f;
-  f.t = ev->front().t;
-  f.verdict = Verdict::hit;
-  return f;
+  auto from = [&](double t0) -> Filtered {
+    const auto ev = certified_events(s, r, nullptr, t0);
+    if (!ev) return {};
+    if (ev->empty()) return {Verdict::miss, {}};
+    if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+    Filtered g;
+    if (!certified_event_hit(s, r, q, ev->front(), g.hit)) return {};
+    g.t = ev->front().t;
+    g.verdict = Verdict::hit;
+    return g;
+  };
+  // a far origin's discriminant cancels: solved from near the axis (detail::with_shift)
+  return detail::with_shift(r, side_vertex_shift<R, is_cone<S>>(r), from,
+                            [](const Filtered& g) { return g.verdict == Verdict::undecided; });
 }
 
 template <class S, class R>
@@ -223,17 +246,22 @@ std::optional<Crossings> capped_crossings_filter(const S& s, const R& r, Query q
   if (!detail::ray_in_range(r) || !in_certified_range(std::isinf(s.zmin) ? 0 : s.zmin) ||
       !in_certified_range(std::isinf(s.zmax) ? 0 : s.zmax))
     return std::nullopt;
-  Crossings x;
-  x.solid = true;
-  const auto ev = certified_events(s, r, &x.inside_at_tmin);
-  if (!ev) return std::nullopt;
-  for (const auto& e : *ev) {
-    Hit h;
-    if (!certified_event_hit(s, r, Query{Mode::all, q.outputs | out::t}, e, h)) return std::nullopt;
-    x.events.push_back({h, e.kind, -1});
-    if (ts) ts->push_back(e.t);
-  }
-  return x;
+  auto from = [&](double t0) -> std::optional<Crossings> {
+    Crossings x;
+    x.solid = true;
+    const auto ev = certified_events(s, r, &x.inside_at_tmin, t0);
+    if (!ev) return std::nullopt;
+    for (const auto& e : *ev) {
+      Hit h;
+      if (!certified_event_hit(s, r, Query{Mode::all, q.outputs | out::t}, e, h)) return std::nullopt;
+      x.events.push_back({h, e.kind, -1});
+    }
+    if (ts)
+      for (const auto& e : *ev) ts->push_back(e.t);
+    return x;
+  };
+  return detail::with_shift(r, side_vertex_shift<R, is_cone<S>>(r), from,  // as capped_filter
+                            [](const std::optional<Crossings>& x) { return !x; });
 }
 
 }  // namespace

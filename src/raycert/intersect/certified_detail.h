@@ -2,6 +2,7 @@
 // conditions, range checks and correct rounding of the outputs. Internal (namespace detail).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "raycert/core/fp_constants.h"
@@ -41,6 +42,54 @@ inline BV dir_of(const Ray& r) { return bv(r.dir); }
 inline const BV& dir_of(const BRay& r) { return r.d; }
 inline B point_coord(const Ray& r, const B& t, int i) { return B::exact(r.origin[i]) + t * r.dir[i]; }
 inline B point_coord(const BRay& r, const B& t, int i) { return r.o[i] + t * r.d[i]; }
+
+// The origin moved along the ray by a double t0, o + t0·p1, bounded. A quadratic along a
+// ray whose origin is far from the shape loses its discriminant to cancellation (B² and
+// A·C are |o|² larger than B² − A·C); solved from this origin, its coefficients are the
+// size of the shape, and its roots t − t0 are added back to t0 (B::exact(t0) + s). t0 = 0
+// is the ray's own origin.
+template <class R>
+inline BV shifted_origin(const R& r, double t0) {
+  if (t0 == 0) return origin_of(r);
+  const BV o = origin_of(r), d = dir_of(r);
+  return {o.x + d.x * t0, o.y + d.y * t0, o.z + d.z * t0};
+}
+
+// The shift for a quadratic a·t² + 2b·t + c along the ray from double estimates of a and b:
+// the vertex −b/a, where the ray passes nearest the surface's centre or axis; 0 (no shift)
+// when it is not a finite double or the origin is already there.
+inline double vertex_shift(double a, double b) {
+  const double t0 = -b / a;
+  return std::isfinite(t0) ? t0 : 0.0;
+}
+
+// Whether to solve from P(t0) at once: when it is more than 16 times nearer the origin of
+// coordinates than the ray's origin (in double). Then the unshifted coefficients lose more
+// than 8 of the double-double's bits to cancellation, and a t decided from them may still
+// be too loose for a point far from the origin, or on a transformed object's world ray.
+// Otherwise t0 is kept for a second try when the first one is undecided (exact tangencies
+// are decided unshifted, from exact coefficients).
+template <class R>
+inline bool shift_first(const R& r, double t0) {
+  if (t0 == 0) return false;
+  const BV o = origin_of(r), d = dir_of(r);
+  double m = 0, m0 = 0;
+  for (int i = 0; i < 3; ++i) {
+    m0 = std::max(m0, std::abs(o[i].v.hi));
+    m = std::max(m, std::abs(o[i].v.hi + t0 * d[i].v.hi));
+  }
+  return 16 * m < m0;
+}
+
+// Solve(t0) from the shift `tv` if shift_first says so, else from the origin and, when that
+// is undecided (`undecided(result)`), from tv.
+template <class R, class Solve, class Undecided>
+inline auto with_shift(const R& r, double tv, Solve&& solve, Undecided&& undecided) {
+  if (shift_first(r, tv)) return solve(tv);
+  auto x = solve(0.0);
+  if (tv != 0 && undecided(x)) x = solve(tv);
+  return x;
+}
 
 inline bool ray_in_range(const Ray& r) {
   for (int i = 0; i < 3; ++i)

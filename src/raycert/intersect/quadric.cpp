@@ -277,12 +277,13 @@ bool bounded_roots(const Sphere& s, const RayType& r, int& n, B (&t)[2], bool& t
   return croots(A, Bc, C, D, n, t, tangent);
 }
 
+// With t0 ≠ 0, solved from the origin moved to P(t0) (detail::shifted_origin).
 template <class RayType>
-bool bounded_roots(const Quadric& s, const RayType& r, int& n, B (&t)[2], bool& tangent, B* F0) {
+bool bounded_roots(const Quadric& s, const RayType& r, int& n, B (&t)[2], bool& tangent, B* F0, double t0 = 0) {
   if (!detail::ray_in_range(r)) return false;
   for (double x : s.q)
     if (!in_certified_range(x)) return false;
-  const BV ov = detail::origin_of(r), dv = detail::dir_of(r);
+  const BV ov = detail::shifted_origin(r, t0), dv = detail::dir_of(r);
   const B o[4] = {ov.x, ov.y, ov.z, B::exact(1.0)};
   const B d[3] = {dv.x, dv.y, dv.z};
   B A = B::exact(0.0), Bc = B::exact(0.0), C = B::exact(0.0);
@@ -302,7 +303,26 @@ bool bounded_roots(const Quadric& s, const RayType& r, int& n, B (&t)[2], bool& 
   }
   if (F0) *F0 = B::exact(0.0);
   const B D = Bc * Bc - A * C;
-  return croots(A, Bc, C, D, n, t, tangent);
+  if (!croots(A, Bc, C, D, n, t, tangent)) return false;
+  if (t0 != 0)
+    for (int k = 0; k < n; ++k) t[k] = t[k] + B::exact(t0);
+  return true;
+}
+
+// The vertex of the quadratic along the ray, in double: the shift that keeps a far origin's
+// coefficients the size of the quadric (see detail::shifted_origin).
+template <class RayType>
+double vertex_shift(const Quadric& s, const RayType& r) {
+  const BV ov = detail::origin_of(r), dv = detail::dir_of(r);
+  const double o[4] = {ov.x.v.hi, ov.y.v.hi, ov.z.v.hi, 1}, d[3] = {dv.x.v.hi, dv.y.v.hi, dv.z.v.hi};
+  double a = 0, b = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const double qd = s.at(i, j) * d[i];
+      if (j < 3) a += qd * d[j];
+      b += qd * o[j];
+    }
+  return detail::vertex_shift(a, b);
 }
 
 // The unit normal (and the sphere's [u,v]) from the point near P(t), in double (within a
@@ -341,9 +361,19 @@ Filtered first_filter(const S& s, const RayType& r, Query q) {
   int n;
   B t[2];
   bool tangent;
-  if (!bounded_roots(s, r, n, t, tangent, nullptr)) return {};
   int k;
-  Filtered f = finish(n, t, tangent, r, q, k);
+  Filtered f;
+  if constexpr (std::is_same_v<S, Quadric>) {
+    // a far origin's discriminant cancels: solved from near the quadric (detail::with_shift)
+    f = detail::with_shift(
+        r, vertex_shift(s, r),
+        [&](double t0) {
+          return bounded_roots(s, r, n, t, tangent, nullptr, t0) ? finish(n, t, tangent, r, q, k) : Filtered{};
+        },
+        [](const Filtered& g) { return g.verdict == Verdict::undecided; });
+  } else if (bounded_roots(s, r, n, t, tangent, nullptr)) {
+    f = finish(n, t, tangent, r, q, k);
+  }
   if (f.verdict == Verdict::hit) normal_uv(s, r, f.t, q, f.hit);
   return f;
 }
@@ -351,12 +381,15 @@ Filtered first_filter(const S& s, const RayType& r, Query q) {
 // Mode all: every root decided against the range and rounded; the sphere's inside at tmin
 // from the sign of F(P(tmin)) (exactly 0: on the surface, inside the closed solid).
 template <class S>
-std::optional<Crossings> all_filter(const S& s, const Ray& r, Query q) {
+std::optional<Crossings> all_filter_from(const S& s, const Ray& r, Query q, double t0) {
   int n;
   B t[2];
   bool tangent;
   B F0;
-  if (!bounded_roots(s, r, n, t, tangent, &F0)) return std::nullopt;
+  bool ok;
+  if constexpr (std::is_same_v<S, Quadric>) ok = bounded_roots(s, r, n, t, tangent, &F0, t0);
+  else ok = bounded_roots(s, r, n, t, tangent, &F0);
+  if (!ok) return std::nullopt;
   constexpr bool solid = std::is_same_v<S, Sphere>;
   Crossings x;
   x.solid = solid;
@@ -380,6 +413,17 @@ std::optional<Crossings> all_filter(const S& s, const Ray& r, Query q) {
     x.events.push_back({h, kind, -1});
   }
   return x;
+}
+
+// From the ray's origin or (a quadric) from near it, as first_filter.
+template <class S>
+std::optional<Crossings> all_filter(const S& s, const Ray& r, Query q) {
+  if constexpr (std::is_same_v<S, Quadric>)
+    return detail::with_shift(
+        r, vertex_shift(s, r), [&](double t0) { return all_filter_from(s, r, q, t0); },
+        [](const std::optional<Crossings>& x) { return !x; });
+  else
+    return all_filter_from(s, r, q, 0);
 }
 
 }  // namespace

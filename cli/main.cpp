@@ -1,7 +1,7 @@
 // The raycert command (docs/formats.md).
 //   raycert trace --scene S --rays R --tier fast|robust|certified|exact
 //                 [--mode first|any|all] [--outputs t,point,normal,uv] [--out FILE]
-//                 [--normals inverse-transpose|surface-vectors]
+//                 [--normals inverse-transpose|surface-vectors] [--threads N]
 //   raycert demo [--seed N] [--rays N]
 //   raycert fuzz [--seed N] [--rays N] [--threads N] [--shard i/N] [--family F]… [--generator G]…
 //                [--tiers fast,robust,certified] [--plugin lib.so] [--out-dir DIR] [--worst K]
@@ -51,6 +51,7 @@ constexpr int exit_bad_input = 2;
 
 struct TraceOptions {
   std::string scene, rays, tier, mode = "first", outputs = "t", out, normals = "inverse-transpose";
+  int threads = 0;
 };
 
 
@@ -101,14 +102,29 @@ int run_trace(const TraceOptions& opt) {
       count_fallback(before);
     }
   } else {
+    // chunks of rays through the batch entry point, on --threads threads; written in order
     raycert::HitsWriter w(*out, q.outputs);
-    while (reader.next(row)) {
-      const long long before = stats.fallbacks;
-      if (const auto h = raycert::trace_first(scene, row.ray, q, tier, &stats))
-        w.write_hit(row.id, h->hit, scene.objects[h->object].id, h->prim);
-      else
-        w.write_miss(row.id);
-      count_fallback(before);
+    constexpr std::size_t chunk = 1 << 16;
+    std::vector<std::string> ids;
+    std::vector<raycert::Ray> batch;
+    std::vector<std::optional<raycert::SceneHit>> hits;
+    std::vector<std::uint8_t> fell;
+    for (bool more = true; more;) {
+      ids.clear();
+      batch.clear();
+      while (batch.size() < chunk && (more = reader.next(row))) {
+        ids.push_back(row.id);
+        batch.push_back(row.ray);
+      }
+      hits.resize(batch.size());
+      fell.resize(batch.size());
+      raycert::trace_first_batch(scene, batch, q, tier, hits, opt.threads, &stats, fell);
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        if (const auto& h = hits[i]) w.write_hit(ids[i], h->hit, scene.objects[h->object].id, h->prim);
+        else w.write_miss(ids[i]);
+        ++rays;
+        fell_back += fell[i];
+      }
     }
   }
   out_file.commit();
@@ -152,6 +168,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   trace_cmd->add_option("--outputs", trace.outputs, "Comma-separated: t, point, normal, uv")->capture_default_str();
   trace_cmd->add_option("--out", trace.out, "Output file (default: standard output)");
+  trace_cmd->add_option("--threads", trace.threads, "Worker threads for modes first and any (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 4096));
   trace_cmd->add_option("--normals", trace.normals,
                         "A transformed object's normal to world space: inverse-transpose ((M^-1)^T n) or "
                         "surface-vectors (M nu x M nv)")

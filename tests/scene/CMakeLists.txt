@@ -2,6 +2,7 @@ raycert_test(test_scene_io SOURCES scene_io_test.cpp LIBS raycert::exact)
 target_compile_definitions(test_scene_io PRIVATE RAYCERT_SCENE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 raycert_test(test_csg SOURCES csg_test.cpp LIBS raycert::exact)
 raycert_test(test_scene_index SOURCES scene_index_test.cpp LIBS raycert::exact raycert_sets)
+raycert_test(test_batch SOURCES batch_test.cpp LIBS raycert::exact raycert_sets)
 raycert_test(test_output_file SOURCES output_file_test.cpp LIBS raycert::raycert)
 # linked with raycert::raycert only: fast and robust need no CGAL
 raycert_test(test_floating_trace SOURCES floating_trace_test.cpp LIBS raycert::raycert)

@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <atomic>
 #include <cmath>
+#include <mutex>
+#include <thread>
 
+#include "raycert/core/error.h"
+#include "raycert/core/parallel.h"
 #include "raycert/csg/csg.h"
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
@@ -306,6 +311,83 @@ std::optional<SceneHit> trace_first(const Scene& s, const Ray& r, Query q, Tier 
 SceneEvents trace_all(const Scene& s, const Ray& r, Query q, Tier tier, certified::Stats* st) {
   if (tier == Tier::fast || tier == Tier::robust) return floating::trace_all(s, r, q, tier);
   return events_of(s, r, [&](std::size_t i) { return crossings(s.objects[i], r, q, tier, st); });
+}
+
+void intersect_batch(const Object& o, std::span<const Ray> rays, Query q, Tier tier, std::span<std::optional<Hit>> out,
+                     certified::Stats* st, std::span<long> prims, std::span<std::uint8_t> fell_back) {
+  if (out.size() != rays.size() || (!prims.empty() && prims.size() != rays.size()) ||
+      (!fell_back.empty() && fell_back.size() != rays.size()))
+    throw InputError("batch", "one answer (and one prim and fallback flag, when asked for) per ray");
+  if (tier == Tier::fast || tier == Tier::robust) {
+    floating::intersect_batch(o, rays, q, tier, out, prims);
+    std::fill(fell_back.begin(), fell_back.end(), std::uint8_t{0});
+    return;
+  }
+  certified::Stats local;
+  certified::Stats& stats = st ? *st : local;
+  // one ray: the answer, its prim and whether it fell back
+  const auto each = [&](auto&& one) {
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      long prim = -1;
+      const long long before = stats.fallbacks;
+      out[i] = one(rays[i], &prim);
+      if (!prims.empty()) prims[i] = prim;
+      if (!fell_back.empty()) fell_back[i] = stats.fallbacks > before;
+    }
+  };
+  if (o.is_csg() || o.transform) {  // the one-ray path
+    each([&](const Ray& r, long* prim) { return intersect(o, r, q, tier, &stats, prim); });
+    return;
+  }
+  count_work(false, false, q, long(rays.size()));
+  std::visit([&](const auto& s) { each([&](const Ray& r, long* prim) { return tier_hit(s, r, q, tier, &stats, prim); }); },
+             o.shape);
+}
+
+void trace_first_batch(const Scene& s, std::span<const Ray> rays, Query q, Tier tier,
+                       std::span<std::optional<SceneHit>> out, int threads, certified::Stats* st,
+                       std::span<std::uint8_t> fell_back) {
+  if (out.size() != rays.size() || (!fell_back.empty() && fell_back.size() != rays.size()))
+    throw InputError("batch", "one answer (and one fallback flag, when asked for) per ray");
+  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  constexpr std::size_t block = 256;
+  const std::size_t blocks = (rays.size() + block - 1) / block;
+  threads = int(std::min<std::size_t>(std::size_t(threads), std::max<std::size_t>(blocks, 1)));
+  std::atomic<std::size_t> next{0};
+  std::mutex mu;
+  certified::Stats total;
+  run_on_threads(threads, [&](int) {
+    certified::Stats mine;
+    std::vector<std::optional<Hit>> hits;
+    std::vector<long> prims;
+    for (;;) {
+      const std::size_t b = next.fetch_add(1);
+      if (b >= blocks) break;
+      const std::size_t lo = b * block, n = std::min(block, rays.size() - lo);
+      const auto rs = rays.subspan(lo, n);
+      const auto fb = fell_back.empty() ? std::span<std::uint8_t>{} : fell_back.subspan(lo, n);
+      if (s.objects.size() == 1) {  // the object's own batch (no scene loop, no deferred outputs)
+        hits.resize(n);
+        prims.resize(n);
+        intersect_batch(s.objects.front(), rs, q, tier, hits, &mine, prims, fb);
+        for (std::size_t i = 0; i < n; ++i)
+          out[lo + i] = hits[i] ? std::optional<SceneHit>(SceneHit{0, prims[i], *hits[i]}) : std::nullopt;
+        continue;
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        const long long before = mine.fallbacks;
+        out[lo + i] = trace_first(s, rs[i], q, tier, &mine);
+        if (!fb.empty()) fb[i] = mine.fallbacks > before;
+      }
+    }
+    std::lock_guard lock(mu);
+    total.rays += mine.rays;
+    total.fallbacks += mine.fallbacks;
+  });
+  if (st) {
+    st->rays += total.rays;
+    st->fallbacks += total.fallbacks;
+  }
 }
 
 }  // namespace raycert

@@ -102,6 +102,31 @@ std::optional<Hit> intersect(const Object& o, const Ray& r, Query q, Tier tier, 
   return h;
 }
 
+void intersect_batch(const Object& o, std::span<const Ray> rays, Query q, Tier tier,
+                     std::span<std::optional<Hit>> out, std::span<long> prims) {
+  require_floating(tier);
+  if (out.size() != rays.size() || (!prims.empty() && prims.size() != rays.size()))
+    throw InputError("batch", "one answer (and one prim, when asked for) per ray");
+  if (o.is_csg() || o.transform) {  // per ray: the one-ray path
+    for (std::size_t i = 0; i < rays.size(); ++i) out[i] = intersect(o, rays[i], q, tier, prims.empty() ? nullptr : &prims[i]);
+    return;
+  }
+  count_work(false, false, q, long(rays.size()));
+  std::visit(
+      [&](const auto& s) {
+        const auto run = [&](auto&& one) {
+          for (std::size_t i = 0; i < rays.size(); ++i) {
+            long prim = -1;
+            out[i] = one(rays[i], &prim);
+            if (!prims.empty()) prims[i] = prim;
+          }
+        };
+        if (tier == Tier::fast) run([&](const Ray& r, long* prim) { return dispatch::fast_hit(s, o.fast, r, q, prim); });
+        else run([&](const Ray& r, long* prim) { return dispatch::robust_hit(s, r, q, prim); });
+      },
+      o.shape);
+}
+
 Crossings crossings(const Object& o, const Ray& r, Query q, Tier tier) {
   require_floating(tier);
   if (o.is_csg()) return csg_events(o, r, q, tier).x;

@@ -48,6 +48,12 @@ namespace floating {
 [[nodiscard]] std::optional<SceneHit> trace_first(const Scene& s, const Ray& r, Query q, Tier tier);
 [[nodiscard]] SceneEvents trace_all(const Scene& s, const Ray& r, Query q, Tier tier);
 
+// intersect(o, rays[i], q, tier, &prims[i]) into out[i] for every i, with the object's
+// shape, transform and tier resolved once for the span (raycert/exact/trace.h's
+// intersect_batch documents the batch entry points). `prims` is empty or one per ray.
+void intersect_batch(const Object& o, std::span<const Ray> rays, Query q, Tier tier,
+                     std::span<std::optional<Hit>> out, std::span<long> prims = {});
+
 }  // namespace floating
 
 // What the scene queries built, on this thread (tests read differences): object queries
@@ -59,10 +65,10 @@ struct WorkCounts {
   long with_outputs = 0;
 };
 [[nodiscard]] WorkCounts& work_counts();
-inline void count_work(bool list, bool csg, Query q) {
+inline void count_work(bool list, bool csg, Query q, long n = 1) {
   WorkCounts& w = work_counts();
-  ++(list ? w.lists : w.queries);
-  if (!csg && (q.outputs & ~out::t) != 0) ++w.with_outputs;
+  (list ? w.lists : w.queries) += n;
+  if (!csg && (q.outputs & ~out::t) != 0) w.with_outputs += n;
 }
 
 // The scene loops, shared by every tier. `hit(i, q, prim)` answers object i; `tie(i, j)`

@@ -82,12 +82,37 @@ double median_ns(const std::vector<std::size_t>& items, int repeats, Call&& hit)
   return median(runs);
 }
 
-// ns per ray of tier t over the items (t only, first hit).
+// ns per ray of tier t over the items (t only, first hit), each run of items at one object
+// through intersect_batch, as trace, validate and the fuzzer call it; the median of
+// `repeats` passes.
 double time_tier(const sets::ObjectSet& s, const std::vector<std::size_t>& items, Tier t, int repeats) {
-  return median_ns(items, repeats, [&](std::size_t i) {
-    certified::Stats st;
-    return intersect(s.objects[s.items[i].object], s.items[i].ray, Query{}, t, &st).has_value();
-  });
+  if (items.empty()) return NAN;
+  struct Run {
+    const Object* object;
+    std::vector<Ray> rays;
+  };
+  std::vector<Run> runs;
+  for (std::size_t i : items) {
+    const Object* o = &s.objects[s.items[i].object];
+    if (runs.empty() || runs.back().object != o) runs.push_back({o, {}});
+    runs.back().rays.push_back(s.items[i].ray);
+  }
+  std::vector<std::optional<Hit>> hits;
+  std::vector<double> passes;
+  long sink = 0;
+  for (int k = 0; k < repeats; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const Run& r : runs) {
+      hits.resize(r.rays.size());
+      certified::Stats st;
+      intersect_batch(*r.object, r.rays, Query{}, t, hits, &st);
+      sink += hits.front().has_value();
+    }
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    passes.push_back(1e9 * sec / double(items.size()));
+  }
+  if (sink < 0) std::cerr << "";  // keep the calls
+  return median(passes);
 }
 
 double time_peer(const sets::ObjectSet& s, const std::vector<std::size_t>& items, peers::Cgal k, int repeats) {
@@ -219,7 +244,8 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
      << "below is one this run printed.\n\n"
      << "- **ns/ray**: first hit, `t` only, one thread, the median of " << repeats << " passes over the family's uniform "
      << "rays (" << time_rays << " drawn; exact on the first " << exact_rays << ", one pass); **hits**: the same on the rays "
-     << "exact hits. **×**: the ratio to fast in this run.\n"
+     << "exact hits. Each run of rays at one object (16 in a row) goes through the batch entry point `intersect_batch`. "
+     << "**×**: the ratio to fast in this run.\n"
      << "- **p99 / max ulp**: of `t` against exact's correctly rounded `t`, over every generator of the family ("
      << acc_rays << " rays each: uniform, grazing, tangent, far-origin, through edges and vertices, … as the family has "
      << "them), where both hit. **wrong**: rays classified otherwise than exact (false hits and misses, wrong root "

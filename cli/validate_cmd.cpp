@@ -5,6 +5,7 @@
 #include "validate_cmd.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -273,20 +274,29 @@ int run_validate(const ValidateOptions& opt) {
       }
       batch.push_back(std::move(it));
     }
-    // judge on every thread, in strides
-    const std::size_t stride = threads == 1 || batch.size() < 64 ? 1 : std::size_t(threads);
-    const auto work = [&](std::size_t first) {
-      for (std::size_t i = first; i < batch.size(); i += stride) {
-        Item& it = batch[i];
-        if (it.claim && it.claim->claim) {
-          it.j = judge.judge(it.row.ray, *it.claim->claim);
-        } else {
-          it.j = Judgement{};
-          it.j.note = it.claim ? it.claim->error : "no hits row for ray '" + shown_text(it.row.id) + "'";
-        }
+    // judged through Judge::judge_batch in chunks of rays, on every thread
+    std::vector<Ray> rays(batch.size());
+    std::vector<const validation::Claim*> claims(batch.size());
+    std::vector<Judgement> judged(batch.size());
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      rays[i] = batch[i].row.ray;
+      claims[i] = batch[i].claim && batch[i].claim->claim ? &*batch[i].claim->claim : nullptr;
+    }
+    constexpr std::size_t chunk = 512;
+    const std::size_t chunks = (batch.size() + chunk - 1) / chunk;
+    std::atomic<std::size_t> next{0};
+    run_on_threads(int(std::min<std::size_t>(std::size_t(threads), std::max<std::size_t>(chunks, 1))), [&](int) {
+      for (std::size_t c; (c = next.fetch_add(1)) < chunks;) {
+        const std::size_t lo = c * chunk, n = std::min(chunk, batch.size() - lo);
+        judge.judge_batch(std::span<const Ray>(rays).subspan(lo, n), std::span<const validation::Claim* const>(claims).subspan(lo, n),
+                          std::span<Judgement>(judged).subspan(lo, n));
       }
-    };
-    run_on_threads(int(stride), [&](int k) { work(std::size_t(k)); });
+    });
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      Item& it = batch[i];
+      it.j = judged[i];
+      if (!claims[i]) it.j.note = it.claim ? it.claim->error : "no hits row for ray '" + shown_text(it.row.id) + "'";
+    }
     for (Item& it : batch) {
       const Judgement& j = it.j;
       if (j.verdict == Verdict::malformed) {

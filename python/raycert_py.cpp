@@ -131,7 +131,7 @@ std::vector<Ray> read_rays(const Column& o, const Column& d, const Bound& tmin, 
 template <class F>
 void parallel(std::size_t n, int threads, F&& f) {
   const int t = threads > 0 ? threads : std::max(1, int(std::thread::hardware_concurrency()));
-  if (t == 1 || n < 256) {
+  if (t == 1 || n < 2) {
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }
@@ -166,14 +166,10 @@ py::dict trace(const PyScene& s, const py::handle& origins, const py::handle& di
   const std::vector<Ray> rays = read_rays(o, d, Bound(tmin, 0, "tmin", o.rows()), Bound(tmax, INFINITY, "tmax", o.rows()));
   const auto n = py::ssize_t(rays.size());
   std::vector<std::optional<SceneHit>> hits(rays.size());
-  std::vector<char> fell(rays.size(), 0);
+  std::vector<std::uint8_t> fell(rays.size(), 0);
   {
     py::gil_scoped_release nogil;
-    parallel(rays.size(), threads, [&](std::size_t i) {
-      certified::Stats st;
-      hits[i] = trace_first(*s.scene, rays[i], q, tier, &st);
-      fell[i] = st.fallbacks > 0;
-    });
+    trace_first_batch(*s.scene, rays, q, tier, hits, threads, nullptr, fell);
   }
   py::array_t<bool> hit(n);
   py::array_t<double> t = nan_array(n);
@@ -288,13 +284,17 @@ py::dict validate_arrays(PyScene& s, const py::handle& origins, const py::handle
   std::vector<validation::Judgement> js(static_cast<std::size_t>(n));
   {
     py::gil_scoped_release nogil;
-    parallel(std::size_t(n), threads, [&](std::size_t i) {
-      if (!notes[i].empty()) {
-        js[i].note = notes[i];
-        return;
-      }
-      js[i] = judge.judge(rays[i], claims[i]);
+    std::vector<const validation::Claim*> cp(js.size());
+    for (std::size_t i = 0; i < js.size(); ++i) cp[i] = notes[i].empty() ? &claims[i] : nullptr;
+    // chunks of rays through Judge::judge_batch, on every thread
+    constexpr std::size_t chunk = 512;
+    parallel((js.size() + chunk - 1) / chunk, threads, [&](std::size_t c) {
+      const std::size_t lo = c * chunk, m = std::min(chunk, js.size() - lo);
+      judge.judge_batch(std::span<const Ray>(rays).subspan(lo, m), std::span<const validation::Claim* const>(cp).subspan(lo, m),
+                        std::span<validation::Judgement>(js).subspan(lo, m));
     });
+    for (std::size_t i = 0; i < js.size(); ++i)
+      if (!notes[i].empty()) js[i].note = notes[i];
   }
   py::array_t<std::int8_t> verdict(n);
   py::array_t<double> t_ulp = nan_array(n), exact_t = nan_array(n), angle = nan_array(n), uv_err = nan_array(n),

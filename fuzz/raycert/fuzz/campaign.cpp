@@ -136,6 +136,41 @@ Answer ask_first(const Subject& s, const Object& o, const Ray& r, certified::Sta
   return a;
 }
 
+// Our tier's first hits of a block's valid rays, each run of rays at one object through
+// intersect_batch (the answers are the one-ray queries'); a run in which a ray throws is
+// asked again ray by ray, so that only that ray is marked.
+template <class Refs>
+void ask_first_batch(Tier tier, const sets::ObjectSet& os, const Refs& refs, std::vector<Answer>& answers,
+                     certified::Stats& st) {
+  std::vector<Ray> rays;
+  std::vector<std::size_t> at;
+  std::vector<std::optional<Hit>> hits;
+  const Subject sub = tier_subject(tier);
+  for (std::size_t i = 0; i < os.items.size();) {
+    std::size_t j = i;
+    rays.clear();
+    at.clear();
+    for (; j < os.items.size() && os.items[j].object == os.items[i].object; ++j)
+      if (refs[j].valid) {
+        rays.push_back(os.items[j].ray);
+        at.push_back(j);
+      }
+    const Object& o = os.objects[os.items[i].object];
+    hits.assign(rays.size(), std::nullopt);
+    certified::Stats run;
+    try {
+      intersect_batch(o, rays, first_query, tier, hits, &run);
+      for (std::size_t k = 0; k < at.size(); ++k) answers[at[k]].first = hits[k];
+    } catch (...) {
+      run = {};
+      for (std::size_t k = 0; k < at.size(); ++k) answers[at[k]] = ask_first(sub, o, rays[k], &run);
+    }
+    st.rays += run.rays;
+    st.fallbacks += run.fallbacks;
+    i = j;
+  }
+}
+
 void ask_events(const Subject& s, const Object& o, const Ray& r, Answer& a) {
   if (!s.tier || a.threw) return;
   try {
@@ -328,11 +363,15 @@ Results run_campaign(const Options& opt, const std::vector<Subject>& subjects) {
         std::vector<Answer> answers(os.items.size());
         certified::Stats st;
         const auto t0 = std::chrono::steady_clock::now();
-        for (std::size_t i = 0; i < os.items.size(); ++i) {
-          const auto& item = os.items[i];
-          if (!refs[i].valid) continue;
-          if (!sub.tier && sub.supports && !sub.supports(os.objects[item.object])) continue;
-          answers[i] = ask_first(sub, os.objects[item.object], item.ray, &st);
+        if (sub.tier) {
+          ask_first_batch(*sub.tier, os, refs, answers, st);
+        } else {
+          for (std::size_t i = 0; i < os.items.size(); ++i) {
+            const auto& item = os.items[i];
+            if (!refs[i].valid) continue;
+            if (sub.supports && !sub.supports(os.objects[item.object])) continue;
+            answers[i] = ask_first(sub, os.objects[item.object], item.ray, &st);
+          }
         }
         rs.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         rs.fallbacks += std::uint64_t(st.fallbacks);

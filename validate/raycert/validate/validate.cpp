@@ -182,25 +182,65 @@ void Judge::judge_outputs(const Ray& r, const Claim& c, const SceneHit& h, Judge
   j.verdict = Verdict::agree;
 }
 
-Judgement Judge::judge(const Ray& given, const Claim& c) const {
-  Judgement j;
-  const Ray r = opt_.against == Against::seen ? rounded(given, opt_.precision) : given;
-  try {
-    validate(r, "ray");
-  } catch (const InputError& e) {
-    j.note = std::string("the ray rounded to ") + precision_name(opt_.precision) + " is not a ray: " + e.what();
-    return j;
-  }
+namespace {
+unsigned claimed_outputs(const Claim& c) {
   unsigned outputs = out::t;
   if (c.point) outputs |= out::point;
   if (c.normal) outputs |= out::normal;
   if (c.uv) outputs |= out::uv;
-  certified::Stats st;
-  const std::optional<SceneHit> h = trace_first(scene_, r, Query{Mode::first, outputs}, Tier::certified, &st);
+  return outputs;
+}
+}  // namespace
+
+Judgement Judge::judge(const Ray& given, const Claim& c) const {
+  Judgement j;
+  const Claim* cp = &c;
+  judge_batch(std::span<const Ray>(&given, 1), std::span<const Claim* const>(&cp, 1), std::span<Judgement>(&j, 1));
+  return j;
+}
+
+// The reference first hits of every claim through trace_first_batch, one batch per set of
+// claimed outputs (a file's claims usually share one), then each ray judged against its own.
+void Judge::judge_batch(std::span<const Ray> given, std::span<const Claim* const> claims, std::span<Judgement> out) const {
+  if (claims.size() != given.size() || out.size() != given.size())
+    throw InputError("batch", "one claim and one judgement per ray");
+  std::vector<Ray> seen(given.size());
+  std::vector<std::size_t> by_outputs[16];
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    out[i] = Judgement{};
+    if (!claims[i]) continue;
+    seen[i] = opt_.against == Against::seen ? rounded(given[i], opt_.precision) : given[i];
+    try {
+      validate(seen[i], "ray");
+    } catch (const InputError& e) {
+      out[i].note = std::string("the ray rounded to ") + precision_name(opt_.precision) + " is not a ray: " + e.what();
+      continue;
+    }
+    by_outputs[claimed_outputs(*claims[i]) & 15u].push_back(i);
+  }
+  std::vector<Ray> rays;
+  std::vector<std::optional<SceneHit>> hits;
+  std::vector<std::uint8_t> fell;
+  for (unsigned outputs = 0; outputs < 16; ++outputs) {
+    const auto& idx = by_outputs[outputs];
+    if (idx.empty()) continue;
+    rays.clear();
+    for (std::size_t i : idx) rays.push_back(seen[i]);
+    hits.assign(rays.size(), std::nullopt);
+    fell.assign(rays.size(), 0);
+    trace_first_batch(scene_, rays, Query{Mode::first, outputs}, Tier::certified, hits, 1, nullptr, fell);
+    for (std::size_t k = 0; k < idx.size(); ++k) out[idx[k]] = judge_with(seen[idx[k]], *claims[idx[k]], hits[k], fell[k] != 0);
+  }
+}
+
+// Ray r (as judged) against its reference first hit h; `fell_back`: certified asked exact for h.
+Judgement Judge::judge_with(const Ray& r, const Claim& c, const std::optional<SceneHit>& h, bool fell_back) const {
+  Judgement j;
+  certified::Stats st;  // the event lists' fallbacks
   j.exact = h;
   const auto done = [&](Verdict v) {
     j.verdict = v;
-    j.fell_back = st.fallbacks > 0;
+    j.fell_back = fell_back || st.fallbacks > 0;
     return j;
   };
   if (!h) return done(c.hit ? Verdict::false_hit : Verdict::agree);

@@ -45,6 +45,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -126,6 +127,9 @@ class Judge {
   Judge(const Scene& scene, Options opt);
   // `ray` as written in the rays file; it is rounded here when `against seen`.
   [[nodiscard]] Judgement judge(const Ray& ray, const Claim& c) const;
+  // judge(rays[i], *claims[i]) into out[i] for every i, the reference hits through the batch
+  // entry point (raycert/exact/trace.h); a null claim leaves out[i] a default Judgement.
+  void judge_batch(std::span<const Ray> rays, std::span<const Claim* const> claims, std::span<Judgement> out) const;
   // The scene index of an object id, if it exists.
   [[nodiscard]] std::optional<std::size_t> object_index(std::string_view id) const;
   [[nodiscard]] const Scene& scene() const { return scene_; }
@@ -134,6 +138,7 @@ class Judge {
  private:
   // Whether the ray meets object `obj` (its triangle `prim`, for a mesh) at exactly `t`.
   [[nodiscard]] bool meets_at(const Ray& r, std::size_t obj, std::optional<long> prim, double t) const;
+  [[nodiscard]] Judgement judge_with(const Ray& r, const Claim& c, const std::optional<SceneHit>& h, bool fell_back) const;
   [[nodiscard]] double t_ulp(double claimed, double exact) const;
   void judge_outputs(const Ray& r, const Claim& c, const SceneHit& h, Judgement& j) const;
   const Scene& scene_;

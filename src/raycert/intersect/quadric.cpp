@@ -176,6 +176,49 @@ roots::QuadraticRoots solve_along(const Sphere& s, const Ray& r) {
   return roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
 }
 
+// The same in plain double with a-priori bounds (Higham §3: a dot product of n terms is
+// within γ(n)·Σ|x_i·y_i|; f̂ = fl(P0 − C) within u·|f̂_i| of f, which adds u·Σ|f̂_i·p1_i| to
+// B and 2u·Σf̂_i² to C; constants rounded up). The cheap stage of robust's first hit: its
+// roots are used when their bounds are within 64u of |t| and they lie clear of tmin and
+// tmax by twice their bounds, so that every decision is the one the compensated roots
+// would take; otherwise solve_along runs. `miss`: D̂ + eD < 0, a miss decided.
+roots::QuadraticRoots solve_along_double(const Sphere& s, const Ray& r, bool& miss) {
+  const Vec3d f = r.origin - s.center;
+  const Vec3d& d = r.dir;
+  const double a = dot(d, d), b = dot(f, d), ff = dot(f, f), R2 = s.radius * s.radius, c = ff - R2;
+  const double fd = std::abs(f.x * d.x) + std::abs(f.y * d.y) + std::abs(f.z * d.z);
+  // a: γ(3)·a; b: γ(3)·Σ|f̂_i·p1_i| + u·Σ|f̂_i·p1_i| (f̂'s rounding); c: γ(3)·Σf̂² + 2u·Σf̂² (f̂)
+  // + u·R² (R̂²) + u·|ĉ| (the subtraction); each rounded up, plus 2^-1070 for underflow
+  const double ea = 3.01 * u * a, eb = 4.01 * u * fd + 0x1p-1070,
+               ec = 5.01 * u * ff + 1.01 * u * R2 + 1.01 * u * std::abs(c) + 0x1p-1070;
+  double w2 = 0, ew2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double p = f[j] * d[k], m = f[k] * d[j];
+    // γ(2) for the two products and the difference, u for f̂'s rounding in each product
+    const double w = p - m, ew = 3.01 * u * (std::abs(p) + std::abs(m)) + 0x1p-1070;
+    w2 += w * w;
+    ew2 += (2 * std::abs(w) + ew) * ew;
+  }
+  const double aR2 = a * R2, D = aR2 - w2;
+  // aR²: â's bound times R², R̂²'s and the product's roundings; |w|²: γ(3) (< 4u), the
+  // components' bounds; the subtraction
+  const double eD = (ea * R2 + 2 * u * std::abs(aR2) + 4 * u * w2 + ew2 + u * std::abs(D)) * (1 + 16 * u);
+  miss = std::isfinite(eD) && D + eD < 0;
+  return roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
+}
+
+// Whether the cheap stage decides the first hit as the compensated stage would (above).
+bool decided_cheaply(const roots::QuadraticRoots& rr, const Ray& r) {
+  if (rr.near_tangent || rr.linear) return false;
+  for (int k = 0; k < rr.n; ++k) {
+    const double e = rr.err[k], t = rr.t[k];
+    if (!(e <= 64 * u * std::abs(t)) || !(std::abs(t - r.tmin) > 2 * e)) return false;
+    if (!std::isinf(r.tmax) && !(std::abs(t - r.tmax) > 2 * e)) return false;
+  }
+  return true;
+}
+
 Hit hit_at(const Sphere& s, const Ray& r, Query q, double t, double err) {
   Query qp = q;
   if (q.wants(out::uv)) qp.outputs |= out::point;  // [u,v] from the point
@@ -187,8 +230,19 @@ Hit hit_at(const Sphere& s, const Ray& r, Query q, double t, double err) {
 
 template <class S>
 std::optional<Hit> first(const S& s, const Ray& r, Query q) {
-  if constexpr (std::is_same_v<S, Sphere>)
-    if (sphere_clear_miss(s, r)) return std::nullopt;  // a miss costs less than a hit
+  if constexpr (std::is_same_v<S, Sphere>) {
+    // the cheap stage in double; a miss costs less than a hit. (The general quadric has
+    // none: without the sphere's perpendicular form its coefficients' bounds grow with
+    // B²/D, so uniform rays would rarely be decided and pay both stages.)
+    bool miss = false;
+    const auto rd = solve_along_double(s, r, miss);
+    if (miss) return std::nullopt;
+    if (rd.n > 0 && decided_cheaply(rd, r)) {
+      const int k = first_root(rd, r);
+      if (k < 0) return std::nullopt;
+      return hit_at(s, r, q, rd.t[k], rd.err[k]);
+    }
+  }
   const auto rr = solve_along(s, r);
   const int k = first_root(rr, r);
   if (k < 0) return std::nullopt;

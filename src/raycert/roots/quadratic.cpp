@@ -66,43 +66,4 @@ QuadraticRoots solve(double A, double B, double C, double eA, double eB, double 
   return solve_with_discriminant(A, B, C, D, eA, eB, eC, eD);
 }
 
-QuadraticRoots solve_with_discriminant(double A, double B, double C, double D, double eA, double eB, double eC,
-                                       double eD) {
-  QuadraticRoots r;
-  if (!std::isfinite(D) || !std::isfinite(eD)) return r;  // no bound: no roots reported
-  if (A == 0) return solve(A, B, C, eA, eB, eC);
-  if (D + eD < 0) return r;  // decided: no real root
-  const double aA = std::abs(A);
-  if (!(aA > eA)) {  // the leading coefficient may vanish: no bound
-    r.n = 0;
-    return r;
-  }
-  if (D - eD <= 0) {  // within the bound of tangency: one double root
-    r.near_tangent = true;
-    r.n = 1;
-    r.t[0] = -B / A;
-    // the exact roots are (−B* ± √D*)/A* with 0 ≤ D* ≤ D̂ + eD
-    r.err[0] = ((std::sqrt(std::max(D, 0.0) + eD) * (1 + u) + eB) / (aA - eA) +
-                std::abs(r.t[0]) * (eA / (aA - eA) + 2 * u)) * margin;
-    return r;
-  }
-  const double s = std::sqrt(D);
-  const double eS = std::min(std::sqrt(eD), eD / s) + u * s;
-  const double q = -(B + std::copysign(s, B));
-  const double rq = (eB + eS) / std::abs(q) + 2 * u;
-  double t1 = q / A, t2 = C / q;
-  double e1 = std::abs(t1) * (eA / aA + rq + u) * margin;
-  double e2 = C != 0 ? std::abs(t2) * (eC / std::abs(C) + rq + u) * margin : eC / std::abs(q) * margin;
-  if (t1 > t2) {
-    std::swap(t1, t2);
-    std::swap(e1, e2);
-  }
-  r.n = 2;
-  r.t[0] = t1;
-  r.t[1] = t2;
-  r.err[0] = e1;
-  r.err[1] = e2;
-  return r;
-}
-
 }  // namespace raycert::roots

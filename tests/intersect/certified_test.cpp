@@ -3,6 +3,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <limits>
 
 #include "../support/compare.h"
 #include "../support/exact_value.h"
@@ -122,6 +123,31 @@ TEST(CertifiedSurface, RaysThroughEdgesAndVerticesOfClosedSurface) {
   // integer vertices and dyadic rays keep every double-double quantity exact, so the
   // filter decides even the rays exactly through edges (exact zeros stay exact)
   RecordProperty("fallbacks", std::to_string(st.fallbacks));
+}
+
+// decide_rounding finds r's neighbours by its bits: checked against std::nextafter at
+// zeros, subnormals, powers of two (whose gap below is half the gap above), negatives and
+// the largest double, with the exact value just inside and just outside each half gap.
+TEST(DecideRounding, NeighboursByTheBitsAreNextafters) {
+  const double big = std::numeric_limits<double>::max();
+  for (double r : {0.0, -0.0, 0x1p-1074, -0x1p-1074, 0x1p-1022, 1.0, -1.0, 0x1.8p3, -0x1p-1000, 0x1.fffffffffffffp1, big, -big}) {
+    const double up = std::nextafter(r, INFINITY) - r, down = r - std::nextafter(r, -INFINITY);
+    double out = 7;
+    EXPECT_TRUE(certified::decide_rounding(Bounded{{r, 0}, 0}, out) || !std::isfinite(up) || !std::isfinite(down)) << r;
+    for (double f : {0.49, 0.51}) {
+      const bool finite = std::isfinite(up) && std::isfinite(down);
+      // above r by f of the gap up; below by f of the gap down (both exact in double-double)
+      if (std::isfinite(up) && up / 2 > 0x1p-1074) {
+        const bool decided = certified::decide_rounding(Bounded{{r, up * f}, 0}, out);
+        EXPECT_EQ(decided, finite && f < 0.5) << std::hexfloat << r << " + " << f << " ulp";
+        if (decided) EXPECT_EQ(std::bit_cast<std::uint64_t>(out), std::bit_cast<std::uint64_t>(r));
+      }
+      if (std::isfinite(down) && down / 2 > 0x1p-1074) {
+        const bool decided = certified::decide_rounding(Bounded{{r, -down * f}, 0}, out);
+        EXPECT_EQ(decided, finite && f < 0.5) << std::hexfloat << r << " - " << f << " ulp";
+      }
+    }
+  }
 }
 
 }  // namespace

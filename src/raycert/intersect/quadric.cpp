@@ -67,6 +67,50 @@ Hit make_hit(double t, double err, const Ray& r, Query q) {
   return h;
 }
 
+// The sphere's roots in plain double with a-priori bounds (Higham §3: a dot product of n terms is
+// within γ(n)·Σ|x_i·y_i|; f̂ = fl(P0 − C) within u·|f̂_i| of f, which adds u·Σ|f̂_i·p1_i| to
+// B and 2u·Σf̂_i² to C; constants rounded up). The cheap stage of robust's and certified's
+// first hit: its roots are used when their bounds are within 64u of |t| and they lie clear
+// of tmin and tmax by twice their bounds (decided_cheaply), so that every decision is the
+// one the compensated roots would take; otherwise robust's solve_along (certified's
+// double-double roots) runs. `miss`: D̂ + eD < 0, a miss decided.
+roots::QuadraticRoots solve_along_double(const Sphere& s, const Ray& r, bool& miss) {
+  const Vec3d f = r.origin - s.center;
+  const Vec3d& d = r.dir;
+  const double a = dot(d, d), b = dot(f, d), ff = dot(f, f), R2 = s.radius * s.radius, c = ff - R2;
+  const double fd = std::abs(f.x * d.x) + std::abs(f.y * d.y) + std::abs(f.z * d.z);
+  // a: γ(3)·a; b: γ(3)·Σ|f̂_i·p1_i| + u·Σ|f̂_i·p1_i| (f̂'s rounding); c: γ(3)·Σf̂² + 2u·Σf̂² (f̂)
+  // + u·R² (R̂²) + u·|ĉ| (the subtraction); each rounded up, plus 2^-1070 for underflow
+  const double ea = 3.01 * u * a, eb = 4.01 * u * fd + 0x1p-1070,
+               ec = 5.01 * u * ff + 1.01 * u * R2 + 1.01 * u * std::abs(c) + 0x1p-1070;
+  double w2 = 0, ew2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double p = f[j] * d[k], m = f[k] * d[j];
+    // γ(2) for the two products and the difference, u for f̂'s rounding in each product
+    const double w = p - m, ew = 3.01 * u * (std::abs(p) + std::abs(m)) + 0x1p-1070;
+    w2 += w * w;
+    ew2 += (2 * std::abs(w) + ew) * ew;
+  }
+  const double aR2 = a * R2, D = aR2 - w2;
+  // aR²: â's bound times R², R̂²'s and the product's roundings; |w|²: γ(3) (< 4u), the
+  // components' bounds; the subtraction
+  const double eD = (ea * R2 + 2 * u * std::abs(aR2) + 4 * u * w2 + ew2 + u * std::abs(D)) * (1 + 16 * u);
+  miss = std::isfinite(eD) && D + eD < 0;
+  return roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
+}
+
+// Whether the cheap stage decides the first hit as the compensated stage would (above).
+bool decided_cheaply(const roots::QuadraticRoots& rr, const Ray& r) {
+  if (rr.near_tangent || rr.linear) return false;
+  for (int k = 0; k < rr.n; ++k) {
+    const double e = rr.err[k], t = rr.t[k];
+    if (!(e <= 64 * u * std::abs(t)) || !(std::abs(t - r.tmin) > 2 * e)) return false;
+    if (!std::isinf(r.tmax) && !(std::abs(t - r.tmax) > 2 * e)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 // The sphere's normal and [u,v] from the hit point (double; robust and certified promise
@@ -174,49 +218,6 @@ roots::QuadraticRoots solve_along(const Sphere& s, const Ray& r) {
   // |A·R² − Â·R̂²| ≤ R²·ea + Â·u·R² (R² rounded) + u·|aR2| (the product), then the subtraction
   const double eD = (R2 * ea * (1 + u) + 2 * u * std::abs(aR2) + ew2 + u * std::abs(D)) * (1 + 8 * u);
   return roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
-}
-
-// The same in plain double with a-priori bounds (Higham §3: a dot product of n terms is
-// within γ(n)·Σ|x_i·y_i|; f̂ = fl(P0 − C) within u·|f̂_i| of f, which adds u·Σ|f̂_i·p1_i| to
-// B and 2u·Σf̂_i² to C; constants rounded up). The cheap stage of robust's first hit: its
-// roots are used when their bounds are within 64u of |t| and they lie clear of tmin and
-// tmax by twice their bounds, so that every decision is the one the compensated roots
-// would take; otherwise solve_along runs. `miss`: D̂ + eD < 0, a miss decided.
-roots::QuadraticRoots solve_along_double(const Sphere& s, const Ray& r, bool& miss) {
-  const Vec3d f = r.origin - s.center;
-  const Vec3d& d = r.dir;
-  const double a = dot(d, d), b = dot(f, d), ff = dot(f, f), R2 = s.radius * s.radius, c = ff - R2;
-  const double fd = std::abs(f.x * d.x) + std::abs(f.y * d.y) + std::abs(f.z * d.z);
-  // a: γ(3)·a; b: γ(3)·Σ|f̂_i·p1_i| + u·Σ|f̂_i·p1_i| (f̂'s rounding); c: γ(3)·Σf̂² + 2u·Σf̂² (f̂)
-  // + u·R² (R̂²) + u·|ĉ| (the subtraction); each rounded up, plus 2^-1070 for underflow
-  const double ea = 3.01 * u * a, eb = 4.01 * u * fd + 0x1p-1070,
-               ec = 5.01 * u * ff + 1.01 * u * R2 + 1.01 * u * std::abs(c) + 0x1p-1070;
-  double w2 = 0, ew2 = 0;
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    const double p = f[j] * d[k], m = f[k] * d[j];
-    // γ(2) for the two products and the difference, u for f̂'s rounding in each product
-    const double w = p - m, ew = 3.01 * u * (std::abs(p) + std::abs(m)) + 0x1p-1070;
-    w2 += w * w;
-    ew2 += (2 * std::abs(w) + ew) * ew;
-  }
-  const double aR2 = a * R2, D = aR2 - w2;
-  // aR²: â's bound times R², R̂²'s and the product's roundings; |w|²: γ(3) (< 4u), the
-  // components' bounds; the subtraction
-  const double eD = (ea * R2 + 2 * u * std::abs(aR2) + 4 * u * w2 + ew2 + u * std::abs(D)) * (1 + 16 * u);
-  miss = std::isfinite(eD) && D + eD < 0;
-  return roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
-}
-
-// Whether the cheap stage decides the first hit as the compensated stage would (above).
-bool decided_cheaply(const roots::QuadraticRoots& rr, const Ray& r) {
-  if (rr.near_tangent || rr.linear) return false;
-  for (int k = 0; k < rr.n; ++k) {
-    const double e = rr.err[k], t = rr.t[k];
-    if (!(e <= 64 * u * std::abs(t)) || !(std::abs(t - r.tmin) > 2 * e)) return false;
-    if (!std::isinf(r.tmax) && !(std::abs(t - r.tmax) > 2 * e)) return false;
-  }
-  return true;
 }
 
 Hit hit_at(const Sphere& s, const Ray& r, Query q, double t, double err) {
@@ -408,10 +409,72 @@ void normal_uv(const Quadric& s, const RayType& r, const B& t, Query q, Hit& h) 
   h.has |= out::normal;
 }
 
+// One Newton step in double-double from the cheap stage's root t0 (|t0 − t*| ≤ e, a simple
+// root): for the quadratic F(t) = |P0 + t·p1 − C|² − R², exactly
+//   t0 − F(t0)/F'(t0) − t* = A·(t0 − t*)²/F'(t0)        (A = |p1|²),
+// so t1 = t0 − F̂/Ĝ, with F(t0) bounded in double-double (P(t0) − C from exact pieces) and
+// G = F'(t0) = 2·p1·(P(t0) − C) in double within eG, is within
+//   A·e²/(|Ĝ| − eG) + εF/|Ĝ| + (|F̂| + εF)·eG/(|Ĝ|·(|Ĝ| − eG)) + u·|F̂/Ĝ|
+// of t*: about 2^-93·|t| on an ordinary ray, so t1 (a double-double) decides the rounding
+// where the full double-double solve would, at a third of its work. False: G not bounded
+// away from 0 (a grazing ray), left to the full solve.
+// F(t0) is evaluated in raw double-double (core/dd.h, Joldes–Muller–Popescu bounds) with
+// one bound at the end: P_i = (o_i − c_i) + t0·p1_i from exact pieces within 3.01u²|P_i|
+// (+ 2^-1070 for underflow), P_i² within 4u² and P's error carried, the two sums of
+// squares and the subtraction of R² (exact) within 3.01u² of their results each.
+bool newton_t(const Sphere& s, const Ray& r, double t0, double e, B& t) {
+  DD P[3];
+  double g = 0, eg = 0, pmag = 0, emag = 0;
+  for (int i = 0; i < 3; ++i) {
+    P[i] = dd_add(two_sum(r.origin[i], -s.center[i]), two_prod(t0, r.dir[i]));
+    const double p = P[i].hi, ep = 3.02 * u * u * std::abs(p) + 0x1p-1070;
+    g += r.dir[i] * p;
+    pmag += std::abs(r.dir[i] * p);
+    eg += std::abs(r.dir[i]) * (std::abs(P[i].lo) + ep);
+    emag += (2 * std::abs(p) + ep) * ep;
+  }
+  const DD S = dd_add(dd_add(dd_mul(P[0], P[0]), dd_mul(P[1], P[1])), dd_mul(P[2], P[2]));
+  const DD F = dd_sub(S, two_prod(s.radius, s.radius));
+  const double eFdd = (4.01 * u * u * std::abs(S.hi) + emag + 6.03 * u * u * std::abs(S.hi) + 3.02 * u * u * std::abs(F.hi) +
+                       0x1p-1060) * (1 + 0x1p-50);
+  const double G = 2 * g, eG = (2 * eg + 2 * 3.01 * u * pmag) * (1 + 4 * u);
+  const double aG = std::abs(G);
+  if (!(aG > 2 * eG) || !std::isfinite(eFdd) || !std::isfinite(F.hi)) return false;
+  const double Fh = F.hi, eF = eFdd + std::abs(F.lo);
+  const double A = dot(r.dir, r.dir) * (1 + 4 * u);
+  const double delta = Fh / G;
+  const double err = (A * e * e / (aG - eG) + eF / aG + (std::abs(Fh) + eF) * eG / (aG * (aG - eG)) + u * std::abs(delta)) *
+                     (1 + 16 * u);
+  t = B::exact(two_sum(t0, -delta));
+  t.err = err;
+  return std::isfinite(err);
+}
+
 template <class S, class RayType>
 Filtered first_filter(const S& s, const RayType& r, Query q) {
-  if constexpr (std::is_same_v<S, Sphere> && std::is_same_v<RayType, Ray>)
-    if (detail::ray_in_range(r) && sphere_clear_miss(s, r)) return {Verdict::miss, {}};
+  if constexpr (std::is_same_v<S, Sphere> && std::is_same_v<RayType, Ray>) {
+    if (!detail::ray_in_range(r)) return {};
+    // the cheap stage in double decides the miss or the root, one Newton step its t
+    bool miss = false;
+    const auto rd = solve_along_double(s, r, miss);
+    if (miss) return {Verdict::miss, {}};
+    // (the two roots' enclosures apart, so that root k's is the exact root k's)
+    if (rd.n == 2 && decided_cheaply(rd, r) && rd.t[1] - rd.err[1] > rd.t[0] + rd.err[0]) {
+      const int k = first_root(rd, r);
+      if (k < 0) return {Verdict::miss, {}};
+      B t;
+      if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+      if (newton_t(s, r, rd.t[k], rd.err[k], t)) {
+        Filtered f;
+        if (detail::round_outputs(t, r, q, f.hit)) {
+          f.t = t;
+          f.verdict = Verdict::hit;
+          normal_uv(s, r, f.t, q, f.hit);
+          return f;
+        }
+      }
+    }
+  }
   int n;
   B t[2];
   bool tangent;

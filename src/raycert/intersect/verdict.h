@@ -2,6 +2,7 @@
 // final) or undecided (the caller asks the exact tier).
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -52,8 +53,16 @@ struct FilteredCrossings {
 [[nodiscard]] inline bool decide_rounding(const Bounded& b, double& out) {
   const double r = b.v.hi;
   if (!std::isfinite(r) || !std::isfinite(b.err)) return false;
-  const double up = std::nextafter(r, INFINITY) - r;    // exact
-  const double down = r - std::nextafter(r, -INFINITY);  // exact
+  // the gaps to the neighbours of r (exact), by the bits: r ± 1 ulp is the next integer
+  // of r's bit pattern away from or towards 0 (finite r; ±0's neighbours are ±2^-1074)
+  const auto step = [](double x, bool away) {
+    if (x == 0) return away ? 0x1p-1074 : -0x1p-1074;
+    const std::uint64_t b = std::bit_cast<std::uint64_t>(x);
+    return std::bit_cast<double>(away ? b + 1 : b - 1);
+  };
+  const bool pos = r > 0 || (r == 0 && !std::signbit(r));
+  const double up = (pos ? step(r, true) : -step(-r, false)) - r;
+  const double down = r - (pos ? step(r, false) : -step(-r, true));
   if (!std::isfinite(up) || !std::isfinite(down)) return false;
   // x − r ∈ [lo − err, lo + err] must lie strictly inside (−down/2, up/2); the sums are
   // rounded, so a relative margin of 2^-50 keeps the test conservative.

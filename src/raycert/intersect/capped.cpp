@@ -33,6 +33,133 @@ bool cylinder_clear_miss(const Ray& r) {
   return lo > 0 && std::isfinite(lo) && std::isfinite(hi) && hi > 0 && lo * lo * (1 - 4 * u) > hi;
 }
 
+using detail::TBound;
+
+// The cheap stage of robust's and certified's first hit: the common case — the side's
+// roots r0 < r1 in plain double, both caps finite and crossed at c0 < c1 — decided when
+// every comparison the general paths make is clear by more than twice the two bounds, so
+// that its answer is the one they would give: the first event (its t within its bound, on
+// the side or a cap) or a miss. Against the ray's range, robust keeps an event at
+// t − err ≥ tmin and none beyond tmax (as robust_keep); with `exact_range` (certified) an
+// event within its bound of tmin or tmax leaves the ray undecided.
+//   a, b, c of x² + y² (− z²) (− 1) along the ray: sums of 2 (3) products and a constant,
+//   within γ(3) (γ(4)) of Σ|terms| (Higham §3); D from the cross product (below). The
+//   roots are used when their bounds are within 64u of |t|, as the sphere's cheap stage.
+struct QuickEvent {
+  enum What { undecided, miss, hit } what = undecided;
+  detail::CEvent<TBound> e;
+};
+
+template <class S>
+QuickEvent quick_event(const S& s, const Ray& r, bool exact_range) {
+  using Q = QuickEvent;
+  const Q undecided{}, miss{Q::miss, {}};
+  if (std::isinf(s.zmin) || std::isinf(s.zmax) || r.dir.z == 0) return undecided;
+  const Vec3d& o = r.origin;
+  const Vec3d& d = r.dir;
+  double a = d.x * d.x + d.y * d.y, b = o.x * d.x + o.y * d.y, c = o.x * o.x + o.y * o.y;
+  double ma = a, mb = std::abs(o.x * d.x) + std::abs(o.y * d.y), mc = c;
+  if constexpr (is_cone<S>) {
+    a -= d.z * d.z;
+    b -= o.z * d.z;
+    c -= o.z * o.z;
+    ma += d.z * d.z;
+    mb += std::abs(o.z * d.z);
+    mc += o.z * o.z;
+  } else {
+    c -= 1;
+    mc += 1;
+  }
+  constexpr double g = 4.01 * u;
+  const double ea = g * ma + 0x1p-1070, eb = g * mb + 0x1p-1070, ec = g * mc + 0x1p-1070;
+  const bool up = a > ea, down = a < -ea;  // the sign of a, decided
+  if (!(up || down) || !std::isfinite(ma + mb + mc)) return undecided;
+  // D = b² − a·c without its cancellation, by Lagrange's identity with w = o × p1: the
+  // cylinder's D = (x1² + y1²) − w_z², the cone's D = w_x² + w_y² − w_z² (the same identity
+  // for the form x² + y² − z²). Each w_i = p − m within γ(2)·(|p| + |m|); the squares and
+  // sums within γ(3) (γ(4) with a's bound) of their magnitudes.
+  const auto wc = [&](double p, double m, double& e) {
+    e = 2.01 * u * (std::abs(p) + std::abs(m)) + 0x1p-1070;
+    return p - m;
+  };
+  double ewz, D, eD;
+  const double wz = wc(o.x * d.y, o.y * d.x, ewz);
+  if constexpr (is_cone<S>) {
+    double ewx, ewy;
+    const double wx = wc(o.y * d.z, o.z * d.y, ewx), wy = wc(o.z * d.x, o.x * d.z, ewy);
+    D = wx * wx + wy * wy - wz * wz;
+    eD = 3.01 * u * (wx * wx + wy * wy + wz * wz) + (2 * std::abs(wx) + ewx) * ewx + (2 * std::abs(wy) + ewy) * ewy +
+         (2 * std::abs(wz) + ewz) * ewz;
+  } else {
+    D = a - wz * wz;
+    eD = ea + 3.01 * u * (a + wz * wz) + (2 * std::abs(wz) + ewz) * ewz;
+  }
+  eD *= 1 + 8 * u;
+  if (!std::isfinite(D) || !std::isfinite(eD)) return undecided;
+  // the side's set along the ray: up to two intervals, an empty end infinite
+  struct End {
+    bool finite;
+    TBound t;
+  };
+  struct Interval {
+    End lo, hi;
+  };
+  Interval side[2];
+  int ns = 0;
+  if (D + eD < 0) {  // no real root: nothing (a > 0) or everything (a < 0)
+    if (up) return miss;
+    side[ns++] = {{false, {}}, {false, {}}};
+  } else {
+    const auto rr = roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
+    if (rr.n != 2 || rr.near_tangent) return undecided;
+    for (int k = 0; k < 2; ++k)
+      if (!(rr.err[k] <= 64 * u * std::abs(rr.t[k]))) return undecided;
+    const TBound r0{rr.t[0], rr.err[0]}, r1{rr.t[1], rr.err[1]};
+    if (!(r1.t - r1.err > r0.t + r0.err)) return undecided;  // root k's enclosure is exact root k's
+    if (up) side[ns++] = {{true, r0}, {true, r1}};
+    else {
+      side[ns++] = {{false, {}}, {true, r0}};
+      side[ns++] = {{true, r1}, {false, {}}};
+    }
+  }
+  // the caps, as slab_set_r bounds them
+  const auto cap = [&](double zc) {
+    const double t = (zc - o.z) / d.z;
+    return TBound{t, 2 * u * std::abs(t) * (1 + 4 * u) + 0x1p-1074};
+  };
+  const bool rising = d.z > 0;
+  const TBound c0 = cap(rising ? s.zmin : s.zmax), c1 = cap(rising ? s.zmax : s.zmin);
+  const detail::Surf s0 = rising ? detail::Surf::lo : detail::Surf::hi, s1 = rising ? detail::Surf::hi : detail::Surf::lo;
+  const auto clear = [](const TBound& x, const TBound& y) { return std::abs(x.t - y.t) > 2 * (x.err + y.err); };
+  // each side interval cut by the slab [c0, c1], then its ends as events in order
+  for (int k = 0; k < ns; ++k) {
+    if ((side[k].lo.finite && !clear(side[k].lo.t, c0)) || (side[k].hi.finite && !clear(side[k].hi.t, c1)))
+      return undecided;
+    detail::CEvent<TBound> in, out;
+    const bool side_in = side[k].lo.finite && side[k].lo.t.t > c0.t;
+    in.t = side_in ? side[k].lo.t : c0;
+    in.surf = side_in ? detail::Surf::side : s0;
+    const bool side_out = side[k].hi.finite && side[k].hi.t.t < c1.t;
+    out.t = side_out ? side[k].hi.t : c1;
+    out.surf = side_out ? detail::Surf::side : s1;
+    out.kind = EventKind::leave;
+    if (!clear(in.t, out.t)) return undecided;
+    if (in.t.t > out.t.t) continue;  // this interval and the slab do not meet
+    for (const auto* e : {&in, &out}) {
+      const double lo = e->t.t - e->t.err, hi = e->t.t + e->t.err;
+      if (!exact_range) {
+        if (e->t.t > r.tmax) return miss;
+        if (lo >= r.tmin) return {Q::hit, *e};
+        continue;
+      }
+      if (lo > r.tmax) return miss;
+      if (lo >= r.tmin && hi <= r.tmax) return {Q::hit, *e};
+      if (!(hi < r.tmin)) return undecided;  // within its bound of tmin or tmax
+    }
+  }
+  return miss;
+}
+
 }  // namespace
 
 namespace certified {
@@ -223,8 +350,34 @@ Filtered capped_filter(const S& s, const R& r, Query q) {
   if (!detail::ray_in_range(r) || !in_certified_range(std::isinf(s.zmin) ? 0 : s.zmin) ||
       !in_certified_range(std::isinf(s.zmax) ? 0 : s.zmax))
     return f;
-  if constexpr (std::is_same_v<S, Cylinder> && std::is_same_v<R, Ray>)
-    if (cylinder_clear_miss(r)) return {Verdict::miss, {}};  // a miss costs less than a hit
+  if constexpr (std::is_same_v<R, Ray>) {
+    if constexpr (std::is_same_v<S, Cylinder>)
+      if (cylinder_clear_miss(r)) return {Verdict::miss, {}};  // a miss costs less than a hit
+    // the cheap stage decides the miss or the first event; its t from one Newton step (the
+    // side) or the cap's quotient in double-double
+    const QuickEvent qe = quick_event(s, r, true);
+    if (qe.what == QuickEvent::miss) return {Verdict::miss, {}};
+    if (qe.what == QuickEvent::hit) {
+      if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
+      detail::CEvent<B> e;
+      e.surf = qe.e.surf;
+      e.kind = qe.e.kind;
+      bool ok = true;
+      if (e.surf == detail::Surf::side) {
+        constexpr int cyl[3] = {1, 1, 0}, cone[3] = {1, 1, -1};
+        ok = detail::newton_step(r, Vec3d{0, 0, 0}, is_cone<S> ? cone : cyl, DD{is_cone<S> ? 0.0 : 1.0, 0}, qe.e.t.t,
+                                 qe.e.t.err, e.t);
+      } else {
+        e.t = (B::exact(e.surf == detail::Surf::lo ? s.zmin : s.zmax) - B::exact(r.origin.z)) / B::exact(r.dir.z);
+      }
+      Filtered g;
+      if (ok && certified_event_hit(s, r, q, e, g.hit)) {
+        g.t = e.t;
+        g.verdict = Verdict::hit;
+        return g;
+      }
+    }
+  }
   auto from = [&](double t0) -> Filtered {
     const auto ev = certified_events(s, r, nullptr, t0);
     if (!ev) return {};
@@ -388,111 +541,13 @@ bool robust_keep(const detail::CEvent<TBound>& e, const Ray& r) {
   return std::isfinite(e.t.err) && (e.degenerate || e.t.t - e.t.err >= r.tmin);
 }
 
-// The cheap stage of robust's first hit: the common case — the side's roots r0 < r1 in
-// plain double, both caps finite and crossed at c0 < c1 — decided when every
-// comparison the general path (robust_events) makes is clear by more than the two bounds,
-// so that its answer is the one that path would give. Empty: not decided here.
-//   a, b, c of x² + y² (− z²) (− 1) along the ray: sums of 2 (3) products and a constant,
-//   within γ(3) (γ(4)) of Σ|terms| (Higham §3); D from the cross product (below). The
-//   roots are used when their bounds are within 64u of |t|, as the sphere's cheap stage.
+// robust's cheap stage (quick_event above): the event's hit, or a miss
 template <class S>
 std::optional<std::optional<Hit>> capped_quick(const S& s, const Ray& r, Query q) {
-  if (std::isinf(s.zmin) || std::isinf(s.zmax) || r.dir.z == 0) return std::nullopt;
-  const Vec3d& o = r.origin;
-  const Vec3d& d = r.dir;
-  double a = d.x * d.x + d.y * d.y, b = o.x * d.x + o.y * d.y, c = o.x * o.x + o.y * o.y;
-  double ma = a, mb = std::abs(o.x * d.x) + std::abs(o.y * d.y), mc = c;
-  if constexpr (is_cone<S>) {
-    a -= d.z * d.z;
-    b -= o.z * d.z;
-    c -= o.z * o.z;
-    ma += d.z * d.z;
-    mb += std::abs(o.z * d.z);
-    mc += o.z * o.z;
-  } else {
-    c -= 1;
-    mc += 1;
-  }
-  constexpr double g = 4.01 * u;
-  const double ea = g * ma + 0x1p-1070, eb = g * mb + 0x1p-1070, ec = g * mc + 0x1p-1070;
-  const bool up = a > ea, down = a < -ea;  // the sign of a, decided
-  if (!(up || down) || !std::isfinite(ma + mb + mc)) return std::nullopt;
-  // D = b² − a·c without its cancellation, by Lagrange's identity with w = o × p1: the
-  // cylinder's D = (x1² + y1²) − w_z², the cone's D = w_x² + w_y² − w_z² (the same identity
-  // for the form x² + y² − z²). Each w_i = p − m within γ(2)·(|p| + |m|); the squares and
-  // sums within γ(3) (γ(4) with a's bound) of their magnitudes.
-  const auto wc = [&](double p, double m, double& e) {
-    e = 2.01 * u * (std::abs(p) + std::abs(m)) + 0x1p-1070;
-    return p - m;
-  };
-  double ewz, D, eD;
-  const double wz = wc(o.x * d.y, o.y * d.x, ewz);
-  if constexpr (is_cone<S>) {
-    double ewx, ewy;
-    const double wx = wc(o.y * d.z, o.z * d.y, ewx), wy = wc(o.z * d.x, o.x * d.z, ewy);
-    D = wx * wx + wy * wy - wz * wz;
-    eD = 3.01 * u * (wx * wx + wy * wy + wz * wz) + (2 * std::abs(wx) + ewx) * ewx + (2 * std::abs(wy) + ewy) * ewy +
-         (2 * std::abs(wz) + ewz) * ewz;
-  } else {
-    D = a - wz * wz;
-    eD = ea + 3.01 * u * (a + wz * wz) + (2 * std::abs(wz) + ewz) * ewz;
-  }
-  eD *= 1 + 8 * u;
-  if (!std::isfinite(D) || !std::isfinite(eD)) return std::nullopt;
-  // the side's set along the ray: up to two intervals, an empty end infinite
-  struct End {
-    bool finite;
-    TBound t;
-  };
-  struct Interval {
-    End lo, hi;
-  };
-  Interval side[2];
-  int ns = 0;
-  if (D + eD < 0) {  // no real root: nothing (a > 0) or everything (a < 0)
-    if (up) return std::optional<Hit>{};
-    side[ns++] = {{false, {}}, {false, {}}};
-  } else {
-    const auto rr = roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
-    if (rr.n != 2 || rr.near_tangent) return std::nullopt;
-    for (int k = 0; k < 2; ++k)
-      if (!(rr.err[k] <= 64 * u * std::abs(rr.t[k]))) return std::nullopt;
-    const TBound r0{rr.t[0], rr.err[0]}, r1{rr.t[1], rr.err[1]};
-    if (up) side[ns++] = {{true, r0}, {true, r1}};
-    else {
-      side[ns++] = {{false, {}}, {true, r0}};
-      side[ns++] = {{true, r1}, {false, {}}};
-    }
-  }
-  // the caps, as slab_set_r bounds them
-  const auto cap = [&](double zc) {
-    const double t = (zc - o.z) / d.z;
-    return TBound{t, 2 * u * std::abs(t) * (1 + 4 * u) + 0x1p-1074};
-  };
-  const bool rising = d.z > 0;
-  const TBound c0 = cap(rising ? s.zmin : s.zmax), c1 = cap(rising ? s.zmax : s.zmin);
-  const detail::Surf s0 = rising ? detail::Surf::lo : detail::Surf::hi, s1 = rising ? detail::Surf::hi : detail::Surf::lo;
-  const auto clear = [](const TBound& x, const TBound& y) { return std::abs(x.t - y.t) > 2 * (x.err + y.err); };
-  // each side interval cut by the slab [c0, c1], then its ends as events in order
-  for (int k = 0; k < ns; ++k) {
-    if ((side[k].lo.finite && !clear(side[k].lo.t, c0)) || (side[k].hi.finite && !clear(side[k].hi.t, c1)))
-      return std::nullopt;
-    detail::CEvent<TBound> in, out;
-    const bool side_in = side[k].lo.finite && side[k].lo.t.t > c0.t;
-    in.t = side_in ? side[k].lo.t : c0;
-    in.surf = side_in ? detail::Surf::side : s0;
-    const bool side_out = side[k].hi.finite && side[k].hi.t.t < c1.t;
-    out.t = side_out ? side[k].hi.t : c1;
-    out.surf = side_out ? detail::Surf::side : s1;
-    out.kind = EventKind::leave;
-    if (!clear(in.t, out.t)) return std::nullopt;
-    if (in.t.t > out.t.t) continue;  // this interval and the slab do not meet
-    for (const auto* e : {&in, &out}) {
-      if (e->t.t > r.tmax) return std::optional<Hit>{};
-      if (e->t.t - e->t.err >= r.tmin) return std::optional<Hit>{robust_event_hit(s, r, q, *e)};
-    }
-  }
-  return std::optional<Hit>{};
+  const QuickEvent qe = quick_event(s, r, false);
+  if (qe.what == QuickEvent::undecided) return std::nullopt;
+  if (qe.what == QuickEvent::miss) return std::optional<Hit>{};
+  return std::optional<Hit>{robust_event_hit(s, r, q, qe.e)};
 }
 
 template <class S>

@@ -91,6 +91,58 @@ inline auto with_shift(const R& r, double tv, Solve&& solve, Undecided&& undecid
   return x;
 }
 
+// One Newton step in double-double from a root t0 of a cheap stage (|t0 − t*| ≤ e, a
+// simple root t* of the quadratic along the ray)
+//   F(t) = Σ_i s_i·(P0_i − c_i + t·p1_i)² − K      (s_i ∈ {1, −1, 0}; K a double-double)
+// — the sphere (s = 1, c its centre, K = R²), the unit cylinder's side (s = 1, 1, 0, K = 1)
+// and the cone's (s = 1, 1, −1, K = 0). For a quadratic, exactly
+//   t0 − F(t0)/F'(t0) − t* = A·(t0 − t*)²/F'(t0)          (A = Σ s_i·p1_i², the t² coefficient),
+// so t1 = t0 − F̂/Ĝ, with F(t0) in raw double-double (core/dd.h: P_i from exact pieces
+// within 3.01u²|P_i| (+ 2^-1070 for underflow), P_i² within 4u² with P's error carried,
+// each double-double sum within 3.01u² of its result) and G = F'(t0) = 2·Σ s_i·p1_i·P_i in
+// double within eG, lies within
+//   |A|·e²/(|Ĝ| − eG) + εF/|Ĝ| + (|F̂| + εF)·eG/(|Ĝ|·(|Ĝ| − eG)) + u·|F̂/Ĝ|
+// of t*: about 2^-90·|t| on an ordinary ray, so t1 decides the rounding where a full
+// double-double solve would, at a fraction of its work. False: G not bounded away from 0
+// (a grazing ray): the caller's full solve decides.
+inline bool newton_step(const Ray& r, const Vec3d& c, const int (&sgn)[3], DD K, double t0, double e, Bounded& t) {
+  constexpr double u = fp::unit_roundoff, uu = u * u;
+  DD S{0, 0};
+  double g = 0, eg = 0, gmag = 0, eS = 0, amag = 0;
+  bool first = true;
+  for (int i = 0; i < 3; ++i) {
+    if (sgn[i] == 0) continue;
+    const DD P = dd_add(two_sum(r.origin[i], -c[i]), two_prod(t0, r.dir[i]));
+    const double p = P.hi, ep = 3.02 * uu * std::abs(p) + 0x1p-1070;
+    const double dp = sgn[i] * r.dir[i] * p;
+    g += dp;
+    gmag += std::abs(dp);
+    eg += std::abs(r.dir[i]) * (std::abs(P.lo) + ep);
+    amag += r.dir[i] * r.dir[i];
+    DD sq = dd_mul(P, P);
+    eS += 4.01 * uu * std::abs(sq.hi) + (2 * std::abs(p) + ep) * ep;
+    if (sgn[i] < 0) sq = dd_neg(sq);
+    if (first) {
+      S = sq;
+      first = false;
+    } else {
+      S = dd_add(S, sq);
+      eS += 3.02 * uu * std::abs(S.hi);
+    }
+  }
+  const DD F = dd_sub(S, K);
+  const double eF = (eS + 3.02 * uu * std::abs(F.hi) + 0x1p-1060) * (1 + 0x1p-50) + std::abs(F.lo);
+  const double G = 2 * g, eG = (2 * eg + 2 * 3.01 * u * gmag) * (1 + 4 * u), aG = std::abs(G);
+  if (!(aG > 2 * eG) || !std::isfinite(eF) || !std::isfinite(F.hi)) return false;
+  const double A = amag * (1 + 4 * u);  // |Σ s_i·p1_i²| ≤ Σ p1_i²
+  const double delta = F.hi / G;
+  const double err = (A * e * e / (aG - eG) + eF / aG + (std::abs(F.hi) + eF) * eG / (aG * (aG - eG)) + u * std::abs(delta)) *
+                     (1 + 16 * u);
+  t = Bounded::exact(two_sum(t0, -delta));
+  t.err = err;
+  return std::isfinite(err);
+}
+
 inline bool ray_in_range(const Ray& r) {
   for (int i = 0; i < 3; ++i)
     if (!certified::in_certified_range(r.origin[i]) || !certified::in_certified_range(r.dir[i])) return false;

@@ -409,47 +409,6 @@ void normal_uv(const Quadric& s, const RayType& r, const B& t, Query q, Hit& h) 
   h.has |= out::normal;
 }
 
-// One Newton step in double-double from the cheap stage's root t0 (|t0 − t*| ≤ e, a simple
-// root): for the quadratic F(t) = |P0 + t·p1 − C|² − R², exactly
-//   t0 − F(t0)/F'(t0) − t* = A·(t0 − t*)²/F'(t0)        (A = |p1|²),
-// so t1 = t0 − F̂/Ĝ, with F(t0) bounded in double-double (P(t0) − C from exact pieces) and
-// G = F'(t0) = 2·p1·(P(t0) − C) in double within eG, is within
-//   A·e²/(|Ĝ| − eG) + εF/|Ĝ| + (|F̂| + εF)·eG/(|Ĝ|·(|Ĝ| − eG)) + u·|F̂/Ĝ|
-// of t*: about 2^-93·|t| on an ordinary ray, so t1 (a double-double) decides the rounding
-// where the full double-double solve would, at a third of its work. False: G not bounded
-// away from 0 (a grazing ray), left to the full solve.
-// F(t0) is evaluated in raw double-double (core/dd.h, Joldes–Muller–Popescu bounds) with
-// one bound at the end: P_i = (o_i − c_i) + t0·p1_i from exact pieces within 3.01u²|P_i|
-// (+ 2^-1070 for underflow), P_i² within 4u² and P's error carried, the two sums of
-// squares and the subtraction of R² (exact) within 3.01u² of their results each.
-bool newton_t(const Sphere& s, const Ray& r, double t0, double e, B& t) {
-  DD P[3];
-  double g = 0, eg = 0, pmag = 0, emag = 0;
-  for (int i = 0; i < 3; ++i) {
-    P[i] = dd_add(two_sum(r.origin[i], -s.center[i]), two_prod(t0, r.dir[i]));
-    const double p = P[i].hi, ep = 3.02 * u * u * std::abs(p) + 0x1p-1070;
-    g += r.dir[i] * p;
-    pmag += std::abs(r.dir[i] * p);
-    eg += std::abs(r.dir[i]) * (std::abs(P[i].lo) + ep);
-    emag += (2 * std::abs(p) + ep) * ep;
-  }
-  const DD S = dd_add(dd_add(dd_mul(P[0], P[0]), dd_mul(P[1], P[1])), dd_mul(P[2], P[2]));
-  const DD F = dd_sub(S, two_prod(s.radius, s.radius));
-  const double eFdd = (4.01 * u * u * std::abs(S.hi) + emag + 6.03 * u * u * std::abs(S.hi) + 3.02 * u * u * std::abs(F.hi) +
-                       0x1p-1060) * (1 + 0x1p-50);
-  const double G = 2 * g, eG = (2 * eg + 2 * 3.01 * u * pmag) * (1 + 4 * u);
-  const double aG = std::abs(G);
-  if (!(aG > 2 * eG) || !std::isfinite(eFdd) || !std::isfinite(F.hi)) return false;
-  const double Fh = F.hi, eF = eFdd + std::abs(F.lo);
-  const double A = dot(r.dir, r.dir) * (1 + 4 * u);
-  const double delta = Fh / G;
-  const double err = (A * e * e / (aG - eG) + eF / aG + (std::abs(Fh) + eF) * eG / (aG * (aG - eG)) + u * std::abs(delta)) *
-                     (1 + 16 * u);
-  t = B::exact(two_sum(t0, -delta));
-  t.err = err;
-  return std::isfinite(err);
-}
-
 template <class S, class RayType>
 Filtered first_filter(const S& s, const RayType& r, Query q) {
   if constexpr (std::is_same_v<S, Sphere> && std::is_same_v<RayType, Ray>) {
@@ -464,7 +423,8 @@ Filtered first_filter(const S& s, const RayType& r, Query q) {
       if (k < 0) return {Verdict::miss, {}};
       B t;
       if (q.mode == Mode::any && q.outputs == 0) return {Verdict::hit, {}};
-      if (newton_t(s, r, rd.t[k], rd.err[k], t)) {
+      constexpr int squares[3] = {1, 1, 1};
+      if (detail::newton_step(r, s.center, squares, two_prod(s.radius, s.radius), rd.t[k], rd.err[k], t)) {
         Filtered f;
         if (detail::round_outputs(t, r, q, f.hit)) {
           f.t = t;

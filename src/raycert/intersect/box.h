@@ -79,10 +79,9 @@ namespace robust {
 }  // namespace robust
 
 namespace certified {
-// A box is its six half-spaces.
-[[nodiscard]] inline Filtered filter(const Box& s, const Ray& r, Query q, long* prim = nullptr) {
-  return filter(s.planes, r, q, prim);
-}
+// A box is its six half-spaces; on a plain ray a cheap stage in double decides most rays
+// first (polyhedral.cpp, box_quick).
+[[nodiscard]] Filtered filter(const Box& s, const Ray& r, Query q, long* prim = nullptr);
 [[nodiscard]] inline Filtered filter(const Box& s, const BRay& r, Query q, long* prim = nullptr) {
   return filter(s.planes, r, q, prim);
 }

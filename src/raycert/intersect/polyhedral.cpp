@@ -89,6 +89,38 @@ std::optional<RClip> robust_clip(const ConvexPolyhedron& s, const Ray& r) {
   return c;
 }
 
+// The same clip for a box without the general half-space's work per face: its planes are
+// box_planes' (+x, −x, +y, −y, +z, −z: x_i − max_i ≤ 0 and −x_i + min_i ≤ 0), so each face's
+// t is half_space_t's unit-axis quotient −(±P0_i + d)/(±p1_i) with the same roundings, and
+// the parallel case's exact sign is a comparison of P0_i with the face. Face by face in the
+// same order, it gives robust_clip(box.planes)'s answer bit for bit (box_test checks it).
+std::optional<RClip> robust_clip_box(const Box& s, const Ray& r) {
+  RClip c{{r.tmin, 0}, {r.tmax, 0}};
+  for (int i = 0; i < 3; ++i) {
+    const double o = r.origin[i], dir = r.dir[i];
+    for (int side = 0; side < 2; ++side) {
+      const long k = 2 * i + side;
+      const double sgn = side == 0 ? 1.0 : -1.0, d = side == 0 ? -s.max[i] : s.min[i];
+      const double num = sgn * o + d, den = sgn * dir;
+      if (den == 0) {
+        if (num > 0) return std::nullopt;  // outside this face's half-space
+        if (num == 0 && c.on_face < 0) c.on_face = k;
+        continue;
+      }
+      const double t = -num / den;
+      const TBound tb = std::isfinite(t) ? TBound{t, gamma(3) * std::abs(t) + 0x1p-1073} : TBound{t, inf};
+      if (den < 0) {
+        if (!(tb.t < c.tin.t)) { c.tin = tb; c.kin = k; }
+      } else if (!(c.tout.t < tb.t)) {
+        c.tout = tb;
+        c.kout = k;
+      }
+      if (c.tout.t < c.tin.t) return std::nullopt;
+    }
+  }
+  return c;
+}
+
 // ---------------------------------------------------------------------------------
 // certified: each half-space's t as a double-double interval.
 struct CFace {
@@ -422,8 +454,9 @@ Crossings crossings(const ParallelPlanes& s, const Ray& r, Query q) {
   return x;
 }
 
-std::optional<Hit> intersect(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
-  const auto c = robust_clip(s, r);
+namespace {
+// The first hit from a robust clip of solid s (a polyhedron or a box).
+std::optional<Hit> clip_hit(const std::optional<RClip>& c, const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
   if (!c) return std::nullopt;
   if (c->on_face >= 0) {  // the ray lies in a face: the first point of the overlap
     if (prim) *prim = c->on_face;
@@ -437,6 +470,11 @@ std::optional<Hit> intersect(const ConvexPolyhedron& s, const Ray& r, Query q, l
   const long k = from_inside ? c->kout : c->kin;
   if (prim) *prim = k;
   return robust_hit(tb, s.unit_normals[std::size_t(k)], r, q);
+}
+}  // namespace
+
+std::optional<Hit> intersect(const ConvexPolyhedron& s, const Ray& r, Query q, long* prim) {
+  return clip_hit(robust_clip(s, r), s, r, q, prim);
 }
 
 Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q) {
@@ -460,7 +498,9 @@ Crossings crossings(const ConvexPolyhedron& s, const Ray& r, Query q) {
   return x;
 }
 
-std::optional<Hit> intersect(const Box& s, const Ray& r, Query q, long* prim) { return intersect(s.planes, r, q, prim); }
+std::optional<Hit> intersect(const Box& s, const Ray& r, Query q, long* prim) {
+  return clip_hit(robust_clip_box(s, r), s.planes, r, q, prim);
+}
 Crossings crossings(const Box& s, const Ray& r, Query q) { return crossings(s.planes, r, q); }
 
 }  // namespace robust
@@ -613,6 +653,72 @@ Filtered poly_filter(const ConvexPolyhedron& s, const R& r, Query q, long* prim)
   f.verdict = Verdict::hit;
   if (pick->unique) f.t = pick->t;
   return f;
+}
+
+// The box's cheap stage: each face's t = (bound − P0_i)/p1_i in double, within
+// 2.01u·|t| + 2^-1073 (two roundings; underflow); the entry (the largest of tmin and the
+// entering faces' t) and the exit (the smallest of tmax and the leaving faces') decided
+// when each is clear of the runner-up by more than both bounds, and the entry clear of the
+// exit. The hit face's t is then its quotient in double-double (exact pieces: one
+// subtraction, one division), the point on that face exactly its bound. A ray parallel to a
+// face and lying in its plane, or a tie of faces (an edge or a vertex), is left to the full
+// filter. Empty: not decided here.
+std::optional<Filtered> box_quick(const Box& s, const Ray& r, Query q, long* prim) {
+  constexpr double u = fp::unit_roundoff;
+  struct Cand {
+    double t, e;
+    long k;  // −1: tmin or tmax; −2: none
+    int axis;
+    double plane;
+  };
+  Cand in{r.tmin, 0, -1, -1, 0}, in2{-INFINITY, 0, -2, -1, 0}, out{r.tmax, 0, -1, -1, 0}, out2{INFINITY, 0, -2, -1, 0};
+  for (int i = 0; i < 3; ++i) {
+    const double o = r.origin[i], d = r.dir[i];
+    if (d == 0) {
+      if (o < s.min[i] || o > s.max[i]) return Filtered{Verdict::miss, {}};
+      if (o == s.min[i] || o == s.max[i]) return std::nullopt;
+      continue;
+    }
+    const double tlo = (s.min[i] - o) / d, thi = (s.max[i] - o) / d;
+    const bool rising = d > 0;
+    const Cand enter{rising ? tlo : thi, 0, rising ? 2 * i + 1 : 2 * i, i, rising ? s.min[i] : s.max[i]};
+    const Cand leave{rising ? thi : tlo, 0, rising ? 2 * i : 2 * i + 1, i, rising ? s.max[i] : s.min[i]};
+    for (int side = 0; side < 2; ++side) {
+      Cand c = side == 0 ? enter : leave;
+      if (!std::isfinite(c.t)) return std::nullopt;
+      c.e = 2.01 * u * std::abs(c.t) + 0x1p-1073;
+      if (side == 0) {
+        if (c.t > in.t) in2 = in, in = c;
+        else if (c.t > in2.t) in2 = c;
+      } else {
+        if (c.t < out.t) out2 = out, out = c;
+        else if (c.t < out2.t) out2 = c;
+      }
+    }
+  }
+  if (!(in.t - in.e > in2.t + in2.e) || !(out.t + out.e < out2.t - out2.e)) return std::nullopt;
+  if (out.t + out.e < in.t - in.e) return Filtered{Verdict::miss, {}};
+  if (!(in.t + in.e < out.t - out.e)) return std::nullopt;
+  const Cand* pick = in.k >= 0 ? &in : (out.k >= 0 ? &out : nullptr);
+  if (!pick) return Filtered{Verdict::miss, {}};  // inside from tmin to tmax
+  if (q.mode == Mode::any && q.outputs == 0) return Filtered{Verdict::hit, {}};
+  const B t = (B::exact(pick->plane) - B::exact(r.origin[pick->axis])) / B::exact(r.dir[pick->axis]);
+  Filtered f;
+  if (!detail::round_outputs(t, r, q, f.hit, pick->axis, pick->plane)) return std::nullopt;
+  if (q.wants(out::normal)) {
+    f.hit.normal = s.planes.unit_normals[std::size_t(pick->k)];
+    f.hit.has |= out::normal;
+  }
+  if (prim) *prim = pick->k;
+  f.verdict = Verdict::hit;
+  f.t = t;
+  return f;
+}
+
+Filtered filter(const Box& s, const Ray& r, Query q, long* prim) {
+  if (detail::ray_in_range(r) && detail::vec_in_range(s.min) && detail::vec_in_range(s.max))
+    if (auto f = box_quick(s, r, q, prim)) return *f;
+  return poly_filter(s.planes, r, q, prim);
 }
 
 Filtered filter(const ParallelPlanes& s, const Ray& r, Query q, long* prim) { return planes_filter(s, r, q, prim); }

@@ -100,11 +100,14 @@ roots::QuadraticRoots solve_along_double(const Sphere& s, const Ray& r, bool& mi
   return roots::solve_with_discriminant(a, b, c, D, ea, eb, ec, eD);
 }
 
-// Whether the cheap stage decides the first hit as the compensated stage would (above).
+// A root clearly outside [tmin, tmax] (by twice its bound) needs no tighter bound: it is
+// skipped as the compensated stage would skip it.
 bool decided_cheaply(const roots::QuadraticRoots& rr, const Ray& r) {
   if (rr.near_tangent || rr.linear) return false;
   for (int k = 0; k < rr.n; ++k) {
     const double e = rr.err[k], t = rr.t[k];
+    if (!std::isfinite(e)) return false;
+    if (t + 2 * e < r.tmin || t - 2 * e > r.tmax) continue;
     if (!(e <= 64 * u * std::abs(t)) || !(std::abs(t - r.tmin) > 2 * e)) return false;
     if (!std::isinf(r.tmax) && !(std::abs(t - r.tmax) > 2 * e)) return false;
   }
@@ -234,7 +237,8 @@ std::optional<Hit> first(const S& s, const Ray& r, Query q) {
   if constexpr (std::is_same_v<S, Sphere>) {
     // the cheap stage in double; a miss costs less than a hit. (The general quadric has
     // none: without the sphere's perpendicular form its coefficients' bounds grow with
-    // B²/D, so uniform rays would rarely be decided and pay both stages.)
+    // B²/D, and from the origin moved to the quadratic's vertex its C' still cancels on a
+    // hyperboloid; measured, neither paid: docs/guarantees.md.)
     bool miss = false;
     const auto rd = solve_along_double(s, r, miss);
     if (miss) return std::nullopt;

@@ -31,6 +31,9 @@
 #include "raycert/fuzz/report.h"
 #include "raycert/scene/output_file.h"
 #include "raycert/sets/families.h"
+#ifdef RAYCERT_WITH_EMBREE
+#include "embree_peer.h"
+#endif
 
 namespace raycert::cli {
 namespace {
@@ -59,6 +62,23 @@ fuzz::Subject peer_subject(peers::Cgal k) {
   s.call = [k](const Object& o, const Ray& r, Query) { return peers::first_hit(k, o, r); };
   s.supports = [](const Object& o) { return peers::supports(o); };
   return s;
+}
+
+// Every peer subject of the campaign: CGAL's kernels and, when built with it, Embree's two
+// scene modes (cli/embree_peer.h); their colours in the Pareto plot follow this order.
+std::vector<fuzz::Subject> peer_subjects() {
+  std::vector<fuzz::Subject> v;
+  for (peers::Cgal k : cgal_peers) v.push_back(peer_subject(k));
+#ifdef RAYCERT_WITH_EMBREE
+  for (bool robust : {false, true}) {
+    fuzz::Subject s;
+    s.name = embree_peer::name(robust);
+    s.call = [robust](const Object& o, const Ray& r, Query) { return embree_peer::first_hit(o, r, robust); };
+    s.supports = [](const Object& o) { return embree_peer::supports(o); };
+    v.push_back(s);
+  }
+#endif
+  return v;
 }
 
 double median(std::vector<double> v) {
@@ -202,6 +222,12 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
       const Timing tm{time_peer(s, all, k, repeats), time_peer(s, hits, k, repeats)};
       if (!std::isnan(tm.ns_uniform)) row.peer_time[peers::peer_name(k)] = tm;
     }
+#ifdef RAYCERT_WITH_EMBREE
+    for (bool robust : {false, true}) {
+      const Timing tm{embree_peer::time_ns(s, all, robust, repeats), embree_peer::time_ns(s, hits, robust, repeats)};
+      if (!std::isnan(tm.ns_uniform)) row.peer_time[embree_peer::name(robust)] = tm;
+    }
+#endif
     if (!opt.quiet) std::cerr << "\rcosts: timed " << f->name << "                " << std::flush;
     rows.push_back(std::move(row));
   }
@@ -214,9 +240,11 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
   fo.progress = !opt.quiet;
   fo.worst = 0;
   for (const sets::Family* f : chosen) fo.families.push_back(f->name);
-  const fuzz::Results res =
-      fuzz::run_campaign(fo, {fuzz::tier_subject(Tier::fast), fuzz::tier_subject(Tier::robust), fuzz::tier_subject(Tier::certified),
-                              peer_subject(peers::Cgal::epick), peer_subject(peers::Cgal::epeck)});
+  std::vector<fuzz::Subject> subjects{fuzz::tier_subject(Tier::fast), fuzz::tier_subject(Tier::robust),
+                                      fuzz::tier_subject(Tier::certified)};
+  const std::vector<fuzz::Subject> peer_list = peer_subjects();
+  subjects.insert(subjects.end(), peer_list.begin(), peer_list.end());
+  const fuzz::Results res = fuzz::run_campaign(fo, subjects);
   for (const fuzz::RunStats& s : res.runs) {
     Row* row = nullptr;
     for (Row& r : rows)
@@ -253,6 +281,14 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
      << "- **cgal_epick, cgal_epeck**: CGAL's `intersection` of a `Ray_3` with a `Triangle_3`, `Plane_3` or "
      << "`Iso_cuboid_3` in its Epick and Epeck kernels, `t` from the returned point as a CGAL user computes it "
      << "(raycert/exact/peers.h), on the untransformed triangles, planes and boxes; judged by the same campaign.\n"
+#ifdef RAYCERT_WITH_EMBREE
+     << "- **embree_default, embree_robust**: Embree " << embree_peer::version() << "'s `rtcIntersect1` in its default and "
+     << "robust scene modes (Debian's libembree-dev) on the untransformed triangles and meshes, each object's scene "
+     << "built before the clock starts; Embree holds float vertices and traces float rays, so the inputs are rounded "
+     << "to float as a renderer's are, and its `t` is judged against exact on the doubles like every other row "
+     << "(`raycert validate --precision float32` judges it against its own float inputs instead); a ray Embree refuses "
+     << "(a component beyond 1.844·10^18 in float: its own precondition) counts as wrong.\n"
+#endif
      << "- The Pareto plot per family: [" << pareto_link << "](" << pareto_link << ").\n\n";
   md << "| family | tier | ns/ray | × fast | ns/ray hits | × fast | p99 ulp | max ulp | wrong | fallbacks |\n"
      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -361,14 +397,13 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
       }
       data << k++ << ' ' << fmt(r.time.at(t).ns_uniform, "%.6g") << ' ' << bits << ' ' << wrong << "\n";
     }
-    for (peers::Cgal pk : cgal_peers) {
-      const auto pt = r.peer_time.find(peers::peer_name(pk));
-      const auto pa = r.acc.find(peers::peer_name(pk));
+    for (std::size_t pk = 0; pk < peer_list.size(); ++pk) {
+      const auto pt = r.peer_time.find(peer_list[pk].name);
+      const auto pa = r.acc.find(peer_list[pk].name);
       if (pt == r.peer_time.end() || pa == r.acc.end()) continue;
       const std::uint64_t judged = pa->second.judged();
-      data << (pk == peers::Cgal::epick ? 4 : 5) << ' ' << fmt(pt->second.ns_uniform, "%.6g") << ' '
-           << std::log2(1.0 + double(pa->second.t_ulp.max)) << ' '
-           << (judged ? 100.0 * double(pa->second.disagreements()) / double(judged) : 0) << "\n";
+      data << 4 + pk << ' ' << fmt(pt->second.ns_uniform, "%.6g") << ' ' << std::log2(1.0 + double(pa->second.t_ulp.max))
+           << ' ' << (judged ? 100.0 * double(pa->second.disagreements()) / double(judged) : 0) << "\n";
     }
     data << "\n\n";
   }
@@ -383,13 +418,14 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
   std::ostringstream c;
   c << "set multiplot layout " << prow << "," << cols << " title " +
            fuzz::gp_lines({"What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t",
-                           "red fast, orange robust, green certified, blue exact; squares: CGAL Epick (purple), Epeck (brown); "
-                           "a black ring: some rays misclassified"}) +
+                           "red fast, orange robust, green certified, blue exact; squares: CGAL Epick (purple), Epeck (brown), "
+                           "Embree default (pink), robust (grey); a black ring: some rays misclassified"}) +
            "\n"
     << "set logscale x\nset xrange [*:*]\nset yrange [-4:68]\nset ytics 0,16,64\nset grid lc rgb '#e5e5e5'\n"
     << "set xlabel 'ns per ray' offset 0,0.5\nset ylabel 'max bits of error' offset 1,0\nset key off\n"
-    << "set palette defined (0 '#d62728', 1 '#ff7f0e', 2 '#2ca02c', 3 '#1f77b4', 4 '#9467bd', 5 '#8c564b')\n"
-    << "set cbrange [0:5]\nunset colorbox\n";
+    << "set palette defined (0 '#d62728', 1 '#ff7f0e', 2 '#2ca02c', 3 '#1f77b4', 4 '#9467bd', 5 '#8c564b', "
+       "6 '#e377c2', 7 '#7f7f7f')\n"
+    << "set cbrange [0:7]\nunset colorbox\n";
   for (int i = 0; i < n; ++i)
     c << "set title " << fuzz::gp_quote(rows[std::size_t(i)].family) << "\n"
       << "plot " << fuzz::gp_quote("costs-pareto.dat") << " index " << i

@@ -28,12 +28,17 @@ struct PatchData {
   const Vec3d& a;        // V1 or U
   const Vec3d& b;        // V2 or V
   const Vec3d* n;        // PlanarPatch::n; null: a triangle's, derived when it is needed
+  const PlanarPatch* patch = nullptr;  // the double-double normal n + n_lo ± n_err, when stored
 };
-PatchData data_of(const Triangle& s) { return {s.v0, s.v1, s.v2, &s.n}; }
-PatchData data_of(const Parallelogram& s) { return {s.v0, s.e1, s.e2, &s.n}; }
+PatchData data_of(const Triangle& s) { return {s.v0, s.v1, s.v2, &s.n, &s}; }
+PatchData data_of(const Parallelogram& s) { return {s.v0, s.e1, s.e2, &s.n, &s}; }
+
+// Stage 1's verdict: a miss, strictly inside (every barycentric numerator decided positive
+// against the orientation, by the same static bound), or undecided.
+enum class Stage1 { miss, inside, undecided };
 
 template <bool IsTriangle>
-bool stage1_miss(const PatchData& s, const Ray& r) {
+Stage1 stage1(const PatchData& s, const Ray& r) {
   const Vec3d e1 = IsTriangle ? s.a - s.v0 : s.a;
   const Vec3d e2 = IsTriangle ? s.b - s.v0 : s.b;
   const Vec3d& d = r.dir;
@@ -44,24 +49,62 @@ bool stage1_miss(const PatchData& s, const Ray& r) {
   const double det = dot(e1, p);
   const double mdet = std::abs(e1.x) * ap.x + std::abs(e1.y) * ap.y + std::abs(e1.z) * ap.z;
   const double g = gamma(10) * (1 + 8 * u);
-  if (!(std::abs(det) > g * mdet)) return false;  // orientation undecided here
+  if (!(std::abs(det) > g * mdet)) return Stage1::undecided;  // orientation undecided here
   const double o = det > 0 ? 1 : -1;
   const double nu = dot(sv, p) * o;
   const double mnu = std::abs(sv.x) * ap.x + std::abs(sv.y) * ap.y + std::abs(sv.z) * ap.z;
-  if (nu < -g * mnu) return true;
-  if (!IsTriangle && det * o - nu < -g * (mdet + mnu) * (1 + 2 * u)) return true;
+  if (nu < -g * mnu) return Stage1::miss;
+  bool inside = nu > g * mnu;
+  if (!IsTriangle) {
+    const double w = det * o - nu, mw = g * (mdet + mnu) * (1 + 2 * u);
+    if (w < -mw) return Stage1::miss;
+    inside = inside && w > mw;
+  }
   const Vec3d qv = cross(sv, e1);
   const Vec3d aq{std::abs(sv.y * e1.z) + std::abs(sv.z * e1.y), std::abs(sv.z * e1.x) + std::abs(sv.x * e1.z),
                  std::abs(sv.x * e1.y) + std::abs(sv.y * e1.x)};
   const double nv = dot(d, qv) * o;
   const double mnv = std::abs(d.x) * aq.x + std::abs(d.y) * aq.y + std::abs(d.z) * aq.z;
-  if (nv < -g * mnv) return true;
-  if (IsTriangle) {
-    if (det * o - nu - nv < -g * (mdet + mnu + mnv) * (1 + 4 * u)) return true;
-  } else if (det * o - nv < -g * (mdet + mnv) * (1 + 2 * u)) {
-    return true;
+  if (nv < -g * mnv) return Stage1::miss;
+  inside = inside && nv > g * mnv;
+  const double w = IsTriangle ? det * o - nu - nv : det * o - nv;
+  const double mw = IsTriangle ? g * (mdet + mnu + mnv) * (1 + 4 * u) : g * (mdet + mnv) * (1 + 2 * u);
+  if (w < -mw) return Stage1::miss;
+  return inside && w > mw ? Stage1::inside : Stage1::undecided;
+}
+
+// A hit strictly inside a stored patch (stage 1 said so): t = N/D from the patch's plane,
+// N = n·(V0 − P0), D = n·p1, with the double-double normal n + n_lo within n_err of the
+// exact e1 × e2 (any multiple of the normal gives the same t) and V0 − P0 exact (TwoSum):
+// six double-double products instead of Möller–Trumbore's twenty. Boundary is false: every
+// numerator is decided positive. Empty: the full filter decides (D or the range or the
+// rounding undecided, or [u,v] asked for, which needs the barycentric quotients).
+template <bool IsTriangle>
+std::optional<certified::Filtered> inside_hit(const PatchData& s, const Ray& r, Query q) {
+  if (!s.patch || q.wants(out::uv)) return std::nullopt;
+  const PlanarPatch& pp = *s.patch;
+  BV n;
+  for (int i = 0; i < 3; ++i) n[i] = B{{pp.n[i], pp.n_lo[i]}, pp.n_err[i]};
+  const B D = bdot(n, dir_of(r));
+  if (D.sign() == 0) return std::nullopt;
+  const B t = bdot(n, bv_diff(s.v0, r.origin)) / D;
+  Conditions c;
+  check_range(t, r, c);
+  if (c.undecided) return std::nullopt;
+  if (c.failed) return certified::Filtered{certified::Verdict::miss, {}};
+  certified::Filtered f;
+  if (q.mode == Mode::any && q.outputs == 0) return certified::Filtered{certified::Verdict::hit, {}};
+  int fixed = -1;  // a patch in an axis-aligned plane, as the full filter finds it
+  for (int i = 0; i < 3 && fixed < 0; ++i)
+    if (IsTriangle ? s.a[i] == s.v0[i] && s.b[i] == s.v0[i] : s.a[i] == 0 && s.b[i] == 0) fixed = i;
+  if (!round_outputs(t, r, q, f.hit, fixed, fixed >= 0 ? s.v0[fixed] : 0.0)) return std::nullopt;
+  if (q.wants(out::normal)) {
+    f.hit.normal = unit_normal_of(*s.n);
+    f.hit.has |= out::normal;
   }
-  return false;
+  f.verdict = certified::Verdict::hit;
+  f.t = t;
+  return f;
 }
 
 template <bool IsTriangle, class R>
@@ -72,8 +115,12 @@ certified::Filtered certified_patch(const PatchData& s, const R& r, Query q) {
   // the rounded edges (a triangle's PlanarPatch::e1, e2) in range
   if (IsTriangle ? !vec_in_range(s.a - s.v0) || !vec_in_range(s.b - s.v0) : !vec_in_range(s.a) || !vec_in_range(s.b))
     return f;
-  if constexpr (std::is_same_v<R, Ray>)
-    if (stage1_miss<IsTriangle>(s, r)) return {Verdict::miss, {}};
+  if constexpr (std::is_same_v<R, Ray>) {
+    const Stage1 st = stage1<IsTriangle>(s, r);
+    if (st == Stage1::miss) return {Verdict::miss, {}};
+    if (st == Stage1::inside)
+      if (auto h = inside_hit<IsTriangle>(s, r, q)) return *h;
+  }
   // Möller–Trumbore numerators: det = e1·(p1 × e2), Nu = s·(p1 × e2), Nv = p1·(s × e1),
   // Nt = e2·(s × e1) with s = P0 − V0; u = Nu/det, v = Nv/det, t = Nt/det.
   const BV e1 = IsTriangle ? bv_diff(s.a, s.v0) : bv(s.a);

@@ -58,6 +58,16 @@ grep -q "^| triangle | cgal_epick |" costs/ACCURACY.md || fail "no CGAL Epick tr
 grep -q "^| triangle | cgal_epeck |" costs/ACCURACY.md || fail "no CGAL Epeck triangle row"
 grep -q "^| sphere | cgal_" costs/ACCURACY.md && fail "a CGAL row for the sphere, which the peers do not support"
 grep -q "The certified triangle's hit with a correctly rounded" costs/ACCURACY.md || fail "no certified-against-CGAL line"
+# Embree's two modes on the triangles (when the command was built with it), none on the sphere
+if grep -q "embree_default, embree_robust" costs/ACCURACY.md; then
+  for m in default robust; do
+    grep -q "^| triangle | embree_$m | [0-9]" costs/ACCURACY.md || fail "no Embree $m triangle row"
+  done
+  grep -q "^| sphere | embree_" costs/ACCURACY.md && fail "an Embree row for the sphere, which Embree does not hold"
+  # float32: its t is not correctly rounded in double, so its max ulp is not 0
+  awk -F'|' '$3 ~ /embree_default/ && $2 ~ /triangle/ && $9 + 0 == 0 { bad = 1 } END { exit bad }' costs/ACCURACY.md ||
+    fail "Embree's float t shows no error against exact"
+fi
 cmp -s <(sed -n '/^| family | tier/,$p' costs/ACCURACY.md) <(sed -n '/^| family | tier/,/targets met/p' costs.txt) ||
   fail "the file's numbers are not the ones the command printed"
 # certified's error columns are zero: it is correctly rounded

@@ -287,7 +287,7 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
      << "built before the clock starts; Embree holds float vertices and traces float rays, so the inputs are rounded "
      << "to float as a renderer's are, and its `t` is judged against exact on the doubles like every other row "
      << "(`raycert validate --precision float32` judges it against its own float inputs instead); a ray Embree refuses "
-     << "(a component beyond 1.844·10^18 in float: its own precondition) counts as wrong.\n"
+     << "(a component beyond 1.844·10^18 in float, or a negative tnear: its own preconditions) counts as wrong.\n"
 #endif
      << "- The Pareto plot per family: [" << pareto_link << "](" << pareto_link << ").\n\n";
   md << "| family | tier | ns/ray | × fast | ns/ray hits | × fast | p99 ulp | max ulp | wrong | fallbacks |\n"

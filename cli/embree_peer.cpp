@@ -48,15 +48,17 @@ RTCScene scene_of(const Object& o, bool robust) {
   return scene;
 }
 
-// Embree's own precondition on a ray (its RayK::valid, asserted in Debian's build): every
-// origin and direction component within 1.844·10^18 in float. A ray beyond it is refused
-// (an error in the campaign), not traced.
+// Embree's own preconditions on a ray (asserted in Debian's build: RayK::valid and
+// tnear ≥ 0 in its BVH intersector): every origin and direction component within
+// 1.844·10^18 in float, tnear and tfar not NaN, tnear not negative. A ray outside them is
+// refused (an error in the campaign), not traced.
 void require_valid(const Ray& r) {
   constexpr float large = 1.844E18f;
   for (int i = 0; i < 3; ++i)
     if (!(std::abs(float(r.origin[i])) <= large) || !(std::abs(float(r.dir[i])) <= large))
       throw std::invalid_argument("embree: a ray component beyond 1.844e18 in float");
   if (std::isnan(float(r.tmin)) || std::isnan(float(r.tmax))) throw std::invalid_argument("embree: tnear or tfar is NaN");
+  if (!(float(r.tmin) >= 0.0f)) throw std::invalid_argument("embree: tnear is negative");
 }
 
 std::optional<Hit> trace(RTCScene s, const Ray& r) {

@@ -4,7 +4,7 @@ if (!exists("png")) png = 'costs-pareto.png'
 if (!exists("svg")) svg = 'costs-pareto.svg'
 set terminal pngcairo size 1240,2110 font 'DejaVu Sans,11' noenhanced
 set output png
-set multiplot layout 8,4 title "What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t\nred fast, orange robust, green certified, blue exact; squares: CGAL Epick (purple), Epeck (brown); a black ring: some rays misclassified"
+set multiplot layout 8,4 title "What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t\nred fast, orange robust, green certified, blue exact; squares: CGAL Epick (purple), Epeck (brown), Embree default (pink), robust (grey); a black ring: some rays misclassified"
 set logscale x
 set xrange [*:*]
 set yrange [-4:68]
@@ -13,8 +13,8 @@ set grid lc rgb '#e5e5e5'
 set xlabel 'ns per ray' offset 0,0.5
 set ylabel 'max bits of error' offset 1,0
 set key off
-set palette defined (0 '#d62728', 1 '#ff7f0e', 2 '#2ca02c', 3 '#1f77b4', 4 '#9467bd', 5 '#8c564b')
-set cbrange [0:5]
+set palette defined (0 '#d62728', 1 '#ff7f0e', 2 '#2ca02c', 3 '#1f77b4', 4 '#9467bd', 5 '#8c564b', 6 '#e377c2', 7 '#7f7f7f')
+set cbrange [0:7]
 unset colorbox
 set title 'plane'
 plot 'costs-pareto.dat' index 0 using 2:($1 < 4 ? $3 : 1/0):1 with linespoints pt 7 ps 1.3 lc palette lw 1, '' index 0 using 2:($1 >= 4 ? $3 : 1/0):1 with points pt 5 ps 1.3 lc palette, '' index 0 using 2:($4 > 0 ? $3 : 1/0) with points pt 6 ps 2.4 lc rgb 'black'
@@ -83,7 +83,7 @@ plot 'costs-pareto.dat' index 31 using 2:($1 < 4 ? $3 : 1/0):1 with linespoints 
 unset multiplot
 set terminal svg size 1240,2110 font 'DejaVu Sans,11' noenhanced dynamic background rgb 'white'
 set output svg
-set multiplot layout 8,4 title "What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t\nred fast, orange robust, green certified, blue exact; squares: CGAL Epick (purple), Epeck (brown); a black ring: some rays misclassified"
+set multiplot layout 8,4 title "What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t\nred fast, orange robust, green certified, blue exact; squares: CGAL Epick (purple), Epeck (brown), Embree default (pink), robust (grey); a black ring: some rays misclassified"
 set logscale x
 set xrange [*:*]
 set yrange [-4:68]
@@ -92,8 +92,8 @@ set grid lc rgb '#e5e5e5'
 set xlabel 'ns per ray' offset 0,0.5
 set ylabel 'max bits of error' offset 1,0
 set key off
-set palette defined (0 '#d62728', 1 '#ff7f0e', 2 '#2ca02c', 3 '#1f77b4', 4 '#9467bd', 5 '#8c564b')
-set cbrange [0:5]
+set palette defined (0 '#d62728', 1 '#ff7f0e', 2 '#2ca02c', 3 '#1f77b4', 4 '#9467bd', 5 '#8c564b', 6 '#e377c2', 7 '#7f7f7f')
+set cbrange [0:7]
 unset colorbox
 set title 'plane'
 plot 'costs-pareto.dat' index 0 using 2:($1 < 4 ? $3 : 1/0):1 with linespoints pt 7 ps 1.3 lc palette lw 1, '' index 0 using 2:($1 >= 4 ? $3 : 1/0):1 with points pt 5 ps 1.3 lc palette, '' index 0 using 2:($4 > 0 ? $3 : 1/0) with points pt 6 ps 2.4 lc rgb 'black'

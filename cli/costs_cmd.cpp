@@ -414,12 +414,12 @@ int run_costs(const CostsOptions& opt, const std::string& command_line) {
   p.what = "what accuracy costs: ns per ray against the largest error in t, per family and tier";
   p.data = data.str();
   p.width = std::max(760, 300 * cols + 40);
-  p.height = 250 * prow + 110;
+  p.height = 250 * prow + 130;
   std::ostringstream c;
   c << "set multiplot layout " << prow << "," << cols << " title " +
            fuzz::gp_lines({"What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t",
-                           "red fast, orange robust, green certified, blue exact; squares: CGAL Epick (purple), Epeck (brown), "
-                           "Embree default (pink), robust (grey); a black ring: some rays misclassified"}) +
+                           "circles: red fast, orange robust, green certified, blue exact; a black ring: some rays misclassified",
+                           "squares: CGAL Epick (purple), Epeck (brown), Embree default (pink), Embree robust (grey)"}) +
            "\n"
     << "set logscale x\nset xrange [*:*]\nset yrange [-4:68]\nset ytics 0,16,64\nset grid lc rgb '#e5e5e5'\n"
     << "set xlabel 'ns per ray' offset 0,0.5\nset ylabel 'max bits of error' offset 1,0\nset key off\n"

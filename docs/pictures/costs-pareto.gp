@@ -2,9 +2,9 @@
 # Redraw (and restyle) with: gnuplot costs-pareto.gp, in this folder; it reads costs-pareto.dat and writes costs-pareto.png and costs-pareto.svg
 if (!exists("png")) png = 'costs-pareto.png'
 if (!exists("svg")) svg = 'costs-pareto.svg'
-set terminal pngcairo size 1240,2110 font 'DejaVu Sans,11' noenhanced
+set terminal pngcairo size 1240,2130 font 'DejaVu Sans,11' noenhanced
 set output png
-set multiplot layout 8,4 title "What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t\nred fast, orange robust, green certified, blue exact; squares: CGAL Epick (purple), Epeck (brown), Embree default (pink), robust (grey); a black ring: some rays misclassified"
+set multiplot layout 8,4 title "What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t\ncircles: red fast, orange robust, green certified, blue exact; a black ring: some rays misclassified\nsquares: CGAL Epick (purple), Epeck (brown), Embree default (pink), Embree robust (grey)"
 set logscale x
 set xrange [*:*]
 set yrange [-4:68]
@@ -81,9 +81,9 @@ plot 'costs-pareto.dat' index 30 using 2:($1 < 4 ? $3 : 1/0):1 with linespoints 
 set title 'mesh'
 plot 'costs-pareto.dat' index 31 using 2:($1 < 4 ? $3 : 1/0):1 with linespoints pt 7 ps 1.3 lc palette lw 1, '' index 31 using 2:($1 >= 4 ? $3 : 1/0):1 with points pt 5 ps 1.3 lc palette, '' index 31 using 2:($4 > 0 ? $3 : 1/0) with points pt 6 ps 2.4 lc rgb 'black'
 unset multiplot
-set terminal svg size 1240,2110 font 'DejaVu Sans,11' noenhanced dynamic background rgb 'white'
+set terminal svg size 1240,2130 font 'DejaVu Sans,11' noenhanced dynamic background rgb 'white'
 set output svg
-set multiplot layout 8,4 title "What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t\nred fast, orange robust, green certified, blue exact; squares: CGAL Epick (purple), Epeck (brown), Embree default (pink), robust (grey); a black ring: some rays misclassified"
+set multiplot layout 8,4 title "What accuracy costs: ns per ray on uniform rays (log scale) against the largest error in t\ncircles: red fast, orange robust, green certified, blue exact; a black ring: some rays misclassified\nsquares: CGAL Epick (purple), Epeck (brown), Embree default (pink), Embree robust (grey)"
 set logscale x
 set xrange [*:*]
 set yrange [-4:68]

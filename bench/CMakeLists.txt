@@ -45,3 +45,9 @@ if(embree_FOUND AND RAYCERT_QD_LIBRARY AND RAYCERT_QD_INCLUDE)
 else()
   message(STATUS "raycert: bench_peers needs Embree 3 (libembree-dev) and QD (libqd-dev): not built")
 endif()
+# The mesh BVH on 10^5 and 10^6 triangles against Embree 3: build time, bytes per triangle,
+# ns per ray per tier from inside and from outside
+if(embree_FOUND)
+  add_executable(bench_bvh bench_bvh.cpp)
+  target_link_libraries(bench_bvh PRIVATE raycert::exact raycert_sets benchmark::benchmark embree)
+endif()

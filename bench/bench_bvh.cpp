@@ -1,0 +1,181 @@
+// The mesh BVH against Embree 3 (issue "Meshes at Embree's speed"): on closed bumpy
+// spheres of 97,200 and 995,328 triangles (sets::bumpy_mesh(45), bumpy_mesh(144)), one
+// core, first hit with t only,
+//   build/<m>            make_mesh (the BVH build) and Embree's scene commit, per mesh;
+//                        counter bytes_per_triangle: vertices, indices, nodes and prims
+//   <m>/<rays>/<tier>    ns per ray for fast, robust, certified (counter fallbacks per
+//                        ray), exact (a subset) and Embree's default and robust modes;
+//                        rays from_inside (origins in the inner cube, random directions:
+//                        every ray hits) and from_outside (origins on a sphere around the
+//                        mesh, aimed at points of its box)
+// The ratios of the issue's targets are read off one run of this program.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <embree3/rtcore.h>
+
+#include "raycert/exact/certified.h"
+#include "raycert/exact/exact.h"
+#include "raycert/intersect/mesh.h"
+#include "raycert/sets/mesh_sets.h"
+#include "raycert/sets/rng.h"
+
+namespace raycert {
+namespace {
+
+RTCDevice device() {
+  static const RTCDevice d = rtcNewDevice("threads=1");
+  return d;
+}
+
+RTCScene embree_scene(const Mesh& m, bool robust) {
+  RTCScene scene = rtcNewScene(device());
+  if (robust) rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, m.vertices.size()));
+  for (std::size_t i = 0; i < m.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) vb[3 * i + std::size_t(k)] = float(m.vertices[i][k]);
+  auto* ib = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, m.indices.size()));
+  for (std::size_t i = 0; i < m.indices.size(); ++i)
+    for (int k = 0; k < 3; ++k) ib[3 * i + std::size_t(k)] = m.indices[i][std::size_t(k)];
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(scene);
+  return scene;
+}
+
+bool embree_hit(RTCScene s, const Ray& r) {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh{};
+  rh.ray.org_x = float(r.origin.x);
+  rh.ray.org_y = float(r.origin.y);
+  rh.ray.org_z = float(r.origin.z);
+  rh.ray.dir_x = float(r.dir.x);
+  rh.ray.dir_y = float(r.dir.y);
+  rh.ray.dir_z = float(r.dir.z);
+  rh.ray.tnear = 0;
+  rh.ray.tfar = INFINITY;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(s, &ctx, &rh);
+  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+struct Setup {
+  Mesh mesh;
+  fast::MeshT<double> fast;
+  std::map<std::string, std::vector<Ray>> rays;
+};
+
+Setup* setup(int m) {
+  static std::map<int, Setup> cache;
+  auto [it, fresh] = cache.try_emplace(m);
+  Setup& s = it->second;
+  if (!fresh) return &s;
+  s.mesh = sets::bumpy_mesh(m);
+  s.fast = fast::prepare<double>(s.mesh);
+  sets::Rng rng(16);
+  const double inner = m - 1, outer = 3.0 * m;
+  auto& in = s.rays["from_inside"];
+  auto& out = s.rays["from_outside"];
+  for (int i = 0; i < 20000; ++i) {
+    in.push_back(Ray{rng.in_box(-inner, inner), rng.direction(), 0, INFINITY});
+    const Vec3d o = outer * rng.direction();
+    out.push_back(Ray{o, rng.in_box(-1.2 * m, 1.2 * m) - o, 0, INFINITY});
+  }
+  return &s;
+}
+
+template <class F>
+void loop(benchmark::State& state, const std::vector<Ray>& rays, std::size_t n, F&& hit) {
+  std::size_t i = 0;
+  long hits = 0, calls = 0;
+  for (auto _ : state) {
+    hits += hit(rays[i]);
+    ++calls;
+    if (++i == n) i = 0;
+  }
+  state.SetItemsProcessed(calls);
+  state.counters["hit_rate"] = double(hits) / double(calls);
+}
+
+void tier(benchmark::State& state, int m, const std::string& set, Tier t) {
+  Setup* s = setup(m);
+  const auto& rays = s->rays.at(set);
+  certified::Stats st;
+  const std::size_t n = t == Tier::exact ? 500 : rays.size();
+  loop(state, rays, n, [&](const Ray& r) {
+    switch (t) {
+      case Tier::fast: return fast::intersect(fast::view(s->fast), r, Query{}).has_value();
+      case Tier::robust: return robust::intersect(s->mesh, r, Query{}).has_value();
+      case Tier::certified: return certified::intersect(s->mesh, r, Query{}, &st).has_value();
+      case Tier::exact: return exact::intersect_exact(s->mesh, r, Query{}).has_value();
+    }
+    return false;
+  });
+  if (t == Tier::certified) state.counters["fallbacks_per_ray"] = st.rays ? double(st.fallbacks) / double(st.rays) : 0;
+}
+
+void embree(benchmark::State& state, int m, const std::string& set, bool robust) {
+  Setup* s = setup(m);
+  RTCScene sc = embree_scene(s->mesh, robust);
+  const auto& rays = s->rays.at(set);
+  loop(state, rays, rays.size(), [&](const Ray& r) { return embree_hit(sc, r); });
+  rtcReleaseScene(sc);
+}
+
+void build(benchmark::State& state, int m) {
+  const Mesh src = sets::bumpy_mesh(m);
+  double bytes = 0;
+  for (auto _ : state) {
+    Mesh copy = make_mesh(src.vertices, src.indices);
+    benchmark::DoNotOptimize(copy.bvh.nodes.data());
+    bytes = double(copy.vertices.size() * sizeof(Vec3d) + copy.indices.size() * sizeof(copy.indices[0]) +
+                   copy.bvh.nodes.size() * sizeof(BvhNode) + copy.bvh.prims.size() * sizeof(std::uint32_t));
+  }
+  state.counters["triangles"] = double(src.indices.size());
+  state.counters["bytes_per_triangle"] = bytes / double(src.indices.size());
+}
+
+void embree_build(benchmark::State& state, int m, bool robust) {
+  const Mesh src = sets::bumpy_mesh(m);
+  for (auto _ : state) {
+    RTCScene sc = embree_scene(src, robust);
+    rtcReleaseScene(sc);
+  }
+  state.counters["triangles"] = double(src.indices.size());
+}
+
+const int registered = [] {
+  for (int m : {45, 144}) {
+    const std::string mesh = "mesh" + std::to_string(48 * m * m);
+    benchmark::RegisterBenchmark(("build/" + mesh + "/raycert").c_str(), [m](benchmark::State& s) { build(s, m); })
+        ->Unit(benchmark::kMillisecond);
+    for (bool robust : {false, true})
+      benchmark::RegisterBenchmark(("build/" + mesh + (robust ? "/embree_robust" : "/embree_default")).c_str(),
+                                   [m, robust](benchmark::State& s) { embree_build(s, m, robust); })
+          ->Unit(benchmark::kMillisecond);
+    for (const std::string set : {"from_inside", "from_outside"}) {
+      for (Tier t : {Tier::fast, Tier::robust, Tier::certified, Tier::exact})
+        benchmark::RegisterBenchmark((mesh + "/" + set + "/" + tier_name(t)).c_str(),
+                                     [m, set, t](benchmark::State& s) { tier(s, m, set, t); });
+      for (bool robust : {false, true})
+        benchmark::RegisterBenchmark((mesh + "/" + set + (robust ? "/embree_robust" : "/embree_default")).c_str(),
+                                     [m, set, robust](benchmark::State& s) { embree(s, m, set, robust); });
+    }
+  }
+  return 0;
+}();
+
+}  // namespace
+}  // namespace raycert
+
+BENCHMARK_MAIN();

@@ -3,7 +3,8 @@
 // core, first hit with t only,
 //   build/<m>            make_mesh (the BVH build) and Embree's scene commit, per mesh;
 //                        counter bytes_per_triangle: vertices, indices, nodes and prims
-//   <m>/<rays>/<tier>    ns per ray for fast, robust, certified (counter fallbacks per
+//   <m>/<rays>/<tier>    ns per ray for fast (its pair nodes; fast_binary_nodes: the binary
+//                        tree's double nodes), robust, certified (counter fallbacks per
 //                        ray), exact (a subset) and Embree's default and robust modes;
 //                        rays from_inside (origins in the inner cube, random directions:
 //                        every ray hits) and from_outside (origins on a sphere around the
@@ -107,14 +108,18 @@ void loop(benchmark::State& state, const std::vector<Ray>& rays, std::size_t n, 
   state.counters["hit_rate"] = double(hits) / double(calls);
 }
 
-void tier(benchmark::State& state, int m, const std::string& set, Tier t) {
+// binary: the fast tier on the binary tree's double nodes (MeshView::pairs cleared), beside
+// its pair nodes
+void tier(benchmark::State& state, int m, const std::string& set, Tier t, bool binary = false) {
   Setup* s = setup(m);
+  fast::MeshView<double> view = fast::view(s->fast);
+  if (binary) view.pairs = nullptr;
   const auto& rays = s->rays.at(set);
   certified::Stats st;
   const std::size_t n = t == Tier::exact ? 500 : rays.size();
   loop(state, rays, n, [&](const Ray& r) {
     switch (t) {
-      case Tier::fast: return fast::intersect(fast::view(s->fast), r, Query{}).has_value();
+      case Tier::fast: return fast::intersect(view, r, Query{}).has_value();
       case Tier::robust: return robust::intersect(s->mesh, r, Query{}).has_value();
       case Tier::certified: return certified::intersect(s->mesh, r, Query{}, &st).has_value();
       case Tier::exact: return exact::intersect_exact(s->mesh, r, Query{}).has_value();
@@ -164,6 +169,8 @@ const int registered = [] {
                                    [m, robust](benchmark::State& s) { embree_build(s, m, robust); })
           ->Unit(benchmark::kMillisecond);
     for (const std::string set : {"from_inside", "from_outside"}) {
+      benchmark::RegisterBenchmark((mesh + "/" + set + "/fast_binary_nodes").c_str(),
+                                   [m, set](benchmark::State& s) { tier(s, m, set, Tier::fast, true); });
       for (Tier t : {Tier::fast, Tier::robust, Tier::certified, Tier::exact})
         benchmark::RegisterBenchmark((mesh + "/" + set + "/" + tier_name(t)).c_str(),
                                      [m, set, t](benchmark::State& s) { tier(s, m, set, t); });

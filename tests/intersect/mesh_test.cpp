@@ -14,6 +14,7 @@
 #include "../support/compare.h"
 #include "../support/random.h"
 #include "raycert/core/error.h"
+#include "raycert/core/ulp.h"
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
 #include "raycert/sets/mesh_sets.h"
@@ -722,6 +723,65 @@ TEST(MeshStorage, FastFacesHoldEachTrianglesPatchDataInLeafOrder) {
       ASSERT_TRUE(test::same_bits(a, b)) << k;
     const Triangle u = m.triangle(p);
     ASSERT_TRUE(same_vec(u.n_lo, triangle_of(m, p).n_lo) && same_vec(u.v1, m.corner(p, 1))) << k;
+  }
+}
+
+// The fast tier walks pair nodes (each node holding both children's float boxes, rounded
+// outwards): the same first hits as its walk over the binary tree's double nodes — bit for
+// bit on uniform rays from inside and outside; on rays from inside exactly through vertices
+// and edges every hit the binary walk finds, with t within 4 ulp (there fast's answer
+// depends on the order the walk meets the triangles at a vertex, and which boxes rounding
+// culls: it has no promise), and no more leaks — on meshes with float and full-mantissa
+// vertices, and on a mesh of one leaf.
+TEST(MeshBvh, FastPairNodesGiveTheBinaryWalksHits) {
+  static_assert(sizeof(fast::BvhPairNode) == 64);
+  // and the bumpy mesh with full-mantissa vertices, whose boxes are not floats: rounded
+  // inwards, a float box would lose the hits at its faces
+  const Mesh bumpy = sets::bumpy_mesh(6);
+  std::vector<Vec3d> moved = bumpy.vertices;
+  test::Rng jitter(11);
+  for (Vec3d& v : moved) v = (1 + jitter.uniform(-1, 1) * 0x1p-20) * v;
+  const Mesh full = make_mesh(moved, bumpy.indices);
+  for (const Mesh& m : {bumpy, sets::cube_mesh(1), full}) {
+    const auto fm = fast::prepare<double>(m);
+    fast::MeshView<double> pairs = fast::view(fm), binary = pairs;
+    ASSERT_NE(pairs.pairs, nullptr);
+    binary.pairs = nullptr;
+    test::Rng rng(3);
+    const std::vector<Ray> features = sets::rays_to_mesh(m, 2, 5, 3000);
+    std::vector<Ray> uniform;
+    for (int i = 0; i < 3000; ++i) {
+      uniform.push_back(Ray{rng.in_box(-4, 4), rng.direction(), 0, INFINITY});
+      const Vec3d o = 30.0 * rng.direction();
+      uniform.push_back(Ray{o, rng.in_box(-7, 7) - o, 0, INFINITY});
+    }
+    const Query q{Mode::first, out::t | out::point | out::normal};
+    long hits = 0, leaks_pairs = 0, leaks_binary = 0;
+    for (const std::vector<Ray>* set : {static_cast<const std::vector<Ray>*>(&uniform), &features})
+      for (const Ray& r : *set) {
+        long pa = -1, pb = -1;
+        const auto a = fast::intersect(pairs, r, q, &pa), b = fast::intersect(binary, r, q, &pb);
+        if (set == &features) {
+          // every feature ray starts inside the closed mesh: a miss is a leak
+          if (b) {
+            ASSERT_TRUE(a) << "the pair walk lost the binary walk's hit: " << test::describe(r);
+            EXPECT_LE(raycert::ulp_distance(a->t, b->t), 4u) << test::describe(r);
+          }
+          leaks_pairs += !a;
+          leaks_binary += !b;
+          hits += a.has_value();
+          continue;
+        }
+        ASSERT_EQ(a.has_value(), b.has_value()) << test::describe(r);
+        if (!a) continue;
+        ++hits;
+        EXPECT_TRUE(test::same_bits(a->t, b->t)) << test::describe(r);
+        EXPECT_EQ(pa, pb) << test::describe(r);
+        for (int k = 0; k < 3; ++k) EXPECT_TRUE(test::same_bits(a->point[k], b->point[k]));
+      }
+    EXPECT_GT(hits, 4000);
+    EXPECT_LE(leaks_pairs, leaks_binary) << "the outward float boxes leak no more than the double ones";
+    RecordProperty("leaks_pairs_binary", std::to_string(leaks_pairs) + "/" + std::to_string(leaks_binary));
   }
 }
 

@@ -19,6 +19,8 @@
 
 #include <embree3/rtcore.h>
 
+#include "embree_scene.h"
+
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
 #include "raycert/intersect/mesh.h"
@@ -33,42 +35,8 @@ RTCDevice device() {
   return d;
 }
 
-RTCScene embree_scene(const Mesh& m, bool robust) {
-  RTCScene scene = rtcNewScene(device());
-  if (robust) rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-  RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vb = static_cast<float*>(
-      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, m.vertices.size()));
-  for (std::size_t i = 0; i < m.vertices.size(); ++i)
-    for (int k = 0; k < 3; ++k) vb[3 * i + std::size_t(k)] = float(m.vertices[i][k]);
-  auto* ib = static_cast<unsigned*>(
-      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, m.indices.size()));
-  for (std::size_t i = 0; i < m.indices.size(); ++i)
-    for (int k = 0; k < 3; ++k) ib[3 * i + std::size_t(k)] = m.indices[i][std::size_t(k)];
-  rtcCommitGeometry(g);
-  rtcAttachGeometry(scene, g);
-  rtcReleaseGeometry(g);
-  rtcCommitScene(scene);
-  return scene;
-}
-
-bool embree_hit(RTCScene s, const Ray& r) {
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  RTCRayHit rh{};
-  rh.ray.org_x = float(r.origin.x);
-  rh.ray.org_y = float(r.origin.y);
-  rh.ray.org_z = float(r.origin.z);
-  rh.ray.dir_x = float(r.dir.x);
-  rh.ray.dir_y = float(r.dir.y);
-  rh.ray.dir_z = float(r.dir.z);
-  rh.ray.tnear = 0;
-  rh.ray.tfar = INFINITY;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(s, &ctx, &rh);
-  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-}
+RTCScene embree_scene(const Mesh& m, bool robust) { return bench::embree_scene(device(), m.vertices, m.indices, robust); }
+using bench::embree_hit;
 
 struct Setup {
   Mesh mesh;

@@ -18,6 +18,8 @@
 #include <embree3/rtcore.h>
 #include <qd/dd_real.h>
 
+#include "embree_scene.h"
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -151,39 +153,9 @@ RTCDevice device() {
 }
 
 RTCScene embree_scene(const std::vector<Vec3d>& v, const std::vector<std::array<std::uint32_t, 3>>& t, bool robust) {
-  RTCScene scene = rtcNewScene(device());
-  if (robust) rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-  RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, v.size()));
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int k = 0; k < 3; ++k) vb[3 * i + std::size_t(k)] = float(v[i][k]);
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, t.size()));
-  for (std::size_t i = 0; i < t.size(); ++i)
-    for (int k = 0; k < 3; ++k) ib[3 * i + std::size_t(k)] = t[i][std::size_t(k)];
-  rtcCommitGeometry(g);
-  rtcAttachGeometry(scene, g);
-  rtcReleaseGeometry(g);
-  rtcCommitScene(scene);
-  return scene;
+  return bench::embree_scene(device(), v, t, robust);
 }
-
-bool embree_hit(RTCScene s, const Ray& r) {
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  RTCRayHit rh{};
-  rh.ray.org_x = float(r.origin.x);
-  rh.ray.org_y = float(r.origin.y);
-  rh.ray.org_z = float(r.origin.z);
-  rh.ray.dir_x = float(r.dir.x);
-  rh.ray.dir_y = float(r.dir.y);
-  rh.ray.dir_z = float(r.dir.z);
-  rh.ray.tnear = float(r.tmin);
-  rh.ray.tfar = std::isinf(r.tmax) ? INFINITY : float(r.tmax);
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(s, &ctx, &rh);
-  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-}
+using bench::embree_hit;
 
 void embree_triangle(benchmark::State& state, const std::vector<sets::Case>* cs, bool robust) {
   std::vector<RTCScene> scenes;

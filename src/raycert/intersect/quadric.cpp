@@ -17,27 +17,6 @@ namespace {
 constexpr double u = fp::unit_roundoff;
 
 
-// A miss of the sphere decided in plain double, before any compensated arithmetic: the
-// ray's line passes farther than R from the centre, |f × p1|² > |p1|²·R² with the errors
-// bounded. With F = max|f̂_i|, Dm = max|p1_i| (f̂ = fl(P0 − C), one rounding), each
-// component of ŵ = f̂ × p1 is within 8u·F·Dm (+ 2^-1070 for underflow) of the exact
-// (P0 − C) × p1; |p1|²R² is overestimated by 8u relative. False: not decided here.
-bool sphere_clear_miss(const Sphere& s, const Ray& r) {
-  const Vec3d f = r.origin - s.center;
-  const Vec3d w = cross(f, r.dir);
-  const double F = std::max({std::abs(f.x), std::abs(f.y), std::abs(f.z)});
-  const double Dm = std::max({std::abs(r.dir.x), std::abs(r.dir.y), std::abs(r.dir.z)});
-  const double ew = 8 * u * F * Dm * (1 + 8 * u) + 0x1p-1070;
-  double lo = 0;  // a lower bound of |w|²
-  for (int i = 0; i < 3; ++i) {
-    const double a = std::abs(w[i]) - ew;
-    if (a > 0) lo += a * a;
-  }
-  const double hi = dot(r.dir, r.dir) * (s.radius * s.radius);
-  return std::isfinite(lo) && std::isfinite(hi) && lo * (1 - 8 * u) > hi * (1 + 8 * u);
-}
-
-
 // The first root in [tmin, tmax], conservatively against tmin (t − err ≥ tmin) as every
 // robust tier; returns the index or −1.
 int first_root(const roots::QuadraticRoots& rr, const Ray& r) {

@@ -58,6 +58,7 @@ add_library(raycert STATIC
   src/raycert/intersect/polyhedral.cpp
   src/raycert/shapes/polyhedral.cpp
   src/raycert/shapes/mesh.cpp
+  src/raycert/shapes/mesh_io.cpp
   src/raycert/accel/bvh.cpp
   src/raycert/intersect/mesh.cpp
   src/raycert/shapes/polygon.cpp
@@ -133,6 +134,29 @@ add_library(raycert_sets STATIC sets/raycert/sets/planar_sets.cpp sets/raycert/s
             sets/raycert/sets/families.cpp)
 target_include_directories(raycert_sets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sets>)
 target_link_libraries(raycert_sets PUBLIC raycert)
+# The public model set (CGAL's data set in Debian's libcgal-demo, a local file of the
+# archive, not a download): the models the tests and the fuzz family `model` use, extracted
+# into the build folder at configure time when the package is installed
+# (scripts/model_set.sh installs it and extracts them too).
+set(RAYCERT_CGAL_DATA /usr/share/doc/libcgal-dev/data.tar.gz)
+set(RAYCERT_MODEL_DIR ${PROJECT_BINARY_DIR}/models)
+file(STRINGS ${PROJECT_SOURCE_DIR}/scripts/models.list raycert_models REGEX "^[^#]")
+if(EXISTS ${RAYCERT_CGAL_DATA})
+  set(raycert_model_patterns)
+  foreach(m IN LISTS raycert_models)
+    list(APPEND raycert_model_patterns data/meshes/${m})
+  endforeach()
+  file(ARCHIVE_EXTRACT INPUT ${RAYCERT_CGAL_DATA} DESTINATION ${PROJECT_BINARY_DIR}/models-tar
+       PATTERNS ${raycert_model_patterns})
+  file(MAKE_DIRECTORY ${RAYCERT_MODEL_DIR})
+  foreach(m IN LISTS raycert_models)
+    file(COPY_FILE ${PROJECT_BINARY_DIR}/models-tar/data/meshes/${m} ${RAYCERT_MODEL_DIR}/${m} ONLY_IF_DIFFERENT)
+  endforeach()
+else()
+  message(STATUS "raycert: no ${RAYCERT_CGAL_DATA} (Debian's libcgal-demo): the model tests and the fuzz family 'model' will be skipped")
+endif()
+set_source_files_properties(sets/raycert/sets/mesh_sets.cpp sets/raycert/sets/families.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "RAYCERT_MODEL_DIR=\"${RAYCERT_MODEL_DIR}\"")
 # --- raycert_fuzz: the precision fuzzer (campaigns, reports, reproducers) ---------------
 find_package(Threads REQUIRED)
 add_library(raycert_fuzz STATIC fuzz/raycert/fuzz/campaign.cpp

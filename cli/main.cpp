@@ -69,7 +69,7 @@ int run_trace(const TraceOptions& opt) {
   raycert::OutputFile out_file(opt.out.empty() ? "-" : opt.out, {opt.scene, opt.rays}, "--out");
   std::ostream* out = &out_file.stream();
 
-  const raycert::Scene scene = raycert::exact::read_scene_file(opt.scene);  // JSON, or an OBJ mesh
+  const raycert::Scene scene = raycert::exact::read_scene_file(opt.scene);  // JSON, or a mesh file (OBJ, OFF, PLY, STL)
 
   // DESIGN.md: a torus with minor > major is allowed but flagged as self-intersecting
   for (const raycert::Object& o : scene.objects)
@@ -78,7 +78,7 @@ int run_trace(const TraceOptions& opt) {
                 << "' is a spindle torus (minor > major): it passes through itself, and its solid is the set "
                    "where the quartic is ≤ 0 (the lens where the tube overlaps itself is outside)\n";
 
-  // nor may it be a file the scene reads (an OBJ mesh)
+  // nor may it be a file the scene reads (a mesh file)
   raycert::refuse_output_equal_to_input(opt.out, scene.files, "--out");
   std::ifstream rays_file = raycert::open_input(opt.rays);
 
@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
 
   TraceOptions trace;
   CLI::App* trace_cmd = app.add_subcommand("trace", "Intersect every ray of a rays CSV with a scene");
-  trace_cmd->add_option("--scene", trace.scene, "Scene file (JSON), or a Wavefront OBJ mesh")->required();
+  trace_cmd->add_option("--scene", trace.scene, "Scene file (JSON), or a mesh file (.obj, .off, .ply, .stl)")->required();
   trace_cmd->add_option("--rays", trace.rays, "Rays file (CSV: ray,ox,oy,oz,dx,dy,dz,tmin,tmax)")->required();
   trace_cmd->add_option("--tier", trace.tier, "fast, robust, certified or exact")->required();
   trace_cmd->add_option("--mode", trace.mode, "first (nearest hit), any (occlusion) or all (events)")
@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
   raycert::cli::ValidateOptions va;
   CLI::App* validate_cmd =
       app.add_subcommand("validate", "Judge another tracer's first hits ray by ray against the exact answer");
-  validate_cmd->add_option("--scene", va.scene, "Scene file (JSON), or a Wavefront OBJ mesh")->required();
+  validate_cmd->add_option("--scene", va.scene, "Scene file (JSON), or a mesh file (.obj, .off, .ply, .stl)")->required();
   validate_cmd->add_option("--rays", va.rays, "Rays file (CSV: ray,ox,oy,oz,dx,dy,dz,tmin,tmax)")->required();
   validate_cmd->add_option("--hits", va.hits, "The other tracer's hits: a hits CSV, or binary records (--hits-format embree)")
       ->required();
@@ -231,7 +231,7 @@ int main(int argc, char** argv) {
 
   raycert::cli::RenderOptions rn;
   CLI::App* render_cmd = app.add_subcommand("render", "A picture of a scene, or the heat map of a tier's error in t against exact");
-  render_cmd->add_option("--scene", rn.scene, "Scene file (JSON), or a Wavefront OBJ mesh")->required();
+  render_cmd->add_option("--scene", rn.scene, "Scene file (JSON), or a mesh file (.obj, .off, .ply, .stl)")->required();
   render_cmd->add_option("--out", rn.out, "The picture, NAME.png (NAME.svg, NAME.dat and NAME.gp are written beside it)")
       ->required();
   render_cmd->add_option("--tier", rn.tier, "fast, robust, certified or exact")->capture_default_str();

@@ -10,6 +10,7 @@ packages=(
   parallel python3
   libembree-dev pybind11-dev python3-dev python3-numpy
   gnuplot-nox fonts-dejavu-core libqd-dev
+  libcgal-demo
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -7,6 +7,7 @@ add_subdirectory(roots)
 add_subdirectory(scene)
 add_subdirectory(fuzz)
 add_subdirectory(validate)
+add_subdirectory(models)
 
 # The installed package config works for a downstream project.
 add_test(NAME package_consumer

@@ -268,7 +268,7 @@ int main(int argc, char** argv) {
   for (const auto& [name, rs] : sets) write_rays(dir + "/rays_" + name + ".csv", rs);
 
   // raycert's certified count of contacts along each ray (mode all: one event per contact)
-  const raycert::Scene rc = raycert::exact::scene_of_obj(dir + "/mesh.obj", raycert::Precision::float32);
+  const raycert::Scene rc = raycert::exact::scene_of_mesh_file(dir + "/mesh.obj", raycert::Precision::float32);
 
   RTCDevice device = rtcNewDevice(nullptr);
   if (!device) {

@@ -59,11 +59,14 @@ TEST(MeshInput, ErrorsNameTheField) {
   EXPECT_EQ(error_of([&] { (void)make_mesh({{0, 0, 0}, {1, nan, 0}, {0, 1, 0}}, {{0, 1, 2}}, "obj"); }),
             "obj.vertices[1]: coordinate 1 is not finite");
   EXPECT_EQ(error_of([&] { (void)make_mesh(v, {}); }), "mesh.triangles: no triangles");
-  // exactly collinear: (0,0), (1,1), (2,2); and a repeated vertex
-  EXPECT_EQ(error_of([&] { (void)make_mesh({{0, 0, 0}, {1, 1, 0}, {2, 2, 0}}, {{0, 1, 2}}); }),
+  // exactly collinear: (0,0), (1,1), (2,2); and a repeated vertex: refused under the error
+  // policy, dropped by default (mesh_io_test.cpp)
+  const DegeneratePolicy refuse = DegeneratePolicy::error;
+  EXPECT_EQ(error_of([&] { (void)make_mesh({{0, 0, 0}, {1, 1, 0}, {2, 2, 0}}, {{0, 1, 2}}, "mesh", refuse); }),
             "mesh.triangles[0]: the three vertices are collinear (zero area)");
-  EXPECT_EQ(error_of([&] { (void)make_mesh(v, {{0, 1, 2}, {3, 3, 1}}); }),
+  EXPECT_EQ(error_of([&] { (void)make_mesh(v, {{0, 1, 2}, {3, 3, 1}}, "mesh", refuse); }),
             "mesh.triangles[1]: the three vertices are collinear (zero area)");
+  EXPECT_EQ(make_mesh(v, {{0, 1, 2}, {3, 3, 1}}).degenerate, (std::vector<std::uint32_t>{1}));
   // collinear in double only after rounding is no error: 1 + 2^-52 breaks the line
   EXPECT_NO_THROW((void)make_mesh({{0, 0, 0}, {1, 1 + 0x1p-52, 0}, {2, 2, 0}}, {{0, 1, 2}}));
 }
@@ -813,6 +816,11 @@ TEST(MeshStorage, PerTriangleBytesAndNoCopyInTheObject) {
   EXPECT_TRUE(h.has_value());
   EXPECT_TRUE(lazy.built());
   EXPECT_EQ(lazy.view(held).nodes.data(), nodes);
+  // a copy of the object (a fuzz block's) shares the faces instead of building its own
+  const Object copy = o;
+  const auto& copied = std::get<fast::MeshLazy>(copy.fast);
+  EXPECT_TRUE(copied.built());
+  EXPECT_EQ(copied.view(std::get<Mesh>(copy.shape)).faces, lazy.view(held).faces);
 }
 
 // The resident memory of a process (kB): now, and its peak.
@@ -936,13 +944,18 @@ TEST(MeshObj, ErrorsGiveTheLine) {
       {head + "f 1 2 3x\n", "t.obj:4: malformed face vertex '3x'"},
       {head + "f 1 2 3/a\n", "t.obj:4: malformed face vertex '3/a'"},
       {head + "f 1 2 3/\n", "t.obj:4: malformed face vertex '3/'"},
-      {head + "f 1 2 3\nv 2 0 0\nf 1 2 4\n", "t.obj:6: the three vertices are collinear (zero area)"},
-      {head + "f 1 2 3 1\n", "t.obj:4: the three vertices are collinear (zero area)"},
+      {head + "f 1 1 2\n", "t.obj: no triangles (all 1 are degenerate)"},
       {head, "t.obj: no triangles"},
   };
   for (const auto& [text, want] : cases) {
     std::istringstream in(text);
     EXPECT_EQ(error_of([&] { (void)parse_obj(in, "t.obj"); }), want) << text;
+  }
+  // a collinear triangle is refused, at its line, under the error policy
+  for (const auto& [text, want] : {std::pair<std::string, std::string>{head + "f 1 2 3\nv 2 0 0\nf 1 2 4\n", "t.obj:6: the three vertices are collinear (zero area)"},
+                                   {head + "f 1 2 3 1\n", "t.obj:4: the three vertices are collinear (zero area)"}}) {
+    std::istringstream in(text);
+    EXPECT_EQ(error_of([&] { (void)parse_obj(in, "t.obj", DegeneratePolicy::error); }), want) << text;
   }
   EXPECT_EQ(error_of([] { (void)read_obj("/nonexistent/raycert.obj"); }), "/nonexistent/raycert.obj: cannot open file");
 }

@@ -504,7 +504,11 @@ TEST(Transform, TransformedMeshesAndPolygonsKeepRejectingBadInput) {
             std::string::npos);
   EXPECT_NE(read(R"({"id": "m", "type": "mesh", "vertices": [[0, 0, 0], [1, 1, 1], [2, 2, 2]],
                      "triangles": [[0, 1, 2]], "transform": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]})")
-                .find("collinear"),
+                .find("no triangles (all 1 are degenerate)"),
+            std::string::npos);
+  EXPECT_NE(read(R"({"id": "m", "type": "mesh", "vertices": [[0, 0, 0], [1, 1, 1], [2, 2, 2]], "degenerate": "error",
+                     "triangles": [[0, 1, 2]], "transform": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]})")
+                .find("objects[0].triangles[0]: the three vertices are collinear"),
             std::string::npos);
   EXPECT_THROW((void)make_object("p", make_polygon({{0, 0, 0}, {1, 1, 0}, {2, 2, 0}}), T), InputError);
 }

@@ -5,6 +5,7 @@
 
 #include "raycert/exact/exact.h"
 #include "raycert/scene/scene_io.h"
+#include "raycert/shapes/mesh_io.h"
 
 namespace raycert::exact {
 
@@ -18,14 +19,12 @@ Scene read_scene(std::istream& in, const std::string& filename, Precision precis
   return raycert::read_scene(in, filename, check_shape, precision);
 }
 
-Scene scene_of_obj(const std::string& path, Precision precision) {
-  return raycert::scene_of_obj(path, check_shape, precision);
+Scene scene_of_mesh_file(const std::string& path, Precision precision) {
+  return raycert::scene_of_mesh_file(path, check_shape, precision);
 }
 
 Scene read_scene_file(const std::string& path, Precision precision) {
-  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".obj") return scene_of_obj(path, precision);
+  if (mesh_format_of(path)) return scene_of_mesh_file(path, precision);
   std::ifstream f = open_input(path);
   return read_scene(f, path, precision);
 }

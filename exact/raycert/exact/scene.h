@@ -17,10 +17,10 @@ namespace raycert::exact {
 // `objects[k].planes` at the object's position otherwise).
 // `precision` as raycert::read_scene's.
 [[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename, Precision precision = Precision::float64);
-// A scene of one mesh from an OBJ file (raycert::scene_of_obj).
-[[nodiscard]] Scene scene_of_obj(const std::string& path, Precision precision = Precision::float64);
-// A scene file by its name: a Wavefront OBJ file (the extension .obj, in any case) as a
-// scene of one mesh, id `mesh`; anything else as a scene (JSON). Every check of read_scene;
+// A scene of one mesh from a mesh file (raycert::scene_of_mesh_file).
+[[nodiscard]] Scene scene_of_mesh_file(const std::string& path, Precision precision = Precision::float64);
+// A scene file by its name: a mesh file (the extension .obj, .off, .ply or .stl, in any
+// case) as a scene of one mesh, id `mesh`; anything else as a scene (JSON). Every check of read_scene;
 // InputError naming the file when it cannot be opened.
 [[nodiscard]] Scene read_scene_file(const std::string& path, Precision precision = Precision::float64);
 

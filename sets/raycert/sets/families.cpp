@@ -1,7 +1,13 @@
 #include "raycert/sets/families.h"
 
 #include <cmath>
+#include <filesystem>
+#include <iostream>
 #include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 
 #include "raycert/sets/csg_sets.h"
 #include "raycert/sets/implicit_sets.h"
@@ -10,6 +16,7 @@
 #include "raycert/sets/polynomial_sets.h"
 #include "raycert/sets/quadric_sets.h"
 #include "raycert/sets/rng.h"
+#include "raycert/shapes/mesh_io.h"
 
 namespace raycert::sets {
 namespace {
@@ -61,6 +68,43 @@ void add_kinds(std::vector<Family>& out, const Kind (&kinds)[N], const std::vect
 }
 
 constexpr int mesh_cells = 4;  // 12·4² = 192 triangles
+
+// The public model set (mesh_sets.h), each model read once and shared by every block: a
+// block's copy of the object shares its fast data too (fast::MeshLazy).
+std::shared_ptr<const Object> model(const std::string& name) {
+  static std::mutex mu;
+  static std::map<std::string, std::shared_ptr<const Object>> cache;
+  std::lock_guard<std::mutex> lock(mu);
+  auto& m = cache[name];
+  if (!m) m = std::make_shared<const Object>(make_object(name, read_mesh_file(model_dir() + "/" + name)));
+  return m;
+}
+
+// `model`: each block one model of the set, drawn by the block's seed; absent, with a note
+// on stderr, when the models are not installed (Debian's libcgal-demo).
+std::optional<Family> model_family() {
+  for (const std::string& n : model_names())
+    if (!std::filesystem::exists(model_dir() + "/" + n)) {
+      std::cerr << "raycert: the fuzz family 'model' is left out: " << model_dir() << "/" << n
+                << " is missing (Debian's libcgal-demo; scripts/model_set.sh installs it)\n";
+      return std::nullopt;
+    }
+  auto block = [](std::vector<Ray> (*rays)(const Mesh&, std::uint64_t, long)) {
+    return [rays](std::uint64_t s, long n) {
+      const auto& names = model_names();
+      const std::string& name = names[std::size_t(Rng(s ^ 0x6d6f64656cULL).integer(0L, long(names.size()) - 1))];
+      const std::shared_ptr<const Object> m = model(name);
+      ObjectSet o;
+      for (const Ray& r : rays(std::get<Mesh>(m->shape), s, n)) o.items.push_back({0, r});
+      o.objects.push_back(*m);
+      return o;
+    };
+  };
+  Family f{"model", {}};
+  f.generators.push_back({"vertex-edge", block(&rays_at_vertices_and_edges)});
+  f.generators.push_back({"uniform", block(&rays_through_bounds)});
+  return f;
+}
 
 std::vector<Family> build() {
   std::vector<Family> out;
@@ -116,6 +160,7 @@ std::vector<Family> build() {
                                return o;
                              }});
   out.push_back(mesh);
+  if (std::optional<Family> m = model_family()) out.push_back(std::move(*m));
   return out;
 }
 

@@ -19,6 +19,11 @@
 //   mesh          a closed 192-triangle cube mesh: from-inside (rays exactly through its
 //                 vertices, edges and faces); a bumpy non-convex 192-triangle mesh:
 //                 to-mesh (mesh_sets.h)
+//   model         the closed models of CGAL's public data set (elephant, fandisk, a sphere
+//                 in PLY and in STL; Debian's libcgal-demo, mesh_sets.h: model_names),
+//                 one per block: vertex-edge (rays exactly at vertices and edge
+//                 midpoints), uniform; left out, with a note on stderr, where the
+//                 models are not installed
 // and, for every family, raw-bits: its uniform rays with components replaced by special
 // patterns (±0, subnormals, the largest doubles, NaN, ±∞) — the rays that are not valid
 // (NaN, ∞ in the origin or direction) are rejected before any tier runs.

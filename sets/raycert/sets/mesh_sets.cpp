@@ -1,11 +1,15 @@
 #include "raycert/sets/mesh_sets.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <optional>
+#include <stdexcept>
 #include <array>
 #include <map>
 #include <random>
 #include <tuple>
 
+#include "raycert/core/dd.h"
 #include "raycert/core/error.h"
 #include "raycert/sets/rng.h"
 
@@ -134,6 +138,101 @@ std::vector<Ray> random_rays(std::uint64_t seed, long n) {
     out.push_back(Ray{o, target - o});
   }
   return out;
+}
+
+}  // namespace raycert::sets
+
+namespace raycert::sets {
+namespace {
+
+struct Bounds {
+  Vec3d lo, hi;
+};
+
+Bounds origin_box(const Mesh& m) {
+  const Aabb& b = m.bvh.nodes[0].box;
+  const Vec3d grow = 0.5 * (b.hi - b.lo);
+  const double g = std::max({grow.x, grow.y, grow.z});
+  return {b.lo - Vec3d{g, g, g}, b.hi + Vec3d{g, g, g}};
+}
+
+Vec3d in(Rng& rng, const Bounds& b) {
+  return {rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y), rng.uniform(b.lo.z, b.hi.z)};
+}
+
+// a − b when it is exact
+std::optional<Vec3d> exact_difference(const Vec3d& a, const Vec3d& b) {
+  Vec3d d;
+  for (int i = 0; i < 3; ++i) {
+    const DD s = two_sum(a[i], -b[i]);
+    if (s.lo != 0 || !std::isfinite(s.hi)) return std::nullopt;
+    d[i] = s.hi;
+  }
+  return d;
+}
+
+// (a + b)/2 when it is exact
+std::optional<Vec3d> exact_midpoint(const Vec3d& a, const Vec3d& b) {
+  Vec3d m;
+  for (int i = 0; i < 3; ++i) {
+    const DD s = two_sum(a[i], b[i]);
+    if (s.lo != 0 || !std::isfinite(s.hi)) return std::nullopt;
+    m[i] = 0.5 * s.hi;
+    if (2 * m[i] != s.hi) return std::nullopt;  // the halving lost a bit (subnormal)
+  }
+  return m;
+}
+
+}  // namespace
+
+std::vector<Ray> rays_at_vertices_and_edges(const Mesh& mesh, std::uint64_t seed, long n) {
+  Rng rng(seed);
+  const Bounds box = origin_box(mesh);
+  std::vector<Ray> out;
+  out.reserve(std::size_t(n));
+  const long last = long(mesh.triangle_count()) - 1;
+  for (long i = 0, tries = 0; i < n; ++tries) {
+    if (tries > 1000 * (n + 1)) throw std::runtime_error("rays_at_vertices_and_edges: no exact ray found in 1000 draws");
+    const auto k = std::size_t(rng.integer(0L, last));
+    if (mesh.is_degenerate(k)) continue;
+    const int c = int(rng.integer(0L, 2L));
+    std::optional<Vec3d> target = mesh.corner(k, c);
+    if (i % 2 == 1) target = exact_midpoint(mesh.corner(k, c), mesh.corner(k, (c + 1) % 3));
+    if (!target) continue;
+    const Vec3d o = in(rng, box);
+    const std::optional<Vec3d> d = exact_difference(*target, o);
+    if (!d || (d->x == 0 && d->y == 0 && d->z == 0)) continue;
+    out.push_back(Ray{o, *d});
+    ++i;
+  }
+  return out;
+}
+
+std::vector<Ray> rays_through_bounds(const Mesh& mesh, std::uint64_t seed, long n) {
+  Rng rng(seed);
+  const Bounds box = origin_box(mesh);
+  const Aabb& b = mesh.bvh.nodes[0].box;
+  std::vector<Ray> out;
+  out.reserve(std::size_t(n));
+  while (long(out.size()) < n) {
+    const Vec3d o = in(rng, box), t = in(rng, Bounds{b.lo, b.hi});
+    if (!(o == t)) out.push_back(Ray{o, t - o});
+  }
+  return out;
+}
+
+std::string model_dir() {
+  if (const char* e = std::getenv("RAYCERT_MODELS"); e && *e) return e;
+#ifdef RAYCERT_MODEL_DIR
+  return RAYCERT_MODEL_DIR;
+#else
+  return "models";
+#endif
+}
+
+const std::vector<std::string>& model_names() {
+  static const std::vector<std::string> names{"elephant.off", "fandisk.off", "sphere.ply", "sphere.stl"};
+  return names;
 }
 
 }  // namespace raycert::sets

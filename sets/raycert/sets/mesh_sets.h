@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "raycert/sets/planar_sets.h"
@@ -34,5 +35,25 @@ namespace raycert::sets {
 // vertices and edges, self-intersecting, open), and random rays through [-2.5, 2.5]^3.
 [[nodiscard]] Mesh random_mesh(std::uint64_t seed, long n);
 [[nodiscard]] std::vector<Ray> random_rays(std::uint64_t seed, long n);
+
+}  // namespace raycert::sets
+
+namespace raycert::sets {
+
+// Rays at a real model (no dyadic structure to lean on): origins in the box around the
+// mesh's bounds grown by half its diagonal, aimed exactly at a vertex (even i) or at an
+// edge's midpoint (odd i) of a random non-degenerate triangle, with p1 = target − origin,
+// so that P0 + 1·p1 is the target exactly; a draw whose arithmetic would round (the
+// midpoint, or target − origin) is drawn again. A closed model's first hit is then at
+// t ≤ 1 in exact arithmetic (`t = 1` on the target, which lies on the surface).
+[[nodiscard]] std::vector<Ray> rays_at_vertices_and_edges(const Mesh& mesh, std::uint64_t seed, long n);
+// Uniform rays: origins as above, aimed at uniform points of the mesh's bounds.
+[[nodiscard]] std::vector<Ray> rays_through_bounds(const Mesh& mesh, std::uint64_t seed, long n);
+
+// The public model set (Debian's libcgal-demo, CGAL's data set): the folder the build
+// extracted the models to (RAYCERT_MODELS in the environment overrides it), and the
+// models the tests and the fuzz family `model` use, as "name.ext".
+[[nodiscard]] std::string model_dir();
+[[nodiscard]] const std::vector<std::string>& model_names();
 
 }  // namespace raycert::sets

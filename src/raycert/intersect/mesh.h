@@ -139,18 +139,12 @@ template <class T>
 
 // A scene object's fast data for a mesh: in double the mesh's own nodes and prims, and
 // the faces, built the first time the fast tier asks (once, thread-safe), so that a run
-// of the other tiers does not hold them. A copy builds its own.
+// of the other tiers does not hold them. Copies of the object share it: their meshes are
+// copies of one mesh, which nothing changes after make_mesh (a fuzz block's copy of a
+// 10^4-triangle model must not rebuild 10^4 faces for its 16 rays).
 class MeshLazy {
  public:
-  MeshLazy() : s_(std::make_unique<State>()) {}
-  MeshLazy(const MeshLazy&) : MeshLazy() {}
-  MeshLazy& operator=(const MeshLazy&) {
-    s_ = std::make_unique<State>();
-    return *this;
-  }
-  MeshLazy(MeshLazy&&) noexcept = default;
-  MeshLazy& operator=(MeshLazy&&) noexcept = default;
-  ~MeshLazy() = default;
+  MeshLazy() : s_(std::make_shared<State>()) {}
   // `m`: the mesh this data belongs to (the object's shape)
   [[nodiscard]] MeshView<double> view(const Mesh& m) const {
     std::call_once(s_->once, [&] {
@@ -167,7 +161,7 @@ class MeshLazy {
     std::vector<FaceT<double>> faces;
     std::vector<BvhPairNode> pairs;
   };
-  std::unique_ptr<State> s_;
+  std::shared_ptr<State> s_;
 };
 
 // The seed's triangle test (fast_planar.h) on face k: bit for bit intersect_triangle on

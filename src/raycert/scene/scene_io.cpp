@@ -4,6 +4,7 @@
 #include <charconv>
 #include <array>
 #include <filesystem>
+#include <iostream>
 #include <cmath>
 #include <cstring>
 #include <cstdint>
@@ -27,6 +28,7 @@
 #include "raycert/scene/scene_index.h"
 #include "raycert/shapes/parallelogram.h"
 #include "raycert/shapes/plane.h"
+#include "raycert/shapes/mesh_io.h"
 #include "raycert/shapes/triangle.h"
 
 namespace raycert {
@@ -38,14 +40,22 @@ namespace {
 
 enum class NumberStatus { ok, invalid, out_of_range };
 
-// An OBJ mesh in a precision: float32 rounds every vertex coordinate to the nearest float,
-// and make_mesh checks the rounded mesh again (a triangle may collapse).
-Mesh read_obj_in(const std::string& path, Precision precision) {
-  Mesh m = read_obj(path);
+// A mesh file (OBJ, OFF, PLY, STL: shapes/mesh_io.h) in a precision: float32 rounds every
+// vertex coordinate to the nearest float, and the rounded mesh is checked again (a
+// triangle may collapse, and is dropped or refused by `degenerate`).
+// `as_obj`: an OBJ file whatever its extension (the `obj` field), else by the extension.
+Mesh read_mesh_in(const std::string& path, Precision precision, DegeneratePolicy degenerate, bool as_obj = false) {
+  Mesh m = as_obj ? read_obj(path, degenerate) : read_mesh_file(path, degenerate);
   if (precision == Precision::float64) return m;
   for (Vec3d& v : m.vertices)
     for (int i = 0; i < 3; ++i) v[i] = double(to_float(v[i]));
-  return make_mesh(std::move(m.vertices), std::move(m.indices), path + " (rounded to float32)");
+  return make_mesh(std::move(m.vertices), std::move(m.indices), path + " (rounded to float32)", degenerate);
+}
+
+// The note of the triangles a mesh dropped, once, on stderr (DESIGN: a reported prim is
+// always the file's index, so the user can find them).
+void report_degenerate(const Mesh& m, const std::string& name) {
+  if (const std::string r = degenerate_report(m, name); !r.empty()) std::cerr << "raycert: " << r << "\n";
 }
 
 // std::strtod on the whole of s (decimal, C99 hexfloat, inf, nan). No leading blanks:
@@ -886,24 +896,39 @@ Object SceneReader::read_shape<Polygon>(const Node& n, const std::string& path, 
 template <>
 Object SceneReader::read_shape<Mesh>(const Node& n, const std::string& path, const std::string& id) const {
   const std::string what = "a mesh";
-  if (const Member* obj = find(n, "obj")) {
-    only_fields(n, path, {"id", "type", "obj", "transform"}, "a mesh from an OBJ file");
-    if (obj->value.kind != Node::Kind::string)
-      fail(obj->value.pos, key_path(path, "obj"), "expected a file name, got " + describe(obj->value));
+  DegeneratePolicy degenerate = DegeneratePolicy::drop;
+  if (find(n, "degenerate")) {
+    const Node& d = string_field(n, path, "degenerate");
+    if (d.text == "error") degenerate = DegeneratePolicy::error;
+    else if (d.text != "drop")
+      fail(d.pos, key_path(path, "degenerate"), "expected \"drop\" or \"error\", got " + describe(d));
+  }
+  const Member* obj = find(n, "obj");
+  const Member* file = find(n, "file");
+  if (obj && file) fail(file->value.pos, key_path(path, "file"), "give either 'file' or 'obj', not both");
+  if (const Member* src = obj ? obj : file) {
+    const std::string key = obj ? "obj" : "file";
+    only_fields(n, path, {"id", "type", key, "degenerate", "transform"}, "a mesh from a file");
+    if (src->value.kind != Node::Kind::string)
+      fail(src->value.pos, key_path(path, key), "expected a file name, got " + describe(src->value));
     // relative to the scene file's folder
-    std::filesystem::path f(obj->value.text);
+    std::filesystem::path f(src->value.text);
     if (f.is_relative()) f = std::filesystem::path(file_).parent_path() / f;
+    if (file && !mesh_format_of(f.string()))
+      fail(src->value.pos, key_path(path, key),
+           "unknown mesh format of '" + src->value.text + "' (the extension must be .obj, .off, .ply or .stl)");
     try {
       files_.push_back(f.string());
       // moved, never copied: a large mesh is most of the memory
-      Shape sh(read_obj_in(f.string(), float32_ ? Precision::float32 : Precision::float64));
+      Shape sh(read_mesh_in(f.string(), float32_ ? Precision::float32 : Precision::float64, degenerate, obj != nullptr));
+      report_degenerate(std::get<Mesh>(sh), f.string());
       if (check_) check_(sh, path);
       return make_object(id, std::move(sh));
     } catch (const InputError& e) {
-      fail(obj->value.pos, key_path(path, "obj"), e.what());
+      fail(src->value.pos, key_path(path, key), e.what());
     }
   }
-  only_fields(n, path, {"id", "type", "vertices", "triangles", "obj", "transform"}, what);
+  only_fields(n, path, {"id", "type", "vertices", "triangles", "obj", "file", "degenerate", "transform"}, what);
   const std::vector<Vec3d> vs = points(field(n, path, "vertices"), key_path(path, "vertices"), 1);
   const Node& ts = field(n, path, "triangles");
   const std::string tpath2 = key_path(path, "triangles");
@@ -926,7 +951,9 @@ Object SceneReader::read_shape<Mesh>(const Node& n, const std::string& path, con
     }
     tri.push_back(idx);
   }
-  return make_object(id, shape(n, path, [&] { return make_mesh(vs, tri, path); }));
+  Object o = make_object(id, shape(n, path, [&] { return make_mesh(vs, tri, path, degenerate); }));
+  report_degenerate(std::get<Mesh>(o.shape), path);
+  return o;
 }
 
 template <>
@@ -1098,8 +1125,9 @@ std::ifstream open_input(const std::string& path) {
   return f;
 }
 
-Scene scene_of_obj(const std::string& path, const ShapeCheck& check, Precision precision) {
-  Shape sh(read_obj_in(path, precision));
+Scene scene_of_mesh_file(const std::string& path, const ShapeCheck& check, Precision precision) {
+  Shape sh(read_mesh_in(path, precision, DegeneratePolicy::drop));
+  report_degenerate(std::get<Mesh>(sh), path);
   if (check) check(sh, path);
   Scene s;
   s.objects.push_back(make_object("mesh", std::move(sh)));

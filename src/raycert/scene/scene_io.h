@@ -40,10 +40,11 @@ using ShapeCheck = std::function<void(const Shape&, const std::string& path)>;
 enum class Precision : unsigned char { float64, float32 };
 [[nodiscard]] Scene read_scene(std::istream& in, const std::string& filename, const ShapeCheck& check = {},
                                Precision precision = Precision::float64);
-// A scene of one mesh, id `mesh`, from a Wavefront OBJ file (raycert validate takes one
-// directly); `check` and `precision` as above.
-[[nodiscard]] Scene scene_of_obj(const std::string& path, const ShapeCheck& check = {},
-                                 Precision precision = Precision::float64);
+// A scene of one mesh, id `mesh`, from a mesh file (OBJ, OFF, PLY or STL by its extension:
+// shapes/mesh_io.h; raycert trace and validate take one directly), zero-area triangles
+// dropped (reported on stderr); `check` and `precision` as above.
+[[nodiscard]] Scene scene_of_mesh_file(const std::string& path, const ShapeCheck& check = {},
+                                       Precision precision = Precision::float64);
 // A file a command reads, opened: an InputError naming it when it is a folder or cannot
 // be opened (with the system's reason).
 [[nodiscard]] std::ifstream open_input(const std::string& path);

@@ -165,6 +165,23 @@ Triangle make_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const 
   return t;
 }
 
+bool exactly_collinear(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2) {
+  // make_patch's edges and normal signs, with its range checks: out of range is no verdict
+  DD e1[3], e2[3];
+  for (int i = 0; i < 3; ++i) {
+    e1[i] = two_sum(v1[i], -v0[i]);
+    e2[i] = two_sum(v2[i], -v0[i]);
+    if (!std::isfinite(e1[i].hi) || !std::isfinite(e2[i].hi)) return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    bool in_range = true;
+    const CrossComponent c = cross_component(e1[j], e2[k], e1[k], e2[j], &in_range);
+    if (!in_range || c.sign != 0) return false;
+  }
+  return true;
+}
+
 Triangle trusted_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2) {
   Triangle t;
   static_cast<PlanarPatch&>(t) = make_patch(v0, v1, v2, false, nullptr, nullptr);

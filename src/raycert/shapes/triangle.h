@@ -17,6 +17,11 @@ struct Triangle : PlanarPatch {};
 [[nodiscard]] Triangle make_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2,
                                      const std::string& field = "triangle");
 
+// Whether the corners are exactly collinear (a repeated vertex included): the zero area
+// make_triangle refuses. False where make_triangle refuses for another reason (a
+// non-finite corner or edge, products out of range), so that it still does.
+[[nodiscard]] bool exactly_collinear(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2);
+
 // The triangle make_triangle builds from corners it has accepted before (a mesh keeps
 // its triangles as corners): the same data bit for bit, without the checks, and with the
 // normal's exact signs computed only where the double-double bound leaves them open.

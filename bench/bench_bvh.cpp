@@ -2,9 +2,11 @@
 // spheres of 97,200 and 995,328 triangles (sets::bumpy_mesh(45), bumpy_mesh(144)), one
 // core, first hit with t only,
 //   build/<m>            make_mesh (the BVH build) and Embree's scene commit, per mesh;
-//                        counter bytes_per_triangle: vertices, indices, nodes and prims
-//   <m>/<rays>/<tier>    ns per ray for fast (its pair nodes; fast_binary_nodes: the binary
-//                        tree's double nodes), robust, certified (counter fallbacks per
+//                        counter bytes_per_triangle: vertices, indices, nodes, four-child
+//                        nodes and prims
+//   <m>/<rays>/<tier>    ns per ray for fast (its four-child nodes; fast_pair_nodes and
+//                        fast_binary_nodes: the pair nodes and the binary tree's double
+//                        nodes), robust, certified (counter fallbacks per
 //                        ray), exact (a subset) and Embree's default and robust modes;
 //                        rays from_inside (origins in the inner cube, random directions:
 //                        every ray hits) and from_outside (origins on a sphere around the
@@ -76,12 +78,14 @@ void loop(benchmark::State& state, const std::vector<Ray>& rays, std::size_t n, 
   state.counters["hit_rate"] = double(hits) / double(calls);
 }
 
-// binary: the fast tier on the binary tree's double nodes (MeshView::pairs cleared), beside
-// its pair nodes
-void tier(benchmark::State& state, int m, const std::string& set, Tier t, bool binary = false) {
+// The fast tier's layouts: its four-child nodes (what it walks), the pair nodes
+// (MeshView::quads cleared) and the binary tree's double nodes (pairs cleared too).
+enum class Layout { quads, pairs, binary };
+void tier(benchmark::State& state, int m, const std::string& set, Tier t, Layout layout = Layout::quads) {
   Setup* s = setup(m);
   fast::MeshView<double> view = fast::view(s->fast);
-  if (binary) view.pairs = nullptr;
+  if (layout != Layout::quads) view.quads = nullptr;
+  if (layout == Layout::binary) view.pairs = nullptr;
   const auto& rays = s->rays.at(set);
   certified::Stats st;
   const std::size_t n = t == Tier::exact ? 500 : rays.size();
@@ -112,7 +116,8 @@ void build(benchmark::State& state, int m) {
     Mesh copy = make_mesh(src.vertices, src.indices);
     benchmark::DoNotOptimize(copy.bvh.nodes.data());
     bytes = double(copy.vertices.size() * sizeof(Vec3d) + copy.indices.size() * sizeof(copy.indices[0]) +
-                   copy.bvh.nodes.size() * sizeof(BvhNode) + copy.bvh.prims.size() * sizeof(std::uint32_t));
+                   copy.bvh.nodes.size() * sizeof(BvhNode) + copy.bvh.prims.size() * sizeof(std::uint32_t) +
+                   copy.bvh.quads.size() * sizeof(Bvh4Node));
   }
   state.counters["triangles"] = double(src.indices.size());
   state.counters["bytes_per_triangle"] = bytes / double(src.indices.size());
@@ -138,7 +143,9 @@ const int registered = [] {
           ->Unit(benchmark::kMillisecond);
     for (const std::string set : {"from_inside", "from_outside"}) {
       benchmark::RegisterBenchmark((mesh + "/" + set + "/fast_binary_nodes").c_str(),
-                                   [m, set](benchmark::State& s) { tier(s, m, set, Tier::fast, true); });
+                                   [m, set](benchmark::State& s) { tier(s, m, set, Tier::fast, Layout::binary); });
+      benchmark::RegisterBenchmark((mesh + "/" + set + "/fast_pair_nodes").c_str(),
+                                   [m, set](benchmark::State& s) { tier(s, m, set, Tier::fast, Layout::pairs); });
       for (Tier t : {Tier::fast, Tier::robust, Tier::certified, Tier::exact})
         benchmark::RegisterBenchmark((mesh + "/" + set + "/" + tier_name(t)).c_str(),
                                      [m, set, t](benchmark::State& s) { tier(s, m, set, t); });

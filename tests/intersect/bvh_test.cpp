@@ -120,6 +120,94 @@ TEST(Bvh, ConservativeSlabNeverRejectsWhatExactAccepts) {
   EXPECT_GT(accepted, 50000);
 }
 
+// The four-child node's tests on the same hard rays: each child's bit is the scalar test's
+// answer on that child's float box (dyadic boxes with few bits: the float box is the
+// double box), so the vector code never rejects what exact arithmetic accepts; the plain
+// one decides as slab_plain does, entry included.
+TEST(Bvh, FourChildTestsAreTheScalarTestsOnEachChild) {
+  test::Rng rng(812);
+  long accepted = 0;
+  for (long n = 0; n < 50000; ++n) {
+    const double s = std::ldexp(1.0, rng.integer(-40, 40));
+    Aabb boxes[4];
+    Bvh4Node node{};
+    for (int j = 0; j < 4; ++j) {
+      for (int i = 0; i < 3; ++i) {
+        boxes[j].lo[i] = s * rng.integer(-64, 64) / 8;
+        boxes[j].hi[i] = rng.integer(0, 9) == 0 ? boxes[j].lo[i] : boxes[j].lo[i] + s * rng.integer(1, 64) / 8;
+        node.lo[i][j] = float(boxes[j].lo[i]);
+        node.hi[i][j] = float(boxes[j].hi[i]);
+        ASSERT_EQ(double(node.lo[i][j]), boxes[j].lo[i]);
+        ASSERT_EQ(double(node.hi[i][j]), boxes[j].hi[i]);
+      }
+      node.child[j] = std::uint32_t(j);
+      node.count[j] = 1;
+    }
+    const int empty = rng.integer(0, 7);  // sometimes an empty slot, which never passes
+    if (empty < 4) node.child[empty] = UINT32_MAX;
+    const Ray r = boundary_ray(rng, boxes[rng.integer(0, 3)], s);
+    const SlabRay sr = slab_ray(r, true);
+    Vec3d inv;
+    for (int i = 0; i < 3; ++i) inv[i] = 1 / r.dir[i];
+    double tc[4], tp[4];
+    const unsigned mc = slab4_conservative(node, sr, r.tmin, r.tmax, tc);
+    const unsigned mp = slab4_plain(node, r.origin, inv, r.tmin, r.tmax, tp);
+    for (int j = 0; j < 4; ++j) {
+      if (j == empty) {
+        EXPECT_FALSE(mc >> j & 1);
+        EXPECT_FALSE(mp >> j & 1);
+        continue;
+      }
+      double t1 = 0, t2 = 0;
+      const bool c = slab_conservative(boxes[j], sr, r.tmin, r.tmax, t1);
+      const bool p = slab_plain(boxes[j].lo, boxes[j].hi, r.origin, inv, r.tmin, r.tmax, t2);
+      ASSERT_EQ(bool(mc >> j & 1), c) << test::describe(r);
+      ASSERT_EQ(bool(mp >> j & 1), p) << test::describe(r);
+      if (c) EXPECT_EQ(tc[j], t1);
+      if (p) EXPECT_EQ(tp[j], t2);
+      if (exact_meets(boxes[j], r)) {
+        ++accepted;
+        ASSERT_TRUE(mc >> j & 1) << test::describe(r);
+      }
+    }
+  }
+  EXPECT_GT(accepted, 20000);
+}
+
+// The four-child nodes hold the binary tree: every primitive once, each child's float box
+// holding its double box.
+TEST(Bvh, FourChildNodesHoldTheBinaryTree) {
+  const Mesh m = sets::bumpy_mesh(6);
+  const Bvh& b = m.bvh;
+  ASSERT_FALSE(b.quads.empty());
+  std::vector<int> seen(b.prims.size(), 0);
+  std::vector<std::uint32_t> todo{0};
+  long nodes = 0;
+  while (!todo.empty()) {
+    const Bvh4Node& q = b.quads[todo.back()];
+    todo.pop_back();
+    ++nodes;
+    for (int j = 0; j < 4; ++j) {
+      if (q.child[j] == UINT32_MAX) continue;
+      if (q.count[j] == 0) {
+        todo.push_back(q.child[j]);
+        continue;
+      }
+      for (std::uint32_t k = q.child[j]; k < q.child[j] + q.count[j]; ++k) {
+        ++seen[k];
+        const std::uint32_t p = b.prims[k];
+        for (int c = 0; c < 3; ++c)
+          for (int i = 0; i < 3; ++i) {
+            EXPECT_LE(double(q.lo[i][j]), m.corner(p, c)[i]);
+            EXPECT_GE(double(q.hi[i][j]), m.corner(p, c)[i]);
+          }
+      }
+    }
+  }
+  EXPECT_EQ(nodes, long(b.quads.size()));
+  for (int x : seen) EXPECT_EQ(x, 1);
+}
+
 TEST(Bvh, ConservativeSlabCullsWhatIsClearlyMissed) {
   // generic rays against boxes: the widening (a few ulps) almost never keeps a box the
   // ray misses exactly

@@ -140,8 +140,8 @@ TEST(ModelSet, VertexAndEdgeRaysHitAtOrBeforeTheTargetCertifiedEqualsExact) {
     EXPECT_EQ(mismatches, 0);
     EXPECT_EQ(robust_through, 0);
     // for the record (the note): triangles, load time, fallbacks on these rays
-    std::printf("model %s: %zu triangles, %zu vertices, loaded in %.1f ms, %.1f bytes/triangle; certified fallbacks %ld "
-                "of %ld rays; %ld rays only touch the surface, robust's first hit is after exact's on %ld (touches)\n",
+    std::printf("model %s: %zu triangles, %zu vertices, loaded in %.1f ms, %.1f bytes/triangle; certified fallbacks %lld "
+                "of %lld rays; %ld rays only touch the surface, robust's first hit is after exact's on %ld (touches)\n",
                 name.c_str(), m.triangle_count(), m.vertices.size(), load_ms,
                 double(m.vertices.size() * sizeof(Vec3d) + m.indices.size() * 12 + m.bvh.nodes.size() * sizeof(BvhNode) +
                        m.bvh.prims.size() * 4) / double(m.triangle_count()),

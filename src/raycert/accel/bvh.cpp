@@ -2,12 +2,22 @@
 
 #include <array>
 #include <cassert>
+#include <cmath>
+#include <limits>
+#ifdef __AVX2__
+#include <immintrin.h>
+#endif
 #include <functional>
 
 namespace raycert {
 namespace {
 
 constexpr int bins = 12;
+// The cost of a node visit in primitive tests. 1 is the textbook's; the walk waits on
+// memory (a node is a cache miss, a leaf's faces are contiguous), and 2 gave 35% fewer
+// nodes on the bumpy 97,200-triangle mesh (61,173 against 94,053), with fast 1.07× and
+// robust 1.11× faster in an interleaved minimum of 11 passes (docs/notes.md).
+constexpr double visit_cost = 2;
 // Below this depth the binned SAH chooses; from it on, the object median does, so the
 // depth stays below 64 + log2(2^32) and traversal's fixed stack of 128 suffices.
 constexpr int sah_depth_limit = 64;
@@ -73,7 +83,7 @@ std::uint32_t split(std::vector<std::uint32_t>& prims, const std::vector<Aabb>& 
     ++count[std::size_t(b)];
     grow(bb[std::size_t(b)], boxes[prims[k]]);
   }
-  // cost of splitting after bin s: 1 + (A_L·n_L + A_R·n_R)/A, against n for a leaf
+  // cost of splitting after bin s: visit_cost + (A_L·n_L + A_R·n_R)/A, against n for a leaf
   std::array<double, bins - 1> left_cost{};
   Aabb acc = empty_box();
   std::uint32_t nl = 0;
@@ -97,7 +107,7 @@ std::uint32_t split(std::vector<std::uint32_t>& prims, const std::vector<Aabb>& 
     }
   }
   const double area = half_area(box);
-  const double split_cost = area > 0 ? 1 + best / area : double(n);
+  const double split_cost = area > 0 ? visit_cost + best / area : double(n);
   if (n <= bvh_leaf_size && !(split_cost < double(n))) return t.begin;
   if (best_s < 0) return median();
   const auto mid = std::partition(prims.begin() + t.begin, prims.begin() + t.end,
@@ -171,6 +181,7 @@ Bvh build_bvh(const std::vector<Aabb>& boxes) {
   std::vector<Link> links;
   build_links(boxes, bvh, links);
   add_boxes(links, bvh, [&](std::uint32_t p) -> const Aabb& { return boxes[p]; });
+  bvh.quads = quad_nodes(bvh.nodes);
   return bvh;
 }
 
@@ -180,7 +191,159 @@ Bvh build_bvh(std::vector<Aabb>&& boxes, const std::function<Aabb(std::uint32_t)
   build_links(boxes, bvh, links);
   std::vector<Aabb>().swap(boxes);  // freed before the nodes are allocated
   add_boxes(links, bvh, box_of);
+  bvh.quads = quad_nodes(bvh.nodes);
   return bvh;
+}
+
+namespace {
+// x's box ends as floats rounded outwards (beyond the floats: the infinities)
+float float_below(double x) {
+  if (!(x >= -double(std::numeric_limits<float>::max()))) return -INFINITY;
+  if (x > double(std::numeric_limits<float>::max())) return std::numeric_limits<float>::max();
+  float f = float(x);
+  if (double(f) > x) f = std::nextafter(f, -INFINITY);
+  return f;
+}
+float float_above(double x) { return -float_below(-x); }
+}  // namespace
+
+std::vector<Bvh4Node> quad_nodes(std::span<const BvhNode> nodes) {
+  std::vector<Bvh4Node> out;
+  if (nodes.empty()) return out;
+  auto half_area = [&](std::uint32_t b) {
+    const Vec3d e = nodes[b].box.hi - nodes[b].box.lo;
+    return e.x * e.y + e.y * e.z + e.z * e.x;
+  };
+  auto put = [&](Bvh4Node& q, int j, std::uint32_t b) {
+    for (int i = 0; i < 3; ++i) {
+      q.lo[i][j] = float_below(nodes[b].box.lo[i]);
+      q.hi[i][j] = float_above(nodes[b].box.hi[i]);
+    }
+    q.count[j] = nodes[b].count;
+  };
+  auto empty = [](Bvh4Node& q, int j) {
+    for (int i = 0; i < 3; ++i) {
+      q.lo[i][j] = INFINITY;
+      q.hi[i][j] = -INFINITY;
+    }
+    q.child[j] = UINT32_MAX;
+    q.count[j] = 0;
+  };
+  out.reserve(nodes.size() / 3 + 1);
+  // depth first with an explicit stack: (binary interior node, the quad node made for it)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> todo;
+  out.emplace_back();
+  if (nodes[0].count > 0) {  // the root is a leaf: one node holding it
+    put(out[0], 0, 0);
+    out[0].child[0] = nodes[0].index;
+    for (int j = 1; j < 4; ++j) empty(out[0], j);
+    return out;
+  }
+  todo.emplace_back(0, 0);
+  while (!todo.empty()) {
+    const auto [b, qi] = todo.back();
+    todo.pop_back();
+    std::uint32_t kids[4] = {b + 1, nodes[b].index, 0, 0};
+    int n = 2;
+    while (n < 4) {  // split the interior child of largest area
+      int best = -1;
+      for (int j = 0; j < n; ++j)
+        if (nodes[kids[j]].count == 0 && (best < 0 || half_area(kids[j]) > half_area(kids[best]))) best = j;
+      if (best < 0) break;
+      const std::uint32_t c = kids[best];
+      kids[best] = c + 1;
+      kids[n++] = nodes[c].index;
+    }
+    std::pair<std::uint32_t, std::uint32_t> later[4];
+    int nl = 0;
+    for (int j = 0; j < 4; ++j) {
+      if (j >= n) {
+        empty(out[qi], j);
+        continue;
+      }
+      put(out[qi], j, kids[j]);
+      if (nodes[kids[j]].count > 0) {
+        out[qi].child[j] = nodes[kids[j]].index;
+      } else {
+        out[qi].child[j] = std::uint32_t(out.size());
+        later[nl++] = {kids[j], std::uint32_t(out.size())};
+        out.emplace_back();
+      }
+    }
+    // the first interior child is walked next (depth first: it follows its parent soon)
+    for (int i = nl - 1; i >= 0; --i) todo.push_back(later[i]);
+  }
+  return out;
+}
+
+unsigned slab4_plain(const Bvh4Node& n, const Vec3d& o, const Vec3d& inv, double tmin, double tmax, double tn[4]) {
+#ifdef __AVX2__
+  __m256d lo = _mm256_set1_pd(tmin), hi = _mm256_set1_pd(tmax);
+  for (int i = 0; i < 3; ++i) {
+    const __m256d oi = _mm256_set1_pd(o[i]), vi = _mm256_set1_pd(inv[i]);
+    const __m256d t0 = _mm256_mul_pd(_mm256_sub_pd(_mm256_cvtps_pd(_mm_load_ps(n.lo[i])), oi), vi);
+    const __m256d t1 = _mm256_mul_pd(_mm256_sub_pd(_mm256_cvtps_pd(_mm_load_ps(n.hi[i])), oi), vi);
+    // slab_plain: if (t1 < t0) swap; if (lo < t0) lo = t0; if (t1 < hi) hi = t1 — min_pd(a, b)
+    // is a < b ? a : b and max_pd(a, b) is a > b ? a : b, NaN giving b, as the branches do
+    const __m256d near = _mm256_min_pd(t1, t0), far = _mm256_max_pd(t0, t1);
+    lo = _mm256_max_pd(near, lo);
+    hi = _mm256_min_pd(far, hi);
+  }
+  _mm256_storeu_pd(tn, lo);
+  unsigned met = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(hi, lo, _CMP_NLT_UQ)));
+#else
+  unsigned met = 0;
+  for (int j = 0; j < 4; ++j)
+    if (slab_plain(Vec3d{n.lo[0][j], n.lo[1][j], n.lo[2][j]}, Vec3d{n.hi[0][j], n.hi[1][j], n.hi[2][j]}, o, inv, tmin,
+                   tmax, tn[j]))
+      met |= 1u << j;
+#endif
+  // empty slots: their box (+inf, −inf) can pass where a direction component is 0 (NaN ends)
+  for (int j = 0; j < 4; ++j)
+    if (n.child[j] == UINT32_MAX) met &= ~(1u << j);
+  return met;
+}
+
+
+unsigned slab4_conservative(const Bvh4Node& n, const SlabRay& s, double tmin, double tmax, double tn[4]) {
+  unsigned met = 0;
+  for (int j = 0; j < 4; ++j)
+    if (n.child[j] != UINT32_MAX) met |= 1u << j;
+#ifdef __AVX2__
+  __m256d lo = _mm256_set1_pd(tmin), hi = _mm256_set1_pd(tmax);
+  const __m256d dmax = _mm256_set1_pd(std::numeric_limits<double>::max()), zero = _mm256_setzero_pd();
+  const __m256d c_dn = _mm256_set1_pd(slab_c_dn), c_up = _mm256_set1_pd(slab_c_up), tiny = _mm256_set1_pd(slab_tiny);
+  for (int i = 0; i < 3; ++i) {
+    const __m256d bl = _mm256_cvtps_pd(_mm_load_ps(n.lo[i])), bh = _mm256_cvtps_pd(_mm_load_ps(n.hi[i]));
+    const __m256d oi = _mm256_set1_pd(s.origin[i]);
+    switch (s.axis[i]) {
+      case SlabRay::zero:  // lo ≤ P0 ≤ hi, exactly
+        met &= unsigned(_mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(bl, oi, _CMP_LE_OQ), _mm256_cmp_pd(oi, bh, _CMP_LE_OQ))));
+        break;
+      case SlabRay::recip: {
+        const __m256d vi = _mm256_set1_pd(s.inv[i]);
+        __m256d t0 = _mm256_mul_pd(_mm256_sub_pd(bl, oi), vi), t1 = _mm256_mul_pd(_mm256_sub_pd(bh, oi), vi);
+        if (s.inv[i] < 0) std::swap(t0, t1);
+        // slab_lower(t0): min(t0, DBL_MAX)·(t0 ≥ 0 ? c_dn : c_up) − tiny; slab_upper(t1) mirrored
+        const __m256d x0 = _mm256_min_pd(t0, dmax), x1 = _mm256_max_pd(t1, _mm256_sub_pd(zero, dmax));
+        const __m256d f0 = _mm256_blendv_pd(c_up, c_dn, _mm256_cmp_pd(x0, zero, _CMP_GE_OQ));
+        const __m256d f1 = _mm256_blendv_pd(c_dn, c_up, _mm256_cmp_pd(x1, zero, _CMP_GE_OQ));
+        lo = _mm256_max_pd(lo, _mm256_sub_pd(_mm256_mul_pd(x0, f0), tiny));
+        hi = _mm256_min_pd(hi, _mm256_add_pd(_mm256_mul_pd(x1, f1), tiny));
+        break;
+      }
+      case SlabRay::skip: break;
+    }
+  }
+  _mm256_storeu_pd(tn, lo);
+  met &= unsigned(_mm256_movemask_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OQ)));
+#else
+  for (int j = 0; j < 4; ++j) {
+    const Aabb b{{n.lo[0][j], n.lo[1][j], n.lo[2][j]}, {n.hi[0][j], n.hi[1][j], n.hi[2][j]}};
+    if (!slab_conservative(b, s, tmin, tmax, tn[j])) met &= ~(1u << j);
+  }
+#endif
+  return met;
 }
 
 }  // namespace raycert

@@ -4,8 +4,9 @@
 //   max(tmin, tnear_x, tnear_y, tnear_z) ≤ min(tmax, tfar_x, tfar_y, tfar_z),
 // tnear_i, tfar_i the sorted (lo_i − P0_i)/p1_i, (hi_i − P0_i)/p1_i; when p1_i = 0 the slab
 // is the whole line if lo_i ≤ P0_i ≤ hi_i, else empty.
-// Build: binned surface-area heuristic (12 bins on the centroids), leaves of at most
-// bvh_leaf_size primitives, flattened depth first (the first child of an interior node is
+// Build: binned surface-area heuristic (12 bins on the centroids; a node visit is costed
+// as two primitive tests, since the walk waits on memory more than on arithmetic), leaves
+// of at most bvh_leaf_size primitives, flattened depth first (the first child of an interior node is
 // the next node). Boxes are min/max of the exact double vertex coordinates, so they are
 // exact: a primitive lies in its box in every tier.
 // fast: the plain slab test with 1/p1 (no promise). robust, certified, exact: the
@@ -44,11 +45,29 @@ struct BvhNodeT {
 };
 using BvhNode = BvhNodeT<double>;
 
+// The same tree with four children a node (each node takes its binary node's two children,
+// then splits the child of largest area until it has four or only leaves; depth first):
+// the children's boxes as floats rounded outwards, so each holds its double box, by
+// coordinate, so that one vector test reads all four, in two cache lines. A ray's path
+// meets half as many nodes as in the binary tree, each read at once; a walk over it culls
+// a superset of what the binary walk culls... never more (the float boxes contain the
+// double ones), so the conservative test below keeps its guarantee on it.
+struct alignas(64) Bvh4Node {
+  float lo[3][4], hi[3][4];  // [axis][child]
+  std::uint32_t child[4];    // interior: a Bvh4Node; leaf: its first entry in prims; empty: UINT32_MAX
+  std::uint32_t count[4];    // leaf: its primitives; interior or empty: 0
+};
+static_assert(sizeof(Bvh4Node) == 128);
+
 struct Bvh {
   std::vector<BvhNode> nodes;         // nodes[0] is the root
   std::vector<std::uint32_t> prims;   // primitive indices; each leaf is a range of them
+  std::vector<Bvh4Node> quads;        // the same tree, four children a node; quads[0] is the root
   bool boxes_in_slab_range = true;    // every box coordinate |x| ≤ slab_range (see below)
 };
+
+// The four-child nodes of a binary tree (build_bvh makes them; for a tree built otherwise).
+[[nodiscard]] std::vector<Bvh4Node> quad_nodes(std::span<const BvhNode> nodes);
 
 // Builds over the primitives' boxes (primitive k has boxes[k]); needs at least one box.
 // The tree is built first as links (8 bytes a node) and the nodes with their boxes
@@ -250,6 +269,16 @@ template <class T>
   tnear = lo;
   return !(hi < lo);
 }
+
+// The plain test of four children (slab_plain's operations and comparisons, NaN
+// included, on the float boxes taken as doubles): bit j says child j may be met, tn[j]
+// its entry. Empty children never pass.
+[[nodiscard]] unsigned slab4_plain(const Bvh4Node& n, const Vec3d& origin, const Vec3d& inv, double tmin, double tmax,
+                                   double tn[4]);
+// The conservative test of four children: slab_conservative's operations on each child's
+// float box (which holds its double box), so never false for a child whose box the ray
+// meets in exact arithmetic within [tmin, tmax]; tn[j] a lower bound of its entry.
+[[nodiscard]] unsigned slab4_conservative(const Bvh4Node& n, const SlabRay& s, double tmin, double tmax, double tn[4]);
 
 // Near-first traversal. `test(node, tnear)` says whether a node's box may be met (and
 // its entry); `live(tnear)` whether a deferred node is still worth visiting (the caller

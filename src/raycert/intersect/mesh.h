@@ -90,6 +90,8 @@ struct BvhPairNode {
 static_assert(sizeof(BvhPairNode) == 64);
 [[nodiscard]] std::vector<BvhPairNode> pair_nodes(std::span<const BvhNode> nodes);
 
+using raycert::Bvh4Node;
+
 // What the fast walk reads: the nodes, the faces and the triangle of each face; in a
 // scalar other than double also each face's unit normal, PatchT's (the double unit
 // normal converted), which n in T no longer determines. `pairs` (double only): the same
@@ -101,6 +103,7 @@ struct MeshView {
   const std::uint32_t* prim = nullptr;
   const Vec3<T>* unit_normal = nullptr;  // null: unit_normal_of(n), exact for double
   const BvhPairNode* pairs = nullptr;
+  const Bvh4Node* quads = nullptr;  // walked first when present
 };
 
 // The fast tier's mesh in the scalar T: the BVH's boxes converted, the faces, the
@@ -112,12 +115,13 @@ struct MeshT {
   std::vector<std::uint32_t> prim;
   std::vector<Vec3<T>> unit_normal;
   std::vector<BvhPairNode> pairs;  // double only
+  const Bvh4Node* quads = nullptr;  // double only: the mesh's own (Bvh::quads)
 };
 
 template <class T>
 [[nodiscard]] MeshView<T> view(const MeshT<T>& s) {
   return {s.nodes, s.faces.data(), s.prim.data(), s.unit_normal.empty() ? nullptr : s.unit_normal.data(),
-          s.pairs.empty() ? nullptr : s.pairs.data()};
+          s.pairs.empty() ? nullptr : s.pairs.data(), s.quads};
 }
 
 template <class T>
@@ -128,7 +132,10 @@ template <class T>
     s.nodes.push_back({{Vec3<T>(n.box.lo), Vec3<T>(n.box.hi)}, n.index, n.count});
   s.faces = faces_of<T>(m);
   s.prim = m.bvh.prims;
-  if constexpr (std::is_same_v<T, double>) s.pairs = pair_nodes(m.bvh.nodes);
+  if constexpr (std::is_same_v<T, double>) {
+    s.pairs = pair_nodes(m.bvh.nodes);
+    s.quads = m.bvh.quads.empty() ? nullptr : m.bvh.quads.data();
+  }
   if constexpr (!std::is_same_v<T, double>)
     for (std::uint32_t p : s.prim) {
       const Triangle t = m.triangle(p);
@@ -151,7 +158,8 @@ class MeshLazy {
       s_->faces = faces_of<double>(m);
       s_->pairs = pair_nodes(m.bvh.nodes);
     });
-    return {m.bvh.nodes, s_->faces.data(), m.bvh.prims.data(), nullptr, s_->pairs.empty() ? nullptr : s_->pairs.data()};
+    return {m.bvh.nodes,  s_->faces.data(), m.bvh.prims.data(), nullptr, s_->pairs.empty() ? nullptr : s_->pairs.data(),
+            m.bvh.quads.empty() ? nullptr : m.bvh.quads.data()};
   }
   [[nodiscard]] bool built() const { return !s_->faces.empty(); }
 
@@ -238,10 +246,66 @@ void walk_pairs(const MeshView<double>& s, const Ray& r, Query q, OnHit&& on_hit
   }
 }
 
+// The walk over four-child nodes: all four children's tests from the one node, the met
+// ones visited nearest first, the others deferred with their entries (and prefetched).
+template <class OnHit>
+void walk_quads(const MeshView<double>& s, const Ray& r, Query q, OnHit&& on_hit) {
+  Vec3d inv;
+  for (int i = 0; i < 3; ++i) inv[i] = 1 / r.dir[i];
+  Ray cur = r;
+  bool stop = false;
+  struct Entry {
+    std::uint32_t child, count;
+    double tnear;
+  };
+  Entry stack[3 * 128 + 4];  // each node pushes at most three; the depth stays below 128
+  int top = 0;
+  Entry e{0, 0, r.tmin};  // the root node
+  for (;;) {
+    if (e.count > 0) {
+      for (std::uint32_t k = e.child; k < e.child + e.count; ++k)
+        if (auto h = intersect_face(s, k, cur, q)) {
+          cur.tmax = on_hit(k, *h, stop);
+          if (stop) return;
+        }
+    } else {
+      const Bvh4Node& n = s.quads[e.child];
+      double tn[4];
+      unsigned met = slab4_plain(n, r.origin, inv, r.tmin, cur.tmax, tn);
+      if (met != 0) {
+        // the met children, nearest first (insertion sort of at most four)
+        Entry hit[4];
+        int k = 0;
+        for (; met != 0; met &= met - 1) {
+          const int j = __builtin_ctz(met);
+          Entry x{n.child[j], n.count[j], tn[j]};
+          int i = k++;
+          for (; i > 0 && x.tnear < hit[i - 1].tnear; --i) hit[i] = hit[i - 1];
+          hit[i] = x;
+        }
+        for (int i = k - 1; i > 0; --i) {
+          stack[top++] = hit[i];
+          if (hit[i].count > 0) __builtin_prefetch(&s.faces[hit[i].child]);
+          else __builtin_prefetch(&s.quads[hit[i].child]);
+        }
+        e = hit[0];
+        continue;
+      }
+    }
+    for (;;) {  // the next deferred child still live
+      if (top == 0) return;
+      e = stack[--top];
+      if (!(cur.tmax < e.tnear)) break;
+    }
+  }
+}
+
 template <class T, class OnHit>
 void walk(const MeshView<T>& s, const RayT<T>& r, Query q, OnHit&& on_hit) {
-  if constexpr (std::is_same_v<T, double>)
+  if constexpr (std::is_same_v<T, double>) {
+    if (s.quads) return walk_quads(s, r, q, on_hit);
     if (s.pairs) return walk_pairs(s, r, q, on_hit);
+  }
   Vec3<T> inv;
   for (int i = 0; i < 3; ++i) inv[i] = T(1) / r.dir[i];
   RayT<T> cur = r;
@@ -337,6 +401,47 @@ namespace detail {
 template <class OnTriangle>
 void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriangle&& on_triangle) {
   const SlabRay sr = slab_ray(r, m.bvh.boxes_in_slab_range);
+  if (!m.bvh.quads.empty()) {  // the four-child nodes, as fast's walk_quads (nearest first)
+    struct Entry {
+      std::uint32_t child, count;
+      double tnear;
+    };
+    Entry stack[3 * 128 + 4];
+    int top = 0;
+    Entry e{0, 0, r.tmin};
+    for (;;) {
+      if (e.count > 0) {
+        for (std::uint32_t k = e.child; k < e.child + e.count; ++k)
+          if (!on_triangle(k)) return;
+      } else {
+        const Bvh4Node& n = m.bvh.quads[e.child];
+        double tn[4];
+        unsigned met = slab4_conservative(n, sr, r.tmin, tmax, tn);
+        if (met != 0) {
+          Entry hit[4];
+          int k = 0;
+          for (; met != 0; met &= met - 1) {
+            const int j = __builtin_ctz(met);
+            const Entry x{n.child[j], n.count[j], tn[j]};
+            int i = k++;
+            for (; i > 0 && x.tnear < hit[i - 1].tnear; --i) hit[i] = hit[i - 1];
+            hit[i] = x;
+          }
+          for (int i = k - 1; i > 0; --i) {
+            stack[top++] = hit[i];
+            if (hit[i].count == 0) __builtin_prefetch(&m.bvh.quads[hit[i].child]);
+          }
+          e = hit[0];
+          continue;
+        }
+      }
+      for (;;) {
+        if (top == 0) return;
+        e = stack[--top];
+        if (e.tnear <= tmax) break;
+      }
+    }
+  }
   traverse_near_first<BvhNode, double>(
       m.bvh.nodes, [&](const BvhNode& n, double& tn) { return slab_conservative(n.box, sr, r.tmin, tmax, tn); },
       [&](double tn) { return tn <= tmax; },

@@ -7,7 +7,8 @@
 //   <m>/<rays>/<tier>    ns per ray for fast (its four-child nodes; fast_pair_nodes and
 //                        fast_binary_nodes: the pair nodes and the binary tree's double
 //                        nodes), robust, certified (counter fallbacks per
-//                        ray), exact (a subset) and Embree's default and robust modes;
+//                        ray), exact (a subset; counter exact_tests_per_ray: its exact
+//                        triangle tests) and Embree's default and robust modes;
 //                        rays from_inside (origins in the inner cube, random directions:
 //                        every ray hits) and from_outside (origins on a sphere around the
 //                        mesh, aimed at points of its box)
@@ -89,6 +90,7 @@ void tier(benchmark::State& state, int m, const std::string& set, Tier t, Layout
   const auto& rays = s->rays.at(set);
   certified::Stats st;
   const std::size_t n = t == Tier::exact ? 500 : rays.size();
+  const long tests0 = exact::mesh_triangle_tests();
   loop(state, rays, n, [&](const Ray& r) {
     switch (t) {
       case Tier::fast: return fast::intersect(view, r, Query{}).has_value();
@@ -99,6 +101,9 @@ void tier(benchmark::State& state, int m, const std::string& set, Tier t, Layout
     return false;
   });
   if (t == Tier::certified) state.counters["fallbacks_per_ray"] = st.rays ? double(st.fallbacks) / double(st.rays) : 0;
+  if (t == Tier::exact)
+    state.counters["exact_tests_per_ray"] =
+        benchmark::Counter(double(exact::mesh_triangle_tests() - tests0), benchmark::Counter::kAvgIterations);
 }
 
 void embree(benchmark::State& state, int m, const std::string& set, bool robust) {

@@ -76,6 +76,9 @@ template <class S>
 // and culled in double, a triangle's rationals made only when its box is met, so a miss
 // costs what it costs the other tiers. The same answer as on exact_ray(r).
 [[nodiscard]] std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim = nullptr);
+// The exact triangle tests the mesh queries of this thread have run (a work counter for
+// the benchmarks: the BVH and each triangle's own box leave few per ray).
+[[nodiscard]] long mesh_triangle_tests();
 
 // A surface met at one point at most: its first hit as the one event (`touch` where the
 // ray lies in it), for the surfaces' crossings.

@@ -18,6 +18,7 @@
 #include <limits>
 #include <optional>
 
+#include "raycert/core/fp_constants.h"
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
 #include "raycert/intersect/mesh.h"
@@ -132,28 +133,85 @@ std::optional<Candidate> certified_triangle(const Mesh& m, std::uint32_t k, cons
   return Candidate{e->hit, m.bvh.prims[k], k, std::move(e->t.p)};
 }
 
+thread_local long exact_triangle_tests = 0;
+
 template <class R>
 std::optional<Candidate> exact_triangle(const Mesh& m, std::uint32_t k, const R& r, Query q, certified::Stats*) {
+  ++exact_triangle_tests;
   auto e = exact_face(m, k, r, q);
   if (!e) return std::nullopt;
   return Candidate{e->hit, m.bvh.prims[k], k, std::move(e->t.p)};
 }
 
+// Whether the triangle at leaf position k may meet the ray within [tmin, tmax]: the
+// conservative slab test on the triangle's own (exact) box, tighter than its leaf's — a
+// false never drops a triangle the ray meets, so the exact tier runs its exact test only
+// on the few whose boxes the ray may meet (Bvh: a leaf holds up to four). A ray known only
+// within bounds (a transformed mesh) is not culled here.
+//
+// Then the line's sides of the three edges: the ray's line meets the closed triangle
+// (V0, V1, V2) only if the signed volumes D_e = p1·((A − P0) × (B − P0)) of its edges
+// (A, B) = (V0, V1), (V1, V2), (V2, V0) have no two of opposite signs (Plücker's test). In
+// double, with a = fl(A − P0), b = fl(B − P0) (each component within u of its exact
+// value, relatively) and D̂ = fl(p1·(a × b)), the exact D_e lies within
+// (2u + u² + γ5)(1 + γ6)·M < 16u·M of D̂, M = fl(|p1|·(|a| × |b|)) with the absolute values
+// taken componentwise (Higham, Lemma 3.1 and §3.1, for the products and the sums; the
+// subtractions' 2u + u² on each product a_j·b_k). Two edges with D̂ beyond ±16u·M of
+// opposite signs prove a miss. Outside the model — M not finite, or below 2^-900 where
+// products may underflow — nothing is culled.
+bool line_surely_misses(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r) {
+  const Vec3d a[3] = {v0 - r.origin, v1 - r.origin, v2 - r.origin};
+  bool pos = false, neg = false;
+  for (int e = 0; e < 3; ++e) {
+    const Vec3d &x = a[e], &y = a[(e + 1) % 3];
+    const Vec3d c{x.y * y.z - x.z * y.y, x.z * y.x - x.x * y.z, x.x * y.y - x.y * y.x};
+    const double d = r.dir.x * c.x + r.dir.y * c.y + r.dir.z * c.z;
+    const Vec3d ca{std::abs(x.y * y.z) + std::abs(x.z * y.y), std::abs(x.z * y.x) + std::abs(x.x * y.z),
+                   std::abs(x.x * y.y) + std::abs(x.y * y.x)};
+    const double mag = std::abs(r.dir.x) * ca.x + std::abs(r.dir.y) * ca.y + std::abs(r.dir.z) * ca.z;
+    if (!(mag >= 0x1p-900 && mag <= 0x1p1000)) return false;  // NaN, overflow or underflow: no verdict
+    const double bound = 16 * fp::unit_roundoff * mag;
+    pos = pos || d > bound;
+    neg = neg || d < -bound;
+  }
+  return pos && neg;
+}
+
+struct TriangleCull {
+  std::optional<SlabRay> sr;
+  const Ray* ray = nullptr;
+  bool may_meet(const Mesh& m, std::uint32_t k, double tmax) const {
+    if (!sr) return true;
+    const Vec3d &v0 = corner(m, k, 0), &v1 = corner(m, k, 1), &v2 = corner(m, k, 2);
+    double tn = 0;
+    if (!slab_conservative(bounds(v0, v1, v2), *sr, ray->tmin, tmax, tn)) return false;
+    return !line_surely_misses(v0, v1, v2, *ray);
+  }
+};
+TriangleCull cull_for(const Mesh& m, const Ray& r) { return {slab_ray(r, m.bvh.boxes_in_slab_range), &r}; }
+TriangleCull cull_for(const Mesh& m, const LazyRay& r) { return cull_for(m, r.r); }
+TriangleCull cull_for(const Mesh&, const exact::ExactRay&) { return {}; }
+
 // The first hit through the BVH with `test` per triangle (certified_triangle or
-// exact_triangle). Candidates are tested for t only; the winner again for the outputs.
+// exact_triangle; `cull`: each triangle's own box tested first, for the exact one).
+// Candidates are tested for t only; the winner again for the outputs.
 template <class R, class Test>
-std::optional<Candidate> first_hit(const Mesh& m, const R& r, Query q, certified::Stats* st, Test&& test) {
+std::optional<Candidate> first_hit(const Mesh& m, const R& r, Query q, certified::Stats* st, Test&& test,
+                                   bool cull = false) {
   std::optional<Candidate> best;
   const double tmax_r = tmax_above(r);
   double tmax = tmax_r;
+  const TriangleCull tc = cull ? cull_for(m, r) : TriangleCull{};
   if (q.mode == Mode::any) {
     walk(m, r, tmax, [&](std::uint32_t k) {
+      if (!tc.may_meet(m, k, tmax)) return true;
       best = test(m, k, r, q, st);
       return !best;
     });
     return best;
   }
   walk(m, r, tmax, [&](std::uint32_t k) {
+    if (!tc.may_meet(m, k, tmax)) return true;
     auto c = test(m, k, r, t_only, st);
     if (c && (!best || before(m, r, *c, *best, st))) {
       best = std::move(c);
@@ -361,6 +419,8 @@ Crossings crossings(const Mesh& s, const Ray& r, Query q, Stats* st) {
 
 namespace exact {
 
+long mesh_triangle_tests() { return exact_triangle_tests; }
+
 std::array<mpq_class, 3> exact_normal(const Triangle& t) { return exact_normal(t.v0, t.v1, t.v2); }
 std::array<mpq_class, 3> exact_normal(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2) {
   std::array<mpq_class, 3> e1, e2, n;
@@ -375,12 +435,12 @@ std::array<mpq_class, 3> exact_normal(const Vec3d& v0, const Vec3d& v1, const Ve
 std::optional<ExactHit> intersect_exact(const Mesh& s, const Ray& r, Query q, long* prim) {
   if (prim) *prim = -1;
   const LazyRay lazy{r, std::nullopt};
-  return exact_hit(s, first_hit(s, lazy, q, nullptr, exact_any), q, prim);
+  return exact_hit(s, first_hit(s, lazy, q, nullptr, exact_any, true), q, prim);
 }
 
 std::optional<ExactHit> intersect_exact(const Mesh& s, const ExactRay& r, Query q, long* prim) {
   if (prim) *prim = -1;
-  return exact_hit(s, first_hit(s, r, q, nullptr, exact_any), q, prim);
+  return exact_hit(s, first_hit(s, r, q, nullptr, exact_any, true), q, prim);
 }
 
 Crossings crossings(const Mesh& s, const ExactRay& r, Query q, std::vector<QuadNum>* ts,

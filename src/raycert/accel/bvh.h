@@ -280,6 +280,56 @@ template <class T>
 // meets in exact arithmetic within [tmin, tmax]; tn[j] a lower bound of its entry.
 [[nodiscard]] unsigned slab4_conservative(const Bvh4Node& n, const SlabRay& s, double tmin, double tmax, double tn[4]);
 
+// Near-first traversal of four-child nodes (`quads`, root quads[0]). `test(node, tn)`
+// returns the bits of the children that may be met and their entries in tn[4];
+// `live(tnear)` whether a deferred child is still worth visiting; `leaf(first, count)`
+// visits a leaf's range of prims and returns true to stop; `defer_leaf(first)` is told of
+// a leaf put off (to prefetch what it reads). The met children are visited nearest first,
+// the others deferred with their entries, a deferred node prefetched.
+template <class Test, class Live, class Leaf, class DeferLeaf>
+void traverse4_near_first(const Bvh4Node* quads, double tmin, Test&& test, Live&& live, Leaf&& leaf,
+                          DeferLeaf&& defer_leaf) {
+  struct Entry {
+    std::uint32_t child, count;
+    double tnear;
+  };
+  Entry stack[3 * 128 + 4];  // each node pushes at most three; the depth stays below 128
+  int top = 0;
+  Entry e{0, 0, tmin};  // the root
+  for (;;) {
+    if (e.count > 0) {
+      if (leaf(e.child, e.count)) return;
+    } else {
+      const Bvh4Node& n = quads[e.child];
+      double tn[4];
+      unsigned met = test(n, tn);
+      if (met != 0) {
+        Entry hit[4];  // the met children, nearest first (insertion sort of at most four)
+        int k = 0;
+        for (; met != 0; met &= met - 1) {
+          const int j = __builtin_ctz(met);
+          const Entry x{n.child[j], n.count[j], tn[j]};
+          int i = k++;
+          for (; i > 0 && x.tnear < hit[i - 1].tnear; --i) hit[i] = hit[i - 1];
+          hit[i] = x;
+        }
+        for (int i = k - 1; i > 0; --i) {
+          stack[top++] = hit[i];
+          if (hit[i].count > 0) defer_leaf(hit[i].child);
+          else __builtin_prefetch(&quads[hit[i].child]);
+        }
+        e = hit[0];
+        continue;
+      }
+    }
+    for (;;) {  // the next deferred child still live
+      if (top == 0) return;
+      e = stack[--top];
+      if (live(e.tnear)) break;
+    }
+  }
+}
+
 // Near-first traversal. `test(node, tnear)` says whether a node's box may be met (and
 // its entry); `live(tnear)` whether a deferred node is still worth visiting (the caller
 // shrinks its tmax as hits come in); `leaf(node)` visits a leaf and returns true to stop.

@@ -246,58 +246,26 @@ void walk_pairs(const MeshView<double>& s, const Ray& r, Query q, OnHit&& on_hit
   }
 }
 
-// The walk over four-child nodes: all four children's tests from the one node, the met
-// ones visited nearest first, the others deferred with their entries (and prefetched).
+// The walk over four-child nodes (traverse4_near_first): all four children's plain tests
+// from the one node; a deferred leaf's faces prefetched.
 template <class OnHit>
 void walk_quads(const MeshView<double>& s, const Ray& r, Query q, OnHit&& on_hit) {
   Vec3d inv;
   for (int i = 0; i < 3; ++i) inv[i] = 1 / r.dir[i];
   Ray cur = r;
   bool stop = false;
-  struct Entry {
-    std::uint32_t child, count;
-    double tnear;
-  };
-  Entry stack[3 * 128 + 4];  // each node pushes at most three; the depth stays below 128
-  int top = 0;
-  Entry e{0, 0, r.tmin};  // the root node
-  for (;;) {
-    if (e.count > 0) {
-      for (std::uint32_t k = e.child; k < e.child + e.count; ++k)
-        if (auto h = intersect_face(s, k, cur, q)) {
-          cur.tmax = on_hit(k, *h, stop);
-          if (stop) return;
-        }
-    } else {
-      const Bvh4Node& n = s.quads[e.child];
-      double tn[4];
-      unsigned met = slab4_plain(n, r.origin, inv, r.tmin, cur.tmax, tn);
-      if (met != 0) {
-        // the met children, nearest first (insertion sort of at most four)
-        Entry hit[4];
-        int k = 0;
-        for (; met != 0; met &= met - 1) {
-          const int j = __builtin_ctz(met);
-          Entry x{n.child[j], n.count[j], tn[j]};
-          int i = k++;
-          for (; i > 0 && x.tnear < hit[i - 1].tnear; --i) hit[i] = hit[i - 1];
-          hit[i] = x;
-        }
-        for (int i = k - 1; i > 0; --i) {
-          stack[top++] = hit[i];
-          if (hit[i].count > 0) __builtin_prefetch(&s.faces[hit[i].child]);
-          else __builtin_prefetch(&s.quads[hit[i].child]);
-        }
-        e = hit[0];
-        continue;
-      }
-    }
-    for (;;) {  // the next deferred child still live
-      if (top == 0) return;
-      e = stack[--top];
-      if (!(cur.tmax < e.tnear)) break;
-    }
-  }
+  traverse4_near_first(
+      s.quads, r.tmin, [&](const Bvh4Node& n, double tn[4]) { return slab4_plain(n, r.origin, inv, r.tmin, cur.tmax, tn); },
+      [&](double tn) { return !(cur.tmax < tn); },
+      [&](std::uint32_t first, std::uint32_t count) {
+        for (std::uint32_t k = first; k < first + count; ++k)
+          if (auto h = intersect_face(s, k, cur, q)) {
+            cur.tmax = on_hit(k, *h, stop);
+            if (stop) return true;
+          }
+        return false;
+      },
+      [&](std::uint32_t first) { __builtin_prefetch(&s.faces[first]); });
 }
 
 template <class T, class OnHit>
@@ -401,47 +369,17 @@ namespace detail {
 template <class OnTriangle>
 void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriangle&& on_triangle) {
   const SlabRay sr = slab_ray(r, m.bvh.boxes_in_slab_range);
-  if (!m.bvh.quads.empty()) {  // the four-child nodes, as fast's walk_quads (nearest first)
-    struct Entry {
-      std::uint32_t child, count;
-      double tnear;
-    };
-    Entry stack[3 * 128 + 4];
-    int top = 0;
-    Entry e{0, 0, r.tmin};
-    for (;;) {
-      if (e.count > 0) {
-        for (std::uint32_t k = e.child; k < e.child + e.count; ++k)
-          if (!on_triangle(k)) return;
-      } else {
-        const Bvh4Node& n = m.bvh.quads[e.child];
-        double tn[4];
-        unsigned met = slab4_conservative(n, sr, r.tmin, tmax, tn);
-        if (met != 0) {
-          Entry hit[4];
-          int k = 0;
-          for (; met != 0; met &= met - 1) {
-            const int j = __builtin_ctz(met);
-            const Entry x{n.child[j], n.count[j], tn[j]};
-            int i = k++;
-            for (; i > 0 && x.tnear < hit[i - 1].tnear; --i) hit[i] = hit[i - 1];
-            hit[i] = x;
-          }
-          for (int i = k - 1; i > 0; --i) {
-            stack[top++] = hit[i];
-            if (hit[i].count == 0) __builtin_prefetch(&m.bvh.quads[hit[i].child]);
-          }
-          e = hit[0];
-          continue;
-        }
-      }
-      for (;;) {
-        if (top == 0) return;
-        e = stack[--top];
-        if (e.tnear <= tmax) break;
-      }
-    }
-  }
+  if (!m.bvh.quads.empty())  // the four-child nodes
+    return traverse4_near_first(
+        m.bvh.quads.data(), r.tmin,
+        [&](const Bvh4Node& n, double tn[4]) { return slab4_conservative(n, sr, r.tmin, tmax, tn); },
+        [&](double tn) { return tn <= tmax; },
+        [&](std::uint32_t first, std::uint32_t count) {
+          for (std::uint32_t k = first; k < first + count; ++k)
+            if (!on_triangle(k)) return true;
+          return false;
+        },
+        [](std::uint32_t) {});
   traverse_near_first<BvhNode, double>(
       m.bvh.nodes, [&](const BvhNode& n, double& tn) { return slab_conservative(n.box, sr, r.tmin, tmax, tn); },
       [&](double tn) { return tn <= tmax; },

@@ -4,9 +4,8 @@
 //   build/<m>            make_mesh (the BVH build) and Embree's scene commit, per mesh;
 //                        counter bytes_per_triangle: vertices, indices, nodes, four-child
 //                        nodes and prims
-//   <m>/<rays>/<tier>    ns per ray for fast (its four-child nodes; fast_pair_nodes and
-//                        fast_binary_nodes: the pair nodes and the binary tree's double
-//                        nodes), robust, certified (counter fallbacks per
+//   <m>/<rays>/<tier>    ns per ray for fast (its four-child nodes; fast_binary_nodes: the
+//                        binary tree's double nodes), robust, certified (counter fallbacks per
 //                        ray), exact (a subset; counter exact_tests_per_ray: its exact
 //                        triangle tests) and Embree's default and robust modes;
 //                        rays from_inside (origins in the inner cube, random directions:
@@ -79,14 +78,13 @@ void loop(benchmark::State& state, const std::vector<Ray>& rays, std::size_t n, 
   state.counters["hit_rate"] = double(hits) / double(calls);
 }
 
-// The fast tier's layouts: its four-child nodes (what it walks), the pair nodes
-// (MeshView::quads cleared) and the binary tree's double nodes (pairs cleared too).
-enum class Layout { quads, pairs, binary };
+// The fast tier's layouts: its four-child nodes (what it walks) and the binary tree's
+// double nodes (MeshView::quads cleared).
+enum class Layout { quads, binary };
 void tier(benchmark::State& state, int m, const std::string& set, Tier t, Layout layout = Layout::quads) {
   Setup* s = setup(m);
   fast::MeshView<double> view = fast::view(s->fast);
-  if (layout != Layout::quads) view.quads = nullptr;
-  if (layout == Layout::binary) view.pairs = nullptr;
+  if (layout == Layout::binary) view.quads = nullptr;
   const auto& rays = s->rays.at(set);
   certified::Stats st;
   const std::size_t n = t == Tier::exact ? 500 : rays.size();
@@ -149,8 +147,6 @@ const int registered = [] {
     for (const std::string set : {"from_inside", "from_outside"}) {
       benchmark::RegisterBenchmark((mesh + "/" + set + "/fast_binary_nodes").c_str(),
                                    [m, set](benchmark::State& s) { tier(s, m, set, Tier::fast, Layout::binary); });
-      benchmark::RegisterBenchmark((mesh + "/" + set + "/fast_pair_nodes").c_str(),
-                                   [m, set](benchmark::State& s) { tier(s, m, set, Tier::fast, Layout::pairs); });
       for (Tier t : {Tier::fast, Tier::robust, Tier::certified, Tier::exact})
         benchmark::RegisterBenchmark((mesh + "/" + set + "/" + tier_name(t)).c_str(),
                                      [m, set, t](benchmark::State& s) { tier(s, m, set, t); });

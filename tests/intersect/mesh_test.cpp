@@ -736,8 +736,8 @@ TEST(MeshStorage, FastFacesHoldEachTrianglesPatchDataInLeafOrder) {
 // depends on the order the walk meets the triangles at a vertex, and which boxes rounding
 // culls: it has no promise), and no more leaks — on meshes with float and full-mantissa
 // vertices, and on a mesh of one leaf.
-TEST(MeshBvh, FastPairNodesGiveTheBinaryWalksHits) {
-  static_assert(sizeof(fast::BvhPairNode) == 64);
+TEST(MeshBvh, FastFourChildNodesGiveTheBinaryWalksHits) {
+  static_assert(sizeof(Bvh4Node) == 128);
   // and the bumpy mesh with full-mantissa vertices, whose boxes are not floats: rounded
   // inwards, a float box would lose the hits at its faces
   const Mesh bumpy = sets::bumpy_mesh(6);
@@ -747,9 +747,9 @@ TEST(MeshBvh, FastPairNodesGiveTheBinaryWalksHits) {
   const Mesh full = make_mesh(moved, bumpy.indices);
   for (const Mesh& m : {bumpy, sets::cube_mesh(1), full}) {
     const auto fm = fast::prepare<double>(m);
-    fast::MeshView<double> pairs = fast::view(fm), binary = pairs;
-    ASSERT_NE(pairs.pairs, nullptr);
-    binary.pairs = nullptr;
+    fast::MeshView<double> pairs = fast::view(fm), binary = pairs;  // `pairs`: the four-child walk
+    ASSERT_NE(pairs.quads, nullptr);
+    binary.quads = nullptr;
     test::Rng rng(3);
     const std::vector<Ray> features = sets::rays_to_mesh(m, 2, 5, 3000);
     std::vector<Ray> uniform;
@@ -767,7 +767,7 @@ TEST(MeshBvh, FastPairNodesGiveTheBinaryWalksHits) {
         if (set == &features) {
           // every feature ray starts inside the closed mesh: a miss is a leak
           if (b) {
-            ASSERT_TRUE(a) << "the pair walk lost the binary walk's hit: " << test::describe(r);
+            ASSERT_TRUE(a) << "the four-child walk lost the binary walk's hit: " << test::describe(r);
             EXPECT_LE(raycert::ulp_distance(a->t, b->t), 4u) << test::describe(r);
           }
           leaks_pairs += !a;

@@ -10,44 +10,6 @@
 
 namespace raycert::fast {
 
-std::vector<BvhPairNode> pair_nodes(std::span<const BvhNode> nodes) {
-  std::vector<BvhPairNode> out;
-  if (nodes.empty()) return out;
-  // interior binary node b → its pair node, in the binary tree's order
-  std::vector<std::uint32_t> at(nodes.size(), UINT32_MAX);
-  std::uint32_t n = 0;
-  for (std::size_t b = 0; b < nodes.size(); ++b)
-    if (nodes[b].count == 0) at[b] = n++;
-  const auto put = [&](BvhPairNode& p, int j, std::uint32_t c) {
-    const BvhNode& x = nodes[c];
-    for (int i = 0; i < 3; ++i) {
-      float lo = float(x.box.lo[i]), hi = float(x.box.hi[i]);
-      if (double(lo) > x.box.lo[i]) lo = std::nextafter(lo, -INFINITY);
-      if (double(hi) < x.box.hi[i]) hi = std::nextafter(hi, INFINITY);
-      p.lo[j][i] = lo;
-      p.hi[j][i] = hi;
-    }
-    p.count[j] = x.count;
-    p.child[j] = x.count > 0 ? x.index : at[c];
-  };
-  if (nodes[0].count > 0) {  // the root is a leaf: one pair node holding it
-    BvhPairNode p{};
-    put(p, 0, 0);
-    p.child[1] = UINT32_MAX;
-    p.count[1] = 0;
-    out.push_back(p);
-    return out;
-  }
-  out.resize(n);
-  for (std::size_t b = 0; b < nodes.size(); ++b) {
-    if (nodes[b].count > 0) continue;
-    BvhPairNode& p = out[at[b]];
-    put(p, 0, std::uint32_t(b + 1));
-    put(p, 1, nodes[b].index);
-  }
-  return out;
-}
-
 }  // namespace raycert::fast
 
 namespace raycert::robust {

@@ -78,32 +78,19 @@ template <class T>
   return f;
 }
 
-// The fast tier's copy of an interior node of a double BVH in one 64-byte cache line: the
-// boxes of its two children (float, rounded outwards, so each holds its double box), and
-// for each child a node of this array (count 0) or a leaf's range of faces. Testing both
-// children reads only this node; in the binary tree the far child is a cache miss per node.
-struct BvhPairNode {
-  float lo[2][3], hi[2][3];
-  std::uint32_t child[2];  // interior: a BvhPairNode; leaf: its first face; empty: UINT32_MAX
-  std::uint32_t count[2];  // leaf: its faces; interior or empty: 0
-};
-static_assert(sizeof(BvhPairNode) == 64);
-[[nodiscard]] std::vector<BvhPairNode> pair_nodes(std::span<const BvhNode> nodes);
-
 using raycert::Bvh4Node;
 
 // What the fast walk reads: the nodes, the faces and the triangle of each face; in a
 // scalar other than double also each face's unit normal, PatchT's (the double unit
-// normal converted), which n in T no longer determines. `pairs` (double only): the same
-// tree as pair nodes, walked instead of `nodes` when present.
+// normal converted), which n in T no longer determines. `quads` (double only): the same
+// tree as four-child nodes (Bvh::quads), walked instead of `nodes` when present.
 template <class T>
 struct MeshView {
   std::span<const BvhNodeT<T>> nodes;
   const FaceT<T>* faces = nullptr;
   const std::uint32_t* prim = nullptr;
   const Vec3<T>* unit_normal = nullptr;  // null: unit_normal_of(n), exact for double
-  const BvhPairNode* pairs = nullptr;
-  const Bvh4Node* quads = nullptr;  // walked first when present
+  const Bvh4Node* quads = nullptr;  // double only: the mesh's four-child nodes, walked when present
 };
 
 // The fast tier's mesh in the scalar T: the BVH's boxes converted, the faces, the
@@ -114,14 +101,13 @@ struct MeshT {
   std::vector<FaceT<T>> faces;
   std::vector<std::uint32_t> prim;
   std::vector<Vec3<T>> unit_normal;
-  std::vector<BvhPairNode> pairs;  // double only
-  const Bvh4Node* quads = nullptr;  // double only: the mesh's own (Bvh::quads)
+  const Bvh4Node* quads = nullptr;  // double only: the mesh's own (Bvh::quads), which must outlive this
 };
 
 template <class T>
 [[nodiscard]] MeshView<T> view(const MeshT<T>& s) {
   return {s.nodes, s.faces.data(), s.prim.data(), s.unit_normal.empty() ? nullptr : s.unit_normal.data(),
-          s.pairs.empty() ? nullptr : s.pairs.data(), s.quads};
+          s.quads};
 }
 
 template <class T>
@@ -132,10 +118,7 @@ template <class T>
     s.nodes.push_back({{Vec3<T>(n.box.lo), Vec3<T>(n.box.hi)}, n.index, n.count});
   s.faces = faces_of<T>(m);
   s.prim = m.bvh.prims;
-  if constexpr (std::is_same_v<T, double>) {
-    s.pairs = pair_nodes(m.bvh.nodes);
-    s.quads = m.bvh.quads.empty() ? nullptr : m.bvh.quads.data();
-  }
+  if constexpr (std::is_same_v<T, double>) s.quads = m.bvh.quads.empty() ? nullptr : m.bvh.quads.data();
   if constexpr (!std::is_same_v<T, double>)
     for (std::uint32_t p : s.prim) {
       const Triangle t = m.triangle(p);
@@ -154,11 +137,8 @@ class MeshLazy {
   MeshLazy() : s_(std::make_shared<State>()) {}
   // `m`: the mesh this data belongs to (the object's shape)
   [[nodiscard]] MeshView<double> view(const Mesh& m) const {
-    std::call_once(s_->once, [&] {
-      s_->faces = faces_of<double>(m);
-      s_->pairs = pair_nodes(m.bvh.nodes);
-    });
-    return {m.bvh.nodes,  s_->faces.data(), m.bvh.prims.data(), nullptr, s_->pairs.empty() ? nullptr : s_->pairs.data(),
+    std::call_once(s_->once, [&] { s_->faces = faces_of<double>(m); });
+    return {m.bvh.nodes, s_->faces.data(), m.bvh.prims.data(), nullptr,
             m.bvh.quads.empty() ? nullptr : m.bvh.quads.data()};
   }
   [[nodiscard]] bool built() const { return !s_->faces.empty(); }
@@ -167,7 +147,6 @@ class MeshLazy {
   struct State {
     std::once_flag once;
     std::vector<FaceT<double>> faces;
-    std::vector<BvhPairNode> pairs;
   };
   std::shared_ptr<State> s_;
 };
@@ -195,57 +174,6 @@ template <class T>
 // Visits every triangle whose box the plain slab test passes, near first;
 // `on_hit(k, h, stop)` receives face k's hit, returns the new tmax and sets `stop` to
 // end the walk.
-// The walk over pair nodes: both children's slab tests (slab_plain's operations on the
-// float boxes taken as doubles) from the one node, the near child first, the far one
-// deferred with its entry.
-template <class OnHit>
-void walk_pairs(const MeshView<double>& s, const Ray& r, Query q, OnHit&& on_hit) {
-  Vec3d inv;
-  for (int i = 0; i < 3; ++i) inv[i] = 1 / r.dir[i];
-  Ray cur = r;
-  bool stop = false;
-  struct Entry {
-    std::uint32_t child, count;
-    double tnear;
-  };
-  Entry stack[128];
-  int top = 0;
-  Entry e{0, 0, r.tmin};  // the root pair node
-  for (;;) {
-    if (e.count > 0) {
-      for (std::uint32_t k = e.child; k < e.child + e.count; ++k)
-        if (auto h = intersect_face(s, k, cur, q)) {
-          cur.tmax = on_hit(k, *h, stop);
-          if (stop) return;
-        }
-    } else {
-      const BvhPairNode& n = s.pairs[e.child];
-      double tn[2];
-      bool met[2];
-      for (int j = 0; j < 2; ++j)
-        met[j] = n.child[j] != UINT32_MAX &&
-                 slab_plain(Vec3d{n.lo[j][0], n.lo[j][1], n.lo[j][2]}, Vec3d{n.hi[j][0], n.hi[j][1], n.hi[j][2]},
-                            r.origin, inv, r.tmin, cur.tmax, tn[j]);
-      if (met[0] && met[1]) {
-        const int nearer = tn[1] < tn[0] ? 1 : 0;
-        stack[top++] = Entry{n.child[1 - nearer], n.count[1 - nearer], tn[1 - nearer]};
-        e = Entry{n.child[nearer], n.count[nearer], tn[nearer]};
-        continue;
-      }
-      if (met[0] || met[1]) {
-        const int j = met[0] ? 0 : 1;
-        e = Entry{n.child[j], n.count[j], tn[j]};
-        continue;
-      }
-    }
-    for (;;) {  // the next deferred child still live
-      if (top == 0) return;
-      e = stack[--top];
-      if (!(cur.tmax < e.tnear)) break;
-    }
-  }
-}
-
 // The walk over four-child nodes (traverse4_near_first): all four children's plain tests
 // from the one node; a deferred leaf's faces prefetched.
 template <class OnHit>
@@ -272,7 +200,6 @@ template <class T, class OnHit>
 void walk(const MeshView<T>& s, const RayT<T>& r, Query q, OnHit&& on_hit) {
   if constexpr (std::is_same_v<T, double>) {
     if (s.quads) return walk_quads(s, r, q, on_hit);
-    if (s.pairs) return walk_pairs(s, r, q, on_hit);
   }
   Vec3<T> inv;
   for (int i = 0; i < 3; ++i) inv[i] = T(1) / r.dir[i];

@@ -21,7 +21,7 @@
 
 #include <embree3/rtcore.h>
 
-#include "embree_scene.h"
+#include "embree_scene.h"  // peers/
 
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
@@ -37,8 +37,8 @@ RTCDevice device() {
   return d;
 }
 
-RTCScene embree_scene(const Mesh& m, bool robust) { return bench::embree_scene(device(), m.vertices, m.indices, robust); }
-using bench::embree_hit;
+RTCScene embree_scene(const Mesh& m, bool robust) { return peers::embree_scene(device(), m.vertices, m.indices, robust); }
+using peers::embree_hit;
 
 struct Setup {
   Mesh mesh;

@@ -18,7 +18,7 @@
 #include <embree3/rtcore.h>
 #include <qd/dd_real.h>
 
-#include "embree_scene.h"
+#include "embree_scene.h"  // peers/
 
 #include <cmath>
 #include <string>
@@ -153,9 +153,9 @@ RTCDevice device() {
 }
 
 RTCScene embree_scene(const std::vector<Vec3d>& v, const std::vector<std::array<std::uint32_t, 3>>& t, bool robust) {
-  return bench::embree_scene(device(), v, t, robust);
+  return peers::embree_scene(device(), v, t, robust);
 }
-using bench::embree_hit;
+using peers::embree_hit;
 
 void embree_triangle(benchmark::State& state, const std::vector<sets::Case>* cs, bool robust) {
   std::vector<RTCScene> scenes;

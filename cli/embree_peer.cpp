@@ -8,6 +8,8 @@
 
 #include <embree3/rtcore.h>
 
+#include "embree_scene.h"  // peers/
+
 namespace raycert::cli::embree_peer {
 namespace {
 
@@ -22,30 +24,10 @@ RTCDevice device() {
 
 // One triangle geometry of the object's corners, rounded to float.
 RTCScene scene_of(const Object& o, bool robust) {
-  std::vector<Vec3d> v;
-  std::vector<std::array<std::uint32_t, 3>> t;
-  if (const auto* tri = std::get_if<Triangle>(&o.shape)) {
-    v = {tri->v0, tri->v1, tri->v2};
-    t = {{0, 1, 2}};
-  } else {
-    const Mesh& m = std::get<Mesh>(o.shape);
-    v = m.vertices;
-    t = m.indices;
-  }
-  RTCScene scene = rtcNewScene(device());
-  if (robust) rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-  RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, v.size()));
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int k = 0; k < 3; ++k) vb[3 * i + std::size_t(k)] = float(v[i][k]);
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, t.size()));
-  for (std::size_t i = 0; i < t.size(); ++i)
-    for (int k = 0; k < 3; ++k) ib[3 * i + std::size_t(k)] = t[i][std::size_t(k)];
-  rtcCommitGeometry(g);
-  rtcAttachGeometry(scene, g);
-  rtcReleaseGeometry(g);
-  rtcCommitScene(scene);
-  return scene;
+  if (const auto* tri = std::get_if<Triangle>(&o.shape))
+    return peers::embree_scene(device(), {tri->v0, tri->v1, tri->v2}, {{0, 1, 2}}, robust);
+  const Mesh& m = std::get<Mesh>(o.shape);
+  return peers::embree_scene(device(), m.vertices, m.indices, robust);
 }
 
 // Embree's own preconditions on a ray (asserted in Debian's build: RayK::valid and
@@ -63,23 +45,10 @@ void require_valid(const Ray& r) {
 
 std::optional<Hit> trace(RTCScene s, const Ray& r) {
   require_valid(r);
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  RTCRayHit rh{};
-  rh.ray.org_x = float(r.origin.x);
-  rh.ray.org_y = float(r.origin.y);
-  rh.ray.org_z = float(r.origin.z);
-  rh.ray.dir_x = float(r.dir.x);
-  rh.ray.dir_y = float(r.dir.y);
-  rh.ray.dir_z = float(r.dir.z);
-  rh.ray.tnear = float(r.tmin);
-  rh.ray.tfar = std::isinf(r.tmax) ? INFINITY : float(r.tmax);
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(s, &ctx, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  const std::optional<float> t = peers::embree_first_t(s, r);
+  if (!t) return std::nullopt;
   Hit h;
-  h.t = double(rh.ray.tfar);
+  h.t = double(*t);
   h.has = out::t;
   return h;
 }

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/compare.h"
+#include "../support/errors.h"
 #include "raycert/core/error.h"
 #include "raycert/core/ulp.h"
 #include "raycert/exact/certified.h"
@@ -25,17 +27,9 @@ namespace {
 
 using Tris = std::vector<std::array<std::uint32_t, 3>>;
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+using test::same_bits;
 
 // ---- writers of test files, independent of the readers -------------------------------
 

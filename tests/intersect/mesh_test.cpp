@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "../support/compare.h"
+#include "../support/errors.h"
 #include "../support/random.h"
 #include "raycert/core/error.h"
 #include "raycert/core/ulp.h"
@@ -38,15 +39,7 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 const Query t_only{Mode::first, out::t};
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 // The square [0,2]² at height z as two triangles sharing the diagonal (0,0)–(2,2).
 std::vector<Vec3d> square(double z) { return {{0, 0, z}, {2, 0, z}, {2, 2, z}, {0, 2, z}}; }

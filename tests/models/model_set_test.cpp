@@ -15,6 +15,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 
+#include "../support/compare.h"
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
 #include "raycert/intersect/mesh.h"
@@ -48,7 +49,7 @@ bool have_models() {
   GTEST_SKIP() << "the model set is not in " << sets::model_dir()                                              \
                << " (Debian's libcgal-demo; scripts/model_set.sh installs it)"
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+using test::same_bits;
 
 // Every coordinate as CGAL's IO::read_polygon_soup reads it (for OFF, ASCII PLY with double
 // properties and binary STL the two readers mean the same values: strtod's or the float's

@@ -1,14 +1,13 @@
 #include "raycert/shapes/mesh.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 
 #include "raycert/core/error.h"
+#include "raycert/shapes/mesh_text_impl.h"
 #include "raycert/shapes/validate_impl.h"
 
 namespace raycert {
@@ -67,14 +66,6 @@ void check_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, Fail&& fa
   }
 }
 
-bool parse_double(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(s.c_str(), &end);  // accepts hexfloat, inf, nan; overflow gives ±inf
-  return end == s.c_str() + s.size();
-}
-
 // The statements of the OBJ specification without a polygonal surface (mesh.h).
 bool ignored_statement(const std::string& k) {
   static const char* const ignored[] = {
@@ -90,17 +81,6 @@ bool ignored_statement(const std::string& k) {
 
 // Free-form surfaces of the specification (and its superseded patch statements).
 bool freeform_surface(const std::string& k) { return k == "surf" || k == "bsp" || k == "bzp" || k == "cdc" || k == "cdp"; }
-
-// A keyword as it appears in a message: at most 32 bytes of it.
-std::string shown_keyword(const std::string& k) { return k.size() <= 32 ? k : k.substr(0, 32) + "..."; }
-
-bool parse_long(const std::string& s, long& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtol(s.c_str(), &end, 10);
-  return end == s.c_str() + s.size() && errno == 0;
-}
 
 }  // namespace
 
@@ -198,7 +178,7 @@ Mesh parse_obj(std::istream& in, const std::string& name, DegeneratePolicy degen
       std::vector<double> xs;
       while (ls >> tok) {
         double x = 0;
-        if (!parse_double(tok, x)) fail(lineno, "malformed number '" + tok + "'");
+        if (!detail::parse_double(tok, x)) fail(lineno, "malformed number '" + tok + "'");
         xs.push_back(x);
       }
       if (xs.size() < 3) fail(lineno, "a vertex needs 3 coordinates, got " + std::to_string(xs.size()));
@@ -216,9 +196,9 @@ Mesh parse_obj(std::istream& in, const std::string& name, DegeneratePolicy degen
           else parts.back() += ch;
         }
         long idx = 0, other = 0;
-        const bool ok = parts.size() <= 3 && parse_long(parts[0], idx) &&
-                        (parts.size() < 2 || (parts[1].empty() ? parts.size() == 3 : parse_long(parts[1], other))) &&
-                        (parts.size() < 3 || parse_long(parts[2], other));
+        const bool ok = parts.size() <= 3 && detail::parse_long(parts[0], idx) &&
+                        (parts.size() < 2 || (parts[1].empty() ? parts.size() == 3 : detail::parse_long(parts[1], other))) &&
+                        (parts.size() < 3 || detail::parse_long(parts[2], other));
         if (!ok) fail(lineno, "malformed face vertex '" + tok + "'");
         if (idx == 0) fail(lineno, "vertex index 0 (OBJ indices start at 1; negative ones count back)");
         const long n = long(vertices.size());
@@ -236,7 +216,7 @@ Mesh parse_obj(std::istream& in, const std::string& name, DegeneratePolicy degen
     } else if (freeform_surface(tok)) {
       fail(lineno, "free-form surface statement '" + tok + "' is not supported (only polygonal faces 'f')");
     } else if (!ignored_statement(tok)) {
-      fail(lineno, "unknown statement '" + shown_keyword(tok) + "'");
+      fail(lineno, "unknown statement '" + detail::shown_token(tok) + "'");
     }
   }
   if (in.bad()) throw InputError(name, "read error");

@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -14,6 +12,7 @@
 #include <unordered_map>
 
 #include "raycert/core/error.h"
+#include "raycert/shapes/mesh_text_impl.h"
 
 namespace raycert {
 namespace {
@@ -65,29 +64,6 @@ class Lines {
   long line_ = 0;
 };
 
-// strtod on the whole token (decimal, C99 hexfloat, inf, nan): glibc rounds correctly.
-bool to_double(std::string_view tok, double& out) {
-  if (tok.empty() || tok.size() > 4096) return false;
-  const std::string s(tok);
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size();
-}
-
-bool to_long(std::string_view tok, long& out) {
-  if (tok.empty() || tok.size() > 64) return false;
-  const std::string s(tok);
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtol(s.c_str(), &end, 10);
-  return end == s.c_str() + s.size() && errno == 0;
-}
-
-std::string shown(std::string_view tok) {
-  return tok.size() <= 32 ? std::string(tok) : std::string(tok.substr(0, 32)) + "...";
-}
-
 bool equals_nocase(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
            return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
@@ -122,14 +98,14 @@ Mesh off(std::string_view bytes, const std::string& name, DegeneratePolicy degen
   const std::string_view head = tok[0];
   {
     std::string_view p = head;
-    if (p.size() < 3 || p.substr(p.size() - 3) != "OFF") fail("expected the header 'OFF', got '" + shown(head) + "'");
+    if (p.size() < 3 || p.substr(p.size() - 3) != "OFF") fail("expected the header 'OFF', got '" + detail::shown_token(head) + "'");
     p.remove_suffix(3);
     if (p.starts_with("ST")) p.remove_prefix(2);
     if (p.starts_with("C")) p.remove_prefix(1);
     if (p.starts_with("N")) p.remove_prefix(1);
     if (p.starts_with("4") || p.starts_with("n"))
-      fail("'" + shown(head) + "': 4-dimensional and n-dimensional OFF are not supported");
-    if (!p.empty()) fail("expected the header 'OFF' (with the optional prefixes ST, C, N), got '" + shown(head) + "'");
+      fail("'" + detail::shown_token(head) + "': 4-dimensional and n-dimensional OFF are not supported");
+    if (!p.empty()) fail("expected the header 'OFF' (with the optional prefixes ST, C, N), got '" + detail::shown_token(head) + "'");
   }
   std::vector<std::string_view> counts(tok.begin() + 1, tok.end());
   if (!counts.empty() && counts[0] == "BINARY") fail("binary OFF is not supported");
@@ -138,8 +114,8 @@ Mesh off(std::string_view bytes, const std::string& name, DegeneratePolicy degen
     counts = tok;
   }
   long nv = 0, nf = 0, ne = 0;
-  if (counts.size() < 2 || counts.size() > 3 || !to_long(counts[0], nv) || !to_long(counts[1], nf) ||
-      (counts.size() == 3 && !to_long(counts[2], ne)) || nv < 0 || nf < 0 || ne < 0)
+  if (counts.size() < 2 || counts.size() > 3 || !detail::parse_long(counts[0], nv) || !detail::parse_long(counts[1], nf) ||
+      (counts.size() == 3 && !detail::parse_long(counts[2], ne)) || nv < 0 || nf < 0 || ne < 0)
     fail("expected the counts 'vertices faces edges' (integers ≥ 0)");
   if (nv > long(UINT32_MAX)) fail("more than 2^32 - 1 vertices");
   std::vector<Vec3d> vs;
@@ -152,7 +128,7 @@ Mesh off(std::string_view bytes, const std::string& name, DegeneratePolicy degen
     Vec3d v;
     for (std::size_t c = 0; c < tok.size(); ++c) {
       double x = 0;
-      if (!to_double(tok[c], x)) fail("vertex " + std::to_string(i) + ": malformed number '" + shown(tok[c]) + "'");
+      if (!detail::parse_double(tok[c], x)) fail("vertex " + std::to_string(i) + ": malformed number '" + detail::shown_token(tok[c]) + "'");
       if (c < 3) {
         if (!std::isfinite(x)) fail("vertex " + std::to_string(i) + ": coordinate " + std::to_string(c) + " is not finite");
         v[int(c)] = x;
@@ -169,21 +145,21 @@ Mesh off(std::string_view bytes, const std::string& name, DegeneratePolicy degen
                                  " faces the header declares");
     const std::string fs = "face " + std::to_string(f) + ": ";
     long n = 0;
-    if (!to_long(tok[0], n) || n < 0) fail(fs + "expected its vertex count, got '" + shown(tok[0]) + "'");
+    if (!detail::parse_long(tok[0], n) || n < 0) fail(fs + "expected its vertex count, got '" + detail::shown_token(tok[0]) + "'");
     if (n < 3) fail(fs + "a face needs at least 3 vertices, got " + std::to_string(n));
     if (long(tok.size()) < n + 1)
       fail(fs + "declares " + std::to_string(n) + " vertices, the line has " + std::to_string(tok.size() - 1));
     std::vector<std::uint32_t> face;
     for (long m = 1; m <= n; ++m) {
       long ix = 0;
-      if (!to_long(tok[std::size_t(m)], ix)) fail(fs + "malformed vertex index '" + shown(tok[std::size_t(m)]) + "'");
+      if (!detail::parse_long(tok[std::size_t(m)], ix)) fail(fs + "malformed vertex index '" + detail::shown_token(tok[std::size_t(m)]) + "'");
       if (ix < 0 || ix >= nv)
         fail(fs + "vertex index " + std::to_string(ix) + " out of range (" + std::to_string(nv) + " vertices)");
       face.push_back(std::uint32_t(ix));
     }
     for (std::size_t c = std::size_t(n) + 1; c < tok.size(); ++c) {  // a colour
       double x = 0;
-      if (!to_double(tok[c], x)) fail(fs + "malformed number '" + shown(tok[c]) + "' after the vertex indices");
+      if (!detail::parse_double(tok[c], x)) fail(fs + "malformed number '" + detail::shown_token(tok[c]) + "' after the vertex indices");
     }
     for (std::size_t m = 1; m + 1 < face.size(); ++m) {
       tris.push_back({face[0], face[m], face[m + 1]});
@@ -191,7 +167,7 @@ Mesh off(std::string_view bytes, const std::string& name, DegeneratePolicy degen
     }
   }
   if (lines.next(tok))
-    fail("unexpected content after the " + std::to_string(nf) + " faces the header declares ('" + shown(tok[0]) + "')");
+    fail("unexpected content after the " + std::to_string(nf) + " faces the header declares ('" + detail::shown_token(tok[0]) + "')");
   return finish(std::move(vs), std::move(tris), degenerate, name, line_of, [&](std::uint32_t l) { return at(l); });
 }
 
@@ -278,7 +254,7 @@ class PlyValues {
     }
     if (next_ < tokens_.size() || lines_.next(tokens_))
       throw InputError(here(), "unexpected content after the last element ('" +
-                                   shown(tokens_[next_ < tokens_.size() ? next_ : 0]) + "')");
+                                   detail::shown_token(tokens_[next_ < tokens_.size() ? next_ : 0]) + "')");
   }
   // Where the reader is, for an element's message: the line in ASCII, the file in binary.
   [[nodiscard]] std::string here() const {
@@ -296,13 +272,13 @@ class PlyValues {
     double v = 0;
     if (ply_integer(t)) {
       long n = 0;
-      if (!to_long(tok, n)) throw InputError(here(), what() + ": expected an integer, got '" + shown(tok) + "'");
+      if (!detail::parse_long(tok, n)) throw InputError(here(), what() + ": expected an integer, got '" + detail::shown_token(tok) + "'");
       const auto [lo, hi] = range(t);
       if (n < lo || n > hi)
         throw InputError(here(), what() + ": " + std::string(tok) + " is out of the range of its type");
       return double(n);
     }
-    if (!to_double(tok, v)) throw InputError(here(), what() + ": malformed number '" + shown(tok) + "'");
+    if (!detail::parse_double(tok, v)) throw InputError(here(), what() + ": malformed number '" + detail::shown_token(tok) + "'");
     return v;  // strtod's double, never rounded through float (a float property too)
   }
   static std::pair<long, long> range(PlyType t) {
@@ -354,25 +330,25 @@ Mesh ply(std::string_view bytes, const std::string& name, DegeneratePolicy degen
       if (t[1] == "ascii") format = PlyFormat::ascii;
       else if (t[1] == "binary_little_endian") format = PlyFormat::little;
       else if (t[1] == "binary_big_endian") format = PlyFormat::big;
-      else fail("unknown format '" + shown(t[1]) + "'");
-      if (t[2] != "1.0") fail("unsupported PLY version '" + shown(t[2]) + "' (1.0 is)");
+      else fail("unknown format '" + detail::shown_token(t[1]) + "'");
+      if (t[2] != "1.0") fail("unsupported PLY version '" + detail::shown_token(t[2]) + "' (1.0 is)");
     } else if (t[0] == "element") {
       long n = 0;
-      if (t.size() != 3 || !to_long(t[2], n) || n < 0) fail("expected 'element <name> <count>'");
+      if (t.size() != 3 || !detail::parse_long(t[2], n) || n < 0) fail("expected 'element <name> <count>'");
       for (const PlyElement& e : elements)
-        if (e.name == t[1]) fail("element '" + shown(t[1]) + "' declared twice");
+        if (e.name == t[1]) fail("element '" + detail::shown_token(t[1]) + "' declared twice");
       elements.push_back({std::string(t[1]), std::uint64_t(n), {}});
     } else if (t[0] == "property") {
       if (elements.empty()) fail("a property before any element");
       PlyProperty p;
       if (t.size() == 5 && t[1] == "list") {
         const auto c = ply_type(t[2]), v = ply_type(t[3]);
-        if (!c || !ply_integer(*c)) fail("a list's length type must be an integer type, got '" + shown(t[2]) + "'");
-        if (!v) fail("unknown property type '" + shown(t[3]) + "'");
+        if (!c || !ply_integer(*c)) fail("a list's length type must be an integer type, got '" + detail::shown_token(t[2]) + "'");
+        if (!v) fail("unknown property type '" + detail::shown_token(t[3]) + "'");
         p = {std::string(t[4]), true, *c, *v};
       } else if (t.size() == 3) {
         const auto v = ply_type(t[1]);
-        if (!v) fail("unknown property type '" + shown(t[1]) + "'");
+        if (!v) fail("unknown property type '" + detail::shown_token(t[1]) + "'");
         p = {std::string(t[2]), false, {}, *v};
       } else {
         fail("expected 'property <type> <name>' or 'property list <type> <type> <name>'");
@@ -381,7 +357,7 @@ Mesh ply(std::string_view bytes, const std::string& name, DegeneratePolicy degen
     } else if (t[0] == "end_header") {
       ended = true;
     } else {
-      fail("unknown header line '" + shown(t[0]) + "'");
+      fail("unknown header line '" + detail::shown_token(t[0]) + "'");
     }
   }
   if (!ended) throw InputError(name, "the header has no end_header");
@@ -543,24 +519,24 @@ Mesh stl_ascii(std::string_view bytes, const std::string& name, DegeneratePolicy
   auto is = [&](std::string_view k) { return equals_nocase(tok[0], k); };
   auto expect = [&](std::string_view k, const char* context) {
     if (!lines.next(tok)) throw InputError(name, std::string("the file ends ") + context + " (expected '" + std::string(k) + "')");
-    if (!is(k)) fail("expected '" + std::string(k) + "', got '" + shown(tok[0]) + "'");
+    if (!is(k)) fail("expected '" + std::string(k) + "', got '" + detail::shown_token(tok[0]) + "'");
   };
   Welder w;
   std::vector<Tri> tris;
   std::vector<std::uint32_t> line_of;
   bool any_solid = false;
   while (lines.next(tok)) {
-    if (!is("solid")) fail("expected 'solid', got '" + shown(tok[0]) + "'");
+    if (!is("solid")) fail("expected 'solid', got '" + detail::shown_token(tok[0]) + "'");
     any_solid = true;
     for (;;) {
       if (!lines.next(tok)) throw InputError(name, "the file ends inside a solid (no 'endsolid')");
       if (is("endsolid")) break;
-      if (!is("facet")) fail("expected 'facet' or 'endsolid', got '" + shown(tok[0]) + "'");
+      if (!is("facet")) fail("expected 'facet' or 'endsolid', got '" + detail::shown_token(tok[0]) + "'");
       const long facet_line = lines.line();
       if (tok.size() != 5 || !equals_nocase(tok[1], "normal")) fail("expected 'facet normal nx ny nz'");
       for (int i = 2; i < 5; ++i) {
         double x = 0;
-        if (!to_double(tok[std::size_t(i)], x)) fail("malformed number '" + shown(tok[std::size_t(i)]) + "'");
+        if (!detail::parse_double(tok[std::size_t(i)], x)) fail("malformed number '" + detail::shown_token(tok[std::size_t(i)]) + "'");
       }
       expect("outer", "inside a facet");
       if (tok.size() != 2 || !equals_nocase(tok[1], "loop")) fail("expected 'outer loop'");
@@ -568,12 +544,12 @@ Mesh stl_ascii(std::string_view bytes, const std::string& name, DegeneratePolicy
       for (;;) {
         if (!lines.next(tok)) throw InputError(name, "the file ends inside a facet's loop (no 'endloop')");
         if (is("endloop")) break;
-        if (!is("vertex")) fail("expected 'vertex' or 'endloop', got '" + shown(tok[0]) + "'");
+        if (!is("vertex")) fail("expected 'vertex' or 'endloop', got '" + detail::shown_token(tok[0]) + "'");
         if (tok.size() != 4) fail("expected 'vertex x y z'");
         Vec3d p;
         for (int i = 0; i < 3; ++i) {
           double x = 0;
-          if (!to_double(tok[std::size_t(i) + 1], x)) fail("malformed number '" + shown(tok[std::size_t(i) + 1]) + "'");
+          if (!detail::parse_double(tok[std::size_t(i) + 1], x)) fail("malformed number '" + detail::shown_token(tok[std::size_t(i) + 1]) + "'");
           if (!std::isfinite(x)) fail("vertex coordinate " + std::to_string(i) + " is not finite");
           p[i] = x;
         }

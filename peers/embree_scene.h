@@ -1,12 +1,13 @@
-// Embree 3 as a peer in the benchmarks (bench_peers, bench_bvh): a triangle scene of float
-// vertices, default or robust mode, and one ray's first hit through rtcIntersect1 with the
-// ray rounded to float as a renderer's would be. Header-only: Embree stays out of the
-// libraries.
+// Embree 3 as a peer (raycert costs: cli/embree_peer.cpp; the benchmarks bench_peers and
+// bench_bvh): a triangle scene of float vertices, default or robust mode, and one ray's first
+// hit through rtcIntersect1 with the ray rounded to float as a renderer's would be.
+// Header-only: Embree stays out of the libraries.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -14,7 +15,7 @@
 #include "raycert/core/ray.h"
 #include "raycert/core/vec3.h"
 
-namespace raycert::bench {
+namespace raycert::peers {
 
 inline RTCScene embree_scene(RTCDevice device, const std::vector<Vec3d>& v,
                              const std::vector<std::array<std::uint32_t, 3>>& t, bool robust) {
@@ -34,7 +35,8 @@ inline RTCScene embree_scene(RTCDevice device, const std::vector<Vec3d>& v,
   return scene;
 }
 
-inline bool embree_hit(RTCScene s, const Ray& r) {
+// Embree's t of the first hit (its tfar), or nullopt for a miss.
+inline std::optional<float> embree_first_t(RTCScene s, const Ray& r) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh{};
@@ -49,7 +51,10 @@ inline bool embree_hit(RTCScene s, const Ray& r) {
   rh.ray.mask = 0xFFFFFFFFu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(s, &ctx, &rh);
-  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  return rh.ray.tfar;
 }
 
-}  // namespace raycert::bench
+inline bool embree_hit(RTCScene s, const Ray& r) { return embree_first_t(s, r).has_value(); }
+
+}  // namespace raycert::peers

@@ -210,16 +210,84 @@ float float_above(double x) { return -float_below(-x); }
 std::vector<Bvh4Node> quad_nodes(std::span<const BvhNode> nodes) {
   std::vector<Bvh4Node> out;
   if (nodes.empty()) return out;
+  const auto nn = std::uint32_t(nodes.size());
   auto half_area = [&](std::uint32_t b) {
     const Vec3d e = nodes[b].box.hi - nodes[b].box.lo;
     return e.x * e.y + e.y * e.z + e.z * e.x;
+  };
+  // The collapse of least cost (surface area heuristic, costs in triangle tests as in the
+  // build): for a binary node b and w = 1 … 4, the least cost of b's subtree as at most w
+  // children of a four-child node — b itself as one child (a leaf of all its primitives,
+  // if at most quad_leaf_max, or a node), or a split: its first child's subtree as at most
+  // k children and its second's as at most w − k. A node costs visit_cost·area(b) plus its
+  // best split into at most 4, a leaf area(b)·count. Solved in one post-order pass (depth
+  // below 128) that keeps only each node's choices, 2 bytes, so that it adds little to
+  // the peak of the build: the costs live on the recursion's frames.
+  struct Sub {
+    float cost[3];       // [w − 1], w = 1 … 3 (a parent gives a child at most 3)
+    std::uint32_t count; // primitives, saturated at quad_leaf_max + 1
+  };
+  // bits 0–5: the first child's share k of the best split into w = 2, 3, 4 (2 bits each);
+  // bits 6–7: b as one child is the best for at most w = 2, 3; bit 8: b as one child is a leaf
+  std::vector<std::uint16_t> choice(nn);
+  auto k_of = [&](std::uint32_t b, int w) { return (choice[b] >> (2 * (w - 2))) & 3; };
+  auto self_of = [&](std::uint32_t b, int w) { return w == 1 || ((choice[b] >> (4 + w)) & 1) != 0; };
+  auto is_leaf = [&](std::uint32_t b) { return ((choice[b] >> 8) & 1) != 0; };
+  auto solve = [&](auto&& self, std::uint32_t b) -> Sub {
+    const auto a = float(half_area(b));
+    if (nodes[b].count > 0) {
+      choice[b] = 3 << 6 | 1 << 8;
+      const float c = a * float(nodes[b].count);
+      return {{c, c, c}, std::min(nodes[b].count, quad_leaf_max + 1)};
+    }
+    const Sub l = self(self, b + 1), r = self(self, nodes[b].index);
+    std::uint16_t ch = 0;
+    float split[5];
+    for (int w = 2; w <= 4; ++w) {  // non-increasing in w, as the children's costs are
+      split[w] = std::numeric_limits<float>::infinity();
+      int best_k = 1;
+      for (int k = std::max(1, w - 3); k <= std::min(3, w - 1); ++k)
+        if (const float c = l.cost[k - 1] + r.cost[w - k - 1]; c < split[w]) {
+          split[w] = c;
+          best_k = k;
+        }
+      ch = std::uint16_t(ch | best_k << (2 * (w - 2)));
+    }
+    Sub x{{}, std::min(l.count + r.count, quad_leaf_max + 1)};
+    const float as_node = a * float(visit_cost) + split[4];
+    const bool leaf = x.count <= quad_leaf_max && a * float(x.count) <= as_node;
+    x.cost[0] = leaf ? a * float(x.count) : as_node;
+    for (int w = 2; w <= 3; ++w) {
+      const bool one = x.cost[0] <= split[w];
+      if (one) ch = std::uint16_t(ch | 1 << (4 + w));
+      x.cost[w - 1] = one ? x.cost[0] : split[w];
+    }
+    choice[b] = std::uint16_t(ch | (leaf ? 1 << 8 : 0));
+    return x;
+  };
+  (void)solve(solve, 0);
+  // The children of a node for interior b: its best split into at most w, each part
+  // either one child or split further.
+  auto split_into = [&](auto&& self, std::uint32_t b, int w, std::uint32_t* kids, int& n) -> void {
+    const int k = k_of(b, w);
+    for (const auto& [c, wc] : {std::pair{b + 1, k}, std::pair{nodes[b].index, w - k}}) {
+      if (nodes[c].count > 0 || self_of(c, wc)) kids[n++] = c;
+      else self(self, c, wc, kids, n);
+    }
+  };
+  // A subtree's range of prims as a leaf: from its first leaf to its last (depth first).
+  auto range = [&](std::uint32_t b, std::uint32_t& first, std::uint32_t& count) {
+    std::uint32_t f = b, l = b;
+    while (nodes[f].count == 0) f = f + 1;
+    while (nodes[l].count == 0) l = nodes[l].index;
+    first = nodes[f].index;
+    count = nodes[l].index + nodes[l].count - first;
   };
   auto put = [&](Bvh4Node& q, int j, std::uint32_t b) {
     for (int i = 0; i < 3; ++i) {
       q.lo[i][j] = float_below(nodes[b].box.lo[i]);
       q.hi[i][j] = float_above(nodes[b].box.hi[i]);
     }
-    q.count[j] = nodes[b].count;
   };
   auto empty = [](Bvh4Node& q, int j) {
     for (int i = 0; i < 3; ++i) {
@@ -230,30 +298,21 @@ std::vector<Bvh4Node> quad_nodes(std::span<const BvhNode> nodes) {
     q.count[j] = 0;
   };
   out.reserve(nodes.size() / 3 + 1);
-  // depth first with an explicit stack: (binary interior node, the quad node made for it)
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> todo;
   out.emplace_back();
-  if (nodes[0].count > 0) {  // the root is a leaf: one node holding it
+  if (is_leaf(0)) {  // the whole tree is one leaf: one node holding it
     put(out[0], 0, 0);
-    out[0].child[0] = nodes[0].index;
+    range(0, out[0].child[0], out[0].count[0]);
     for (int j = 1; j < 4; ++j) empty(out[0], j);
     return out;
   }
-  todo.emplace_back(0, 0);
+  // depth first with an explicit stack: (binary interior node, the quad node made for it)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> todo{{0, 0}};
   while (!todo.empty()) {
     const auto [b, qi] = todo.back();
     todo.pop_back();
-    std::uint32_t kids[4] = {b + 1, nodes[b].index, 0, 0};
-    int n = 2;
-    while (n < 4) {  // split the interior child of largest area
-      int best = -1;
-      for (int j = 0; j < n; ++j)
-        if (nodes[kids[j]].count == 0 && (best < 0 || half_area(kids[j]) > half_area(kids[best]))) best = j;
-      if (best < 0) break;
-      const std::uint32_t c = kids[best];
-      kids[best] = c + 1;
-      kids[n++] = nodes[c].index;
-    }
+    std::uint32_t kids[4];
+    int n = 0;
+    split_into(split_into, b, 4, kids, n);
     std::pair<std::uint32_t, std::uint32_t> later[4];
     int nl = 0;
     for (int j = 0; j < 4; ++j) {
@@ -262,10 +321,11 @@ std::vector<Bvh4Node> quad_nodes(std::span<const BvhNode> nodes) {
         continue;
       }
       put(out[qi], j, kids[j]);
-      if (nodes[kids[j]].count > 0) {
-        out[qi].child[j] = nodes[kids[j]].index;
+      if (is_leaf(kids[j])) {
+        range(kids[j], out[qi].child[j], out[qi].count[j]);
       } else {
         out[qi].child[j] = std::uint32_t(out.size());
+        out[qi].count[j] = 0;
         later[nl++] = {kids[j], std::uint32_t(out.size())};
         out.emplace_back();
       }

@@ -35,6 +35,8 @@ struct AabbT {
 using Aabb = AabbT<double>;
 
 inline constexpr std::uint32_t bvh_leaf_size = 4;
+// A leaf of the four-child nodes: a binary subtree of at most this many primitives.
+inline constexpr std::uint32_t quad_leaf_max = 8;
 
 // 56 bytes in double. T: the fast tier's copy in another scalar (intersect/mesh.h).
 template <class T>
@@ -45,13 +47,15 @@ struct BvhNodeT {
 };
 using BvhNode = BvhNodeT<double>;
 
-// The same tree with four children a node (each node takes its binary node's two children,
-// then splits the child of largest area until it has four or only leaves; depth first):
-// the children's boxes as floats rounded outwards, so each holds its double box, by
-// coordinate, so that one vector test reads all four, in two cache lines. A ray's path
-// meets half as many nodes as in the binary tree, each read at once; a walk over it culls
-// a superset of what the binary walk culls... never more (the float boxes contain the
-// double ones), so the conservative test below keeps its guarantee on it.
+// The same tree with four children a node: the collapse of the binary tree of least
+// surface-area cost (each child a binary subtree, as a node or — up to quad_leaf_max
+// primitives — one leaf of the subtree's range of prims; depth first), the children's
+// boxes as floats rounded outwards, so each holds its double box, by coordinate, so that
+// one vector test reads all four, in two cache lines. A ray's path meets half as many
+// nodes as in the binary tree, each read at once; a walk over it culls a subset of what
+// the binary walk culls, never more (the float boxes contain the double ones, and a
+// merged leaf's box holds its binary leaves'), so the conservative test below keeps its
+// guarantee on it.
 struct alignas(64) Bvh4Node {
   float lo[3][4], hi[3][4];  // [axis][child]
   std::uint32_t child[4];    // interior: a Bvh4Node; leaf: its first entry in prims; empty: UINT32_MAX

@@ -208,6 +208,73 @@ TEST(Bvh, FourChildNodesHoldTheBinaryTree) {
   for (int x : seen) EXPECT_EQ(x, 1);
 }
 
+// The four-child nodes are the collapse of least surface-area cost: on the bumpy mesh
+// (whose binary tree has many nodes with two leaves) no node's children are worse placed
+// than in the collapse that splits the child of largest area until there are four (the
+// collapse before this one). Costs as the collapse counts them: bvh_visit_cost·area for a
+// node, count·area for a leaf, over every child of every node; both on the float boxes.
+double half_area_of(const Vec3d& lo, const Vec3d& hi) {
+  const Vec3d e = hi - lo;
+  return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+float below(double x) {
+  float f = float(x);
+  return double(f) > x ? std::nextafter(f, -INFINITY) : f;
+}
+float above(double x) { return -below(-x); }
+
+TEST(Bvh, FourChildNodesAreTheCollapseOfLeastCost) {
+  const Mesh m = sets::bumpy_mesh(12);
+  const Bvh& b = m.bvh;
+  double ours = 0;
+  long leaf_prims = 0;
+  for (const Bvh4Node& q : b.quads)
+    for (int j = 0; j < 4; ++j) {
+      if (q.child[j] == UINT32_MAX) continue;
+      const double a = half_area_of({q.lo[0][j], q.lo[1][j], q.lo[2][j]}, {q.hi[0][j], q.hi[1][j], q.hi[2][j]});
+      ours += q.count[j] > 0 ? a * q.count[j] : a * bvh_visit_cost;
+      EXPECT_LE(q.count[j], quad_leaf_max);
+      leaf_prims += q.count[j];
+    }
+  EXPECT_EQ(leaf_prims, long(b.prims.size()));
+  // the greedy collapse, from the binary nodes
+  const auto& nodes = b.nodes;
+  auto area = [&](std::uint32_t k) {
+    const Aabb& x = nodes[k].box;
+    return half_area_of({below(x.lo.x), below(x.lo.y), below(x.lo.z)}, {above(x.hi.x), above(x.hi.y), above(x.hi.z)});
+  };
+  double greedy = 0;
+  long greedy_nodes = 0;
+  std::vector<std::uint32_t> todo{0};
+  while (!todo.empty()) {
+    const std::uint32_t k = todo.back();
+    todo.pop_back();
+    ++greedy_nodes;
+    std::vector<std::uint32_t> kids{k + 1, nodes[k].index};
+    while (kids.size() < 4) {
+      int best = -1;
+      for (int j = 0; j < int(kids.size()); ++j)
+        if (nodes[kids[j]].count == 0 && (best < 0 || area(kids[j]) > area(kids[best]))) best = j;
+      if (best < 0) break;
+      const std::uint32_t c = kids[best];
+      kids[best] = c + 1;
+      kids.push_back(nodes[c].index);
+    }
+    for (std::uint32_t c : kids) {
+      if (nodes[c].count > 0) {
+        greedy += area(c) * nodes[c].count;
+      } else {
+        greedy += area(c) * bvh_visit_cost;
+        todo.push_back(c);
+      }
+    }
+  }
+  RecordProperty("cost_over_greedy", std::to_string(ours / greedy));
+  EXPECT_LE(ours, greedy * (1 + 1e-6));  // float boxes perturb the areas the collapse weighed
+  EXPECT_LT(ours, 0.99 * greedy);        // and here it is strictly better
+  EXPECT_LT(long(b.quads.size()), greedy_nodes);
+}
+
 TEST(Bvh, ConservativeSlabCullsWhatIsClearlyMissed) {
   // generic rays against boxes: the widening (a few ulps) almost never keeps a box the
   // ray misses exactly

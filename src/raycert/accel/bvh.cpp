@@ -13,11 +13,7 @@ namespace raycert {
 namespace {
 
 constexpr int bins = 12;
-// The cost of a node visit in primitive tests. 1 is the textbook's; the walk waits on
-// memory (a node is a cache miss, a leaf's faces are contiguous), and 2 gave 35% fewer
-// nodes on the bumpy 97,200-triangle mesh (61,173 against 94,053), with fast 1.07× and
-// robust 1.11× faster in an interleaved minimum of 11 passes (docs/notes.md).
-constexpr double visit_cost = 2;
+constexpr double visit_cost = bvh_visit_cost;
 // Below this depth the binned SAH chooses; from it on, the object median does, so the
 // depth stays below 64 + log2(2^32) and traversal's fixed stack of 128 suffices.
 constexpr int sah_depth_limit = 64;

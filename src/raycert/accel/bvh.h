@@ -37,6 +37,12 @@ using Aabb = AabbT<double>;
 inline constexpr std::uint32_t bvh_leaf_size = 4;
 // A leaf of the four-child nodes: a binary subtree of at most this many primitives.
 inline constexpr std::uint32_t quad_leaf_max = 8;
+// The cost of a node visit in primitive tests, for the build's SAH and the four-child
+// collapse. 1 is the textbook's; the walk waits on memory (a node is a cache miss, a
+// leaf's faces are contiguous), and 2 gave 35% fewer binary nodes on the bumpy
+// 97,200-triangle mesh (61,173 against 94,053), with fast 1.07× and robust 1.11× faster in
+// an interleaved minimum of 11 passes (docs/notes.md).
+inline constexpr double bvh_visit_cost = 2;
 
 // 56 bytes in double. T: the fast tier's copy in another scalar (intersect/mesh.h).
 template <class T>

@@ -123,8 +123,9 @@ bool before(const Mesh& m, const R& r, Candidate& a, Candidate& b, certified::St
 std::optional<Candidate> certified_triangle(const Mesh& m, std::uint32_t k, const Ray& r, Query q,
                                             certified::Stats* st) {
   if (st) ++st->rays;
-  const certified::Filtered f =
-      certified::filter_triangle(corner(m, k, 0), corner(m, k, 1), corner(m, k, 2), r, q);
+  const Vec3d &v0 = corner(m, k, 0), &v1 = corner(m, k, 1), &v2 = corner(m, k, 2);
+  if (certified::triangle_surely_misses(v0, v1, v2, r)) return std::nullopt;  // filter_triangle's miss, sooner
+  const certified::Filtered f = certified::filter_triangle(v0, v1, v2, r, q);
   if (f.verdict == certified::Verdict::hit) return Candidate{f.hit, m.bvh.prims[k], k, std::nullopt};
   if (f.verdict == certified::Verdict::miss) return std::nullopt;
   if (st) ++st->fallbacks;

@@ -73,16 +73,16 @@ Stage1 stage1(const PatchData& s, const Ray& r) {
   return inside && w > mw ? Stage1::inside : Stage1::undecided;
 }
 
-// A hit strictly inside a stored patch (stage 1 said so): t = N/D from the patch's plane,
+// A hit strictly inside a patch (stage 1 said so): t = N/D from the patch's plane,
 // N = n·(V0 − P0), D = n·p1, with the double-double normal n + n_lo within n_err of the
-// exact e1 × e2 (any multiple of the normal gives the same t) and V0 − P0 exact (TwoSum):
+// exact e1 × e2 (any multiple of the normal gives the same t; a patch's stored one, or a
+// mesh triangle's derived by trusted_normal, bit for bit the same) and V0 − P0 exact (TwoSum):
 // six double-double products instead of Möller–Trumbore's twenty. Boundary is false: every
 // numerator is decided positive. Empty: the full filter decides (D or the range or the
 // rounding undecided, or [u,v] asked for, which needs the barycentric quotients).
 template <bool IsTriangle>
-std::optional<certified::Filtered> inside_hit(const PatchData& s, const Ray& r, Query q) {
-  if (!s.patch || q.wants(out::uv)) return std::nullopt;
-  const PlanarPatch& pp = *s.patch;
+std::optional<certified::Filtered> inside_hit(const PatchData& s, const PatchNormal& pp, const Ray& r, Query q) {
+  if (q.wants(out::uv)) return std::nullopt;
   BV n;
   for (int i = 0; i < 3; ++i) n[i] = B{{pp.n[i], pp.n_lo[i]}, pp.n_err[i]};
   const B D = bdot(n, dir_of(r));
@@ -99,7 +99,7 @@ std::optional<certified::Filtered> inside_hit(const PatchData& s, const Ray& r, 
     if (IsTriangle ? s.a[i] == s.v0[i] && s.b[i] == s.v0[i] : s.a[i] == 0 && s.b[i] == 0) fixed = i;
   if (!round_outputs(t, r, q, f.hit, fixed, fixed >= 0 ? s.v0[fixed] : 0.0)) return std::nullopt;
   if (q.wants(out::normal)) {
-    f.hit.normal = unit_normal_of(*s.n);
+    f.hit.normal = unit_normal_of(pp.n);  // PlanarPatch::n is the double-double normal's high part
     f.hit.has |= out::normal;
   }
   f.verdict = certified::Verdict::hit;
@@ -118,8 +118,12 @@ certified::Filtered certified_patch(const PatchData& s, const R& r, Query q) {
   if constexpr (std::is_same_v<R, Ray>) {
     const Stage1 st = stage1<IsTriangle>(s, r);
     if (st == Stage1::miss) return {Verdict::miss, {}};
-    if (st == Stage1::inside)
-      if (auto h = inside_hit<IsTriangle>(s, r, q)) return *h;
+    if (st == Stage1::inside && (s.patch || IsTriangle)) {
+      // a stored patch's normal, or a mesh triangle's derived as make_triangle would
+      const PatchNormal pn = s.patch ? PatchNormal{s.patch->n, s.patch->n_lo, s.patch->n_err}
+                                     : trusted_normal(s.v0, s.a, s.b);
+      if (auto h = inside_hit<IsTriangle>(s, pn, r, q)) return *h;
+    }
   }
   // Möller–Trumbore numerators: det = e1·(p1 × e2), Nu = s·(p1 × e2), Nv = p1·(s × e1),
   // Nt = e2·(s × e1) with s = P0 − V0; u = Nu/det, v = Nv/det, t = Nt/det.
@@ -225,9 +229,11 @@ bool classify(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r, c
   sh.point(v0 - r.origin, ax, ay);
   sh.point(v1 - r.origin, bx, by);
   sh.point(v2 - r.origin, cx, cy);
-  // 2D edge functions of the origin against the sheared triangle
+  // 2D edge functions of the origin against the sheared triangle; two of opposite signs
+  // are a miss whatever the third (most misses end after the second)
   const int su = sign_of_products<2>({cx, by, cy, bx}, {1, -1});
   const int sv = sign_of_products<2>({ax, cy, ay, cx}, {1, -1});
+  if (su * sv < 0) return false;
   const int sw = sign_of_products<2>({bx, ay, by, ax}, {1, -1});
   if ((su < 0 || sv < 0 || sw < 0) && (su > 0 || sv > 0 || sw > 0)) return false;
   return su != 0 || sv != 0 || sw != 0;  // all zero: the ray lies in the plane
@@ -336,6 +342,11 @@ Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, cons
 }
 Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const BRay& r, Query q) {
   return certified_patch<true>(PatchData{v0, v1, v2, nullptr}, r, q);
+}
+bool triangle_surely_misses(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r) {
+  // certified_patch's range conditions, then its stage 1
+  if (!ray_in_range(r) || !vec_in_range(v0) || !vec_in_range(v1 - v0) || !vec_in_range(v2 - v0)) return false;
+  return stage1<true>(PatchData{v0, v1, v2, nullptr}, r) == Stage1::miss;
 }
 
 }  // namespace certified

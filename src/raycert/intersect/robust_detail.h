@@ -97,16 +97,10 @@ inline void robust_point(const Ray& r, const TBound& tb, Hit& h) {
 }
 
 // Sign of Σ ± a_k·b_k, trusted from double when its magnitude exceeds γ_{n+1}·Σ|a_k b_k|,
-// else exact.
+// else exact (sign_of_products_exact, out of line: the filter is inlined where it is
+// called, the rare exact sum is not).
 template <std::size_t N>
-int sign_of_products(const std::array<double, 2 * N>& ab, const std::array<double, N>& s) {
-  double v = 0, m = 0;
-  for (std::size_t k = 0; k < N; ++k) {
-    const double p = ab[2 * k] * ab[2 * k + 1];
-    v += s[k] * p;
-    m += std::abs(p);
-  }
-  if (std::abs(v) > gamma(int(N) + 1) * m * (1 + 4 * u)) return v > 0 ? 1 : -1;
+[[gnu::noinline]] int sign_of_products_exact(const std::array<double, 2 * N>& ab, const std::array<double, N>& s) {
   double terms[4 * N];
   for (std::size_t k = 0; k < N; ++k) {
     const DD p = two_prod(ab[2 * k], ab[2 * k + 1]);
@@ -114,6 +108,18 @@ int sign_of_products(const std::array<double, 2 * N>& ab, const std::array<doubl
     terms[2 * k + 1] = s[k] * p.hi;
   }
   return exact_sign_of_sum(terms, terms + 2 * N);
+}
+
+template <std::size_t N>
+[[gnu::always_inline]] inline int sign_of_products(const std::array<double, 2 * N>& ab, const std::array<double, N>& s) {
+  double v = 0, m = 0;
+  for (std::size_t k = 0; k < N; ++k) {
+    const double p = ab[2 * k] * ab[2 * k + 1];
+    v += s[k] * p;
+    m += std::abs(p);
+  }
+  if (std::abs(v) > gamma(int(N) + 1) * m * (1 + 4 * u)) return v > 0 ? 1 : -1;
+  return sign_of_products_exact<N>(ab, s);
 }
 
 // The ray's sheared frame (Woop et al. 2013, §3): the direction's largest axis becomes z,

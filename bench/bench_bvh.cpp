@@ -2,10 +2,9 @@
 // spheres of 97,200 and 995,328 triangles (sets::bumpy_mesh(45), bumpy_mesh(144)), one
 // core, first hit with t only,
 //   build/<m>            make_mesh (the BVH build) and Embree's scene commit, per mesh;
-//                        counter bytes_per_triangle: vertices, indices, nodes, four-child
-//                        nodes and prims
-//   <m>/<rays>/<tier>    ns per ray for fast (its four-child nodes; fast_binary_nodes: the
-//                        binary tree's double nodes), robust, certified (counter fallbacks per
+//                        counter bytes_per_triangle: vertices, index triples (file and
+//                        leaf order), four-child nodes and prims
+//   <m>/<rays>/<tier>    ns per ray for fast, robust, certified (counter fallbacks per
 //                        ray), exact (a subset; counter exact_tests_per_ray: its exact
 //                        triangle tests) and Embree's default and robust modes;
 //                        rays from_inside (origins in the inner cube, random directions:
@@ -78,13 +77,9 @@ void loop(benchmark::State& state, const std::vector<Ray>& rays, std::size_t n, 
   state.counters["hit_rate"] = double(hits) / double(calls);
 }
 
-// The fast tier's layouts: its four-child nodes (what it walks) and the binary tree's
-// double nodes (MeshView::quads cleared).
-enum class Layout { quads, binary };
-void tier(benchmark::State& state, int m, const std::string& set, Tier t, Layout layout = Layout::quads) {
+void tier(benchmark::State& state, int m, const std::string& set, Tier t) {
   Setup* s = setup(m);
-  fast::MeshView<double> view = fast::view(s->fast);
-  if (layout == Layout::binary) view.quads = nullptr;
+  const fast::MeshView<double> view = fast::view(s->fast);
   const auto& rays = s->rays.at(set);
   certified::Stats st;
   const std::size_t n = t == Tier::exact ? 500 : rays.size();
@@ -117,10 +112,9 @@ void build(benchmark::State& state, int m) {
   double bytes = 0;
   for (auto _ : state) {
     Mesh copy = make_mesh(src.vertices, src.indices);
-    benchmark::DoNotOptimize(copy.bvh.nodes.data());
-    bytes = double(copy.vertices.size() * sizeof(Vec3d) + copy.indices.size() * sizeof(copy.indices[0]) +
-                   copy.bvh.nodes.size() * sizeof(BvhNode) + copy.bvh.prims.size() * sizeof(std::uint32_t) +
-                   copy.bvh.quads.size() * sizeof(Bvh4Node));
+    benchmark::DoNotOptimize(copy.bvh.quads.data());
+    bytes = double(copy.vertices.size() * sizeof(Vec3d) + 2 * copy.indices.size() * sizeof(copy.indices[0]) +
+                   copy.bvh.prims.size() * sizeof(std::uint32_t) + copy.bvh.quads.size() * sizeof(Bvh4Node));
   }
   state.counters["triangles"] = double(src.indices.size());
   state.counters["bytes_per_triangle"] = bytes / double(src.indices.size());
@@ -145,8 +139,6 @@ const int registered = [] {
                                    [m, robust](benchmark::State& s) { embree_build(s, m, robust); })
           ->Unit(benchmark::kMillisecond);
     for (const std::string set : {"from_inside", "from_outside"}) {
-      benchmark::RegisterBenchmark((mesh + "/" + set + "/fast_binary_nodes").c_str(),
-                                   [m, set](benchmark::State& s) { tier(s, m, set, Tier::fast, Layout::binary); });
       for (Tier t : {Tier::fast, Tier::robust, Tier::certified, Tier::exact})
         benchmark::RegisterBenchmark((mesh + "/" + set + "/" + tier_name(t)).c_str(),
                                      [m, set, t](benchmark::State& s) { tier(s, m, set, t); });

@@ -174,6 +174,16 @@ TEST(Bvh, FourChildTestsAreTheScalarTestsOnEachChild) {
   EXPECT_GT(accepted, 20000);
 }
 
+// The BVH over a mesh's triangle boxes with its binary nodes (a mesh frees its own once
+// the four-child nodes are made): the same build, so the same tree.
+Bvh tree_of(const Mesh& m) {
+  std::vector<Aabb> boxes;
+  for (std::size_t k = 0; k < m.triangle_count(); ++k) boxes.push_back(bounds(m.corner(k, 0), m.corner(k, 1), m.corner(k, 2)));
+  Bvh b = build_bvh(boxes);
+  EXPECT_EQ(b.prims, m.bvh.prims);
+  return b;
+}
+
 // The four-child nodes hold the binary tree: every primitive once, each child's float box
 // holding its double box.
 TEST(Bvh, FourChildNodesHoldTheBinaryTree) {
@@ -225,7 +235,7 @@ float above(double x) { return -below(-x); }
 
 TEST(Bvh, FourChildNodesAreTheCollapseOfLeastCost) {
   const Mesh m = sets::bumpy_mesh(12);
-  const Bvh& b = m.bvh;
+  const Bvh b = tree_of(m);
   double ours = 0;
   long leaf_prims = 0;
   for (const Bvh4Node& q : b.quads)
@@ -335,7 +345,7 @@ TEST(Bvh, ConservativeSlabAtTheEndsOfTheRange) {
 
 TEST(Bvh, LeavesHoldEveryPrimitiveOnceInBoxesThatContainIt) {
   const Mesh m = sets::random_mesh(813, 5000);
-  const Bvh& bvh = m.bvh;
+  const Bvh bvh = tree_of(m);
   std::multiset<std::uint32_t> seen;
   // walk the tree: each child's box lies in its parent's, each leaf's triangles in its box
   std::vector<std::pair<std::uint32_t, Aabb>> todo{{0, bvh.nodes[0].box}};

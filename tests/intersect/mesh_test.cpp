@@ -722,14 +722,31 @@ TEST(MeshStorage, FastFacesHoldEachTrianglesPatchDataInLeafOrder) {
   }
 }
 
-// The fast tier walks pair nodes (each node holding both children's float boxes, rounded
-// outwards): the same first hits as its walk over the binary tree's double nodes — bit for
-// bit on uniform rays from inside and outside; on rays from inside exactly through vertices
-// and edges every hit the binary walk finds, with t within 4 ulp (there fast's answer
-// depends on the order the walk meets the triangles at a vertex, and which boxes rounding
-// culls: it has no promise), and no more leaks — on meshes with float and full-mantissa
-// vertices, and on a mesh of one leaf.
-TEST(MeshBvh, FastFourChildNodesGiveTheBinaryWalksHits) {
+// The fast tier's walk of the four-child nodes (float boxes rounded outwards) against
+// its own test on every triangle (brute force, the same tmax shrinking to the best hit):
+// bit for bit the same first hits on uniform rays from inside and outside; on rays from
+// inside exactly through vertices and edges every hit brute force finds, with t within 4
+// ulp (there fast's answer depends on the order the walk meets the triangles at a vertex:
+// it has no promise), and so no more leaks than brute force — on
+// meshes with float and full-mantissa vertices, and on a mesh of one leaf.
+std::optional<Hit> fast_brute_force(const fast::MeshView<double>& v, std::size_t faces, const Ray& r, Query q,
+                                    long* prim) {
+  std::optional<Hit> best;
+  std::uint32_t best_prim = 0;
+  Ray cur = r;
+  for (std::uint32_t k = 0; k < faces; ++k)
+    if (auto h = fast::intersect_face(v, k, cur, q)) {
+      if (!best || h->t < best->t || (!(best->t < h->t) && v.prim[k] < best_prim)) {
+        best = h;
+        best_prim = v.prim[k];
+      }
+      cur.tmax = best->t;
+    }
+  if (best) *prim = long(best_prim);
+  return best;
+}
+
+TEST(MeshBvh, FastFourChildWalkGivesBruteForcesHits) {
   static_assert(sizeof(Bvh4Node) == 128);
   // and the bumpy mesh with full-mantissa vertices, whose boxes are not floats: rounded
   // inwards, a float box would lose the hits at its faces
@@ -740,9 +757,8 @@ TEST(MeshBvh, FastFourChildNodesGiveTheBinaryWalksHits) {
   const Mesh full = make_mesh(moved, bumpy.indices);
   for (const Mesh& m : {bumpy, sets::cube_mesh(1), full}) {
     const auto fm = fast::prepare<double>(m);
-    fast::MeshView<double> pairs = fast::view(fm), binary = pairs;  // `pairs`: the four-child walk
-    ASSERT_NE(pairs.quads, nullptr);
-    binary.quads = nullptr;
+    const fast::MeshView<double> walk = fast::view(fm);
+    ASSERT_NE(walk.quads, nullptr);
     test::Rng rng(3);
     const std::vector<Ray> features = sets::rays_to_mesh(m, 2, 5, 3000);
     std::vector<Ray> uniform;
@@ -752,19 +768,19 @@ TEST(MeshBvh, FastFourChildNodesGiveTheBinaryWalksHits) {
       uniform.push_back(Ray{o, rng.in_box(-7, 7) - o, 0, INFINITY});
     }
     const Query q{Mode::first, out::t | out::point | out::normal};
-    long hits = 0, leaks_pairs = 0, leaks_binary = 0;
+    long hits = 0, leaks_walk = 0, leaks_brute = 0;
     for (const std::vector<Ray>* set : {static_cast<const std::vector<Ray>*>(&uniform), &features})
       for (const Ray& r : *set) {
         long pa = -1, pb = -1;
-        const auto a = fast::intersect(pairs, r, q, &pa), b = fast::intersect(binary, r, q, &pb);
+        const auto a = fast::intersect(walk, r, q, &pa), b = fast_brute_force(walk, fm.faces.size(), r, q, &pb);
         if (set == &features) {
           // every feature ray starts inside the closed mesh: a miss is a leak
           if (b) {
-            ASSERT_TRUE(a) << "the four-child walk lost the binary walk's hit: " << test::describe(r);
+            ASSERT_TRUE(a) << "the walk lost a hit brute force finds: " << test::describe(r);
             EXPECT_LE(raycert::ulp_distance(a->t, b->t), 4u) << test::describe(r);
           }
-          leaks_pairs += !a;
-          leaks_binary += !b;
+          leaks_walk += !a;
+          leaks_brute += !b;
           hits += a.has_value();
           continue;
         }
@@ -776,31 +792,33 @@ TEST(MeshBvh, FastFourChildNodesGiveTheBinaryWalksHits) {
         for (int k = 0; k < 3; ++k) EXPECT_TRUE(test::same_bits(a->point[k], b->point[k]));
       }
     EXPECT_GT(hits, 4000);
-    EXPECT_LE(leaks_pairs, leaks_binary) << "the outward float boxes leak no more than the double ones";
-    RecordProperty("leaks_pairs_binary", std::to_string(leaks_pairs) + "/" + std::to_string(leaks_binary));
+    EXPECT_LE(leaks_walk, leaks_brute) << "the outward float boxes leak no more than brute force";
+    RecordProperty("leaks_walk_brute", std::to_string(leaks_walk) + "/" + std::to_string(leaks_brute));
   }
 }
 
 TEST(MeshStorage, PerTriangleBytesAndNoCopyInTheObject) {
-  // what a triangle costs (shapes/mesh.h): its index triple, half a vertex, about one
-  // 56-byte node and a 4-byte index; a Triangle alone was 240 bytes, a PatchT 144
-  static_assert(sizeof(BvhNode) == 56);
+  // what a triangle costs (shapes/mesh.h): its index triple twice (file and leaf order),
+  // half a vertex, an eighth of a 128-byte four-child node and a 4-byte prim, and no
+  // binary node once the four-child ones are made; a Triangle alone was 240 bytes, a PatchT 144
   static_assert(sizeof(fast::FaceT<double>) == 88);
   const Mesh m = sets::bumpy_mesh(45);  // 97200 triangles, 48602 vertices
   const double n = double(m.triangle_count());
+  EXPECT_EQ(m.bvh.nodes.capacity(), 0u);
   const double bytes = double(m.vertices.capacity() * sizeof(Vec3d) + m.indices.capacity() * sizeof(m.indices[0]) +
-                              m.bvh.nodes.capacity() * sizeof(BvhNode) + m.bvh.prims.capacity() * 4);
+                              m.leaf_indices.capacity() * sizeof(m.leaf_indices[0]) +
+                              m.bvh.quads.capacity() * sizeof(Bvh4Node) + m.bvh.prims.capacity() * 4);
   RecordProperty("bytes_per_triangle", std::to_string(bytes / n));
-  EXPECT_LT(bytes / n, 90);
+  EXPECT_LT(bytes / n, 64);
   // an object takes the mesh by move, and its fast data is built only when the fast tier
   // asks, reading the mesh's nodes in place
   Mesh moved = m;
   const Vec3d* vertices = moved.vertices.data();
-  const BvhNode* nodes = moved.bvh.nodes.data();
+  const Bvh4Node* nodes = moved.bvh.quads.data();
   const Object o = make_object("m", std::move(moved));
   const Mesh& held = std::get<Mesh>(o.shape);
   EXPECT_EQ(held.vertices.data(), vertices);
-  EXPECT_EQ(held.bvh.nodes.data(), nodes);
+  EXPECT_EQ(held.bvh.quads.data(), nodes);
   const auto& lazy = std::get<fast::MeshLazy>(o.fast);
   EXPECT_FALSE(lazy.built());
   (void)intersect(o, Ray{{0, 0, 0}, {1, 0.25, 0.125}}, t_only, Tier::certified);
@@ -808,7 +826,7 @@ TEST(MeshStorage, PerTriangleBytesAndNoCopyInTheObject) {
   const auto h = intersect(o, Ray{{0, 0, 0}, {1, 0.25, 0.125}}, t_only, Tier::fast);
   EXPECT_TRUE(h.has_value());
   EXPECT_TRUE(lazy.built());
-  EXPECT_EQ(lazy.view(held).nodes.data(), nodes);
+  EXPECT_EQ(lazy.view(held).quads, nodes);
   // a copy of the object (a fuzz block's) shares the faces instead of building its own
   const Object copy = o;
   const auto& copied = std::get<fast::MeshLazy>(copy.fast);

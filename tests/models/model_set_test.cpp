@@ -144,7 +144,7 @@ TEST(ModelSet, VertexAndEdgeRaysHitAtOrBeforeTheTargetCertifiedEqualsExact) {
     std::printf("model %s: %zu triangles, %zu vertices, loaded in %.1f ms, %.1f bytes/triangle; certified fallbacks %lld "
                 "of %lld rays; %ld rays only touch the surface, robust's first hit is after exact's on %ld (touches)\n",
                 name.c_str(), m.triangle_count(), m.vertices.size(), load_ms,
-                double(m.vertices.size() * sizeof(Vec3d) + m.indices.size() * 12 + m.bvh.nodes.size() * sizeof(BvhNode) +
+                double(m.vertices.size() * sizeof(Vec3d) + m.indices.size() * 12 + m.leaf_indices.size() * 12 +
                        m.bvh.quads.size() * sizeof(Bvh4Node) + m.bvh.prims.size() * 4) /
                     double(m.triangle_count()),
                 st.fallbacks, st.rays, touch_only, robust_touch_missed);

@@ -150,7 +150,7 @@ struct Bounds {
 };
 
 Bounds origin_box(const Mesh& m) {
-  const Aabb& b = m.bvh.nodes[0].box;
+  const Aabb& b = m.bvh.box;
   const Vec3d grow = 0.5 * (b.hi - b.lo);
   const double g = std::max({grow.x, grow.y, grow.z});
   return {b.lo - Vec3d{g, g, g}, b.hi + Vec3d{g, g, g}};
@@ -211,7 +211,7 @@ std::vector<Ray> rays_at_vertices_and_edges(const Mesh& mesh, std::uint64_t seed
 std::vector<Ray> rays_through_bounds(const Mesh& mesh, std::uint64_t seed, long n) {
   Rng rng(seed);
   const Bounds box = origin_box(mesh);
-  const Aabb& b = mesh.bvh.nodes[0].box;
+  const Aabb& b = mesh.bvh.box;
   std::vector<Ray> out;
   out.reserve(std::size_t(n));
   while (long(out.size()) < n) {

@@ -178,6 +178,7 @@ Bvh build_bvh(const std::vector<Aabb>& boxes) {
   build_links(boxes, bvh, links);
   add_boxes(links, bvh, [&](std::uint32_t p) -> const Aabb& { return boxes[p]; });
   bvh.quads = quad_nodes(bvh.nodes);
+  bvh.box = bvh.nodes[0].box;
   return bvh;
 }
 
@@ -188,6 +189,7 @@ Bvh build_bvh(std::vector<Aabb>&& boxes, const std::function<Aabb(std::uint32_t)
   std::vector<Aabb>().swap(boxes);  // freed before the nodes are allocated
   add_boxes(links, bvh, box_of);
   bvh.quads = quad_nodes(bvh.nodes);
+  bvh.box = bvh.nodes[0].box;
   return bvh;
 }
 
@@ -293,7 +295,17 @@ std::vector<Bvh4Node> quad_nodes(std::span<const BvhNode> nodes) {
     q.child[j] = UINT32_MAX;
     q.count[j] = 0;
   };
-  out.reserve(nodes.size() / 3 + 1);
+  // the exact count first: the vector is kept as long as the mesh
+  auto count = [&](auto&& self, std::uint32_t b) -> std::size_t {
+    std::uint32_t kids[4];
+    int n = 0;
+    split_into(split_into, b, 4, kids, n);
+    std::size_t c = 1;
+    for (int j = 0; j < n; ++j)
+      if (!is_leaf(kids[j])) c += self(self, kids[j]);
+    return c;
+  };
+  out.reserve(is_leaf(0) ? 1 : count(count, 0));
   out.emplace_back();
   if (is_leaf(0)) {  // the whole tree is one leaf: one node holding it
     put(out[0], 0, 0);

@@ -70,9 +70,10 @@ struct alignas(64) Bvh4Node {
 static_assert(sizeof(Bvh4Node) == 128);
 
 struct Bvh {
-  std::vector<BvhNode> nodes;         // nodes[0] is the root
+  std::vector<BvhNode> nodes;         // nodes[0] is the root (a mesh frees them: its walks read quads)
   std::vector<std::uint32_t> prims;   // primitive indices; each leaf is a range of them
   std::vector<Bvh4Node> quads;        // the same tree, four children a node; quads[0] is the root
+  Aabb box{};                         // the root's box (exact: min/max of the primitives' boxes)
   bool boxes_in_slab_range = true;    // every box coordinate |x| ≤ slab_range (see below)
 };
 
@@ -296,12 +297,13 @@ template <class T>
 // visits a leaf's range of prims and returns true to stop; `defer_leaf(first)` is told of
 // a leaf put off (to prefetch what it reads). The met children are visited nearest first,
 // the others deferred with their entries, a deferred node prefetched.
-template <class Test, class Live, class Leaf, class DeferLeaf>
-void traverse4_near_first(const Bvh4Node* quads, double tmin, Test&& test, Live&& live, Leaf&& leaf,
+// `Scalar`: the entries' type (the fast tier's scalar; double for the others).
+template <class Scalar = double, class Test, class Live, class Leaf, class DeferLeaf>
+void traverse4_near_first(const Bvh4Node* quads, Scalar tmin, Test&& test, Live&& live, Leaf&& leaf,
                           DeferLeaf&& defer_leaf) {
   struct Entry {
     std::uint32_t child, count;
-    double tnear;
+    Scalar tnear;
   };
   Entry stack[3 * 128 + 4];  // each node pushes at most three; the depth stays below 128
   int top = 0;
@@ -311,7 +313,7 @@ void traverse4_near_first(const Bvh4Node* quads, double tmin, Test&& test, Live&
       if (leaf(e.child, e.count)) return;
     } else {
       const Bvh4Node& n = quads[e.child];
-      double tn[4];
+      Scalar tn[4];
       unsigned met = test(n, tn);
       if (met != 0) {
         Entry hit[4];  // the met children, nearest first (insertion sort of at most four)

@@ -80,45 +80,39 @@ template <class T>
 
 using raycert::Bvh4Node;
 
-// What the fast walk reads: the nodes, the faces and the triangle of each face; in a
-// scalar other than double also each face's unit normal, PatchT's (the double unit
-// normal converted), which n in T no longer determines. `quads` (double only): the same
-// tree as four-child nodes (Bvh::quads), walked instead of `nodes` when present.
+// What the fast walk reads: the mesh's four-child nodes (Bvh::quads, in every scalar:
+// their float boxes are converted), the faces and the triangle of each face; in a scalar
+// other than double also each face's unit normal, PatchT's (the double unit normal
+// converted), which n in T no longer determines.
 template <class T>
 struct MeshView {
-  std::span<const BvhNodeT<T>> nodes;
+  const Bvh4Node* quads = nullptr;  // the mesh's own, which must outlive this
   const FaceT<T>* faces = nullptr;
   const std::uint32_t* prim = nullptr;
   const Vec3<T>* unit_normal = nullptr;  // null: unit_normal_of(n), exact for double
-  const Bvh4Node* quads = nullptr;  // double only: the mesh's four-child nodes, walked when present
 };
 
-// The fast tier's mesh in the scalar T: the BVH's boxes converted, the faces, the
-// triangle of each face (and in T ≠ double each face's unit normal).
+// The fast tier's mesh in the scalar T: the faces, the triangle of each face (and in
+// T ≠ double each face's unit normal); the nodes are the mesh's.
 template <class T>
 struct MeshT {
-  std::vector<BvhNodeT<T>> nodes;
+  const Bvh4Node* quads = nullptr;  // the mesh's own (Bvh::quads), which must outlive this
   std::vector<FaceT<T>> faces;
   std::vector<std::uint32_t> prim;
   std::vector<Vec3<T>> unit_normal;
-  const Bvh4Node* quads = nullptr;  // double only: the mesh's own (Bvh::quads), which must outlive this
 };
 
 template <class T>
 [[nodiscard]] MeshView<T> view(const MeshT<T>& s) {
-  return {s.nodes, s.faces.data(), s.prim.data(), s.unit_normal.empty() ? nullptr : s.unit_normal.data(),
-          s.quads};
+  return {s.quads, s.faces.data(), s.prim.data(), s.unit_normal.empty() ? nullptr : s.unit_normal.data()};
 }
 
 template <class T>
 [[nodiscard]] MeshT<T> prepare(const Mesh& m) {
   MeshT<T> s;
-  s.nodes.reserve(m.bvh.nodes.size());
-  for (const BvhNode& n : m.bvh.nodes)
-    s.nodes.push_back({{Vec3<T>(n.box.lo), Vec3<T>(n.box.hi)}, n.index, n.count});
+  s.quads = m.bvh.quads.data();
   s.faces = faces_of<T>(m);
   s.prim = m.bvh.prims;
-  if constexpr (std::is_same_v<T, double>) s.quads = m.bvh.quads.empty() ? nullptr : m.bvh.quads.data();
   if constexpr (!std::is_same_v<T, double>)
     for (std::uint32_t p : s.prim) {
       const Triangle t = m.triangle(p);
@@ -138,8 +132,7 @@ class MeshLazy {
   // `m`: the mesh this data belongs to (the object's shape)
   [[nodiscard]] MeshView<double> view(const Mesh& m) const {
     std::call_once(s_->once, [&] { s_->faces = faces_of<double>(m); });
-    return {m.bvh.nodes, s_->faces.data(), m.bvh.prims.data(), nullptr,
-            m.bvh.quads.empty() ? nullptr : m.bvh.quads.data()};
+    return {m.bvh.quads.data(), s_->faces.data(), m.bvh.prims.data(), nullptr};
   }
   [[nodiscard]] bool built() const { return !s_->faces.empty(); }
 
@@ -171,20 +164,35 @@ template <class T>
       q);
 }
 
-// Visits every triangle whose box the plain slab test passes, near first;
-// `on_hit(k, h, stop)` receives face k's hit, returns the new tmax and sets `stop` to
-// end the walk.
-// The walk over four-child nodes (traverse4_near_first): all four children's plain tests
-// from the one node; a deferred leaf's faces prefetched.
-template <class OnHit>
-void walk_quads(const MeshView<double>& s, const Ray& r, Query q, OnHit&& on_hit) {
-  Vec3d inv;
-  for (int i = 0; i < 3; ++i) inv[i] = 1 / r.dir[i];
-  Ray cur = r;
+// The plain test of a node's four children in T: in double the vector test (slab4_plain),
+// in another scalar each child's slab_plain in T on its float box converted.
+template <class T>
+[[nodiscard]] unsigned plain_children(const Bvh4Node& n, const RayT<T>& r, const Vec3<T>& inv, T tmax, T tn[4]) {
+  if constexpr (std::is_same_v<T, double>) {
+    return slab4_plain(n, r.origin, inv, r.tmin, tmax, tn);
+  } else {
+    unsigned met = 0;
+    for (int j = 0; j < 4; ++j)
+      if (n.child[j] != UINT32_MAX &&
+          slab_plain(Vec3<T>(T(n.lo[0][j]), T(n.lo[1][j]), T(n.lo[2][j])),
+                     Vec3<T>(T(n.hi[0][j]), T(n.hi[1][j]), T(n.hi[2][j])), r.origin, inv, r.tmin, tmax, tn[j]))
+        met |= 1u << j;
+    return met;
+  }
+}
+
+// Visits every triangle whose box the plain slab test passes, near first (the four-child
+// nodes, traverse4_near_first; a deferred leaf's faces prefetched); `on_hit(k, h, stop)`
+// receives face k's hit, returns the new tmax and sets `stop` to end the walk.
+template <class T, class OnHit>
+void walk(const MeshView<T>& s, const RayT<T>& r, Query q, OnHit&& on_hit) {
+  Vec3<T> inv;
+  for (int i = 0; i < 3; ++i) inv[i] = T(1) / r.dir[i];
+  RayT<T> cur = r;
   bool stop = false;
-  traverse4_near_first(
-      s.quads, r.tmin, [&](const Bvh4Node& n, double tn[4]) { return slab4_plain(n, r.origin, inv, r.tmin, cur.tmax, tn); },
-      [&](double tn) { return !(cur.tmax < tn); },
+  traverse4_near_first<T>(
+      s.quads, r.tmin, [&](const Bvh4Node& n, T tn[4]) { return plain_children(n, r, inv, cur.tmax, tn); },
+      [&](const T& tn) { return !(cur.tmax < tn); },
       [&](std::uint32_t first, std::uint32_t count) {
         for (std::uint32_t k = first; k < first + count; ++k)
           if (auto h = intersect_face(s, k, cur, q)) {
@@ -194,31 +202,6 @@ void walk_quads(const MeshView<double>& s, const Ray& r, Query q, OnHit&& on_hit
         return false;
       },
       [&](std::uint32_t first) { __builtin_prefetch(&s.faces[first]); });
-}
-
-template <class T, class OnHit>
-void walk(const MeshView<T>& s, const RayT<T>& r, Query q, OnHit&& on_hit) {
-  if constexpr (std::is_same_v<T, double>) {
-    if (s.quads) return walk_quads(s, r, q, on_hit);
-  }
-  Vec3<T> inv;
-  for (int i = 0; i < 3; ++i) inv[i] = T(1) / r.dir[i];
-  RayT<T> cur = r;
-  bool stop = false;
-  traverse_near_first<BvhNodeT<T>, T>(
-      s.nodes,
-      [&](const BvhNodeT<T>& n, T& tn) {
-        return slab_plain(n.box.lo, n.box.hi, r.origin, inv, r.tmin, cur.tmax, tn);
-      },
-      [&](const T& tn) { return !(cur.tmax < tn); },
-      [&](const BvhNodeT<T>& n) {
-        for (std::uint32_t k = n.index; k < n.index + n.count; ++k)
-          if (auto h = intersect_face(s, k, cur, q)) {
-            cur.tmax = on_hit(k, *h, stop);
-            if (stop) return true;
-          }
-        return false;
-      });
 }
 
 template <class T>
@@ -296,25 +279,16 @@ namespace detail {
 template <class OnTriangle>
 void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriangle&& on_triangle) {
   const SlabRay sr = slab_ray(r, m.bvh.boxes_in_slab_range);
-  if (!m.bvh.quads.empty())  // the four-child nodes
-    return traverse4_near_first(
-        m.bvh.quads.data(), r.tmin,
-        [&](const Bvh4Node& n, double tn[4]) { return slab4_conservative(n, sr, r.tmin, tmax, tn); },
-        [&](double tn) { return tn <= tmax; },
-        [&](std::uint32_t first, std::uint32_t count) {
-          for (std::uint32_t k = first; k < first + count; ++k)
-            if (!on_triangle(k)) return true;
-          return false;
-        },
-        [](std::uint32_t) {});
-  traverse_near_first<BvhNode, double>(
-      m.bvh.nodes, [&](const BvhNode& n, double& tn) { return slab_conservative(n.box, sr, r.tmin, tmax, tn); },
+  traverse4_near_first(
+      m.bvh.quads.data(), r.tmin,
+      [&](const Bvh4Node& n, double tn[4]) { return slab4_conservative(n, sr, r.tmin, tmax, tn); },
       [&](double tn) { return tn <= tmax; },
-      [&](const BvhNode& n) {
-        for (std::uint32_t k = n.index; k < n.index + n.count; ++k)
+      [&](std::uint32_t first, std::uint32_t count) {
+        for (std::uint32_t k = first; k < first + count; ++k)
           if (!on_triangle(k)) return true;
         return false;
-      });
+      },
+      [](std::uint32_t) {});
 }
 
 // The same walk for a ray known within bounds (a transformed mesh): the interval slab
@@ -323,19 +297,29 @@ void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriang
 template <class OnTriangle>
 void walk_interval(const Mesh& m, const IntervalSlabRay& sr, double tmin, const double& tmax,
                    OnTriangle&& on_triangle) {
-  traverse_near_first<BvhNode, double>(
-      m.bvh.nodes, [&](const BvhNode& n, double& tn) { return slab_interval(n.box, sr, tmin, tmax, tn); },
+  traverse4_near_first(
+      m.bvh.quads.data(), tmin,
+      [&](const Bvh4Node& n, double tn[4]) {
+        unsigned met = 0;  // each child's interval test on its float box (which holds its double box)
+        for (int j = 0; j < 4; ++j)
+          if (n.child[j] != UINT32_MAX &&
+              slab_interval(Aabb{{n.lo[0][j], n.lo[1][j], n.lo[2][j]}, {n.hi[0][j], n.hi[1][j], n.hi[2][j]}}, sr, tmin,
+                            tmax, tn[j]))
+            met |= 1u << j;
+        return met;
+      },
       [&](double tn) { return tn <= tmax; },
-      [&](const BvhNode& n) {
-        for (std::uint32_t k = n.index; k < n.index + n.count; ++k)
+      [&](std::uint32_t first, std::uint32_t count) {
+        for (std::uint32_t k = first; k < first + count; ++k)
           if (!on_triangle(k)) return true;
         return false;
-      });
+      },
+      [](std::uint32_t) {});
 }
 
 // Corner j of the triangle at leaf position k.
 [[nodiscard]] inline const Vec3d& face_corner(const Mesh& m, std::uint32_t k, int j) {
-  return m.corner(m.bvh.prims[k], j);
+  return m.vertices[m.leaf_indices[k][std::size_t(j)]];
 }
 }  // namespace detail
 

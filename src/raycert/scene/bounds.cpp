@@ -74,8 +74,8 @@ std::optional<Aabb> object_bounds(const Polygon& s) {
   return finite(b.b);
 }
 std::optional<Aabb> object_bounds(const Mesh& s) {
-  if (s.bvh.nodes.empty()) return std::nullopt;
-  return finite(s.bvh.nodes.front().box);
+  if (s.bvh.quads.empty()) return std::nullopt;
+  return finite(s.bvh.box);
 }
 std::optional<Aabb> object_bounds(const Cylinder& s) { return cube(1, s.zmin, s.zmax); }
 std::optional<Aabb> object_bounds(const Cone& s) {

@@ -53,6 +53,11 @@ Mesh assemble(std::vector<Vec3d> vertices, std::vector<std::array<std::uint32_t,
   m.bvh = build_bvh(std::move(boxes), box);
   if (!kept.empty())
     for (std::uint32_t& p : m.bvh.prims) p = kept[p];
+  // every walk of a mesh reads the four-child nodes: the binary ones go before the leaf
+  // order's triples come
+  std::vector<BvhNode>().swap(m.bvh.nodes);
+  m.leaf_indices.resize(m.bvh.prims.size());
+  for (std::size_t k = 0; k < m.bvh.prims.size(); ++k) m.leaf_indices[k] = m.indices[m.bvh.prims[k]];
   return m;
 }
 

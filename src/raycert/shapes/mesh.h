@@ -6,10 +6,12 @@
 // dropped (DegeneratePolicy). The BVH is built once here. Readers of OFF, PLY and STL
 // files: shapes/mesh_io.h.
 //
-// Storage (what a large mesh costs): the vertices and the index triples once, and the BVH
-// (56-byte nodes, about one per triangle, and a 4-byte index per triangle) — about 86
-// bytes per triangle with half as many vertices as triangles, and under a tenth more at
-// the peak of building it (test MeshStorage.*). No Triangle (240 bytes) is kept: the robust, certified
+// Storage (what a large mesh costs): the vertices and the index triples once, the BVH's
+// four-child nodes (128 bytes, about one per eight triangles) and a 4-byte prim per
+// triangle, and the index triples again in leaf order — about 56 bytes per triangle with
+// half as many vertices as triangles; at the peak of building it the binary tree's nodes
+// (56 bytes, about 0.6 per triangle) are resident too, and are freed once the four-child
+// nodes are made from them (test MeshStorage.*). No Triangle (240 bytes) is kept: the robust, certified
 // and exact tests read the corners, and the little they need besides (the double-double
 // normal, for robust's t) is derived for the triangles a ray hits, bit for bit as
 // make_triangle stores it (trusted_triangle). The fast tier keeps its own 88-byte faces,
@@ -57,7 +59,10 @@ enum class DegeneratePolicy : unsigned char { drop, error };
 struct Mesh {
   std::vector<Vec3d> vertices;
   std::vector<std::array<std::uint32_t, 3>> indices;  // triangle k, in the order given
-  Bvh bvh;                                            // over the triangles' exact boxes
+  Bvh bvh;  // over the triangles' exact boxes: its four-child nodes (the binary ones are freed once built)
+  // indices[bvh.prims[k]] for each leaf position k: the corners of a leaf's triangles
+  // without a second indirection (each leaf's triples in one or two cache lines)
+  std::vector<std::array<std::uint32_t, 3>> leaf_indices;
   // The dropped triangles (ascending indices into `indices`): kept there so that every
   // prim is the index in the order given (the file's), left out of the BVH so that no tier
   // meets them.

@@ -13,6 +13,7 @@
 // The ratios of the targets are read off one run of this program.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -129,22 +130,29 @@ void embree_build(benchmark::State& state, int m, bool robust) {
   state.counters["triangles"] = double(src.indices.size());
 }
 
+// With --benchmark_repetitions=N (and --benchmark_enable_random_interleaving=true, so that
+// a slow minute of the machine does not fall on one tier) the minimum over the N runs is
+// reported too: on a shared machine the least disturbed run is the one to compare.
+benchmark::internal::Benchmark* with_min(benchmark::internal::Benchmark* b) {
+  return b->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
+}
+
 const int registered = [] {
   for (int m : {45, 144}) {
     const std::string mesh = "mesh" + std::to_string(48 * m * m);
-    benchmark::RegisterBenchmark(("build/" + mesh + "/raycert").c_str(), [m](benchmark::State& s) { build(s, m); })
+    with_min(benchmark::RegisterBenchmark(("build/" + mesh + "/raycert").c_str(), [m](benchmark::State& s) { build(s, m); }))
         ->Unit(benchmark::kMillisecond);
     for (bool robust : {false, true})
-      benchmark::RegisterBenchmark(("build/" + mesh + (robust ? "/embree_robust" : "/embree_default")).c_str(),
-                                   [m, robust](benchmark::State& s) { embree_build(s, m, robust); })
+      with_min(benchmark::RegisterBenchmark(("build/" + mesh + (robust ? "/embree_robust" : "/embree_default")).c_str(),
+                                            [m, robust](benchmark::State& s) { embree_build(s, m, robust); }))
           ->Unit(benchmark::kMillisecond);
     for (const std::string set : {"from_inside", "from_outside"}) {
       for (Tier t : {Tier::fast, Tier::robust, Tier::certified, Tier::exact})
-        benchmark::RegisterBenchmark((mesh + "/" + set + "/" + tier_name(t)).c_str(),
-                                     [m, set, t](benchmark::State& s) { tier(s, m, set, t); });
+        with_min(benchmark::RegisterBenchmark((mesh + "/" + set + "/" + tier_name(t)).c_str(),
+                                              [m, set, t](benchmark::State& s) { tier(s, m, set, t); }));
       for (bool robust : {false, true})
-        benchmark::RegisterBenchmark((mesh + "/" + set + (robust ? "/embree_robust" : "/embree_default")).c_str(),
-                                     [m, set, robust](benchmark::State& s) { embree(s, m, set, robust); });
+        with_min(benchmark::RegisterBenchmark((mesh + "/" + set + (robust ? "/embree_robust" : "/embree_default")).c_str(),
+                                              [m, set, robust](benchmark::State& s) { embree(s, m, set, robust); }));
     }
   }
   return 0;

@@ -315,6 +315,11 @@ void traverse4_near_first(const Bvh4Node* quads, Scalar tmin, Test&& test, Live&
       const Bvh4Node& n = quads[e.child];
       Scalar tn[4];
       unsigned met = test(n, tn);
+      if (met != 0 && (met & (met - 1)) == 0) {  // one child met (two nodes in three, on the bumpy mesh)
+        const int j = __builtin_ctz(met);
+        e = Entry{n.child[j], n.count[j], tn[j]};
+        continue;
+      }
       if (met != 0) {
         Entry hit[4];  // the met children, nearest first (insertion sort of at most four)
         int k = 0;

@@ -145,18 +145,14 @@ std::vector<Ray> random_rays(std::uint64_t seed, long n) {
 namespace raycert::sets {
 namespace {
 
-struct Bounds {
-  Vec3d lo, hi;
-};
-
-Bounds origin_box(const Mesh& m) {
+Aabb origin_box(const Mesh& m) {
   const Aabb& b = m.bvh.box;
   const Vec3d grow = 0.5 * (b.hi - b.lo);
   const double g = std::max({grow.x, grow.y, grow.z});
   return {b.lo - Vec3d{g, g, g}, b.hi + Vec3d{g, g, g}};
 }
 
-Vec3d in(Rng& rng, const Bounds& b) {
+Vec3d in(Rng& rng, const Aabb& b) {
   return {rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y), rng.uniform(b.lo.z, b.hi.z)};
 }
 
@@ -187,7 +183,7 @@ std::optional<Vec3d> exact_midpoint(const Vec3d& a, const Vec3d& b) {
 
 std::vector<Ray> rays_at_vertices_and_edges(const Mesh& mesh, std::uint64_t seed, long n) {
   Rng rng(seed);
-  const Bounds box = origin_box(mesh);
+  const Aabb box = origin_box(mesh);
   std::vector<Ray> out;
   out.reserve(std::size_t(n));
   const long last = long(mesh.triangle_count()) - 1;
@@ -210,12 +206,12 @@ std::vector<Ray> rays_at_vertices_and_edges(const Mesh& mesh, std::uint64_t seed
 
 std::vector<Ray> rays_through_bounds(const Mesh& mesh, std::uint64_t seed, long n) {
   Rng rng(seed);
-  const Bounds box = origin_box(mesh);
+  const Aabb box = origin_box(mesh);
   const Aabb& b = mesh.bvh.box;
   std::vector<Ray> out;
   out.reserve(std::size_t(n));
   while (long(out.size()) < n) {
-    const Vec3d o = in(rng, box), t = in(rng, Bounds{b.lo, b.hi});
+    const Vec3d o = in(rng, box), t = in(rng, b);
     if (!(o == t)) out.push_back(Ray{o, t - o});
   }
   return out;

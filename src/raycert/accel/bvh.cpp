@@ -359,25 +359,22 @@ unsigned slab4_plain(const Bvh4Node& n, const Vec3d& o, const Vec3d& inv, double
   }
   _mm256_storeu_pd(tn, lo);
   unsigned met = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(hi, lo, _CMP_NLT_UQ)));
-#else
-  unsigned met = 0;
-  for (int j = 0; j < 4; ++j)
-    if (slab_plain(Vec3d{n.lo[0][j], n.lo[1][j], n.lo[2][j]}, Vec3d{n.hi[0][j], n.hi[1][j], n.hi[2][j]}, o, inv, tmin,
-                   tmax, tn[j]))
-      met |= 1u << j;
-#endif
   // empty slots: their box (+inf, −inf) can pass where a direction component is 0 (NaN ends)
   for (int j = 0; j < 4; ++j)
     if (n.child[j] == UINT32_MAX) met &= ~(1u << j);
   return met;
+#else
+  return children_met(n, [&](int j) {
+    const Aabb b = child_box(n, j);
+    return slab_plain(b.lo, b.hi, o, inv, tmin, tmax, tn[j]);
+  });
+#endif
 }
 
 
 unsigned slab4_conservative(const Bvh4Node& n, const SlabRay& s, double tmin, double tmax, double tn[4]) {
-  unsigned met = 0;
-  for (int j = 0; j < 4; ++j)
-    if (n.child[j] != UINT32_MAX) met |= 1u << j;
 #ifdef __AVX2__
+  unsigned met = children_met(n, [](int) { return true; });
   __m256d lo = _mm256_set1_pd(tmin), hi = _mm256_set1_pd(tmax);
   const __m256d dmax = _mm256_set1_pd(std::numeric_limits<double>::max()), zero = _mm256_setzero_pd();
   const __m256d c_dn = _mm256_set1_pd(slab_c_dn), c_up = _mm256_set1_pd(slab_c_up), tiny = _mm256_set1_pd(slab_tiny);
@@ -404,14 +401,10 @@ unsigned slab4_conservative(const Bvh4Node& n, const SlabRay& s, double tmin, do
     }
   }
   _mm256_storeu_pd(tn, lo);
-  met &= unsigned(_mm256_movemask_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OQ)));
+  return met & unsigned(_mm256_movemask_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OQ)));
 #else
-  for (int j = 0; j < 4; ++j) {
-    const Aabb b{{n.lo[0][j], n.lo[1][j], n.lo[2][j]}, {n.hi[0][j], n.hi[1][j], n.hi[2][j]}};
-    if (!slab_conservative(b, s, tmin, tmax, tn[j])) met &= ~(1u << j);
-  }
+  return children_met(n, [&](int j) { return slab_conservative(child_box(n, j), s, tmin, tmax, tn[j]); });
 #endif
-  return met;
 }
 
 }  // namespace raycert

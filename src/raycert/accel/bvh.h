@@ -28,11 +28,9 @@
 
 namespace raycert {
 
-template <class T>
-struct AabbT {
-  Vec3<T> lo, hi;
+struct Aabb {
+  Vec3d lo, hi;
 };
-using Aabb = AabbT<double>;
 
 inline constexpr std::uint32_t bvh_leaf_size = 4;
 // A leaf of the four-child nodes: a binary subtree of at most this many primitives.
@@ -44,14 +42,12 @@ inline constexpr std::uint32_t quad_leaf_max = 8;
 // an interleaved minimum of 11 passes (docs/notes.md).
 inline constexpr double bvh_visit_cost = 2;
 
-// 56 bytes in double. T: the fast tier's copy in another scalar (intersect/mesh.h).
-template <class T>
-struct BvhNodeT {
-  AabbT<T> box;
+// 56 bytes.
+struct BvhNode {
+  Aabb box;
   std::uint32_t index = 0;  // leaf: first entry in Bvh::prims; interior: the second child
   std::uint32_t count = 0;  // leaf: number of primitives (1 … bvh_leaf_size); interior: 0
 };
-using BvhNode = BvhNodeT<double>;
 
 // The same tree with four children a node: the collapse of the binary tree of least
 // surface-area cost (each child a binary subtree, as a node or — up to quad_leaf_max
@@ -76,6 +72,20 @@ struct Bvh {
   Aabb box{};                         // the root's box (exact: min/max of the primitives' boxes)
   bool boxes_in_slab_range = true;    // every box coordinate |x| ≤ slab_range (see below)
 };
+
+// Child j's box: its float bounds as doubles.
+[[nodiscard]] inline Aabb child_box(const Bvh4Node& n, int j) {
+  return {{n.lo[0][j], n.lo[1][j], n.lo[2][j]}, {n.hi[0][j], n.hi[1][j], n.hi[2][j]}};
+}
+// The bits of the children j that are not empty and for which `met(j)` holds: a node's
+// children tested one by one (where no vector test serves).
+template <class Met>
+[[nodiscard]] unsigned children_met(const Bvh4Node& n, Met&& met) {
+  unsigned bits = 0;
+  for (int j = 0; j < 4; ++j)
+    if (n.child[j] != UINT32_MAX && met(j)) bits |= 1u << j;
+  return bits;
+}
 
 // The four-child nodes of a binary tree (build_bvh makes them; for a tree built otherwise).
 [[nodiscard]] std::vector<Bvh4Node> quad_nodes(std::span<const BvhNode> nodes);

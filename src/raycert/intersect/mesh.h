@@ -170,14 +170,11 @@ template <class T>
 [[nodiscard]] unsigned plain_children(const Bvh4Node& n, const RayT<T>& r, const Vec3<T>& inv, T tmax, T tn[4]) {
   if constexpr (std::is_same_v<T, double>) {
     return slab4_plain(n, r.origin, inv, r.tmin, tmax, tn);
-  } else {
-    unsigned met = 0;
-    for (int j = 0; j < 4; ++j)
-      if (n.child[j] != UINT32_MAX &&
-          slab_plain(Vec3<T>(T(n.lo[0][j]), T(n.lo[1][j]), T(n.lo[2][j])),
-                     Vec3<T>(T(n.hi[0][j]), T(n.hi[1][j]), T(n.hi[2][j])), r.origin, inv, r.tmin, tmax, tn[j]))
-        met |= 1u << j;
-    return met;
+  } else {  // float → double → T is exact, as float → T is
+    return children_met(n, [&](int j) {
+      const Aabb b = child_box(n, j);
+      return slab_plain(Vec3<T>(b.lo), Vec3<T>(b.hi), r.origin, inv, r.tmin, tmax, tn[j]);
+    });
   }
 }
 
@@ -276,13 +273,11 @@ namespace detail {
 // certified and exact tiers). `on_triangle(k)` is called for each leaf position k (the
 // triangle mesh.bvh.prims[k]) of a passed leaf and returns false to stop; the caller may
 // lower `tmax` between calls.
-template <class OnTriangle>
-void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriangle&& on_triangle) {
-  const SlabRay sr = slab_ray(r, m.bvh.boxes_in_slab_range);
+// The walk both use: `test(node, tn)` the children a conservative test passes.
+template <class Test, class OnTriangle>
+void walk_leaf_positions(const Mesh& m, double tmin, const double& tmax, Test&& test, OnTriangle&& on_triangle) {
   traverse4_near_first(
-      m.bvh.quads.data(), r.tmin,
-      [&](const Bvh4Node& n, double tn[4]) { return slab4_conservative(n, sr, r.tmin, tmax, tn); },
-      [&](double tn) { return tn <= tmax; },
+      m.bvh.quads.data(), tmin, test, [&](double tn) { return tn <= tmax; },
       [&](std::uint32_t first, std::uint32_t count) {
         for (std::uint32_t k = first; k < first + count; ++k)
           if (!on_triangle(k)) return true;
@@ -291,30 +286,27 @@ void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriang
       [](std::uint32_t) {});
 }
 
+template <class OnTriangle>
+void walk_conservative(const Mesh& m, const Ray& r, const double& tmax, OnTriangle&& on_triangle) {
+  const SlabRay sr = slab_ray(r, m.bvh.boxes_in_slab_range);
+  walk_leaf_positions(
+      m, r.tmin, tmax, [&](const Bvh4Node& n, double tn[4]) { return slab4_conservative(n, sr, r.tmin, tmax, tn); },
+      on_triangle);
+}
+
 // The same walk for a ray known within bounds (a transformed mesh): the interval slab
 // test (bvh.h); `tmin` a lower bound of the exact tmin, `tmax` an upper bound of the
 // exact one, which the caller may lower between calls.
 template <class OnTriangle>
 void walk_interval(const Mesh& m, const IntervalSlabRay& sr, double tmin, const double& tmax,
                    OnTriangle&& on_triangle) {
-  traverse4_near_first(
-      m.bvh.quads.data(), tmin,
+  // each child's interval test on its float box (which holds its double box)
+  walk_leaf_positions(
+      m, tmin, tmax,
       [&](const Bvh4Node& n, double tn[4]) {
-        unsigned met = 0;  // each child's interval test on its float box (which holds its double box)
-        for (int j = 0; j < 4; ++j)
-          if (n.child[j] != UINT32_MAX &&
-              slab_interval(Aabb{{n.lo[0][j], n.lo[1][j], n.lo[2][j]}, {n.hi[0][j], n.hi[1][j], n.hi[2][j]}}, sr, tmin,
-                            tmax, tn[j]))
-            met |= 1u << j;
-        return met;
+        return children_met(n, [&](int j) { return slab_interval(child_box(n, j), sr, tmin, tmax, tn[j]); });
       },
-      [&](double tn) { return tn <= tmax; },
-      [&](std::uint32_t first, std::uint32_t count) {
-        for (std::uint32_t k = first; k < first + count; ++k)
-          if (!on_triangle(k)) return true;
-        return false;
-      },
-      [](std::uint32_t) {});
+      on_triangle);
 }
 
 // Corner j of the triangle at leaf position k.

@@ -155,8 +155,6 @@ Mesh make_mesh(std::vector<Vec3d> vertices, std::vector<std::array<std::uint32_t
                const std::string& field, DegeneratePolicy degenerate) {
   for (std::size_t i = 0; i < vertices.size(); ++i)
     detail::require_finite(vertices[i], field + ".vertices[" + std::to_string(i) + "]");
-  if (indices.empty()) throw InputError(field + ".triangles", "no triangles");
-  if (indices.size() > UINT32_MAX) throw InputError(field + ".triangles", "more than 2^32 - 1 triangles");
   auto where = [&](std::size_t k) { return field + ".triangles[" + std::to_string(k) + "]"; };
   for (std::size_t k = 0; k < indices.size(); ++k)
     for (std::uint32_t i : indices[k])

@@ -19,8 +19,8 @@
 //   mesh          a closed 192-triangle cube mesh: from-inside (rays exactly through its
 //                 vertices, edges and faces); a bumpy non-convex 192-triangle mesh:
 //                 to-mesh (mesh_sets.h)
-//   model         the closed models of CGAL's public data set (elephant, fandisk, a sphere
-//                 in PLY and in STL; Debian's libcgal-demo, mesh_sets.h: model_names),
+//   model         the closed models of CGAL's public data set (elephant, armadillo,
+//                 bunny, fandisk, a sphere in PLY and in STL; Debian's libcgal-demo, mesh_sets.h: model_names),
 //                 one per block: vertex-edge (rays exactly at vertices and edge
 //                 midpoints), uniform; left out, with a note on stderr, where the
 //                 models are not installed

@@ -227,7 +227,7 @@ std::string model_dir() {
 }
 
 const std::vector<std::string>& model_names() {
-  static const std::vector<std::string> names{"elephant.off", "fandisk.off", "sphere.ply", "sphere.stl"};
+  static const std::vector<std::string> names{"elephant.off", "armadillo.off", "bunny00.off", "fandisk.off", "sphere.ply", "sphere.stl"};
   return names;
 }
 

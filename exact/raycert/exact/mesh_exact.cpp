@@ -21,6 +21,8 @@
 #include "raycert/core/fp_constants.h"
 #include "raycert/exact/certified.h"
 #include "raycert/exact/exact.h"
+#include "raycert/intersect/certified_detail.h"
+#include "raycert/intersect/line_filter.h"
 #include "raycert/intersect/mesh.h"
 #include "raycert/intersect/triangle.h"
 
@@ -120,19 +122,37 @@ bool before(const Mesh& m, const R& r, Candidate& a, Candidate& b, certified::St
 
 // What certified::intersect(Triangle) does (filter, then the exact fallback) on the
 // triangle at leaf position k (m.bvh.prims[k]), keeping the exact t when the fallback ran.
-std::optional<Candidate> certified_triangle(const Mesh& m, std::uint32_t k, const Ray& r, Query q,
-                                            certified::Stats* st) {
-  if (st) ++st->rays;
-  const Vec3d &v0 = corner(m, k, 0), &v1 = corner(m, k, 1), &v2 = corner(m, k, 2);
-  if (certified::triangle_surely_misses(v0, v1, v2, r)) return std::nullopt;  // filter_triangle's miss, sooner
-  const certified::Filtered f = certified::filter_triangle(v0, v1, v2, r, q);
-  if (f.verdict == certified::Verdict::hit) return Candidate{f.hit, m.bvh.prims[k], k, std::nullopt};
-  if (f.verdict == certified::Verdict::miss) return std::nullopt;
-  if (st) ++st->fallbacks;
-  auto e = exact_face(m, k, r, q);
-  if (!e) return std::nullopt;
-  return Candidate{e->hit, m.bvh.prims[k], k, std::move(e->t.p)};
-}
+// First the line's side of each edge in the ray's sheared frame (line_filter.h, made once
+// per ray): a miss there is filter_triangle's miss, and a line through the interior goes
+// straight to t from the double-double normal; the rest take the whole filter.
+struct CertifiedTriangle {
+  detail::LineFrame frame;
+  explicit CertifiedTriangle(const Ray& r) : frame(r, detail::ray_in_range(r)) {}
+  // the line test inlined into the walk; the rest (about one triangle a ray) out of line
+  [[gnu::always_inline]] std::optional<Candidate> operator()(const Mesh& m, std::uint32_t k, const Ray& r, Query q,
+                                                             certified::Stats* st) const {
+    if (st) ++st->rays;
+    const detail::LineVerdict lv = detail::line_verdict(frame, corner(m, k, 0), corner(m, k, 1), corner(m, k, 2));
+    if (lv == detail::LineVerdict::miss) return std::nullopt;
+    return decide(m, k, r, q, st, lv);
+  }
+  [[gnu::noinline]] static std::optional<Candidate> decide(const Mesh& m, std::uint32_t k, const Ray& r, Query q,
+                                                           certified::Stats* st, detail::LineVerdict lv) {
+    const Vec3d &v0 = corner(m, k, 0), &v1 = corner(m, k, 1), &v2 = corner(m, k, 2);
+    if (lv == detail::LineVerdict::inside)
+      if (const auto f = certified::filter_inside_triangle(v0, v1, v2, r, q)) {
+        if (f->verdict == certified::Verdict::hit) return Candidate{f->hit, m.bvh.prims[k], k, std::nullopt};
+        return std::nullopt;  // out of [tmin, tmax]
+      }
+    const certified::Filtered f = certified::filter_triangle(v0, v1, v2, r, q);
+    if (f.verdict == certified::Verdict::hit) return Candidate{f.hit, m.bvh.prims[k], k, std::nullopt};
+    if (f.verdict == certified::Verdict::miss) return std::nullopt;
+    if (st) ++st->fallbacks;
+    auto e = exact_face(m, k, r, q);
+    if (!e) return std::nullopt;
+    return Candidate{e->hit, m.bvh.prims[k], k, std::move(e->t.p)};
+  }
+};
 
 thread_local long exact_triangle_tests = 0;
 
@@ -193,7 +213,7 @@ TriangleCull cull_for(const Mesh& m, const Ray& r) { return {slab_ray(r, m.bvh.b
 TriangleCull cull_for(const Mesh& m, const LazyRay& r) { return cull_for(m, r.r); }
 TriangleCull cull_for(const Mesh&, const exact::ExactRay&) { return {}; }
 
-// The first hit through the BVH with `test` per triangle (certified_triangle or
+// The first hit through the BVH with `test` per triangle (CertifiedTriangle or
 // exact_triangle; `cull`: each triangle's own box tested first, for the exact one).
 // Candidates are tested for t only; the winner again for the outputs.
 template <class R, class Test>
@@ -402,7 +422,7 @@ void count(Stats* st, const Stats& local) {
 
 std::optional<Hit> intersect(const Mesh& s, const Ray& r, Query q, Stats* st, long* prim) {
   Stats local;
-  auto c = first_hit(s, r, q, &local, certified_triangle);
+  auto c = first_hit(s, r, q, &local, CertifiedTriangle(r));
   count(st, local);
   if (!c) return std::nullopt;
   if (prim) *prim = long(c->prim);
@@ -411,7 +431,7 @@ std::optional<Hit> intersect(const Mesh& s, const Ray& r, Query q, Stats* st, lo
 
 Crossings crossings(const Mesh& s, const Ray& r, Query q, Stats* st) {
   Stats local;
-  Crossings x = all_hits(s, r, q, &local, certified_triangle);
+  Crossings x = all_hits(s, r, q, &local, CertifiedTriangle(r));
   count(st, local);
   return x;
 }

@@ -343,10 +343,11 @@ Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, cons
 Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const BRay& r, Query q) {
   return certified_patch<true>(PatchData{v0, v1, v2, nullptr}, r, q);
 }
-bool triangle_surely_misses(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r) {
-  // certified_patch's range conditions, then its stage 1
-  if (!ray_in_range(r) || !vec_in_range(v0) || !vec_in_range(v1 - v0) || !vec_in_range(v2 - v0)) return false;
-  return stage1<true>(PatchData{v0, v1, v2, nullptr}, r) == Stage1::miss;
+std::optional<Filtered> filter_inside_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r,
+                                               Query q) {
+  // certified_patch's range conditions, then its path for stage 1's "inside"
+  if (!ray_in_range(r) || !vec_in_range(v0) || !vec_in_range(v1 - v0) || !vec_in_range(v2 - v0)) return std::nullopt;
+  return inside_hit<true>(PatchData{v0, v1, v2, nullptr}, trusted_normal(v0, v1, v2), r, q);
 }
 
 }  // namespace certified

@@ -64,10 +64,11 @@ namespace certified {
 // normal (when asked for) from the triangle's normal derived then (trusted_normal).
 [[nodiscard]] Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r, Query q);
 [[nodiscard]] Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const BRay& r, Query q);
-// Whether filter_triangle's first stage (plain double with a static bound) proves a miss:
-// then filter_triangle answers miss. A mesh walk asks this first, so that the many
-// triangles it rejects cost no Filtered (a Hit and a bounded t, cleared and copied).
-[[nodiscard]] bool triangle_surely_misses(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r);
+// filter_triangle's answer for a ray whose line is known to cross the triangle's interior
+// (line_filter.h said `inside`): t from the triangle's double-double normal, six products;
+// empty where that path cannot decide (then filter_triangle does).
+[[nodiscard]] std::optional<Filtered> filter_inside_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2,
+                                                             const Ray& r, Query q);
 }  // namespace certified
 
 }  // namespace raycert

@@ -2,7 +2,7 @@ raycert_test(test_intersect_fast SOURCES fast_test.cpp opcount_test.cpp LIBS ray
 raycert_test(test_intersect_tiers SOURCES exact_test.cpp robust_test.cpp certified_test.cpp bad_input_test.cpp
                      polyhedral_test.cpp transform_test.cpp far_origin_test.cpp
              LIBS raycert::exact raycert_sets)
-raycert_test(test_intersect_mesh SOURCES mesh_test.cpp mesh_io_test.cpp bvh_test.cpp LIBS raycert::exact raycert_sets)
+raycert_test(test_intersect_mesh SOURCES mesh_test.cpp mesh_io_test.cpp bvh_test.cpp line_filter_test.cpp LIBS raycert::exact raycert_sets)
 raycert_test(test_intersect_polygon SOURCES polygon_test.cpp LIBS raycert::exact)
 raycert_test(test_intersect_quadric SOURCES quadric_exact_test.cpp quadric_test.cpp LIBS raycert::exact)
 raycert_test(test_intersect_capped SOURCES capped_test.cpp LIBS raycert::exact)

@@ -126,7 +126,7 @@ TEST(Bvh, ConservativeSlabNeverRejectsWhatExactAccepts) {
 // one decides as slab_plain does, entry included.
 TEST(Bvh, FourChildTestsAreTheScalarTestsOnEachChild) {
   test::Rng rng(812);
-  long accepted = 0;
+  long accepted = 0, short_path = 0, general_path = 0;  // slab4_conservative's two paths
   for (long n = 0; n < 50000; ++n) {
     const double s = std::ldexp(1.0, rng.integer(-40, 40));
     Aabb boxes[4];
@@ -147,6 +147,7 @@ TEST(Bvh, FourChildTestsAreTheScalarTestsOnEachChild) {
     if (empty < 4) node.child[empty] = UINT32_MAX;
     const Ray r = boundary_ray(rng, boxes[rng.integer(0, 3)], s);
     const SlabRay sr = slab_ray(r, true);
+    ++(sr.all_recip && r.tmin >= 0 ? short_path : general_path);
     Vec3d inv;
     for (int i = 0; i < 3; ++i) inv[i] = 1 / r.dir[i];
     double tc[4], tp[4];
@@ -172,6 +173,8 @@ TEST(Bvh, FourChildTestsAreTheScalarTestsOnEachChild) {
     }
   }
   EXPECT_GT(accepted, 20000);
+  EXPECT_GT(short_path, 15000);
+  EXPECT_GT(general_path, 10000);
 }
 
 // The BVH over a mesh's triangle boxes with its binary nodes (a mesh frees its own once

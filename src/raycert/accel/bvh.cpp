@@ -378,6 +378,21 @@ unsigned slab4_conservative(const Bvh4Node& n, const SlabRay& s, double tmin, do
   __m256d lo = _mm256_set1_pd(tmin), hi = _mm256_set1_pd(tmax);
   const __m256d dmax = _mm256_set1_pd(std::numeric_limits<double>::max()), zero = _mm256_setzero_pd();
   const __m256d c_dn = _mm256_set1_pd(slab_c_dn), c_up = _mm256_set1_pd(slab_c_up), tiny = _mm256_set1_pd(slab_tiny);
+  if (s.all_recip && tmin >= 0) {  // the short path (bvh.h): no zero or skipped axis, no sign-dependent factor
+    const __m256d mdmax = _mm256_sub_pd(zero, dmax);
+    for (int i = 0; i < 3; ++i) {
+      const bool neg = s.inv[i] < 0;
+      const __m256d bn = _mm256_cvtps_pd(_mm_load_ps(neg ? n.hi[i] : n.lo[i]));
+      const __m256d bf = _mm256_cvtps_pd(_mm_load_ps(neg ? n.lo[i] : n.hi[i]));
+      const __m256d oi = _mm256_set1_pd(s.origin[i]), vi = _mm256_set1_pd(s.inv[i]);
+      const __m256d t0 = _mm256_min_pd(_mm256_mul_pd(_mm256_sub_pd(bn, oi), vi), dmax);
+      const __m256d t1 = _mm256_max_pd(_mm256_mul_pd(_mm256_sub_pd(bf, oi), vi), mdmax);
+      lo = _mm256_max_pd(lo, _mm256_sub_pd(_mm256_mul_pd(t0, c_dn), tiny));
+      hi = _mm256_min_pd(hi, _mm256_add_pd(_mm256_mul_pd(t1, c_up), tiny));
+    }
+    _mm256_storeu_pd(tn, lo);
+    return met & unsigned(_mm256_movemask_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OQ)));
+  }
   for (int i = 0; i < 3; ++i) {
     const __m256d bl = _mm256_cvtps_pd(_mm_load_ps(n.lo[i])), bh = _mm256_cvtps_pd(_mm_load_ps(n.hi[i]));
     const __m256d oi = _mm256_set1_pd(s.origin[i]);

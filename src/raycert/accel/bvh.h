@@ -140,6 +140,7 @@ struct SlabRay {
   enum Axis : std::uint8_t { zero, recip, skip };
   Vec3d origin, inv;
   Axis axis[3] = {skip, skip, skip};
+  bool all_recip = false;  // every axis `recip` (slab4_conservative's short path when tmin ≥ 0)
 };
 
 [[nodiscard]] inline SlabRay slab_ray(const Ray& r, bool boxes_in_slab_range) {
@@ -154,6 +155,7 @@ struct SlabRay {
     const bool inv_ok = std::isfinite(s.inv[i]) && std::abs(s.inv[i]) >= std::numeric_limits<double>::min();
     s.axis[i] = inv_ok && boxes_in_slab_range && std::abs(r.origin[i]) <= slab_range ? SlabRay::recip : SlabRay::skip;
   }
+  s.all_recip = s.axis[0] == SlabRay::recip && s.axis[1] == SlabRay::recip && s.axis[2] == SlabRay::recip;
   return s;
 }
 
@@ -299,6 +301,11 @@ template <class T>
 // The conservative test of four children: slab_conservative's operations on each child's
 // float box (which holds its double box), so never false for a child whose box the ray
 // meets in exact arithmetic within [tmin, tmax]; tn[j] a lower bound of its entry.
+// With every axis `recip` and tmin ≥ 0 (most rays) a shorter path gives the same bits and
+// entries: the sign of each computed t̂ is the exact t's (fl(b − P0) and fl(1/p1_i) keep
+// their signs), so a negative t̂ at an entry loses to tmin ≥ 0 whichever factor widens it,
+// and a negative t̂ at an exit rejects the box whichever factor widens it (the exact exit
+// is negative too); both factors can then be fixed: c_dn at entries, c_up at exits.
 [[nodiscard]] unsigned slab4_conservative(const Bvh4Node& n, const SlabRay& s, double tmin, double tmax, double tn[4]);
 
 // Near-first traversal of four-child nodes (`quads`, root quads[0]). `test(node, tn)`

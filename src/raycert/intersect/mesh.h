@@ -279,6 +279,10 @@ void walk_leaf_positions(const Mesh& m, double tmin, const double& tmax, Test&& 
   traverse4_near_first(
       m.bvh.quads.data(), tmin, test, [&](double tn) { return tn <= tmax; },
       [&](std::uint32_t first, std::uint32_t count) {
+        // every corner of the leaf asked for at once: the tests below read them one
+        // triangle after another, behind branches that end a test early
+        for (std::uint32_t k = first; k < first + count; ++k)
+          for (int j = 0; j < 3; ++j) __builtin_prefetch(&m.vertices[m.leaf_indices[k][std::size_t(j)]]);
         for (std::uint32_t k = first; k < first + count; ++k)
           if (!on_triangle(k)) return true;
         return false;

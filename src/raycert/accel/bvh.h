@@ -304,8 +304,9 @@ template <class T>
 // With every axis `recip` and tmin ≥ 0 (most rays) a shorter path gives the same bits and
 // entries: the sign of each computed t̂ is the exact t's (fl(b − P0) and fl(1/p1_i) keep
 // their signs), so a negative t̂ at an entry loses to tmin ≥ 0 whichever factor widens it,
-// and a negative t̂ at an exit rejects the box whichever factor widens it (the exact exit
-// is negative too); both factors can then be fixed: c_dn at entries, c_up at exits.
+// a negative normal t̂ at an exit rejects the box whichever factor widens it (the exact exit
+// is negative too), and a subnormal t̂ is unchanged by either factor (x·(1 ± 6u) rounds
+// back to x); both factors can then be fixed: c_dn at entries, c_up at exits.
 [[nodiscard]] unsigned slab4_conservative(const Bvh4Node& n, const SlabRay& s, double tmin, double tmax, double tn[4]);
 
 // Near-first traversal of four-child nodes (`quads`, root quads[0]). `test(node, tn)`

@@ -6,7 +6,8 @@
 // sy = p1_ky/p1_kz — a point V maps to X = a_kx − sx·a_kz, Y = a_ky − sy·a_kz, a = V − P0:
 // the projection along p1, so the line meets the closed triangle (A, B, C) iff the origin
 // (0, 0) lies in the projected triangle. Its edge functions E_AB = X_A·Y_B − Y_A·X_B,
-// E_BC, E_CA (each the signed volume p1·((A − P0) × (B − P0)) times the same 1/p1_kz) are
+// E_BC, E_CA (each the signed volume p1·((A − P0) × (B − P0)) times the same 1/|p1_kz|,
+// the swap of kx and ky for p1_kz < 0 taking the sign) are
 // then never of strictly opposite signs; all three strictly of one sign means the line
 // crosses the triangle's interior (the projection is then not degenerate). So two exact
 // edge functions of opposite signs prove a miss whatever t, and three of one sign a

@@ -159,21 +159,24 @@ set_source_files_properties(sets/raycert/sets/mesh_sets.cpp sets/raycert/sets/fa
                             COMPILE_DEFINITIONS "RAYCERT_MODEL_DIR=\"${RAYCERT_MODEL_DIR}\"")
 # --- raycert_fuzz: the precision fuzzer (campaigns, reports, reproducers) ---------------
 find_package(Threads REQUIRED)
+# the commit results.json names, stamped at every build (cmake/commit.cmake)
+set(raycert_commit_cpp ${PROJECT_BINARY_DIR}/generated/raycert_commit.cpp)
+add_custom_target(raycert_commit ALL
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${raycert_commit_cpp} -P ${PROJECT_SOURCE_DIR}/cmake/commit.cmake
+  BYPRODUCTS ${raycert_commit_cpp} VERBATIM)
+set_source_files_properties(${raycert_commit_cpp} PROPERTIES GENERATED TRUE)
 add_library(raycert_fuzz STATIC fuzz/raycert/fuzz/campaign.cpp
-            fuzz/raycert/fuzz/report.cpp fuzz/raycert/fuzz/plugin_loader.cpp fuzz/raycert/fuzz/plot.cpp)
+            fuzz/raycert/fuzz/report.cpp fuzz/raycert/fuzz/plugin_loader.cpp fuzz/raycert/fuzz/plot.cpp
+            ${raycert_commit_cpp})
+add_dependencies(raycert_fuzz raycert_commit)
 find_package(PNG REQUIRED)
 target_include_directories(raycert_fuzz PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/fuzz>)
 target_link_libraries(raycert_fuzz PUBLIC raycert_sets raycert::exact Threads::Threads ${CMAKE_DL_LIBS}
                       PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
-# what results.json says about the build
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE RAYCERT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT RAYCERT_COMMIT)
-  set(RAYCERT_COMMIT unknown)
-endif()
+# what results.json says about the build (the commit: raycert_commit above)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" raycert_bt)
 set_source_files_properties(fuzz/raycert/fuzz/report.cpp PROPERTIES COMPILE_DEFINITIONS
-  "RAYCERT_COMMIT=\"${RAYCERT_COMMIT}\";RAYCERT_VERSION=\"${PROJECT_VERSION}\";RAYCERT_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";RAYCERT_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${raycert_bt}} -ffp-contract=off\"")
+  "RAYCERT_VERSION=\"${PROJECT_VERSION}\";RAYCERT_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";RAYCERT_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${raycert_bt}} -ffp-contract=off\"")
 
 # --- raycert_validate: judging another tracer's hits against exact (validate/) ------------
 add_library(raycert_validate STATIC validate/raycert/validate/validate.cpp validate/raycert/validate/hits_input.cpp

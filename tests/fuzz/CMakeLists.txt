@@ -4,7 +4,7 @@ target_compile_definitions(test_fuzz_campaign PRIVATE RAYCERT_NAIVE_PLUGIN="$<TA
 add_dependencies(test_fuzz_campaign raycert_naive_plugin)
 
 # raycert fuzz end to end: a short campaign, a shard-and-merge, a replay of its reproducers
-add_test(NAME fuzz_command COMMAND ${CMAKE_COMMAND} -DRAYCERT=$<TARGET_FILE:raycert_cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_command
+add_test(NAME fuzz_command COMMAND ${CMAKE_COMMAND} -DRAYCERT=$<TARGET_FILE:raycert_cli> -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_command
          -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_command.cmake)
 # merge takes exactly the shards of one campaign, every number range-checked; zero work is
 # an error; invalid reproducer rays never reach a tier

@@ -50,3 +50,15 @@ run(${RAYCERT} fuzz --shard 3/2 --quiet --out-dir ${WORK}/bad)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "a bad shard should exit 2, got ${rc}")
 endif()
+# The commit results.json names is the checkout's HEAD (stamped at build time,
+# cmake/commit.cmake; "-dirty" when tracked files differ), not the last configure's.
+string(JSON stamped GET "${whole}" commit)
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SRC}
+                OUTPUT_VARIABLE head OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE grc ERROR_QUIET)
+if(grc EQUAL 0 AND head)
+  if(NOT stamped MATCHES "^${head}(-dirty)?$")
+    message(FATAL_ERROR "results.json names commit '${stamped}', but the checkout is at ${head}")
+  endif()
+elseif(NOT stamped STREQUAL "unknown")
+  message(FATAL_ERROR "no git checkout, yet results.json names commit '${stamped}'")
+endif()

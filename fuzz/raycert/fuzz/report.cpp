@@ -19,9 +19,6 @@
 #include "raycert/exact/scene.h"
 #include "raycert/scene/scene_io.h"
 
-#ifndef RAYCERT_COMMIT
-#define RAYCERT_COMMIT "unknown"
-#endif
 #ifndef RAYCERT_COMPILER
 #define RAYCERT_COMPILER "unknown"
 #endif
@@ -108,7 +105,7 @@ double read_hex(const json& j, const std::string& file, const std::string& field
 
 }  // namespace
 
-BuildInfo build_info() { return {RAYCERT_VERSION, RAYCERT_COMMIT, RAYCERT_COMPILER, RAYCERT_FLAGS}; }
+BuildInfo build_info() { return {RAYCERT_VERSION, build_commit(), RAYCERT_COMPILER, RAYCERT_FLAGS}; }
 
 void write_results_json(const Results& r, std::ostream& out) {
   const BuildInfo b = build_info();

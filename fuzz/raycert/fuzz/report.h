@@ -49,5 +49,8 @@ struct BuildInfo {
   std::string version, commit, compiler, flags;
 };
 [[nodiscard]] BuildInfo build_info();
+// The commit the build was made from (git's short hash, "-dirty" when tracked files
+// differed from it, "unknown" outside a checkout), stamped at build time: cmake/commit.cmake.
+[[nodiscard]] const char* build_commit();
 
 }  // namespace raycert::fuzz

@@ -13,7 +13,6 @@ namespace raycert {
 namespace {
 
 constexpr int bins = 12;
-constexpr double visit_cost = bvh_visit_cost;
 // Below this depth the binned SAH chooses; from it on, the object median does, so the
 // depth stays below 64 + log2(2^32) and traversal's fixed stack of 128 suffices.
 constexpr int sah_depth_limit = 64;
@@ -79,7 +78,7 @@ std::uint32_t split(std::vector<std::uint32_t>& prims, const std::vector<Aabb>& 
     ++count[std::size_t(b)];
     grow(bb[std::size_t(b)], boxes[prims[k]]);
   }
-  // cost of splitting after bin s: visit_cost + (A_L·n_L + A_R·n_R)/A, against n for a leaf
+  // cost of splitting after bin s: bvh_visit_cost + (A_L·n_L + A_R·n_R)/A, against n for a leaf
   std::array<double, bins - 1> left_cost{};
   Aabb acc = empty_box();
   std::uint32_t nl = 0;
@@ -103,7 +102,7 @@ std::uint32_t split(std::vector<std::uint32_t>& prims, const std::vector<Aabb>& 
     }
   }
   const double area = half_area(box);
-  const double split_cost = area > 0 ? visit_cost + best / area : double(n);
+  const double split_cost = area > 0 ? bvh_visit_cost + best / area : double(n);
   if (n <= bvh_leaf_size && !(split_cost < double(n))) return t.begin;
   if (best_s < 0) return median();
   const auto mid = std::partition(prims.begin() + t.begin, prims.begin() + t.end,
@@ -217,7 +216,7 @@ std::vector<Bvh4Node> quad_nodes(std::span<const BvhNode> nodes) {
   // build): for a binary node b and w = 1 … 4, the least cost of b's subtree as at most w
   // children of a four-child node — b itself as one child (a leaf of all its primitives,
   // if at most quad_leaf_max, or a node), or a split: its first child's subtree as at most
-  // k children and its second's as at most w − k. A node costs visit_cost·area(b) plus its
+  // k children and its second's as at most w − k. A node costs bvh_visit_cost·area(b) plus its
   // best split into at most 4, a leaf area(b)·count. Solved in one post-order pass (depth
   // below 128) that keeps only each node's choices, 2 bytes, so that it adds little to
   // the peak of the build: the costs live on the recursion's frames.
@@ -252,7 +251,7 @@ std::vector<Bvh4Node> quad_nodes(std::span<const BvhNode> nodes) {
       ch = std::uint16_t(ch | best_k << (2 * (w - 2)));
     }
     Sub x{{}, std::min(l.count + r.count, quad_leaf_max + 1)};
-    const float as_node = a * float(visit_cost) + split[4];
+    const float as_node = a * float(bvh_visit_cost) + split[4];
     const bool leaf = x.count <= quad_leaf_max && a * float(x.count) <= as_node;
     x.cost[0] = leaf ? a * float(x.count) : as_node;
     for (int w = 2; w <= 3; ++w) {

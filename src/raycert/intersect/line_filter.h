@@ -52,6 +52,9 @@ struct LinePoint {
 };
 
 [[gnu::always_inline]] inline LinePoint line_point(const LineFrame& f, const Vec3d& v) {
+  // Shear::point's operations, on the three components read by axis: through Shear::point
+  // on a = v − P0 the certified walk ran 6,208 instructions a ray against about 4,900
+  // (callgrind, the bumpy 97,200-triangle mesh from inside)
   const double ax = v[f.sh.kx] - f.o[f.sh.kx], ay = v[f.sh.ky] - f.o[f.sh.ky], az = v[f.sh.kz] - f.o[f.sh.kz];
   LinePoint p;
   p.x = ax - f.sh.sx * az;

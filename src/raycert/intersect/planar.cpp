@@ -107,14 +107,19 @@ std::optional<certified::Filtered> inside_hit(const PatchData& s, const PatchNor
   return f;
 }
 
+// The certified patch test's range: the ray, V0 and the rounded edges (a triangle's
+// PlanarPatch::e1, e2) in the certified range, where its bounds hold.
+template <bool IsTriangle, class R>
+bool patch_in_range(const PatchData& s, const R& r) {
+  if (!ray_in_range(r) || !vec_in_range(s.v0)) return false;
+  return IsTriangle ? vec_in_range(s.a - s.v0) && vec_in_range(s.b - s.v0) : vec_in_range(s.a) && vec_in_range(s.b);
+}
+
 template <bool IsTriangle, class R>
 certified::Filtered certified_patch(const PatchData& s, const R& r, Query q) {
   using certified::Verdict;
   certified::Filtered f;
-  if (!ray_in_range(r) || !vec_in_range(s.v0)) return f;
-  // the rounded edges (a triangle's PlanarPatch::e1, e2) in range
-  if (IsTriangle ? !vec_in_range(s.a - s.v0) || !vec_in_range(s.b - s.v0) : !vec_in_range(s.a) || !vec_in_range(s.b))
-    return f;
+  if (!patch_in_range<IsTriangle>(s, r)) return f;
   if constexpr (std::is_same_v<R, Ray>) {
     const Stage1 st = stage1<IsTriangle>(s, r);
     if (st == Stage1::miss) return {Verdict::miss, {}};
@@ -346,8 +351,9 @@ Filtered filter_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, cons
 std::optional<Filtered> filter_inside_triangle(const Vec3d& v0, const Vec3d& v1, const Vec3d& v2, const Ray& r,
                                                Query q) {
   // certified_patch's range conditions, then its path for stage 1's "inside"
-  if (!ray_in_range(r) || !vec_in_range(v0) || !vec_in_range(v1 - v0) || !vec_in_range(v2 - v0)) return std::nullopt;
-  return inside_hit<true>(PatchData{v0, v1, v2, nullptr}, trusted_normal(v0, v1, v2), r, q);
+  const PatchData s{v0, v1, v2, nullptr};
+  if (!patch_in_range<true>(s, r)) return std::nullopt;
+  return inside_hit<true>(s, trusted_normal(v0, v1, v2), r, q);
 }
 
 }  // namespace certified
